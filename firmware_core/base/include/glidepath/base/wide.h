@@ -1,0 +1,137 @@
+// Portable 128-bit integer helpers: 64x64->128 products and rounding shifts, without __int128.
+#pragma once
+
+#include <stdint.h>
+
+#include "glidepath/base/result.h"
+
+namespace glidepath {
+
+// A signed 128-bit value in two's complement: hi holds the sign and upper 64 bits.
+struct Int128 {
+  int64_t hi = 0;
+  uint64_t lo = 0;
+
+  static constexpr Int128 FromInt64(int64_t v) {
+    return Int128{v < 0 ? int64_t{-1} : int64_t{0}, static_cast<uint64_t>(v)};
+  }
+  constexpr bool is_negative() const { return hi < 0; }
+  // True when the value fits an int64 exactly.
+  constexpr bool FitsInt64() const {
+    return (hi == 0 && (lo >> 63) == 0) || (hi == -1 && (lo >> 63) == 1);
+  }
+  constexpr int64_t ToInt64Unchecked() const { return static_cast<int64_t>(lo); }
+
+  friend constexpr bool operator==(Int128 a, Int128 b) { return a.hi == b.hi && a.lo == b.lo; }
+  friend constexpr bool operator!=(Int128 a, Int128 b) { return !(a == b); }
+  friend constexpr bool operator<(Int128 a, Int128 b) {
+    return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo);
+  }
+  friend constexpr bool operator>(Int128 a, Int128 b) { return b < a; }
+  friend constexpr bool operator<=(Int128 a, Int128 b) { return !(b < a); }
+  friend constexpr bool operator>=(Int128 a, Int128 b) { return !(a < b); }
+};
+
+namespace wide_detail {
+constexpr uint64_t kLow32 = 0xFFFFFFFFu;
+}  // namespace wide_detail
+
+// Full unsigned product of two 64-bit values, by 32-bit limbs (what a 32-bit CPU can do).
+constexpr Int128 MulU64(uint64_t a, uint64_t b) {
+  const uint64_t a_lo = a & wide_detail::kLow32, a_hi = a >> 32;
+  const uint64_t b_lo = b & wide_detail::kLow32, b_hi = b >> 32;
+  const uint64_t lo_lo = a_lo * b_lo;
+  const uint64_t hi_lo = a_hi * b_lo;
+  const uint64_t lo_hi = a_lo * b_hi;
+  const uint64_t hi_hi = a_hi * b_hi;
+  const uint64_t cross = (lo_lo >> 32) + (hi_lo & wide_detail::kLow32) + lo_hi;
+  Int128 r;
+  r.lo = (cross << 32) | (lo_lo & wide_detail::kLow32);
+  r.hi = static_cast<int64_t>((hi_lo >> 32) + (cross >> 32) + hi_hi);
+  return r;
+}
+
+constexpr Int128 Negate(Int128 v) {
+  const uint64_t lo = ~v.lo + 1u;
+  const uint64_t hi = ~static_cast<uint64_t>(v.hi) + (lo == 0 ? 1u : 0u);
+  return Int128{static_cast<int64_t>(hi), lo};
+}
+
+constexpr Int128 Add(Int128 a, Int128 b) {
+  const uint64_t lo = a.lo + b.lo;
+  const uint64_t carry = lo < a.lo ? 1u : 0u;
+  const uint64_t hi = static_cast<uint64_t>(a.hi) + static_cast<uint64_t>(b.hi) + carry;
+  return Int128{static_cast<int64_t>(hi), lo};
+}
+
+constexpr Int128 Sub(Int128 a, Int128 b) { return Add(a, Negate(b)); }
+
+// Full signed product of two int64 values.
+constexpr Int128 MulS64(int64_t a, int64_t b) {
+  const bool negative = (a < 0) != (b < 0);
+  const uint64_t ua = a < 0 ? ~static_cast<uint64_t>(a) + 1u : static_cast<uint64_t>(a);
+  const uint64_t ub = b < 0 ? ~static_cast<uint64_t>(b) + 1u : static_cast<uint64_t>(b);
+  const Int128 magnitude = MulU64(ua, ub);
+  return negative ? Negate(magnitude) : magnitude;
+}
+
+// Arithmetic (flooring) right shift by 0..127 bits.
+constexpr Int128 ShiftRightFloor(Int128 v, int shift) {
+  if (shift <= 0) return v;
+  if (shift >= 64) {
+    const int64_t hi = v.hi < 0 ? int64_t{-1} : int64_t{0};
+    const int s = shift - 64;
+    const int64_t lo = s >= 63 ? hi : (v.hi >> s);
+    return Int128{hi, static_cast<uint64_t>(lo)};
+  }
+  const uint64_t lo = (v.lo >> shift) | (static_cast<uint64_t>(v.hi) << (64 - shift));
+  return Int128{v.hi >> shift, lo};
+}
+
+// Left shift by 0..127 bits (the caller guarantees the result fits).
+constexpr Int128 ShiftLeft(Int128 v, int shift) {
+  if (shift <= 0) return v;
+  if (shift >= 64) {
+    return Int128{static_cast<int64_t>(v.lo << (shift - 64)), 0};
+  }
+  const uint64_t hi = (static_cast<uint64_t>(v.hi) << shift) | (v.lo >> (64 - shift));
+  return Int128{static_cast<int64_t>(hi), v.lo << shift};
+}
+
+// The project's one rounding rule: to nearest, ties away from zero (as C's lround does).
+// Divides v by 2^shift under that rule; shift in 0..126.
+constexpr Int128 ShiftRightRound(Int128 v, int shift) {
+  if (shift <= 0) return v;
+  const Int128 half = ShiftLeft(Int128::FromInt64(1), shift - 1);
+  if (v.is_negative()) {
+    return Negate(ShiftRightFloor(Add(Negate(v), half), shift));
+  }
+  return ShiftRightFloor(Add(v, half), shift);
+}
+
+// Divides an int64 by 2^shift, rounding to nearest with ties away from zero; shift in 0..62.
+constexpr int64_t RoundShift(int64_t v, int shift) {
+  if (shift <= 0) return v;
+  const uint64_t half = uint64_t{1} << (shift - 1);
+  if (v < 0) {
+    const uint64_t magnitude = ~static_cast<uint64_t>(v) + 1u;
+    return -static_cast<int64_t>((magnitude + half) >> shift);
+  }
+  return static_cast<int64_t>((static_cast<uint64_t>(v) + half) >> shift);
+}
+
+// (a * b) / 2^shift rounded by the project's rule; kOverflow when the result leaves int64.
+constexpr Result<int64_t> MulShiftRound(int64_t a, int64_t b, int shift) {
+  const Int128 r = ShiftRightRound(MulS64(a, b), shift);
+  if (!r.FitsInt64()) return Status::Overflow();
+  return r.ToInt64Unchecked();
+}
+
+// a + b, or kOverflow when it would leave int64.
+constexpr Result<int64_t> CheckedAdd(int64_t a, int64_t b) {
+  int64_t sum = 0;
+  if (__builtin_add_overflow(a, b, &sum)) return Status::Overflow();
+  return sum;
+}
+
+}  // namespace glidepath

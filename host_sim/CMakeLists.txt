@@ -1,0 +1,18 @@
+# host_sim: the host side, one library from every stage folder plus the `glidepath` CLI.
+add_library(glidepath_host STATIC)
+add_library(glidepath::host ALIAS glidepath_host)
+target_compile_options(glidepath_host PRIVATE -Wall -Wextra -Werror)
+
+file(GLOB stage_include_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*/include)
+foreach(include_dir IN LISTS stage_include_dirs)
+  get_filename_component(stage_dir ${include_dir} DIRECTORY)
+  target_include_directories(glidepath_host PUBLIC ${include_dir})
+  file(GLOB stage_sources CONFIGURE_DEPENDS ${stage_dir}/*.cc)
+  target_sources(glidepath_host PRIVATE ${stage_sources})
+endforeach()
+target_link_libraries(glidepath_host PUBLIC glidepath::core)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,1 @@
+# Bare-metal programs that link firmware_core for Cortex-M (see toolchain/README.md).
