@@ -1,0 +1,7 @@
+# Unit and end-to-end tests of host_sim: every *_test.cc here is one suite in host_sim_tests.
+file(GLOB host_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+if(host_test_sources)
+  glidepath_add_gtest(host_sim_tests SOURCES ${host_test_sources} LIBS glidepath::host)
+  target_compile_definitions(host_sim_tests PRIVATE
+    GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLIDEPATH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+endif()
