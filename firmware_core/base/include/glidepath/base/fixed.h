@@ -94,6 +94,10 @@ using VelocityQ32_32 = Fixed<int64_t, 32, units::CountsPerTick>;
 // The velocity feed-forward handed to drives: counts per tick with 16 fraction bits.
 using VelocityQ16_16 = Fixed<int32_t, 16, units::CountsPerTick>;
 // Normalized values in [0, 1] with 1.0 exactly representable (Q2.30 leaves room for 1 and a sign).
+// This is the format in which stages hand normalized time tau, arc-length fraction s and the
+// curve parameter u to each other.
 using UnitQ2_30 = Fixed<int32_t, 30, units::Unitless>;
+// Derivatives of normalized quantities (ds/dtau, du/ds), which may exceed 1.
+using RateQ32_32 = Fixed<int64_t, 32, units::Unitless>;
 
 }  // namespace glidepath
