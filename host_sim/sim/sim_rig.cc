@@ -1,0 +1,79 @@
+// SimRig: builds the fakes from the plant settings and advances them tick by tick.
+#include "glidepath/host/sim/sim_rig.h"
+
+#include "glidepath/base/assert.h"
+
+namespace glidepath::host {
+
+SimRig::SimRig(const SimProgram& program, const PlantConfig& plants) : tick_hz_(program.tick_hz) {
+  GLIDEPATH_ASSERT(plants.axes.size() == program.axes.size());
+  estop_ = &gpio_.AddInput("estop");
+  trigger_ = &gpio_.AddOutput("trigger");
+  axes_.resize(program.axes.size());
+  for (size_t i = 0; i < axes_.size(); ++i) {
+    const std::string& name = program.axes[i].name;
+    Axis& axis = axes_[i];
+    axis.limit = &gpio_.AddInput("limit." + name);
+    axis.enable = &gpio_.AddOutput("enable." + name);
+    if (plants.axes[i].stepper) {
+      FakeOutputLine& step = gpio_.AddOutput("step." + name);
+      FakeOutputLine& dir = gpio_.AddOutput("dir." + name);
+      axis.step_output = std::make_unique<StepDirOutput>(step, dir);
+      axis.stepper = std::make_unique<FakeStepper>(name, step, dir, plants.axes[i].stepper_settings,
+                                                   tick_hz_);
+    } else {
+      axis.servo = std::make_unique<FakeServoDrive>(name, plants.axes[i].servo, tick_hz_);
+    }
+  }
+}
+
+SetpointSink& SimRig::sink(size_t axis) {
+  if (axes_[axis].servo) return *axes_[axis].servo;
+  return *axes_[axis].step_output;
+}
+
+void SimRig::PowerUp(size_t axis, int32_t position) {
+  Axis& a = axes_[axis];
+  if (a.servo) {
+    a.servo->PowerUp(position);
+  } else {
+    a.step_output->PowerUp(position);
+    a.stepper->PowerUp(position);
+  }
+}
+
+void SimRig::AdvanceTick(uint64_t tick) {
+  for (Axis& a : axes_) {
+    if (a.servo) {
+      a.servo->AdvanceTick();
+    } else {
+      a.stepper->EndTick(tick);
+      const double v = a.stepper->velocity();
+      a.acceleration = (v - a.last_velocity) * tick_hz_;
+      a.last_velocity = v;
+    }
+  }
+}
+
+double SimRig::position(size_t axis) const {
+  const Axis& a = axes_[axis];
+  return a.servo ? a.servo->position() : static_cast<double>(a.stepper->position());
+}
+
+double SimRig::velocity(size_t axis) const {
+  const Axis& a = axes_[axis];
+  return a.servo ? a.servo->velocity() : a.stepper->velocity();
+}
+
+double SimRig::acceleration(size_t axis) const {
+  const Axis& a = axes_[axis];
+  return a.servo ? a.servo->acceleration() : a.acceleration;
+}
+
+std::string SimRig::Failure(size_t axis) const {
+  const Axis& a = axes_[axis];
+  if (a.servo) return a.servo->fault();
+  return a.stepper->violated() ? "stepper fault: " + a.stepper->violation() : std::string();
+}
+
+}  // namespace glidepath::host
