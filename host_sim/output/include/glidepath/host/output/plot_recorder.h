@@ -1,0 +1,68 @@
+// PlotRecorder: a TraceSink that keeps, in bounded memory, what plot.svg draws of a run.
+#pragma once
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include <vector>
+
+#include "glidepath/host/sim/sim_program.h"
+#include "glidepath/host/sim/trace.h"
+
+namespace glidepath::host {
+
+// The quantities drawn per axis, in counts and seconds.
+enum PlotSeries : int {
+  kSetpointPosition,
+  kActualPosition,
+  kSetpointVelocity,      // the feed-forward, counts/s
+  kActualVelocity,
+  kSetpointAcceleration,  // its change per tick, counts/s^2
+  kActualAcceleration,
+  kPlotSeriesCount,
+};
+
+// Ticks are gathered in buckets of 2^k consecutive ticks; each bucket keeps every series's
+// minimum and maximum (so that no spike disappears) and the positions of its first tick (for
+// the path). When the buckets reach their capacity, neighbours merge and the bucket size
+// doubles: memory stays bounded however long the run.
+class PlotRecorder final : public TraceSink {
+ public:
+  struct Range {
+    double min = 0.0;
+    double max = 0.0;
+  };
+  struct Bucket {
+    uint64_t first_tick = 0;
+    uint64_t last_tick = 0;
+    std::vector<Range> series;          // axis * kPlotSeriesCount + series
+    std::vector<double> path_setpoint;  // per axis, at first_tick
+    std::vector<double> path_actual;
+  };
+
+  PlotRecorder(const SimProgram& program, size_t capacity = 1024);
+
+  void Row(const TraceRow& row) override;
+
+  const std::vector<Bucket>& buckets() const { return buckets_; }
+  uint64_t bucket_ticks() const { return bucket_ticks_; }
+  // The last tick's positions, so that the path ends where the run did.
+  const std::vector<double>& final_setpoint() const { return final_setpoint_; }
+  const std::vector<double>& final_actual() const { return final_actual_; }
+  uint64_t ticks() const { return ticks_; }
+
+ private:
+  void Merge();
+
+  size_t axes_;
+  uint32_t tick_hz_;
+  size_t capacity_;
+  uint64_t bucket_ticks_ = 1;
+  uint64_t ticks_ = 0;
+  std::vector<Bucket> buckets_;
+  std::vector<double> previous_feed_forward_;
+  std::vector<double> final_setpoint_;
+  std::vector<double> final_actual_;
+};
+
+}  // namespace glidepath::host
