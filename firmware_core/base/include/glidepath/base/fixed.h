@@ -12,6 +12,7 @@ namespace glidepath {
 namespace units {
 struct Counts {};         // encoder or step counts
 struct CountsPerTick {};  // counts per tick of the interpolator clock
+struct CountsPerTickSquared {};  // counts per tick per tick (acceleration limits)
 struct Unitless {};       // normalized quantities: curve parameter u, arc-length fraction, time fraction
 }  // namespace units
 
@@ -93,6 +94,8 @@ using PositionQ32_32 = Fixed<int64_t, 32, units::Counts>;
 using VelocityQ32_32 = Fixed<int64_t, 32, units::CountsPerTick>;
 // The velocity feed-forward handed to drives: counts per tick with 16 fraction bits.
 using VelocityQ16_16 = Fixed<int32_t, 16, units::CountsPerTick>;
+// Accelerations (limits for controlled stops): counts per tick squared.
+using AccelQ32_32 = Fixed<int64_t, 32, units::CountsPerTickSquared>;
 // Normalized values in [0, 1] with 1.0 exactly representable (Q2.30 leaves room for 1 and a sign).
 // This is the format in which stages hand normalized time tau, arc-length fraction s and the
 // curve parameter u to each other.

@@ -75,6 +75,48 @@ constexpr Int128 MulS64(int64_t a, int64_t b) {
   return negative ? Negate(magnitude) : magnitude;
 }
 
+// a * b for a 128-bit a and a 64-bit b. The caller guarantees that the product fits 128 bits.
+constexpr Int128 MulS128S64(Int128 a, int64_t b) {
+  const bool negative = a.is_negative() != (b < 0);
+  const Int128 ua = a.is_negative() ? Negate(a) : a;
+  const uint64_t ub = b < 0 ? ~static_cast<uint64_t>(b) + 1u : static_cast<uint64_t>(b);
+  Int128 r = MulU64(ua.lo, ub);
+  r.hi = static_cast<int64_t>(static_cast<uint64_t>(r.hi) + static_cast<uint64_t>(ua.hi) * ub);
+  return negative ? Negate(r) : r;
+}
+
+// num / den rounded by the project's rule (to nearest, ties away from zero); den > 0.
+// Shift-and-subtract for the low word, so that 32-bit targets need only 64-bit division.
+constexpr Int128 DivRound(Int128 num, uint64_t den) {
+  GLIDEPATH_ASSERT(den != 0);
+  const bool negative = num.is_negative();
+  const Int128 mag = negative ? Negate(num) : num;
+  const uint64_t hi = static_cast<uint64_t>(mag.hi);
+  uint64_t q_hi = hi / den;
+  uint64_t r = hi % den;
+  uint64_t q_lo = 0;
+  if (r == 0) {
+    q_lo = mag.lo / den;
+    r = mag.lo % den;
+  } else {
+    for (int bit = 63; bit >= 0; --bit) {
+      const bool carry = (r >> 63) != 0;  // r << 1 needs a 65th bit: then it surely exceeds den
+      r = (r << 1) | ((mag.lo >> bit) & 1u);
+      q_lo <<= 1;
+      if (carry || r >= den) {
+        r -= den;
+        q_lo |= 1u;
+      }
+    }
+  }
+  if (r >= den - r) {  // remainder at least half of den: round the magnitude up
+    ++q_lo;
+    if (q_lo == 0) ++q_hi;
+  }
+  const Int128 q{static_cast<int64_t>(q_hi), q_lo};
+  return negative ? Negate(q) : q;
+}
+
 // Arithmetic (flooring) right shift by 0..127 bits.
 constexpr Int128 ShiftRightFloor(Int128 v, int shift) {
   if (shift <= 0) return v;
