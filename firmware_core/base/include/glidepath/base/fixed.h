@@ -13,6 +13,7 @@ namespace units {
 struct Counts {};         // encoder or step counts
 struct CountsPerTick {};  // counts per tick of the interpolator clock
 struct Unitless {};       // normalized quantities: curve parameter u, arc-length fraction, time fraction
+struct CountsPerParam {}; // counts per unit of a normalized parameter: dC/du of a curve piece
 }  // namespace units
 
 // A fixed-point value raw / 2^FracBits in Unit. Rep is int32_t or int64_t. Conversions that can
@@ -99,5 +100,10 @@ using VelocityQ16_16 = Fixed<int32_t, 16, units::CountsPerTick>;
 using UnitQ2_30 = Fixed<int32_t, 30, units::Unitless>;
 // Derivatives of normalized quantities (ds/dtau, du/ds), which may exceed 1.
 using RateQ32_32 = Fixed<int64_t, 32, units::Unitless>;
+// Curve coefficients (power basis, counts) and dC/du (counts per unit u): 24 fraction bits leave
+// 39 integer bits, room for Bezier power-basis coefficients (up to 8x the control points'
+// magnitude) over the whole int32 count range; see glidepath/curve/curve_pods.h.
+using CurveCoeffQ40_24 = Fixed<int64_t, 24, units::Counts>;
+using CurveSlopeQ40_24 = Fixed<int64_t, 24, units::CountsPerParam>;
 
 }  // namespace glidepath
