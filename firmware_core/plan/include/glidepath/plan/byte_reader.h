@@ -1,0 +1,53 @@
+// ByteReader: bounds-checked little-endian reads from a byte span that may sit in flash.
+#pragma once
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "glidepath/base/span.h"
+#include "glidepath/base/status.h"
+
+namespace glidepath {
+
+// Reads fixed-width little-endian integers one byte at a time, so that the blob needs no
+// alignment and no type punning. Every read checks the remaining length first; a failed read
+// leaves the position unchanged and the output untouched.
+class ByteReader {
+ public:
+  constexpr ByteReader() = default;
+  constexpr explicit ByteReader(Span<const uint8_t> bytes) : bytes_(bytes) {}
+
+  constexpr size_t position() const { return position_; }
+  constexpr size_t remaining() const { return bytes_.size() - position_; }
+
+  // Each Read returns: kOk; kCorruptData when fewer bytes remain than the value needs.
+  Status ReadU8(uint8_t* out) { return ReadUnsigned(1, out); }
+  Status ReadU16(uint16_t* out) { return ReadUnsigned(2, out); }
+  Status ReadU32(uint32_t* out) { return ReadUnsigned(4, out); }
+  Status ReadU64(uint64_t* out) { return ReadUnsigned(8, out); }
+  Status ReadI32(int32_t* out);
+  Status ReadI64(int64_t* out);
+
+  // Moves past `count` bytes. Returns: kOk; kCorruptData when fewer remain.
+  Status Skip(size_t count);
+  // Jumps to an absolute offset. Returns: kOk; kCorruptData when it lies past the end.
+  Status Seek(size_t offset);
+
+ private:
+  template <typename T>
+  Status ReadUnsigned(size_t width, T* out) {
+    if (remaining() < width) return Status::CorruptData();
+    T value = 0;
+    for (size_t i = 0; i < width; ++i) {
+      value = static_cast<T>(value | static_cast<T>(static_cast<T>(bytes_[position_ + i]) << (8 * i)));
+    }
+    position_ += width;
+    *out = value;
+    return Status::Ok();
+  }
+
+  Span<const uint8_t> bytes_;
+  size_t position_ = 0;
+};
+
+}  // namespace glidepath
