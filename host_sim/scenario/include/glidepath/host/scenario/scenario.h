@@ -1,0 +1,60 @@
+// Scenario: the JSON file a user writes (axes, moves, timing), read strictly into plain structs.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace glidepath::host {
+
+// One axis: how user units map to counts, and the optional limits the plan checks.
+struct AxisSpec {
+  std::string name;            // unique; a column of setpoints.csv
+  std::string unit;            // for messages and outputs ("mm", "deg")
+  double counts_per_unit = 1;  // > 0
+  std::optional<double> min, max;      // position range in units
+  std::optional<double> v_max, a_max;  // > 0, units/s and units/s^2
+  std::string pointer;                 // "/axes/N", for messages
+};
+
+// One move: a path, a speed profile along it, then an optional dwell and camera trigger.
+struct MoveSpec {
+  nlohmann::json path;     // validated by ParsePath (geometry stage)
+  nlohmann::json profile;  // validated by ParseProfile (profile stage); "fit" removed
+  bool fit = false;        // profile's "fit": stretch the duration until the axis limits hold
+  double dwell_s = 0;      // >= 0
+  std::optional<double> trigger_pulse_s;  // >= 0: a pulse at the start of the dwell
+  std::string pointer;                    // "/moves/N"
+};
+
+struct Scenario {
+  std::string file;  // as given; every InputError names it
+  std::optional<std::string> description;
+  uint32_t tick_hz = 1000;
+  double tolerance_counts = 0.25;  // certified bound is 0.5 + this, in counts
+  std::vector<AxisSpec> axes;
+  std::vector<MoveSpec> moves;
+  // Read by the simulator (host_sim/sim), kept raw here: only their kind is checked.
+  std::optional<nlohmann::json> faults;  // an array
+  std::optional<nlohmann::json> sim;     // an object
+};
+
+// The most axes a scenario may have: the core's compile-time default.
+inline constexpr std::size_t kMaxScenarioAxes = 8;
+// The tick rates a scenario may ask for, in Hz.
+inline constexpr uint32_t kMinTickHz = 1;
+inline constexpr uint32_t kMaxTickHz = 1000000;
+
+// Parses a scenario. Throws InputError(file, pointer, message) for anything wrong: syntax,
+// unknown keys, missing or mistyped values, values outside their domain.
+Scenario ParseScenario(const std::string& text, const std::string& file);
+// Reads and parses the file.
+Scenario ReadScenarioFile(const std::string& file);
+
+// Checks an override of the tick rate (the CLI's --tick-hz). Throws InputError naming `origin`.
+uint32_t CheckTickHz(double hz, const std::string& file, const std::string& pointer);
+
+}  // namespace glidepath::host

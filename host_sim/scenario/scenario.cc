@@ -1,0 +1,121 @@
+// The scenario reader: top level, axes and moves, each object with a closed set of keys.
+#include "glidepath/host/scenario/scenario.h"
+
+#include <cmath>
+#include <set>
+
+#include "glidepath/host/scenario/json_input.h"
+#include "glidepath/host/support/input_error.h"
+
+namespace glidepath::host {
+
+using nlohmann::json;
+
+namespace {
+
+// Axis names become CSV columns and JSON keys: keep them to a plain identifier alphabet.
+bool IsPlainName(const std::string& name) {
+  if (name.empty() || name.size() > 32) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+AxisSpec ReadAxis(const json& value, const std::string& file, const std::string& pointer) {
+  const JsonFields fields(value, file, pointer,
+                          {"name", "unit", "counts_per_unit", "min", "max", "v_max", "a_max"});
+  AxisSpec axis;
+  axis.pointer = pointer;
+  axis.name = fields.String("name");
+  if (!IsPlainName(axis.name)) {
+    fields.Fail("name", "axis names are 1 to 32 characters from A-Z, a-z, 0-9, '_', '-', '.'");
+  }
+  axis.unit = fields.OptionalString("unit").value_or("unit");
+  if (axis.unit.empty() || axis.unit.size() > 16) fields.Fail("unit", "must be 1 to 16 characters");
+  axis.counts_per_unit = fields.PositiveNumber("counts_per_unit");
+  axis.min = fields.OptionalNumber("min");
+  axis.max = fields.OptionalNumber("max");
+  if (axis.min && axis.max && !(*axis.min < *axis.max)) fields.Fail("max", "must be greater than min");
+  axis.v_max = fields.OptionalPositiveNumber("v_max");
+  axis.a_max = fields.OptionalPositiveNumber("a_max");
+  return axis;
+}
+
+MoveSpec ReadMove(const json& value, const std::string& file, const std::string& pointer) {
+  const JsonFields fields(value, file, pointer, {"path", "profile", "dwell_s", "trigger_pulse_s"});
+  MoveSpec move;
+  move.pointer = pointer;
+  move.path = fields.Get("path");
+  if (!move.path.is_object()) fields.Fail("path", "expected an object");
+  move.profile = fields.Get("profile");
+  if (!move.profile.is_object()) fields.Fail("profile", "expected an object");
+  // "fit" belongs to the plan, not to the shape of the profile: take it out here.
+  if (move.profile.contains("fit")) {
+    const std::string fit_pointer = PointerAppend(fields.PointerOf("profile"), "fit");
+    if (!move.profile["fit"].is_boolean()) throw InputError(file, fit_pointer, "expected true or false");
+    move.fit = move.profile["fit"].get<bool>();
+    move.profile.erase("fit");
+  }
+  move.dwell_s = fields.OptionalNonNegativeNumber("dwell_s").value_or(0.0);
+  move.trigger_pulse_s = fields.OptionalNonNegativeNumber("trigger_pulse_s");
+  return move;
+}
+
+}  // namespace
+
+uint32_t CheckTickHz(double hz, const std::string& file, const std::string& pointer) {
+  if (!std::isfinite(hz) || hz != std::floor(hz)) throw InputError(file, pointer, "must be a whole number of Hz");
+  if (hz < kMinTickHz || hz > kMaxTickHz) {
+    throw InputError(file, pointer, "must be between " + std::to_string(kMinTickHz) + " and " +
+                                        std::to_string(kMaxTickHz) + " Hz");
+  }
+  return static_cast<uint32_t>(hz);
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& file) {
+  const json root = ParseJsonText(text, file);
+  const JsonFields fields(root, file, "",
+                          {"description", "tick_hz", "tolerance_counts", "axes", "moves", "faults", "sim"});
+  Scenario scenario;
+  scenario.file = file;
+  scenario.description = fields.OptionalString("description");
+  scenario.tick_hz = CheckTickHz(fields.Number("tick_hz"), file, "/tick_hz");
+  scenario.tolerance_counts = fields.OptionalPositiveNumber("tolerance_counts").value_or(0.25);
+  if (scenario.tolerance_counts > 1e6) fields.Fail("tolerance_counts", "must be at most 1e6 counts");
+
+  const json& axes = fields.Array("axes");
+  if (axes.empty() || axes.size() > kMaxScenarioAxes) {
+    fields.Fail("axes", "must list 1 to " + std::to_string(kMaxScenarioAxes) + " axes");
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    const std::string pointer = PointerAppend("/axes", i);
+    scenario.axes.push_back(ReadAxis(axes[i], file, pointer));
+    if (!names.insert(scenario.axes.back().name).second) {
+      throw InputError(file, PointerAppend(pointer, "name"), "duplicate axis name \"" + scenario.axes.back().name + "\"");
+    }
+  }
+
+  const json& moves = fields.Array("moves");
+  if (moves.empty()) fields.Fail("moves", "must list at least one move");
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    scenario.moves.push_back(ReadMove(moves[i], file, PointerAppend("/moves", i)));
+  }
+
+  if (fields.Has("faults")) {
+    if (!fields.Get("faults").is_array()) fields.Fail("faults", "expected an array");
+    scenario.faults = fields.Get("faults");
+  }
+  if (fields.Has("sim")) {
+    if (!fields.Get("sim").is_object()) fields.Fail("sim", "expected an object");
+    scenario.sim = fields.Get("sim");
+  }
+  return scenario;
+}
+
+Scenario ReadScenarioFile(const std::string& file) { return ParseScenario(ReadTextFile(file), file); }
+
+}  // namespace glidepath::host
