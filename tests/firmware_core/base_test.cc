@@ -85,6 +85,29 @@ TEST(Wide, MulShiftRoundReportsOverflow) {
   EXPECT_FALSE(CheckedAdd(INT64_MAX, 1).ok());
 }
 
+TEST(Wide, DivideRoundMatchesNativeInt128) {
+  std::mt19937_64 rng(77);
+  for (int i = 0; i < 200000; ++i) {
+    const int64_t a = RandomInt64(rng), b = RandomInt64(rng);
+    const uint32_t d = static_cast<uint32_t>(rng() >> (32 + rng() % 32)) | 1u;
+    const __int128 n = static_cast<__int128>(a) * b;
+    const __int128 magnitude = n < 0 ? -n : n;
+    __int128 q = magnitude / d;
+    if (2 * (magnitude % d) >= d) ++q;
+    if (n < 0) q = -q;
+    const Result<int64_t> got = DivideRound(MulS64(a, b), d);
+    const bool fits = q >= INT64_MIN && q <= INT64_MAX;
+    ASSERT_EQ(got.ok(), fits) << a << " * " << b << " / " << d;
+    if (fits) {
+      ASSERT_EQ(*got, static_cast<int64_t>(q)) << a << " * " << b << " / " << d;
+    }
+  }
+  EXPECT_EQ(*DivideRound(Int128::FromInt64(-3), 2), -2);  // -1.5 -> -2
+  EXPECT_EQ(*DivideRound(Int128::FromInt64(5), 2), 3);
+  EXPECT_EQ(*DivideRound(Int128::FromInt64(INT64_MIN), 1), INT64_MIN);
+  EXPECT_FALSE(DivideRound(Negate(Int128::FromInt64(INT64_MIN)), 1).ok());
+}
+
 TEST(Fixed, ConversionsAreCheckedAndRounded) {
   const auto one = UnitQ2_30::FromInteger(1);
   ASSERT_TRUE(one.ok());
