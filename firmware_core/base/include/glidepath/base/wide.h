@@ -169,28 +169,12 @@ constexpr Result<int64_t> MulShiftRound(int64_t a, int64_t b, int shift) {
   return r.ToInt64Unchecked();
 }
 
-// v / divisor rounded by the project's rule (to nearest, ties away from zero), by schoolbook long
-// division in 32-bit limbs (no 128-bit divide exists on 32-bit targets). divisor must not be 0
-// (a bug). Returns kOverflow when the quotient leaves int64.
+// v / divisor rounded by the project's rule, as an int64; divisor must not be 0 (a bug).
+// Returns kOverflow when the quotient leaves int64.
 constexpr Result<int64_t> DivideRound(Int128 v, uint32_t divisor) {
-  GLIDEPATH_ASSERT(divisor != 0);
-  const bool negative = v.is_negative();
-  const Int128 magnitude = negative ? Negate(v) : v;
-  const uint64_t limbs[4] = {static_cast<uint64_t>(magnitude.hi) >> 32,
-                             static_cast<uint64_t>(magnitude.hi) & wide_detail::kLow32,
-                             magnitude.lo >> 32, magnitude.lo & wide_detail::kLow32};
-  uint64_t quotient[4] = {0, 0, 0, 0};
-  uint64_t remainder = 0;
-  for (int i = 0; i < 4; ++i) {
-    const uint64_t part = (remainder << 32) | limbs[i];  // remainder < divisor < 2^32: no loss
-    quotient[i] = part / divisor;
-    remainder = part % divisor;
-  }
-  if (quotient[0] != 0 || quotient[1] != 0) return Status::Overflow();
-  uint64_t q = (quotient[2] << 32) | quotient[3];
-  if (remainder >= divisor - remainder) ++q;  // 2 * remainder >= divisor, without overflow
-  if (negative ? q > (uint64_t{1} << 63) : q > (uint64_t{1} << 63) - 1u) return Status::Overflow();
-  return negative ? static_cast<int64_t>(~q + 1u) : static_cast<int64_t>(q);
+  const Int128 q = DivRound(v, divisor);
+  if (!q.FitsInt64()) return Status::Overflow();
+  return q.ToInt64Unchecked();
 }
 
 // a + b, or kOverflow when it would leave int64.
