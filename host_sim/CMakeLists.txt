@@ -17,6 +17,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 
-# The sim's readers of the scenario's raw "faults" and "sim" objects.
+# JSON for the scenario reader (host_sim/scenario), the sim's faults and plant settings, the outputs.
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json)
