@@ -2,7 +2,6 @@
 #include "glidepath/host/output/trace_csv.h"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace glidepath::host {
 
@@ -54,7 +53,7 @@ void AppendMilli(std::string& out, double value) {
   AppendScaled(out, std::llround(value * 1000.0), 3, 1000);
 }
 
-TraceCsvWriter::TraceCsvWriter(FILE* out, const SimProgram& program)
+TraceCsvWriter::TraceCsvWriter(std::ostream& out, const SimProgram& program)
     : out_(out), tick_hz_(program.tick_hz) {
   buffer_ = "tick,time_s";
   for (const SimAxis& axis : program.axes) {
@@ -63,9 +62,7 @@ TraceCsvWriter::TraceCsvWriter(FILE* out, const SimProgram& program)
   buffer_ += ",trigger,state\n";
 }
 
-TraceCsvWriter::~TraceCsvWriter() {
-  if (!buffer_.empty()) std::fwrite(buffer_.data(), 1, buffer_.size(), out_);
-}
+TraceCsvWriter::~TraceCsvWriter() { Flush(); }
 
 void TraceCsvWriter::Row(const TraceRow& row) {
   AppendUnsigned(buffer_, row.tick);
@@ -89,9 +86,7 @@ void TraceCsvWriter::Row(const TraceRow& row) {
 }
 
 void TraceCsvWriter::Flush() {
-  if (std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size()) {
-    throw std::runtime_error("trace.csv: write failed");
-  }
+  out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
   buffer_.clear();
 }
 

@@ -18,7 +18,8 @@ SimRig::SimRig(const SimProgram& program, const PlantConfig& plants) : tick_hz_(
     if (plants.axes[i].stepper) {
       FakeOutputLine& step = gpio_.AddOutput("step." + name);
       FakeOutputLine& dir = gpio_.AddOutput("dir." + name);
-      axis.step_output = std::make_unique<StepDirOutput>(step, dir);
+      const StepDirLines lines{&step, &dir};
+      axis.step_output = std::make_unique<StepDirSink<1>>(Span<const StepDirLines>(&lines, 1));
       axis.stepper = std::make_unique<FakeStepper>(name, step, dir, plants.axes[i].stepper_settings,
                                                    tick_hz_);
     } else {
@@ -37,7 +38,8 @@ void SimRig::PowerUp(size_t axis, int32_t position) {
   if (a.servo) {
     a.servo->PowerUp(position);
   } else {
-    a.step_output->PowerUp(position);
+    // Axis 0 of a one-axis sink: cannot be out of range.
+    a.step_output->SetPosition(0, position).IgnoreError();
     a.stepper->PowerUp(position);
   }
 }

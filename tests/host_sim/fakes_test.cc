@@ -15,7 +15,7 @@
 #include "glidepath/host/fakes/realtime_clock.h"
 #include "glidepath/host/fakes/servo_plant.h"
 #include "glidepath/host/fakes/tick_time.h"
-#include "glidepath/host/sim/step_dir_output.h"
+#include "glidepath/devices/step_dir.h"
 
 namespace glidepath::host {
 namespace {
@@ -259,8 +259,9 @@ TEST(FakeStepper, CountsEveryStepOfARandomStream) {
   FakeOutputLine& step = bank.AddOutput("step");
   FakeOutputLine& dir = bank.AddOutput("dir");
   FakeStepper stepper("slide", step, dir, StepperSettings{}, 1000);
-  StepDirOutput output(step, dir);
-  output.PowerUp(-7);
+  const StepDirLines lines{&step, &dir};
+  StepDirSink<1> output(Span<const StepDirLines>(&lines, 1));
+  ASSERT_TRUE(output.SetPosition(0, -7).ok());
   stepper.PowerUp(-7);
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> change(-40, 40);
@@ -277,7 +278,7 @@ TEST(FakeStepper, CountsEveryStepOfARandomStream) {
     ASSERT_EQ(stepper.position(), setpoint) << "tick " << tick;
   }
   EXPECT_EQ(stepper.forward_steps() + stepper.backward_steps(), path);
-  EXPECT_EQ(output.pulses(), path);
+  EXPECT_EQ(step.activations(), path);
   EXPECT_FALSE(stepper.violated()) << stepper.violation();
   EXPECT_LE(stepper.peak_step_hz(), 40000.0);
   EXPECT_GE(stepper.peak_step_hz(), 35000.0);
@@ -290,7 +291,8 @@ TEST(FakeStepper, FlagsTooFastAndBadDirectionTiming) {
   StepperSettings settings;
   settings.max_step_hz = 20000.0;
   FakeStepper stepper("slide", step, dir, settings, 1000);
-  StepDirOutput output(step, dir);
+  const StepDirLines lines{&step, &dir};
+  StepDirSink<1> output(Span<const StepDirLines>(&lines, 1));
   AxisSetpoint sp;
   sp.position = 20;
   ASSERT_TRUE(output.Write(0, Span<const AxisSetpoint>(&sp, 1)).ok());

@@ -111,7 +111,8 @@ TEST(SimLoop, StepperAxisGetsEveryStepOfTheSetpointStream) {
     // The peak step rate is the stream's largest change per tick, at 2 kHz.
     EXPECT_LE(a.peak_step_hz, std::ceil(s.peak_velocity[i] / 2000.0 + 1.0) * 2000.0);
   }
-  EXPECT_EQ(rig.step_output(0)->pulses(), report.axes[0].setpoint_path_counts);
+  EXPECT_EQ(rig.gpio().output("step.slide")->activations(), report.axes[0].setpoint_path_counts);
+  EXPECT_EQ(rig.step_output(0)->position(0), trace.rows.back().axes[0].setpoint);
 }
 
 // Every axis stops within its a_max and all together: the axis that needs longest stops over

@@ -2,8 +2,7 @@
 #pragma once
 
 #include <stdint.h>
-#include <stdio.h>
-
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,15 +17,15 @@ namespace glidepath::host {
 // printf), so that an hour's trace costs little and reads the same everywhere.
 class TraceCsvWriter final : public TraceSink {
  public:
-  TraceCsvWriter(FILE* out, const SimProgram& program);
+  TraceCsvWriter(std::ostream& out, const SimProgram& program);
   ~TraceCsvWriter() override;
 
   void Row(const TraceRow& row) override;
-  // Writes what is buffered; throws std::runtime_error when the stream failed.
+  // Writes what is buffered (the stream's state tells whether it worked).
   void Flush();
 
  private:
-  FILE* out_;
+  std::ostream& out_;
   uint32_t tick_hz_;
   std::string buffer_;
 };

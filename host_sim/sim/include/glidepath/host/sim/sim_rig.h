@@ -8,18 +8,20 @@
 #include <string>
 #include <vector>
 
+#include "glidepath/devices/step_dir.h"
 #include "glidepath/host/fakes/fake_gpio.h"
 #include "glidepath/host/fakes/fake_servo_drive.h"
 #include "glidepath/host/fakes/fake_stepper.h"
 #include "glidepath/host/sim/plant_config.h"
 #include "glidepath/host/sim/sim_program.h"
-#include "glidepath/host/sim/step_dir_output.h"
 
 namespace glidepath::host {
 
 // Lines, by name: inputs "estop" and "limit.AXIS"; outputs "trigger", "enable.AXIS", and for a
 // stepper axis "step.AXIS" and "dir.AXIS". The runtime side sees only the device interfaces
-// (SetpointSink per axis, DigitalInput, DigitalOutput); the test side reaches the fakes.
+// (SetpointSink per axis, DigitalInput, DigitalOutput); the test side reaches the fakes. A
+// stepper axis is the core's own step generator (StepDirSink) on the fake lines, with a
+// FakeStepper listening to them.
 class SimRig {
  public:
   SimRig(const SimProgram& program, const PlantConfig& plants);
@@ -46,12 +48,12 @@ class SimRig {
   FakeGpioBank& gpio() { return gpio_; }
   FakeServoDrive* servo(size_t axis) { return axes_[axis].servo.get(); }
   FakeStepper* stepper(size_t axis) { return axes_[axis].stepper.get(); }
-  StepDirOutput* step_output(size_t axis) { return axes_[axis].step_output.get(); }
+  StepDirSink<1>* step_output(size_t axis) { return axes_[axis].step_output.get(); }
 
  private:
   struct Axis {
     std::unique_ptr<FakeServoDrive> servo;
-    std::unique_ptr<StepDirOutput> step_output;
+    std::unique_ptr<StepDirSink<1>> step_output;
     std::unique_ptr<FakeStepper> stepper;
     FakeInputLine* limit = nullptr;
     FakeOutputLine* enable = nullptr;
