@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "glidepath/host/scenario/scenario.h"
+
 namespace glidepath::host {
 
 struct SimAxis {
@@ -38,5 +40,8 @@ struct SimProgram {
   // The index of the axis named `name`, or -1.
   int AxisIndex(const std::string& name) const;
 };
+
+// The scenario's axes as the simulation sees them.
+std::vector<SimAxis> SimAxesOf(const Scenario& scenario);
 
 }  // namespace glidepath::host
