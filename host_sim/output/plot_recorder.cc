@@ -12,6 +12,8 @@ PlotRecorder::PlotRecorder(const SimProgram& program, size_t capacity)
   GLIDEPATH_ASSERT(capacity >= 2 && capacity % 2 == 0);
   buckets_.reserve(capacity);
   previous_feed_forward_.assign(axes_, 0.0);
+  window_ = std::max<size_t>(1, program.tick_hz / 100);
+  velocity_ring_.assign(axes_ * window_, 0.0);
   final_setpoint_.assign(axes_, 0.0);
   final_actual_.assign(axes_, 0.0);
 }
@@ -27,7 +29,9 @@ void PlotRecorder::Row(const TraceRow& row) {
     values[i][kSetpointVelocity] = a.feed_forward * hz;
     values[i][kActualVelocity] = a.actual_velocity;
     values[i][kSetpointAcceleration] = ticks_ == 0 ? 0.0 : (a.feed_forward - previous_feed_forward_[i]) * hz * hz;
-    values[i][kActualAcceleration] = a.actual_acceleration;
+    double& oldest = velocity_ring_[i * window_ + ticks_ % window_];
+    values[i][kActualAcceleration] = ticks_ < window_ ? 0.0 : (a.actual_velocity - oldest) * hz / window_;
+    oldest = a.actual_velocity;
     previous_feed_forward_[i] = a.feed_forward;
     final_setpoint_[i] = a.setpoint;
     final_actual_[i] = a.actual;

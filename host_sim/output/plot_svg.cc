@@ -23,6 +23,7 @@ constexpr double kPanelInnerHeight = 150.0;
 constexpr double kPanelOuterHeight = kPanelPadTop + kPanelInnerHeight + kPanelPadBottom;
 constexpr double kPathOuterHeight = 500.0;
 constexpr size_t kMaxColumns = 640;  // envelope columns per curve, about two per pixel
+constexpr double kLimitHeadroom = 1.5;  // velocity and acceleration panels end at 1.5 x the limit
 
 const char* kSetpointColor = "#1f77b4";
 const char* kActualColor = "#ff7f0e";
@@ -137,7 +138,10 @@ void DrawEvents(SvgBuilder& svg, const Frame& f, const SimReport& report, double
       svg.Line(px, f.y, px, f.y + f.h,
                std::string("stroke=\"") + kFaultColor + "\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"");
       if (labels) {
-        svg.Text(px + 3, f.y + 12, e.label, std::string("font-size=\"11\" fill=\"") + kFaultColor + "\"");
+        // Right of the line, or left of it near the panel's right edge.
+        const bool left = px > f.x + f.w - 80;
+        svg.Text(left ? px - 3 : px + 3, f.y + 12, e.label,
+                 std::string("font-size=\"11\" fill=\"") + kFaultColor + "\"", left ? "end" : "start");
       }
     } else if (e.kind == SimEvent::Kind::kTrigger) {
       svg.Line(px, f.y + f.h - 10, px, f.y + f.h, std::string("stroke=\"") + kTriggerColor + "\" stroke-width=\"2\"");
@@ -171,6 +175,18 @@ void DrawTimePanel(SvgBuilder& svg, double ox, double oy, int panel_id, const Pl
       hi = std::max(hi, b.series[s].max / scale);
     }
   }
+  // Velocity and acceleration panels show the axis's limit, and stop a little beyond it: an
+  // underrun's or a stop's jump would otherwise flatten every other curve to a line.
+  double limit = 0.0;  // 0: none
+  if (quantity == 1 && a.v_max) limit = *a.v_max;
+  if (quantity == 2 && a.a_max) limit = *a.a_max;
+  bool clipped = false;
+  if (limit > 0.0) {
+    const double cap = kLimitHeadroom * limit;
+    clipped = lo < -cap || hi > cap;
+    lo = std::max(lo, -cap);
+    hi = std::min(hi, cap);
+  }
   PadRange(&lo, &hi);
   f.y_lo = lo;
   f.y_hi = hi;
@@ -180,11 +196,26 @@ void DrawTimePanel(SvgBuilder& svg, double ox, double oy, int panel_id, const Pl
   const std::string clip = "clip" + std::to_string(panel_id);
   svg.BeginClip(clip, f.x, f.y, f.w, f.h);
   DrawEvents(svg, f, report, tick_s, quantity == 0);
-  DrawEnvelope(svg, f, rec, sp, scale, tick_s,
-               std::string("stroke=\"") + kSetpointColor + "\" stroke-width=\"1.6\"");
+  // The motor first, so that the setpoint stays visible on top of it.
   DrawEnvelope(svg, f, rec, act, scale, tick_s,
-               std::string("stroke=\"") + kActualColor + "\" stroke-width=\"1.3\" stroke-dasharray=\"5 3\"");
+               std::string("stroke=\"") + kActualColor + "\" stroke-width=\"1.6\" stroke-dasharray=\"5 3\"");
+  DrawEnvelope(svg, f, rec, sp, scale, tick_s,
+               std::string("stroke=\"") + kSetpointColor + "\" stroke-width=\"1.2\"");
+  if (limit > 0.0) {
+    for (double sign : {1.0, -1.0}) {
+      const double y = f.Y(sign * limit);
+      if (y < f.y || y > f.y + f.h) continue;
+      svg.Line(f.x, y, f.x + f.w, y, "stroke=\"#777777\" stroke-width=\"1\" stroke-dasharray=\"2 3\"");
+      svg.Text(f.x + f.w - 4, y - 3, sign > 0 ? (quantity == 1 ? "v_max" : "a_max") : "", kTickStyle, "end");
+    }
+  }
   svg.EndClip();
+  if (clipped) {
+    char note[64];
+    std::snprintf(note, sizeof note, "clipped at \u00b1%.1f \u00d7 %s", kLimitHeadroom,
+                  quantity == 1 ? "v_max" : "a_max");
+    svg.Text(f.x + f.w, oy + 18, note, kTickStyle, "end");
+  }
   DrawFrameAndTicks(svg, f, "time (s)", unit);
 }
 
@@ -246,8 +277,8 @@ void DrawPath(SvgBuilder& svg, double ox, double oy, double ow, double oh, const
   }
   svg.EndClip();
   DrawFrameAndTicks(svg, f, ax.name + " (" + AxisUnit(ax) + ")", ay.name + " (" + AxisUnit(ay) + ")");
-  svg.Text(f.x + 6, f.y + f.h - 8, "\u25cf start   \u25a0 end" + std::string(report.stop ? " (stopped)" : ""),
-           kTickStyle);
+  svg.Text(f.x + f.w - 6, f.y + 14, "\u25cf start   \u25a0 end" + std::string(report.stop ? " (stopped)" : ""),
+           kTickStyle, "end");
 }
 
 std::vector<std::string> FigureLines(const SimProgram& program, const PlantConfig& plants,

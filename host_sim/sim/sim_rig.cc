@@ -1,11 +1,14 @@
 // SimRig: builds the fakes from the plant settings and advances them tick by tick.
 #include "glidepath/host/sim/sim_rig.h"
 
+#include <algorithm>
+
 #include "glidepath/base/assert.h"
 
 namespace glidepath::host {
 
-SimRig::SimRig(const SimProgram& program, const PlantConfig& plants) : tick_hz_(program.tick_hz) {
+SimRig::SimRig(const SimProgram& program, const PlantConfig& plants)
+    : tick_hz_(program.tick_hz), window_(std::max<size_t>(1, program.tick_hz / 100)) {
   GLIDEPATH_ASSERT(plants.axes.size() == program.axes.size());
   estop_ = &gpio_.AddInput("estop");
   trigger_ = &gpio_.AddOutput("trigger");
@@ -22,6 +25,7 @@ SimRig::SimRig(const SimProgram& program, const PlantConfig& plants) : tick_hz_(
       axis.step_output = std::make_unique<StepDirSink<1>>(Span<const StepDirLines>(&lines, 1));
       axis.stepper = std::make_unique<FakeStepper>(name, step, dir, plants.axes[i].stepper_settings,
                                                    tick_hz_);
+      axis.history.assign(2 * window_ + 1, 0);
     } else {
       axis.servo = std::make_unique<FakeServoDrive>(name, plants.axes[i].servo, tick_hz_);
     }
@@ -41,6 +45,7 @@ void SimRig::PowerUp(size_t axis, int32_t position) {
     // Axis 0 of a one-axis sink: cannot be out of range.
     a.step_output->SetPosition(0, position).IgnoreError();
     a.stepper->PowerUp(position);
+    std::fill(a.history.begin(), a.history.end(), position);
   }
 }
 
@@ -50,9 +55,16 @@ void SimRig::AdvanceTick(uint64_t tick) {
       a.servo->AdvanceTick();
     } else {
       a.stepper->EndTick(tick);
-      const double v = a.stepper->velocity();
-      a.acceleration = (v - a.last_velocity) * tick_hz_;
-      a.last_velocity = v;
+      // history[history_at] is now; k ticks ago is k slots back in the ring.
+      const size_t n = a.history.size();
+      a.history_at = (a.history_at + 1) % n;
+      a.history[a.history_at] = a.stepper->position();
+      const int64_t now = a.history[a.history_at];
+      const int64_t one = a.history[(a.history_at + n - window_) % n];
+      const int64_t two = a.history[(a.history_at + n - 2 * window_) % n];
+      const double window_s = static_cast<double>(window_) / tick_hz_;
+      a.velocity = static_cast<double>(now - one) / window_s;
+      a.acceleration = static_cast<double>(now - 2 * one + two) / (window_s * window_s);
     }
   }
 }
@@ -64,7 +76,7 @@ double SimRig::position(size_t axis) const {
 
 double SimRig::velocity(size_t axis) const {
   const Axis& a = axes_[axis];
-  return a.servo ? a.servo->velocity() : a.stepper->velocity();
+  return a.servo ? a.servo->velocity() : a.velocity;
 }
 
 double SimRig::acceleration(size_t axis) const {

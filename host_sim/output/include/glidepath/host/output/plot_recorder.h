@@ -18,7 +18,7 @@ enum PlotSeries : int {
   kSetpointVelocity,      // the feed-forward, counts/s
   kActualVelocity,
   kSetpointAcceleration,  // its change per tick, counts/s^2
-  kActualAcceleration,
+  kActualAcceleration,    // the change of the motor's velocity over the last 10 ms, per second
   kPlotSeriesCount,
 };
 
@@ -61,6 +61,11 @@ class PlotRecorder final : public TraceSink {
   uint64_t ticks_ = 0;
   std::vector<Bucket> buckets_;
   std::vector<double> previous_feed_forward_;
+  // The motor velocities of the last `window_` ticks, per axis (a ring): the motor's
+  // acceleration is drawn over 10 ms, as a scope's filter would, since tick by tick it is
+  // dominated by the loop's answer to each whole-count step of the setpoints.
+  size_t window_;
+  std::vector<double> velocity_ring_;
   std::vector<double> final_setpoint_;
   std::vector<double> final_actual_;
 };

@@ -40,8 +40,11 @@ class SimRig {
   void PowerUp(size_t axis, int32_t position);  // motor at rest at `position` counts
   void AdvanceTick(uint64_t tick);              // the motors follow for one tick
   double position(size_t axis) const;            // counts
-  double velocity(size_t axis) const;            // counts/s
-  double acceleration(size_t axis) const;        // counts/s^2
+  // counts/s and counts/s^2; for a stepper, from the steps counted over 10 ms windows (the
+  // velocity over the last window, the acceleration between the last two), so they lag by
+  // about 10 ms and 20 ms.
+  double velocity(size_t axis) const;
+  double acceleration(size_t axis) const;
   // The axis's device failure (a faulted drive, a stalled stepper), or "".
   std::string Failure(size_t axis) const;
 
@@ -57,7 +60,11 @@ class SimRig {
     std::unique_ptr<FakeStepper> stepper;
     FakeInputLine* limit = nullptr;
     FakeOutputLine* enable = nullptr;
-    double last_velocity = 0.0;  // stepper: steps/s over the last tick, for its acceleration
+    // Stepper: positions at the ends of the last 2 * window ticks, for a rate that is not just
+    // the whole steps of one tick (which would make the acceleration pure quantization noise).
+    std::vector<int64_t> history;
+    size_t history_at = 0;
+    double velocity = 0.0;
     double acceleration = 0.0;
   };
 
@@ -66,6 +73,7 @@ class SimRig {
   FakeOutputLine* trigger_ = nullptr;
   std::vector<Axis> axes_;
   uint32_t tick_hz_;
+  size_t window_;  // ticks in the stepper rate window (10 ms)
 };
 
 }  // namespace glidepath::host
