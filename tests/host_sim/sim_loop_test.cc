@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -327,6 +329,64 @@ TEST(SimLoop, SameRunSameTrace) {
       ASSERT_EQ(a.trace.rows[t].axes[i].actual, b.trace.rows[t].axes[i].actual);
     }
   }
+}
+
+}  // namespace
+}  // namespace glidepath::host
+
+namespace glidepath::host {
+namespace {
+
+// Two seconds at 1 kHz on the host clock: the same trace as in virtual time, and jitter figures
+// (printed, not asserted: the machine is shared).
+TEST(SimLoop, RealtimeRunMatchesVirtualTimeAndReportsJitter) {
+  std::vector<SimAxis> axes = {SimAxis{"x", "mm", 100.0, 200.0, 2000.0}};
+  const synthetic::Synthetic s =
+      synthetic::MakeSynthetic(axes, {0.0}, {{{150.0}, 1.5, 0.5, 0.01}}, 1000);
+  ASSERT_EQ(s.program.program_ticks, 2001u);
+  const SimRun virtual_run = Simulate(s, Servos(1), {});
+  RealtimeClock clock(1000, s.program.program_ticks);
+  const SimRun real_run = Simulate(s, Servos(1), {}, nullptr, &clock);
+  ASSERT_EQ(real_run.report.outcome, SimOutcome::kCompleted) << real_run.report.message;
+  ASSERT_EQ(real_run.trace.rows.size(), virtual_run.trace.rows.size());
+  for (size_t t = 0; t < real_run.trace.rows.size(); ++t) {
+    ASSERT_EQ(real_run.trace.rows[t].axes[0].setpoint, virtual_run.trace.rows[t].axes[0].setpoint);
+    ASSERT_EQ(real_run.trace.rows[t].axes[0].actual, virtual_run.trace.rows[t].axes[0].actual);
+  }
+  const JitterReport jitter = clock.Report();
+  EXPECT_EQ(jitter.ticks, 2001u);
+  std::printf("realtime 2 s at 1 kHz: lateness min %.1f us, median %.1f us, p99 %.1f us, max %.1f us, "
+              "%llu overruns\n",
+              jitter.min_ns / 1e3, jitter.median_ns / 1e3, jitter.p99_ns / 1e3, jitter.max_ns / 1e3,
+              static_cast<unsigned long long>(jitter.overruns));
+}
+
+TEST(ProgressLine, ShowsTicksAndRateOnlyWhenEnabledAndAfterASecond) {
+  char* text = nullptr;
+  size_t size = 0;
+  FILE* out = open_memstream(&text, &size);
+  ASSERT_NE(out, nullptr);
+  const auto start = ProgressLine::Clock::now();
+  ProgressLine line(out, /*enabled=*/true, 1000);
+  line.set_start(start);
+  line.Refresh(100, start + std::chrono::milliseconds(500));  // under a second: nothing
+  EXPECT_FALSE(line.shown());
+  line.Refresh(500, start + std::chrono::seconds(2));
+  EXPECT_TRUE(line.shown());
+  line.Refresh(600, start + std::chrono::milliseconds(2100));  // within 200 ms of the last: nothing
+  line.Finish();
+  std::fclose(out);
+  EXPECT_EQ(std::string(text, size), "\rsim: 500/1000 ticks (50%), 250 ticks/s\x1b[K\r\x1b[K");
+  std::free(text);
+
+  out = open_memstream(&text, &size);
+  ProgressLine quiet(out, /*enabled=*/false, 1000);
+  quiet.set_start(start);
+  quiet.Refresh(500, start + std::chrono::seconds(5));
+  quiet.Finish();
+  std::fclose(out);
+  EXPECT_EQ(size, 0u);
+  std::free(text);
 }
 
 }  // namespace
