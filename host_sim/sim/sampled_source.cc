@@ -20,9 +20,11 @@ VelocityQ16_16 ToFeedForward(double counts_per_tick) {
 }  // namespace
 
 SampledSource::SampledSource(size_t axis_count, std::vector<double> samples, uint32_t tick_hz,
-                             std::vector<double> stop_acceleration, uint64_t lookahead_ticks)
+                             std::vector<double> stop_acceleration, uint64_t lookahead_ticks,
+                             std::vector<SimMove> moves)
     : axis_count_(axis_count), samples_(std::move(samples)),
-      stop_acceleration_(std::move(stop_acceleration)), lookahead_ticks_(lookahead_ticks) {
+      stop_acceleration_(std::move(stop_acceleration)), lookahead_ticks_(lookahead_ticks),
+      tick_hz_(tick_hz), moves_(std::move(moves)) {
   GLIDEPATH_ASSERT(axis_count > 0 && tick_hz > 0);
   GLIDEPATH_ASSERT(!samples_.empty() && samples_.size() % axis_count == 0);
   GLIDEPATH_ASSERT(stop_acceleration_.size() == axis_count && lookahead_ticks > 0);
@@ -47,12 +49,33 @@ void SampledSource::Emit(Span<AxisSetpoint> out, const double* position, const d
   }
 }
 
-Result<SourceState> SampledSource::Next(Span<AxisSetpoint> out) {
+TickStatus SampledSource::Describe(SourceState state) const {
+  TickStatus status;
+  status.state = state;
+  if (state != SourceState::kRunning && state != SourceState::kFinished) return status;
+  for (size_t m = 0; m < moves_.size(); ++m) {
+    const SimMove& move = moves_[m];
+    if (program_tick_ > move.dwell_end_tick) continue;
+    status.move = static_cast<uint32_t>(m);
+    if (program_tick_ > move.end_tick) {
+      status.dwell = true;
+      const uint64_t pulse =
+          move.trigger_pulse_s > 0
+              ? std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(move.trigger_pulse_s * tick_hz_)))
+              : 0;
+      status.trigger = program_tick_ <= move.end_tick + pulse;
+    }
+    break;
+  }
+  return status;
+}
+
+Result<TickStatus> SampledSource::Next(Span<AxisSetpoint> out) {
   if (out.size() != axis_count_) return Status::InvalidArgument();
   if (state_ == SourceState::kFinished || state_ == SourceState::kStopped) {
     std::fill(scratch_velocity_.begin(), scratch_velocity_.end(), 0.0);  // at rest
     Emit(out, last_position_.data(), scratch_velocity_.data());
-    return state_;
+    return Describe(state_);
   }
   if (stop_requested_) {
     // x(t) = x0 + v0 t - v0 t^2 / (2 T) for t <= T, then at rest.
@@ -69,7 +92,7 @@ Result<SourceState> SampledSource::Next(Span<AxisSetpoint> out) {
     Emit(out, scratch_position_.data(), scratch_velocity_.data());
     state_ = static_cast<double>(stop_elapsed_) >= stop_ticks_ ? SourceState::kStopped
                                                                : SourceState::kStopping;
-    return state_;
+    return Describe(state_);
   }
   // The feeding main loop tops the queue up before the tick runs.
   if (feeding_ || !started_) fed_until_ = std::min(program_ticks_, next_tick_ + lookahead_ticks_);
@@ -79,7 +102,7 @@ Result<SourceState> SampledSource::Next(Span<AxisSetpoint> out) {
     std::fill(scratch_velocity_.begin(), scratch_velocity_.end(), 0.0);
     Emit(out, last_position_.data(), scratch_velocity_.data());
     state_ = SourceState::kUnderrun;
-    return state_;
+    return Describe(state_);
   }
   const uint64_t tick = next_tick_++;
   program_tick_ = tick;
@@ -90,7 +113,7 @@ Result<SourceState> SampledSource::Next(Span<AxisSetpoint> out) {
   }
   Emit(out, scratch_position_.data(), scratch_velocity_.data());
   state_ = last ? SourceState::kFinished : SourceState::kRunning;
-  return state_;
+  return Describe(state_);
 }
 
 Status SampledSource::RequestStop() {

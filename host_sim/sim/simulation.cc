@@ -70,8 +70,8 @@ class Runner {
   void CheckStopInputs(uint64_t tick);
   void RequestStop(const std::string& cause, uint64_t tick);
   void AxisFailed(size_t axis, uint64_t tick);
-  void Triggers(uint64_t tick, SourceState state);
-  void TrackDwell(uint64_t tick, SourceState state);
+  void Trigger(uint64_t tick, bool on);
+  void TrackDwell(uint64_t tick, bool dwelling);
   void Fail(const std::string& message) {
     report_.outcome = SimOutcome::kError;
     report_.message = message;
@@ -109,8 +109,6 @@ class Runner {
   uint64_t failure_tick_ = 0;
 
   bool trigger_on_ = false;
-  uint64_t trigger_off_tick_ = 0;
-  size_t next_trigger_move_ = 0;
   bool in_dwell_ = false;
 };
 
@@ -153,14 +151,15 @@ bool Runner::Tick(uint64_t tick) {
   if (report_.outcome == SimOutcome::kError) return false;
 
   const Span<AxisSetpoint> out(setpoints_.data(), n_);
-  const Result<SourceState> next = source_.Next(out);
+  const Result<TickStatus> next = source_.Next(out);
   if (!next.ok()) {
     std::string detail = source_.last_error();
     Fail("the runtime failed at tick " + std::to_string(tick) + ": " + next.status().name() +
          (detail.empty() ? "" : " (" + detail + ")"));
     return false;
   }
-  const SourceState state = *next;
+  const TickStatus status = *next;
+  const SourceState state = status.state;
   if (state == SourceState::kUnderrun && last_state_ != SourceState::kUnderrun) {
     Event(SimEvent::Kind::kUnderrunBegin, tick, "underrun");
   }
@@ -199,13 +198,14 @@ bool Runner::Tick(uint64_t tick) {
     const Span<const AxisSetpoint> one(setpoints_.data() + i, 1);
     if (!rig_.sink(i).Write(tick, one).ok()) AxisFailed(i, tick);
   }
-  Triggers(tick, state);
+  Trigger(tick, status.trigger && !stop_requested_);
   if (report_.outcome == SimOutcome::kError) return false;
-  TrackDwell(tick, state);
+  TrackDwell(tick, status.dwell);
 
   TraceRow row;
   row.tick = tick;
-  row.program_tick = source_.program_tick();
+  row.move = status.move;
+  row.dwell = status.dwell;
   row.state = state;
   row.trigger = trigger_on_;
   row.axis_count = n_;
@@ -321,43 +321,20 @@ void Runner::AxisFailed(size_t axis, uint64_t tick) {
   RequestStop("drive of axis " + Quoted(program_.axes[axis].name) + " failed", tick);
 }
 
-void Runner::Triggers(uint64_t tick, SourceState state) {
-  if (trigger_on_ && tick >= trigger_off_tick_) {
-    if (!rig_.trigger_output().Set(false).ok()) Fail("the trigger output could not be driven");
-    trigger_on_ = false;
-  }
-  if (stop_requested_ || (state != SourceState::kRunning && state != SourceState::kFinished)) return;
-  const uint64_t at = source_.program_tick();
-  const std::vector<SimMove>& moves = program_.moves;
-  while (next_trigger_move_ < moves.size() && moves[next_trigger_move_].end_tick < at) {
-    ++next_trigger_move_;
-  }
-  if (next_trigger_move_ >= moves.size() || moves[next_trigger_move_].end_tick != at) return;
-  const SimMove& move = moves[next_trigger_move_++];
-  if (move.trigger_pulse_s <= 0.0) return;
-  if (!rig_.trigger_output().Set(true).ok()) {
+void Runner::Trigger(uint64_t tick, bool on) {
+  if (on == trigger_on_) return;
+  if (!rig_.trigger_output().Set(on).ok()) {
     Fail("the trigger output could not be driven");
     return;
   }
-  trigger_on_ = true;
-  trigger_off_tick_ =
-      tick + std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(move.trigger_pulse_s * program_.tick_hz)));
-  ++report_.trigger_pulses;
-  Event(SimEvent::Kind::kTrigger, tick, "trigger");
+  trigger_on_ = on;
+  if (on) {
+    ++report_.trigger_pulses;
+    Event(SimEvent::Kind::kTrigger, tick, "trigger");
+  }
 }
 
-void Runner::TrackDwell(uint64_t tick, SourceState state) {
-  bool dwelling = false;
-  if (state == SourceState::kRunning || state == SourceState::kFinished) {
-    const uint64_t at = source_.program_tick();
-    for (const SimMove& move : program_.moves) {
-      if (move.dwell_end_tick > move.end_tick && at >= move.end_tick && at <= move.dwell_end_tick) {
-        dwelling = true;
-        break;
-      }
-      if (move.end_tick > at) break;
-    }
-  }
+void Runner::TrackDwell(uint64_t tick, bool dwelling) {
   if (dwelling && !in_dwell_) report_.dwells.push_back(TickRange{tick, tick});
   if (dwelling) report_.dwells.back().last = tick;
   in_dwell_ = dwelling;

@@ -71,14 +71,15 @@ TEST(SimLoop, CompletesTheProgramWithTriggersDwellsAndBoundedError) {
   ASSERT_EQ(run.trace.rows.size(), s.program.program_ticks);
   EXPECT_EQ(run.report.trigger_pulses, 3u);
   ASSERT_EQ(run.report.dwells.size(), 3u);
-  EXPECT_EQ(run.report.dwells[0].first, s.program.moves[0].end_tick);
-  EXPECT_EQ(run.report.dwells[0].last, s.program.moves[0].dwell_end_tick);
-  // The trigger is high for 50 ticks from each move's end.
-  for (const SimMove& m : s.program.moves) {
-    EXPECT_TRUE(run.trace.rows[m.end_tick].trigger);
-    EXPECT_TRUE(run.trace.rows[m.end_tick + 49].trigger);
-    EXPECT_FALSE(run.trace.rows[m.end_tick + 50].trigger);
-    EXPECT_FALSE(run.trace.rows[m.end_tick - 1].trigger);
+  EXPECT_EQ(run.report.dwells[0].first, s.moves[0].end_tick + 1);
+  EXPECT_EQ(run.report.dwells[0].last, s.moves[0].dwell_end_tick);
+  // The trigger is on for the first 50 ticks of each dwell.
+  for (const SimMove& m : s.moves) {
+    EXPECT_FALSE(run.trace.rows[m.end_tick].trigger);
+    EXPECT_TRUE(run.trace.rows[m.end_tick + 1].trigger);
+    EXPECT_TRUE(run.trace.rows[m.end_tick + 50].trigger);
+    EXPECT_FALSE(run.trace.rows[m.end_tick + 51].trigger);
+    EXPECT_TRUE(run.trace.rows[m.end_tick + 51].dwell);
   }
   for (size_t i = 0; i < 3; ++i) {
     const double bound = PredictedMaxFollowingError(plants.axes[i].servo, s.program.tick_hz, s.peak_acceleration[i]);
@@ -276,11 +277,12 @@ class StuckSource final : public TickSource {
  public:
   size_t axis_count() const override { return 3; }
   uint64_t program_ticks() const override { return 100; }
-  Result<SourceState> Next(Span<AxisSetpoint> out) override {
+  Result<TickStatus> Next(Span<AxisSetpoint> out) override {
     for (AxisSetpoint& a : out) a = AxisSetpoint{};
-    return SourceState::kStopping;
+    TickStatus status;
+    status.state = SourceState::kStopping;
+    return status;
   }
-  uint64_t program_tick() const override { return 0; }
   void SetFeeding(bool) override {}
   Status RequestStop() override { return Status::Ok(); }
   uint64_t underrun_ticks() const override { return 0; }

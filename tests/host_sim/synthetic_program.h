@@ -25,12 +25,13 @@ struct Synthetic {
   std::vector<double> samples;            // counts, tick-major
   std::vector<double> peak_acceleration;  // counts/s^2 per axis
   std::vector<double> peak_velocity;      // counts/s per axis
+  std::vector<SimMove> moves;
 
   std::unique_ptr<SampledSource> Source(uint64_t lookahead_ticks = 50) const {
     std::vector<double> stop;
     for (const SimAxis& a : program.axes) stop.push_back(*a.a_max * a.counts_per_unit);
     return std::make_unique<SampledSource>(program.axes.size(), samples, program.tick_hz, stop,
-                                           lookahead_ticks);
+                                           lookahead_ticks, moves);
   }
 };
 
@@ -71,7 +72,7 @@ inline Synthetic MakeSynthetic(std::vector<SimAxis> axes, std::vector<double> st
     move.end_tick = tick + k;
     move.dwell_end_tick = tick + k + d;
     move.trigger_pulse_s = m.trigger_pulse_s;
-    s.program.moves.push_back(move);
+    s.moves.push_back(move);
     tick += k + d;
     at = m.target;
   }

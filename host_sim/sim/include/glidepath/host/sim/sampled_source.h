@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "glidepath/host/sim/sim_program.h"
 #include "glidepath/host/sim/tick_source.h"
 
 namespace glidepath::host {
@@ -17,19 +18,21 @@ namespace glidepath::host {
 // (kUnderrun) and the program resumes where it was once fed again. RequestStop brings the axes
 // to rest together: each axis's velocity falls linearly to zero over the time the slowest one
 // needs at its stop acceleration, so that none exceeds its own (the stop leaves the path along
-// its tangent; the plan's stream stops along the path itself).
+// its tangent, as the core's interpolator does). Dwell and trigger flags follow the moves' ticks
+// as the plan's runtime gives them: a dwell on the ticks after a move's end, the trigger on the
+// first ticks of its dwell.
 class SampledSource final : public TickSource {
  public:
   // `samples` holds program_ticks * axis_count positions, tick-major. `stop_acceleration` has
-  // one entry per axis in counts/s^2, all positive.
+  // one entry per axis in counts/s^2, all positive. `moves` in program order.
   SampledSource(size_t axis_count, std::vector<double> samples, uint32_t tick_hz,
-                std::vector<double> stop_acceleration, uint64_t lookahead_ticks);
+                std::vector<double> stop_acceleration, uint64_t lookahead_ticks,
+                std::vector<SimMove> moves = {});
 
   size_t axis_count() const override { return axis_count_; }
   uint64_t program_ticks() const override { return program_ticks_; }
   // Returns: the state after the tick; kInvalidArgument when `out` has the wrong size.
-  Result<SourceState> Next(Span<AxisSetpoint> out) override;
-  uint64_t program_tick() const override { return program_tick_; }
+  Result<TickStatus> Next(Span<AxisSetpoint> out) override;
   void SetFeeding(bool feeding) override { feeding_ = feeding; }
   Status RequestStop() override;
   uint64_t underrun_ticks() const override { return underrun_ticks_; }
@@ -39,18 +42,21 @@ class SampledSource final : public TickSource {
 
  private:
   void Emit(Span<AxisSetpoint> out, const double* position, const double* velocity);
+  TickStatus Describe(SourceState state) const;
 
   size_t axis_count_;
   std::vector<double> samples_;
   uint64_t program_ticks_;
   std::vector<double> stop_acceleration_;  // counts/tick^2
   uint64_t lookahead_ticks_;
+  uint32_t tick_hz_;
+  std::vector<SimMove> moves_;
 
   bool started_ = false;
   bool feeding_ = true;
   uint64_t next_tick_ = 0;  // the program tick to emit next
   uint64_t fed_until_ = 0;  // program ticks below this are in the queue
-  uint64_t program_tick_ = 0;
+  uint64_t program_tick_ = 0;  // the program tick last emitted
   uint64_t underrun_ticks_ = 0;
   SourceState state_ = SourceState::kRunning;
 

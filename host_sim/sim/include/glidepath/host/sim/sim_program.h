@@ -20,7 +20,8 @@ struct SimAxis {
 };
 
 // One move's place on the program's ticks (issue 6's timing): the move runs from start_tick to
-// end_tick, its dwell holds until dwell_end_tick (== end_tick without a dwell).
+// end_tick, its dwell holds until dwell_end_tick (== end_tick without a dwell). For sources that
+// are given a program as samples (SampledSource); the plan's runtime knows its own.
 struct SimMove {
   uint64_t start_tick = 0;
   uint64_t end_tick = 0;
@@ -31,7 +32,6 @@ struct SimMove {
 struct SimProgram {
   uint32_t tick_hz = 1000;
   std::vector<SimAxis> axes;
-  std::vector<SimMove> moves;
   uint64_t program_ticks = 0;  // last tick + 1
 
   double duration_s() const {

@@ -87,8 +87,9 @@ struct SimRunOptions {
 // Runs until the source finishes or stops, a failure ends the run, or the run exceeds its bound
 // (the program's ticks + every starve + the longest stop + one second: no fault hangs it).
 // Per tick: wait for the clock; apply the faults due; read e-stop and limits (a read failure
-// counts as an e-stop); take the source's setpoints; write each live axis's sink; pulse the
-// trigger at each dwell's start; record the row; let the motors follow for one tick.
+// counts as an e-stop); take the source's setpoints; write each live axis's sink; drive the
+// trigger output as the source says (never once a stop is requested); record the row; let the
+// motors follow for one tick.
 SimReport RunSimulation(const SimProgram& program, const std::vector<Fault>& faults,
                         TickSource& source, TickClock& clock, SimRig& rig,
                         const SimRunOptions& options);

@@ -21,6 +21,14 @@ enum class SourceState : uint8_t {
 
 const char* SourceStateName(SourceState state);
 
+// What one tick was, besides its setpoints (the plan's TickInfo, as the simulation needs it).
+struct TickStatus {
+  SourceState state = SourceState::kRunning;
+  uint32_t move = 0;     // the move, or the dwell after it, that the tick belongs to
+  bool dwell = false;    // holding after a move
+  bool trigger = false;  // the camera-trigger output is on (the first ticks of a dwell)
+};
+
 // The runtime as the simulation loop sees it: one call per tick, plus the two levers that faults
 // pull (the feeding of the queue, and the controlled stop). Implemented by the plan stage's
 // stream (planner stage -> segment queue -> interpolator) and by SampledSource for tests.
@@ -34,14 +42,11 @@ class TickSource {
   // loop's bound on how long a run may take.
   virtual uint64_t program_ticks() const = 0;
 
-  // Produces the next tick's setpoints, one per axis, into `out` (axis_count() entries).
-  // Returns: the state after this tick; a non-ok status when the runtime failed (the run ends
-  // with it; the source's own message, if any, in last_error()).
-  virtual Result<SourceState> Next(Span<AxisSetpoint> out) = 0;
-
-  // The program's tick that the last Next stood on: it advances with the program, and holds
-  // while the queue is starved and from the moment a stop is requested.
-  virtual uint64_t program_tick() const = 0;
+  // Produces the next tick's setpoints, one per axis, into `out` (axis_count() entries); the
+  // first call gives tick 0, the start position.
+  // Returns: what the tick was; a non-ok status when the runtime failed (the run ends with it;
+  // the source's own message, if any, in last_error()).
+  virtual Result<TickStatus> Next(Span<AxisSetpoint> out) = 0;
 
   // false: the main loop that feeds the segment queue stops (a starved queue); true: it resumes.
   virtual void SetFeeding(bool feeding) = 0;

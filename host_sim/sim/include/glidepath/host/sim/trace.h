@@ -24,8 +24,9 @@ struct TraceAxis {
 
 struct TraceRow {
   uint64_t tick = 0;
-  uint64_t program_tick = 0;
   SourceState state = SourceState::kRunning;
+  uint32_t move = 0;     // the move (or its dwell) the tick belongs to
+  bool dwell = false;
   bool trigger = false;  // the camera-trigger output
   size_t axis_count = 0;
   std::array<TraceAxis, kDefaultMaxAxes> axes{};
