@@ -1,0 +1,152 @@
+// AxisCubic builders: exact integer differences from end conditions, and the proven overflow bound.
+#include "glidepath/segment/axis_cubic.h"
+
+#include "glidepath/base/wide.h"
+
+namespace glidepath {
+namespace {
+
+Int128 Wide(int64_t v) { return Int128::FromInt64(v); }
+
+Int128 Abs(Int128 v) { return v.is_negative() ? Negate(v) : v; }
+
+Int128 Max(Int128 a, Int128 b) { return a < b ? b : a; }
+
+// C(n,2) and C(n,3) for n <= kMaxSegmentTicks (at most 2^31 and 2^47).
+int64_t Choose2(uint32_t n) { return static_cast<int64_t>(uint64_t{n} * (n - 1u) / 2u); }
+int64_t Choose3(uint32_t n) {
+  if (n < 3) return 0;
+  return static_cast<int64_t>(uint64_t{n} * (n - 1u) / 2u * (n - 2u) / 3u);
+}
+
+// P0 + k*d1 + C(k,2)*d2 + C(k,3)*d3 in 128 bits (no term can overflow for k <= 2^16).
+Int128 Evaluate(int64_t p0, int64_t d1, int64_t d2, int64_t d3, uint32_t k) {
+  Int128 sum = Wide(p0);
+  sum = Add(sum, MulS64(static_cast<int64_t>(k), d1));
+  sum = Add(sum, MulS64(Choose2(k), d2));
+  return Add(sum, MulS64(Choose3(k), d3));
+}
+
+// Largest magnitude of a real cubic over k in [0, N], bounded by its Bezier control points (the
+// curve lies in their convex hull), times 18 to keep them integer. With t = k/N the polynomial
+// is P0 + b1 t + b2 t^2 + b3 t^3, b1 = N(d1 - d2/2 + d3/3), b2 = N^2 (d2 - d3)/2, b3 = N^3 d3/6,
+// and the control points are P0, P0 + b1/3, P0 + (2 b1 + b2)/3, P(N).
+Int128 PositionBound18(int64_t p0, int64_t d1, int64_t d2, int64_t d3, uint32_t n) {
+  const int64_t wide_n = static_cast<int64_t>(n);
+  const Int128 p0_18 = MulS64(p0, 18);
+  // 6 b1 = N (6 d1 - 3 d2 + 2 d3); 6 b2 = 3 N^2 (d2 - d3).
+  const Int128 six_b1 =
+      MulS128S64(Add(Add(MulS64(d1, 6), MulS64(d2, -3)), MulS64(d3, 2)), wide_n);
+  const Int128 six_b2 = MulS128S64(Sub(Wide(d2), Wide(d3)), 3 * wide_n * wide_n);
+  const Int128 c1 = Add(p0_18, six_b1);
+  const Int128 c2 = Add(Add(p0_18, MulS128S64(six_b1, 2)), six_b2);
+  const Int128 c3 = MulS128S64(Evaluate(p0, d1, d2, d3, n), 18);
+  return Max(Max(Abs(p0_18), Abs(c1)), Max(Abs(c2), Abs(c3)));
+}
+
+// Largest magnitude of the step D1(j) = d1 + j d2 + C(j,2) d3 over j in [0, N], from its quadratic
+// Bezier control points, times 4: 4 d1, 4 d1 + N (2 d2 - d3), 4 D1(N).
+Int128 StepBound4(int64_t d1, int64_t d2, int64_t d3, uint32_t n) {
+  const int64_t wide_n = static_cast<int64_t>(n);
+  const Int128 c0 = MulS64(d1, 4);
+  const Int128 c1 = Add(c0, MulS128S64(Sub(MulS64(d2, 2), Wide(d3)), wide_n));
+  const Int128 end = Add(Add(Wide(d1), MulS64(wide_n, d2)), MulS64(Choose2(n), d3));
+  const Int128 c2 = MulS128S64(end, 4);
+  return Max(Abs(c0), Max(Abs(c1), Abs(c2)));
+}
+
+bool ValidTicks(uint32_t ticks) { return ticks >= 1 && ticks <= kMaxSegmentTicks; }
+
+}  // namespace
+
+Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int64_t d2, int64_t d3,
+                                             uint32_t ticks) {
+  if (!ValidTicks(ticks)) return Status::InvalidArgument();
+  const int64_t p = p0.raw();
+  if (PositionBound18(p, d1, d2, d3, ticks) > MulS64(kMaxPositionRaw, 18)) {
+    return Status::Overflow();
+  }
+  const Int128 step_bound4 = StepBound4(d1, d2, d3, ticks);
+  if (step_bound4 > MulS64(kMaxStepRaw, 4)) return Status::Overflow();
+  // D2 is linear in k: its extremes are its ends, D2(0) = d2 and D2(N) = d2 + N d3.
+  if (!Add(Wide(d2), MulS64(static_cast<int64_t>(ticks), d3)).FitsInt64()) {
+    return Status::Overflow();
+  }
+  AxisCubic cubic;
+  cubic.p0_ = p;
+  cubic.d1_ = d1;
+  cubic.d2_ = d2;
+  cubic.d3_ = d3;
+  cubic.ticks_ = ticks;
+  cubic.end_ = Evaluate(p, d1, d2, d3, ticks).ToInt64Unchecked();
+  cubic.feed_forward_fits_ = !(step_bound4 > MulS64(kMaxFeedForwardStepRaw, 4));
+  return cubic;
+}
+
+// The shared builder. The ideal cubic c0 + c1 t + c2 t^2 + c3 t^3 (t = k/N) has the real forward
+// differences d3* = 6 c3/N^3, d2* = (2 c2 N + 6 c3)/N^3, d1* = (c1 N^2 + c2 N + c3)/N^3. We pick
+// integers in turn:
+//   d3 = round(d3*), with error e3 = d3 - d3*;
+//   d2 = round(d2* + e3 (1 - N/2)): the d3 error then shows as k(k-N)(k-N/2) e3/6, the error
+//        polynomial with roots at both ends and the smallest peak;
+//   d1 = round((end - C(N,2) d2 - C(N,3) d3) / N): lands within N/2 of the requested end.
+Result<AxisCubic> AxisCubic::FromNormalized(int64_t c0, Int128 c1, Int128 c2, Int128 c3,
+                                            uint32_t ticks) {
+  if (!ValidTicks(ticks)) return Status::InvalidArgument();
+  const int64_t n = static_cast<int64_t>(ticks);
+  const uint64_t n3 = uint64_t{ticks} * ticks * ticks;
+
+  const Int128 six_c3 = MulS128S64(c3, 6);
+  const Int128 d3 = DivRound(six_c3, n3);
+  if (!d3.FitsInt64()) return Status::Overflow();
+
+  // 2 N^3 (d2* + e3 (1 - N/2)) = 2 (2 c2 N + 6 c3) + (d3 N^3 - 6 c3)(2 - N).
+  const Int128 ideal_d2_n3 = Add(MulS128S64(c2, 2 * n), six_c3);
+  const Int128 e3_n3 = Sub(MulS64(d3.ToInt64Unchecked(), static_cast<int64_t>(n3)), six_c3);
+  const Int128 d2_2n3 = Add(MulS128S64(ideal_d2_n3, 2), MulS128S64(e3_n3, 2 - n));
+  const Int128 d2 = DivRound(d2_2n3, 2 * n3);
+  if (!d2.FitsInt64()) return Status::Overflow();
+
+  const Int128 displacement = Add(Add(c1, c2), c3);
+  const Int128 rest = Sub(Sub(displacement, MulS64(d2.ToInt64Unchecked(), Choose2(ticks))),
+                          MulS64(d3.ToInt64Unchecked(), Choose3(ticks)));
+  const Int128 d1 = DivRound(rest, static_cast<uint64_t>(n));
+  if (!d1.FitsInt64()) return Status::Overflow();
+
+  return FromDifferences(PositionQ32_32::FromRaw(c0), d1.ToInt64Unchecked(), d2.ToInt64Unchecked(),
+                         d3.ToInt64Unchecked(), ticks);
+}
+
+Result<AxisCubic> AxisCubic::FromHermite(PositionQ32_32 p0, VelocityQ32_32 v0, PositionQ32_32 p1,
+                                         VelocityQ32_32 v1, uint32_t ticks) {
+  if (!ValidTicks(ticks)) return Status::InvalidArgument();
+  const int64_t n = static_cast<int64_t>(ticks);
+  // In t = k/N: c1 = v0 N, c2 = 3 (p1 - p0) - (2 v0 + v1) N, c3 = -2 (p1 - p0) + (v0 + v1) N.
+  const Int128 delta = Sub(Wide(p1.raw()), Wide(p0.raw()));
+  const Int128 v0_n = MulS64(v0.raw(), n);
+  const Int128 v1_n = MulS64(v1.raw(), n);
+  const Int128 c1 = v0_n;
+  const Int128 c2 = Sub(MulS128S64(delta, 3), Add(MulS128S64(v0_n, 2), v1_n));
+  const Int128 c3 = Add(MulS128S64(delta, -2), Add(v0_n, v1_n));
+  return FromNormalized(p0.raw(), c1, c2, c3, ticks);
+}
+
+Result<AxisCubic> AxisCubic::FromPowerBasis(PositionQ32_32 c0, PositionQ32_32 c1,
+                                            PositionQ32_32 c2, PositionQ32_32 c3, uint32_t ticks) {
+  return FromNormalized(c0.raw(), Wide(c1.raw()), Wide(c2.raw()), Wide(c3.raw()), ticks);
+}
+
+Result<PositionQ32_32> AxisCubic::PositionAt(uint32_t k) const {
+  if (k > ticks_) return Status::OutOfRange();
+  const Int128 p = Evaluate(p0_, d1_, d2_, d3_, k);
+  GLIDEPATH_ASSERT(p.FitsInt64());  // guaranteed by the bound checked at construction
+  return PositionQ32_32::FromRaw(p.ToInt64Unchecked());
+}
+
+Result<int32_t> AxisCubic::SetpointAt(uint32_t k) const {
+  const Result<PositionQ32_32> p = PositionAt(k);
+  if (!p.ok()) return p.status();
+  return static_cast<int32_t>(p->RoundToInteger());
+}
+
+}  // namespace glidepath
