@@ -67,7 +67,7 @@ Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int6
     return Status::Overflow();
   }
   const Int128 step_bound4 = StepBound4(d1, d2, d3, ticks);
-  if (step_bound4 > MulS64(kMaxStepRaw, 4)) return Status::Overflow();
+  if (step_bound4 >= MulS64(kMaxStepRaw, 4)) return Status::Overflow();
   // D2 is linear in k: its extremes are its ends, D2(0) = d2 and D2(N) = d2 + N d3.
   if (!Add(Wide(d2), MulS64(static_cast<int64_t>(ticks), d3)).FitsInt64()) {
     return Status::Overflow();

@@ -204,11 +204,12 @@ TEST(AxisCubic, RefusesWhatCouldOverflow) {
             Status::Overflow());
   // Steps above kMaxStepRaw, and a second difference that leaves int64 by the segment's end.
   const auto low = PositionQ32_32::FromRaw(-kMaxStepRaw);
-  EXPECT_TRUE(AxisCubic::FromDifferences(low, kMaxStepRaw, 0, 0, 1).ok());
-  EXPECT_EQ(AxisCubic::FromDifferences(low, kMaxStepRaw + 1, 0, 0, 1).status(), Status::Overflow());
+  EXPECT_TRUE(AxisCubic::FromDifferences(low, kMaxStepRaw - 1, 0, 0, 1).ok());
+  EXPECT_EQ(AxisCubic::FromDifferences(low, kMaxStepRaw, 0, 0, 1).status(), Status::Overflow());
   const auto origin = PositionQ32_32::FromRaw(0);
-  EXPECT_TRUE(AxisCubic::FromDifferences(origin, 0, kMaxStepRaw, kMaxStepRaw - 1, 1).ok());
-  EXPECT_EQ(AxisCubic::FromDifferences(origin, 0, kMaxStepRaw, kMaxStepRaw, 1).status(), Status::Overflow());
+  EXPECT_TRUE(AxisCubic::FromDifferences(origin, 0, kMaxStepRaw - 1, kMaxStepRaw, 1).ok());
+  EXPECT_EQ(AxisCubic::FromDifferences(origin, 0, kMaxStepRaw - 1, kMaxStepRaw + 1, 1).status(),
+            Status::Overflow());
 }
 
 // The bound is conservative but not wasteful: every refused segment whose differences fit int64

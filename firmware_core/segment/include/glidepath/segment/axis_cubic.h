@@ -15,8 +15,9 @@ inline constexpr uint32_t kMaxSegmentTicks = 65536;
 // an int32 and rounding never overflows.
 inline constexpr int64_t kMaxPositionRaw = int64_t{INT32_MAX} << 32;
 
-// Steps (first differences) stay within +-2^62 raw, so the sum of two steps (the interpolator's
-// central velocity) cannot overflow. That is 2^30 counts per tick: no real axis comes near it.
+// Steps (first differences) stay strictly below 2^62 raw in magnitude, so the sum of two steps
+// (the interpolator's central velocity) fits int64. That is 2^30 counts per tick: no real axis
+// comes near it.
 inline constexpr int64_t kMaxStepRaw = int64_t{1} << 62;
 
 // The largest step whose velocity feed-forward fits VelocityQ16_16 without saturating.
@@ -64,7 +65,7 @@ class AxisCubic {
   // Velocities are counts per tick.
   // Returns:
   //   kInvalidArgument: ticks is 0 or above kMaxSegmentTicks.
-  //   kOverflow: a difference, a step beyond kMaxStepRaw or a position beyond kMaxPositionRaw
+  //   kOverflow: a difference, a step of kMaxStepRaw or more, or a position beyond kMaxPositionRaw
   //     could occur somewhere in k = 0..ticks (a proven bound, slightly conservative).
   static Result<AxisCubic> FromHermite(PositionQ32_32 p0, VelocityQ32_32 v0, PositionQ32_32 p1,
                                        VelocityQ32_32 v1, uint32_t ticks);

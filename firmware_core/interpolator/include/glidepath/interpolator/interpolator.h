@@ -1,0 +1,442 @@
+// Interpolator: the fixed-tick inner loop that forward-differences queued segments into setpoints.
+#pragma once
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include <atomic>
+
+#include "glidepath/base/assert.h"
+#include "glidepath/base/fixed.h"
+#include "glidepath/base/span.h"
+#include "glidepath/base/status.h"
+#include "glidepath/base/wide.h"
+#include "glidepath/devices/setpoint.h"
+#include "glidepath/interpolator/run_state.h"
+#include "glidepath/segment/axis_cubic.h"
+#include "glidepath/segment/segment.h"
+#include "glidepath/segment_queue/segment_queue.h"
+
+namespace glidepath {
+
+// The smallest acceleration limit RequestStop() accepts: 2^16 raw, 1.5e-5 counts per tick^2.
+// From there up the integer stop profile provably keeps every axis within its limit.
+inline constexpr int64_t kMinStopAccelRaw = int64_t{1} << 16;
+
+// Runs up to MaxAxes axes in lockstep from a queue of QueueCapacity segments.
+//
+// Contexts. The consumer side (Tick, RequestStop, HoldNow and the accessors marked "consumer")
+// runs in one context, typically the tick interrupt. The producer side (TryPush, free_slots,
+// stop_requested, AcknowledgeStop, producer_end) runs in one other context, typically the main
+// loop's planner stage. Reset() runs while neither is active.
+//
+// Each Tick() moves every axis one tick along the current segment with three additions, and
+// writes per axis the position rounded to counts and the velocity feed-forward: the central
+// difference (P(k+1) - P(k-1)) / 2 of the same integer polynomial, which is the cubic's true
+// derivative at k to within d3/6 raw units, rounded to VelocityQ16_16 and saturated only in
+// segments that need it. A segment of N ticks gives N setpoints, P(1) .. P(N); P(0) is the
+// previous segment's end. Work per tick is constant: at most one segment is started per tick.
+//
+// Controlled stop. RequestStop() discards the queue and decelerates every axis along its current
+// velocity vector to rest within T = max_i ceil(|s_i| / a_i) ticks, s_i being the step each axis
+// took last tick. Each axis's steps fall by a constant q_i = floor(|s_i| / T) per tick, with the
+// remainder split over the first and the last tick, so: every step lies between 0 and |s_i|
+// (never larger than the current one, never reversed), every change of step is at most a_i, all
+// axes reach rest on the same tick, and each covers |s_i| T / 2 (to within T/2 raw units), which
+// is s^2 / 2a for the limiting axis. The profile is the cubic FromHermite(p, s, p + s T/2, 0, T)
+// would aim at, built exactly with FromDifferences: no division beyond two 64-bit ones per axis,
+// and no lattice rounding that could make a tiny step grow.
+//
+// After a stop or HoldNow() the interpolator stays kStopped, discarding anything pushed before
+// the producer saw the stop, until the producer calls AcknowledgeStop() (which tells it the rest
+// position) and pushes a new plan starting there.
+template <int MaxAxes = kDefaultMaxAxes, uint32_t QueueCapacity = 16>
+class Interpolator {
+  static_assert(MaxAxes >= 1 && MaxAxes <= 32, "MaxAxes must be 1..32");
+
+ public:
+  using SegmentType = Segment<MaxAxes>;
+  static constexpr int kMaxAxes = MaxAxes;
+  static constexpr uint32_t kQueueCapacity = QueueCapacity;
+
+  Interpolator() = default;
+  Interpolator(const Interpolator&) = delete;
+  Interpolator& operator=(const Interpolator&) = delete;
+
+  // Sets the axis count to start.size() and every axis at rest at its start position; empties
+  // the queue and the counters. Call while neither side is running.
+  // Returns:
+  //   kOk.
+  //   kInvalidArgument: start.size() is 0 or above MaxAxes.
+  //   kOutOfRange: a position beyond +-kMaxPositionRaw.
+  [[nodiscard]] Status Reset(Span<const PositionQ32_32> start) {
+    if (start.empty() || start.size() > static_cast<size_t>(MaxAxes)) return Status::InvalidArgument();
+    for (const PositionQ32_32& p : start) {
+      if (p.raw() > kMaxPositionRaw || p.raw() < -kMaxPositionRaw) return Status::OutOfRange();
+    }
+    axis_count_ = static_cast<int>(start.size());
+    for (int i = 0; i < axis_count_; ++i) {
+      position_[i] = start[static_cast<size_t>(i)].raw();
+      d1_[i] = d2_[i] = d3_[i] = 0;
+      producer_end_[i] = position_[i];
+    }
+    remaining_ = 0;
+    last_ = false;
+    saturate_ = false;
+    tag_ = 0;
+    state_ = RunState::kIdle;
+    tick_count_ = underrun_ticks_ = 0;
+    underrun_events_ = 0;
+    queue_.DiscardAll();
+    producer_generation_ = generation_;
+    return Status::Ok();
+  }
+
+  // ---- Consumer side ----
+
+  // One tick: writes out[i] for every axis (out.size() must be axis_count()) and reports the run
+  // state. Never fails: bad segments are refused at TryPush.
+  RunState Tick(Span<AxisSetpoint> out) {
+    GLIDEPATH_ASSERT(axis_count_ > 0 && out.size() == static_cast<size_t>(axis_count_));
+    ++tick_count_;
+    if (remaining_ == 0 && !StartNext()) {
+      Hold(out.data());
+      return state_;
+    }
+    if (saturate_) {
+      AdvanceSaturating(out.data());
+    } else {
+      Advance(out.data());
+    }
+    if (--remaining_ == 0) {
+      if (state_ == RunState::kStopping) {
+        state_ = RunState::kStopped;
+      } else if (last_) {
+        state_ = RunState::kFinished;
+      }
+    }
+    return state_;
+  }
+
+  // Starts a controlled stop (e-stop, limit switch): discards every queued segment and brings all
+  // axes to rest as described above; a_max[i] is axis i's deceleration limit. At rest already
+  // (idle, underrun, finished, stopped), the stop is immediate. Call in the consumer context.
+  // Returns:
+  //   kOk: stopping (or stopped).
+  //   kInvalidArgument: a_max.size() != axis_count(), or a limit below kMinStopAccelRaw; nothing
+  //     changed (fall back to HoldNow()).
+  //   kOutOfRange: stopping within a_max needs more than kMaxSegmentTicks ticks; the stop is
+  //     carried out in kMaxSegmentTicks ticks, decelerating harder than a_max.
+  //   kOverflow: the stopping distance would leave the position range; held at once instead.
+  [[nodiscard]] Status RequestStop(Span<const AccelQ32_32> a_max) {
+    const int n = axis_count_;
+    if (a_max.size() != static_cast<size_t>(n)) return Status::InvalidArgument();
+    for (const AccelQ32_32& a : a_max) {
+      if (a.raw() < kMinStopAccelRaw) return Status::InvalidArgument();
+    }
+    const bool moving = state_ == RunState::kMoving || state_ == RunState::kStopping;
+    int64_t step[MaxAxes];
+    uint64_t ticks = 0;
+    for (int i = 0; i < n; ++i) {
+      // The step just taken: D1 was advanced by the old D2, which is D2 - D3 now.
+      step[i] = moving ? d1_[i] - (d2_[i] - d3_[i]) : 0;
+      const uint64_t m = Magnitude(step[i]);
+      const uint64_t a = static_cast<uint64_t>(a_max[static_cast<size_t>(i)].raw());
+      const uint64_t t = m / a + (m % a != 0 ? 1u : 0u);
+      if (t > ticks) ticks = t;
+    }
+    Status result = Status::Ok();
+    if (ticks > kMaxSegmentTicks) {
+      ticks = kMaxSegmentTicks;
+      result = Status::OutOfRange();
+    }
+    queue_.DiscardAll();
+    if (ticks == 0) {
+      EnterStopped();
+      return result;
+    }
+    const uint32_t t = static_cast<uint32_t>(ticks);
+    int64_t d1[MaxAxes], d2[MaxAxes], rest[MaxAxes];
+    bool fits = true;
+    for (int i = 0; i < n; ++i) {
+      const uint64_t m = Magnitude(step[i]);
+      const uint64_t q = m / t;                // the constant fall of the step per tick
+      const uint64_t r = m - q * t;            // what constant falls cannot shed ...
+      const uint64_t first = (q + r + 1) / 2;  // ... goes half into the first fall, half the last
+      const int64_t first_step = static_cast<int64_t>(m - first);
+      d1[i] = step[i] < 0 ? -first_step : first_step;
+      d2[i] = step[i] < 0 ? static_cast<int64_t>(q) : -static_cast<int64_t>(q);
+      const Result<AxisCubic> profile =
+          AxisCubic::FromDifferences(PositionQ32_32::FromRaw(position_[i]), d1[i], d2[i], 0, t);
+      if (!profile.ok()) {
+        HoldNow();
+        return profile.status();
+      }
+      fits = fits && profile->feed_forward_fits();
+      rest[i] = profile->end_position().raw();
+    }
+    for (int i = 0; i < n; ++i) {
+      d1_[i] = d1[i];
+      d2_[i] = d2[i];
+      d3_[i] = 0;
+    }
+    remaining_ = t;
+    saturate_ = !fits;
+    last_ = false;
+    state_ = RunState::kStopping;
+    Publish(rest);
+    return result;
+  }
+
+  // Holds every axis where it is now, with zero velocity, and discards the queue: for a drive
+  // that has failed, where moving the others on would break the path. Call in the consumer context.
+  void HoldNow() {
+    queue_.DiscardAll();
+    EnterStopped();
+  }
+
+  // Consumer: the run state of the last Tick() (or of Reset/RequestStop/HoldNow since).
+  RunState state() const { return state_; }
+  // Consumer: ticks since Reset(); of those, ticks spent in underrun; and underruns begun.
+  uint64_t tick_count() const { return tick_count_; }
+  uint64_t underrun_ticks() const { return underrun_ticks_; }
+  uint32_t underrun_events() const { return underrun_events_; }
+  // Consumer: the exact position of axis i after the last tick, and the running segment's tag.
+  PositionQ32_32 position(int axis) const {
+    GLIDEPATH_ASSERT(axis >= 0 && axis < axis_count_);
+    return PositionQ32_32::FromRaw(position_[axis]);
+  }
+  uint32_t tag() const { return tag_; }
+  int axis_count() const { return axis_count_; }
+
+  // ---- Producer side ----
+
+  // Queues a segment. It must start exactly where the previously pushed one ends (after Reset:
+  // the start position; after a stop: the rest position from AcknowledgeStop).
+  // Returns:
+  //   kOk: queued.
+  //   kUnavailable: a stop was requested and not yet acknowledged; nothing queued.
+  //   kInvalidArgument: not well formed, the wrong axis count, or it does not start where the
+  //     previous segment ends; nothing queued.
+  //   kFull: no free slot; try again after a tick.
+  [[nodiscard]] Status TryPush(const SegmentType& segment) {
+    if (stop_requested()) return Status::Unavailable();
+    if (!segment.IsWellFormed() || segment.axis_count != axis_count_) return Status::InvalidArgument();
+    for (int i = 0; i < axis_count_; ++i) {
+      if (segment.axes[i].start_position().raw() != producer_end_[i]) return Status::InvalidArgument();
+    }
+    Result<Queued*> slot = queue_.TryReserve();
+    if (!slot.ok()) return slot.status();
+    Queued& queued = **slot;
+    queued.segment = segment;
+    queued.generation = producer_generation_;
+    queued.feed_forward_fits = segment.FeedForwardFits();
+    queue_.Commit();
+    for (int i = 0; i < axis_count_; ++i) producer_end_[i] = segment.axes[i].end_position().raw();
+    return Status::Ok();
+  }
+
+  // Producer: how many segments TryPush() can take now (at least).
+  uint32_t free_slots() const { return queue_.capacity() - queue_.size(); }
+
+  // Producer (or anyone): true from RequestStop()/HoldNow() until the producer acknowledges.
+  bool stop_requested() const {
+    return published_generation_.load(std::memory_order_acquire) != producer_generation_;
+  }
+
+  // Producer: takes note of the stop, writes the rest position (where the next segment must
+  // start) to rest[0 .. axis_count), and lets TryPush() queue again. Segments pushed before are
+  // discarded. May spin briefly while the consumer is publishing a stop: do not call it from an
+  // interrupt that can preempt the consumer.
+  // Returns:
+  //   kOk.
+  //   kInvalidArgument: rest.size() != axis_count().
+  //   kEmpty: no stop to acknowledge; rest is left as it was.
+  [[nodiscard]] Status AcknowledgeStop(Span<PositionQ32_32> rest) {
+    if (rest.size() != static_cast<size_t>(axis_count_)) return Status::InvalidArgument();
+    int64_t snapshot[MaxAxes];
+    uint32_t generation = 0;
+    for (;;) {
+      generation = published_generation_.load(std::memory_order_acquire);
+      if ((generation & 1u) != 0) continue;  // being written
+      for (int i = 0; i < axis_count_; ++i) {
+        const uint64_t lo = rest_lo_[i].load(std::memory_order_relaxed);
+        const uint64_t hi = rest_hi_[i].load(std::memory_order_relaxed);
+        snapshot[i] = static_cast<int64_t>((hi << 32) | lo);
+      }
+      std::atomic_thread_fence(std::memory_order_acquire);
+      if (published_generation_.load(std::memory_order_relaxed) == generation) break;
+    }
+    if (generation == producer_generation_) return Status::Empty();
+    for (int i = 0; i < axis_count_; ++i) {
+      producer_end_[i] = snapshot[i];
+      rest[static_cast<size_t>(i)] = PositionQ32_32::FromRaw(snapshot[i]);
+    }
+    producer_generation_ = generation;
+    return Status::Ok();
+  }
+
+  // Producer: where the next pushed segment must start on axis i.
+  PositionQ32_32 producer_end(int axis) const {
+    GLIDEPATH_ASSERT(axis >= 0 && axis < axis_count_);
+    return PositionQ32_32::FromRaw(producer_end_[axis]);
+  }
+
+ private:
+  struct Queued {
+    SegmentType segment;
+    uint32_t generation = 0;  // the stop generation the producer had acknowledged
+    bool feed_forward_fits = true;
+  };
+
+  static uint64_t Magnitude(int64_t v) {
+    return v < 0 ? ~static_cast<uint64_t>(v) + 1u : static_cast<uint64_t>(v);
+  }
+
+  // v / 2^shift to nearest, ties away from zero, as RoundShift() but without a branch; needs
+  // |v| + 2^(shift-1) <= INT64_MAX (true for positions within kMaxPositionRaw and for
+  // feed-forward sums of segments whose feed-forward fits). Relies on >> of a negative value
+  // being arithmetic, as it is on every compiler the project uses (and defined so in C++20).
+  static constexpr int64_t RoundShiftFast(int64_t v, int shift) {
+    const int64_t non_negative = static_cast<int64_t>(~static_cast<uint64_t>(v) >> 63);
+    return (v + ((int64_t{1} << (shift - 1)) - 1) + non_negative) >> shift;
+  }
+
+  static int32_t SaturatedFeedForward(int64_t twice_step) {
+    const int64_t v = RoundShift(twice_step, 17);
+    if (v > INT32_MAX) return INT32_MAX;
+    if (v < INT32_MIN) return INT32_MIN;
+    return static_cast<int32_t>(v);
+  }
+
+  // The inner loop: three additions per axis, then rounding.
+  void Advance(AxisSetpoint* out) {
+    const int n = axis_count_;
+    for (int i = 0; i < n; ++i) {
+      const int64_t step = d1_[i];
+      const int64_t next_step = step + d2_[i];
+      const int64_t p = position_[i] + step;
+      position_[i] = p;
+      d1_[i] = next_step;
+      d2_[i] += d3_[i];
+      out[i].position = static_cast<int32_t>(RoundShiftFast(p, 32));
+      out[i].velocity = VelocityQ16_16::FromRaw(static_cast<int32_t>(RoundShiftFast(step + next_step, 17)));
+    }
+  }
+
+  // The same for segments with steps beyond the feed-forward format.
+  void AdvanceSaturating(AxisSetpoint* out) {
+    const int n = axis_count_;
+    for (int i = 0; i < n; ++i) {
+      const int64_t step = d1_[i];
+      const int64_t next_step = step + d2_[i];
+      const int64_t p = position_[i] + step;
+      position_[i] = p;
+      d1_[i] = next_step;
+      d2_[i] += d3_[i];
+      out[i].position = static_cast<int32_t>(RoundShiftFast(p, 32));
+      out[i].velocity = VelocityQ16_16::FromRaw(SaturatedFeedForward(step + next_step));
+    }
+  }
+
+  void Hold(AxisSetpoint* out) {
+    if (state_ == RunState::kMoving) {
+      state_ = RunState::kUnderrun;
+      ++underrun_events_;
+    }
+    if (state_ == RunState::kUnderrun) ++underrun_ticks_;
+    const int n = axis_count_;
+    for (int i = 0; i < n; ++i) {
+      out[i].position = static_cast<int32_t>(RoundShiftFast(position_[i], 32));
+      out[i].velocity = VelocityQ16_16::FromRaw(0);
+    }
+  }
+
+  // Takes the next segment of the current stop generation, dropping stale ones (each drop is one
+  // index store, and there are at most QueueCapacity of them).
+  bool StartNext() {
+    for (;;) {
+      const Result<const Queued*> front = queue_.Peek();
+      if (!front.ok()) return false;
+      const Queued& queued = **front;
+      if (queued.generation == generation_) {
+        Load(queued);
+        const Status dropped = queue_.DiscardFront();
+        GLIDEPATH_ASSERT(dropped.ok());
+        return true;
+      }
+      const Status dropped = queue_.DiscardFront();
+      GLIDEPATH_ASSERT(dropped.ok());
+    }
+  }
+
+  void Load(const Queued& queued) {
+    const SegmentType& segment = queued.segment;
+    const int n = axis_count_;
+    for (int i = 0; i < n; ++i) {
+      const AxisCubic& axis = segment.axes[i];
+      // TryPush checked continuity against the producer's view, which matches ours.
+      GLIDEPATH_ASSERT(axis.start_position().raw() == position_[i]);
+      d1_[i] = axis.d1();
+      d2_[i] = axis.d2();
+      d3_[i] = axis.d3();
+    }
+    remaining_ = segment.ticks;
+    last_ = segment.last;
+    tag_ = segment.tag;
+    saturate_ = !queued.feed_forward_fits;
+    state_ = RunState::kMoving;
+  }
+
+  void EnterStopped() {
+    remaining_ = 0;
+    last_ = false;
+    state_ = RunState::kStopped;
+    int64_t rest[MaxAxes];
+    for (int i = 0; i < axis_count_; ++i) rest[i] = position_[i];
+    Publish(rest);
+  }
+
+  // Publishes the rest position and a new stop generation as a sequence lock: odd while writing.
+  void Publish(const int64_t* rest) {
+    published_generation_.store(generation_ + 1u, std::memory_order_relaxed);
+    std::atomic_thread_fence(std::memory_order_release);
+    for (int i = 0; i < axis_count_; ++i) {
+      const uint64_t raw = static_cast<uint64_t>(rest[i]);
+      rest_lo_[i].store(static_cast<uint32_t>(raw), std::memory_order_relaxed);
+      rest_hi_[i].store(static_cast<uint32_t>(raw >> 32), std::memory_order_relaxed);
+    }
+    generation_ += 2u;
+    published_generation_.store(generation_, std::memory_order_release);
+  }
+
+  // Consumer state. The forward-difference state is kept axis by axis in separate arrays, so
+  // that the inner loop walks four arrays in step.
+  int64_t position_[MaxAxes] = {};
+  int64_t d1_[MaxAxes] = {};
+  int64_t d2_[MaxAxes] = {};
+  int64_t d3_[MaxAxes] = {};
+  uint32_t remaining_ = 0;  // ticks left in the running segment or stop
+  int axis_count_ = 0;
+  bool last_ = false;
+  bool saturate_ = false;
+  RunState state_ = RunState::kIdle;
+  uint32_t tag_ = 0;
+  uint64_t tick_count_ = 0;
+  uint64_t underrun_ticks_ = 0;
+  uint32_t underrun_events_ = 0;
+  uint32_t generation_ = 0;  // even; +2 per stop
+
+  // Shared: the stop generation and rest position, as 32-bit atomics only (Cortex-M0+).
+  std::atomic<uint32_t> published_generation_{0};
+  std::atomic<uint32_t> rest_lo_[MaxAxes] = {};
+  std::atomic<uint32_t> rest_hi_[MaxAxes] = {};
+
+  // Producer state.
+  int64_t producer_end_[MaxAxes] = {};
+  uint32_t producer_generation_ = 0;
+
+  SegmentQueue<Queued, QueueCapacity> queue_;
+};
+
+}  // namespace glidepath
