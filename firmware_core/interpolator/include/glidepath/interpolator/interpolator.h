@@ -59,6 +59,11 @@ class Interpolator {
   static constexpr int kMaxAxes = MaxAxes;
   static constexpr uint32_t kQueueCapacity = QueueCapacity;
 
+ private:
+  static constexpr size_t kAxes = static_cast<size_t>(MaxAxes);
+
+ public:
+
   Interpolator() = default;
   Interpolator(const Interpolator&) = delete;
   Interpolator& operator=(const Interpolator&) = delete;
@@ -135,7 +140,7 @@ class Interpolator {
       if (a.raw() < kMinStopAccelRaw) return Status::InvalidArgument();
     }
     const bool moving = state_ == RunState::kMoving || state_ == RunState::kStopping;
-    int64_t step[MaxAxes];
+    int64_t step[kAxes];
     uint64_t ticks = 0;
     for (int i = 0; i < n; ++i) {
       // The step just taken: D1 was advanced by the old D2, which is D2 - D3 now.
@@ -156,7 +161,7 @@ class Interpolator {
       return result;
     }
     const uint32_t t = static_cast<uint32_t>(ticks);
-    int64_t d1[MaxAxes], d2[MaxAxes], rest[MaxAxes];
+    int64_t d1[kAxes], d2[kAxes], rest[kAxes];
     bool fits = true;
     for (int i = 0; i < n; ++i) {
       const uint64_t m = Magnitude(step[i]);
@@ -254,7 +259,7 @@ class Interpolator {
   //   kEmpty: no stop to acknowledge; rest is left as it was.
   [[nodiscard]] Status AcknowledgeStop(Span<PositionQ32_32> rest) {
     if (rest.size() != static_cast<size_t>(axis_count_)) return Status::InvalidArgument();
-    int64_t snapshot[MaxAxes];
+    int64_t snapshot[kAxes];
     uint32_t generation = 0;
     for (;;) {
       generation = published_generation_.load(std::memory_order_acquire);
@@ -392,7 +397,7 @@ class Interpolator {
     remaining_ = 0;
     last_ = false;
     state_ = RunState::kStopped;
-    int64_t rest[MaxAxes];
+    int64_t rest[kAxes];
     for (int i = 0; i < axis_count_; ++i) rest[i] = position_[i];
     Publish(rest);
   }
@@ -412,10 +417,10 @@ class Interpolator {
 
   // Consumer state. The forward-difference state is kept axis by axis in separate arrays, so
   // that the inner loop walks four arrays in step.
-  int64_t position_[MaxAxes] = {};
-  int64_t d1_[MaxAxes] = {};
-  int64_t d2_[MaxAxes] = {};
-  int64_t d3_[MaxAxes] = {};
+  int64_t position_[kAxes] = {};
+  int64_t d1_[kAxes] = {};
+  int64_t d2_[kAxes] = {};
+  int64_t d3_[kAxes] = {};
   uint32_t remaining_ = 0;  // ticks left in the running segment or stop
   int axis_count_ = 0;
   bool last_ = false;
@@ -429,11 +434,11 @@ class Interpolator {
 
   // Shared: the stop generation and rest position, as 32-bit atomics only (Cortex-M0+).
   std::atomic<uint32_t> published_generation_{0};
-  std::atomic<uint32_t> rest_lo_[MaxAxes] = {};
-  std::atomic<uint32_t> rest_hi_[MaxAxes] = {};
+  std::atomic<uint32_t> rest_lo_[kAxes] = {};
+  std::atomic<uint32_t> rest_hi_[kAxes] = {};
 
   // Producer state.
-  int64_t producer_end_[MaxAxes] = {};
+  int64_t producer_end_[kAxes] = {};
   uint32_t producer_generation_ = 0;
 
   SegmentQueue<Queued, QueueCapacity> queue_;
