@@ -13,6 +13,12 @@ foreach(include_dir IN LISTS stage_include_dirs)
 endforeach()
 target_link_libraries(glidepath_host PUBLIC glidepath::core)
 
+# geometry + arclength: nlohmann-json for ParsePath and the length/compare reports; GSL for the
+# QAGS arc-length oracle.
+find_package(nlohmann_json REQUIRED)
+find_package(GSL REQUIRED)
+target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json GSL::gsl)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

@@ -1,0 +1,42 @@
+// Validation of the arc-table records a plan carries, each on its own.
+#include "glidepath/arclength/arc_table_pods.h"
+
+#include "glidepath/base/wide.h"
+
+namespace glidepath {
+
+Status ArcTableEntry::Validate() const {
+  if (u < 0 || u > kUnitOneRaw) return Status::CorruptData();
+  if (du_ds < 0 || du_ds > kMaxDuDsRaw) return Status::CorruptData();
+  if (reserved != 0) return Status::CorruptData();
+  return Status::Ok();
+}
+
+namespace {
+
+// |a - b| <= limit for 128-bit a, b.
+bool WithinOf(Int128 a, Int128 b, uint64_t limit) {
+  const Int128 difference = a < b ? Sub(b, a) : Sub(a, b);
+  return difference <= Int128{0, limit};
+}
+
+}  // namespace
+
+Status ArcTableSpanDesc::Validate() const {
+  if (reserved != 0) return Status::CorruptData();
+  if (s_begin < 0 || s_end > kUnitOneRaw || s_begin >= s_end) return Status::CorruptData();
+  const uint32_t width = static_cast<uint32_t>(s_end - s_begin);
+  if (interval_count < 1 || interval_count > kMaxArcIntervalsPerSpan || interval_count > width) {
+    return Status::CorruptData();
+  }
+  if (first_entry > UINT32_MAX - interval_count) return Status::CorruptData();
+  // index_scale * W must be N * 2^63 to within W / 2 (rounding); interval_width * N must be
+  // W * 2^32 to within N / 2.
+  const Int128 scaled = MulU64(index_scale, width);
+  if (!WithinOf(scaled, ShiftLeft(Int128{0, interval_count}, 63), width)) return Status::CorruptData();
+  const Int128 widened = MulU64(interval_width, interval_count);
+  if (!WithinOf(widened, ShiftLeft(Int128{0, width}, 32), interval_count)) return Status::CorruptData();
+  return Status::Ok();
+}
+
+}  // namespace glidepath
