@@ -1,0 +1,231 @@
+// ArcTable: index arithmetic for the interval, cubic Hermite in Q.54 for u, bisection for s(u).
+#include "glidepath/arclength/arc_table.h"
+
+#include "glidepath/base/wide.h"
+
+namespace glidepath {
+
+namespace {
+
+constexpr int kExtraBits = kArcHermiteFracBits - UnitQ2_30::kFracBits;  // 24
+constexpr uint64_t kOneQ32 = uint64_t{1} << 32;
+
+// The interval's cubic in t in [0, 1] (t as Q0.32): u(t) = u0 + ((c3 t + c2) t + c1) t, all Q.54.
+struct HermiteCubic {
+  int64_t u0 = 0;
+  int64_t u1 = 0;
+  int64_t c1 = 0;
+  int64_t c2 = 0;
+  int64_t c3 = 0;
+};
+
+HermiteCubic MakeHermite(const ArcTableEntry& e0, const ArcTableEntry& e1, uint64_t interval_width) {
+  HermiteCubic h;
+  h.u0 = static_cast<int64_t>(e0.u) * (int64_t{1} << kExtraBits);
+  h.u1 = static_cast<int64_t>(e1.u) * (int64_t{1} << kExtraBits);
+  const int64_t rise = h.u1 - h.u0;
+  const int64_t t0 = ArcIntervalTangent(e0.du_ds, interval_width);
+  const int64_t t1 = ArcIntervalTangent(e1.du_ds, interval_width);
+  h.c1 = t0;
+  h.c2 = 3 * rise - 2 * t0 - t1;
+  h.c3 = t0 + t1 - 2 * rise;
+  return h;
+}
+
+// (p * t) / 2^32 rounded; |p| < 2^60 and t <= 2^32, so the result fits.
+int64_t MulT(int64_t p, uint64_t t) {
+  return ShiftRightRound(MulS64(p, static_cast<int64_t>(t)), 32).ToInt64Unchecked();
+}
+
+// u(t), kept between the interval's end values (rounding may step one unit past them).
+int64_t HermiteValue(const HermiteCubic& h, uint64_t t) {
+  const int64_t u = h.u0 + MulT(MulT(MulT(h.c3, t) + h.c2, t) + h.c1, t);
+  if (u < h.u0) return h.u0;
+  if (u > h.u1) return h.u1;
+  return u;
+}
+
+// du/dt in u per interval (Q.54), at least 0.
+int64_t HermiteSlope(const HermiteCubic& h, uint64_t t) {
+  const int64_t slope = MulT(MulT(3 * h.c3, t) + 2 * h.c2, t) + h.c1;
+  return slope < 0 ? 0 : slope;
+}
+
+int32_t ToUnitRaw(int64_t u54) { return static_cast<int32_t>(RoundShift(u54, kExtraBits)); }
+
+uint32_t LastEntry(const ArcTableSpanDesc& span) { return span.first_entry + span.interval_count; }
+
+}  // namespace
+
+int64_t ArcIntervalTangent(int64_t du_ds, uint64_t interval_width) {
+  // Q32.32 * Q0.62 = Q.94; to Q.54 drops 40 bits. Saturates, so that a corrupt slope fails the
+  // monotonicity check instead of wrapping.
+  constexpr int kShift = RateQ32_32::kFracBits + 62 - kArcHermiteFracBits;
+  GLIDEPATH_ASSERT(interval_width <= (uint64_t{1} << 62));
+  const Int128 t = ShiftRightRound(MulS64(du_ds, static_cast<int64_t>(interval_width)), kShift);
+  if (!t.FitsInt64()) return t.is_negative() ? INT64_MIN : INT64_MAX;
+  return t.ToInt64Unchecked();
+}
+
+Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const ArcTableEntry> entries, int32_t s_raw) {
+  GLIDEPATH_ASSERT(entries.size() == static_cast<size_t>(span.interval_count) + 1);
+  GLIDEPATH_ASSERT(s_raw >= span.s_begin && s_raw <= span.s_end);
+  const uint32_t n = span.interval_count;
+  uint32_t k = n - 1;
+  uint64_t t = kOneQ32;
+  if (s_raw != span.s_end) {
+    const uint64_t offset = static_cast<uint64_t>(s_raw - span.s_begin);
+    const Int128 position = ShiftRightFloor(MulU64(offset, span.index_scale), 31);  // intervals, Q.32
+    const uint64_t q32 = position.lo;
+    if ((q32 >> 32) < n) {
+      k = static_cast<uint32_t>(q32 >> 32);
+      t = q32 & (kOneQ32 - 1);
+    }
+  }
+  const HermiteCubic h = MakeHermite(entries[k], entries[k + 1], span.interval_width);
+  ArcPoint point;
+  point.piece = span.piece;
+  point.u = UnitQ2_30::FromRaw(ToUnitRaw(HermiteValue(h, t)));
+  // du/ds = du/dt * N / W, and N / W in normalized s is index_scale / 2^33.
+  const Int128 du_ds = ShiftRightRound(MulU64(static_cast<uint64_t>(HermiteSlope(h, t)), span.index_scale),
+                                       kArcHermiteFracBits + 33 - RateQ32_32::kFracBits);
+  if (!du_ds.FitsInt64()) return Status::Overflow();
+  point.du_ds = RateQ32_32::FromRaw(du_ds.ToInt64Unchecked());
+  return point;
+}
+
+Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries, uint32_t piece_count) {
+  if (spans.empty()) return Status::CorruptData();
+  uint64_t expected_entries = 0;
+  for (size_t i = 0; i < spans.size(); ++i) {
+    const ArcTableSpanDesc& span = spans[i];
+    GLIDEPATH_TRY(span.Validate());
+    if (span.first_entry != expected_entries) return Status::CorruptData();
+    expected_entries += static_cast<uint64_t>(span.interval_count) + 1;
+    if (expected_entries > entries.size()) return Status::CorruptData();
+    if (span.piece >= piece_count) return Status::CorruptData();
+    if (i == 0 ? span.s_begin != 0 : span.s_begin != spans[i - 1].s_end) return Status::CorruptData();
+    for (uint32_t e = span.first_entry; e <= LastEntry(span); ++e) GLIDEPATH_TRY(entries[e].Validate());
+    for (uint32_t e = span.first_entry; e < LastEntry(span); ++e) {
+      const ArcTableEntry& e0 = entries[e];
+      const ArcTableEntry& e1 = entries[e + 1];
+      if (e1.u < e0.u) return Status::CorruptData();
+      const int64_t bound = 3 * static_cast<int64_t>(e1.u - e0.u) * (int64_t{1} << kExtraBits);
+      if (ArcIntervalTangent(e0.du_ds, span.interval_width) > bound ||
+          ArcIntervalTangent(e1.du_ds, span.interval_width) > bound) {
+        return Status::CorruptData();
+      }
+    }
+    const int32_t first_u = entries[span.first_entry].u;
+    if (i == 0) {
+      if (first_u != 0) return Status::CorruptData();
+      continue;
+    }
+    const ArcTableSpanDesc& before = spans[i - 1];
+    const int32_t last_u_before = entries[LastEntry(before)].u;
+    if (span.piece == before.piece) {
+      if (first_u != last_u_before) return Status::CorruptData();
+    } else if (span.piece < before.piece || last_u_before != kUnitOneRaw || first_u != 0) {
+      return Status::CorruptData();
+    }
+  }
+  if (expected_entries != entries.size()) return Status::CorruptData();
+  const ArcTableSpanDesc& last = spans[spans.size() - 1];
+  if (last.s_end != kUnitOneRaw || entries[LastEntry(last)].u != kUnitOneRaw) return Status::CorruptData();
+  return Status::Ok();
+}
+
+Result<ArcTable> ArcTable::Create(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries,
+                                  uint32_t piece_count) {
+  GLIDEPATH_TRY(ValidateArcTable(spans, entries, piece_count));
+  ArcTable table;
+  table.spans_ = spans;
+  table.entries_ = entries;
+  return table;
+}
+
+uint32_t ArcTable::FindSpan(int32_t s_raw) const {
+  // The first span whose end is at or after s: spans are contiguous and ascending.
+  size_t lo = 0, hi = spans_.size() - 1;
+  while (lo < hi) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (spans_[mid].s_end < s_raw) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return static_cast<uint32_t>(lo);
+}
+
+Result<ArcPoint> ArcTable::Lookup(UnitQ2_30 s) const {
+  uint32_t hint = 0;
+  return Lookup(s, &hint);
+}
+
+Result<ArcPoint> ArcTable::Lookup(UnitQ2_30 s, uint32_t* span_hint) const {
+  GLIDEPATH_ASSERT(!spans_.empty() && span_hint != nullptr);
+  const int32_t x = s.raw();
+  if (x < 0 || x > kUnitOneRaw) return Status::InvalidArgument();
+  const auto contains = [&](uint32_t i) { return i < spans_.size() && spans_[i].s_begin <= x && x <= spans_[i].s_end; };
+  uint32_t i = *span_hint;
+  if (!contains(i)) i = contains(i + 1) ? i + 1 : FindSpan(x);
+  *span_hint = i;
+  return InterpolateArcSpan(spans_[i], SpanEntries(spans_[i]), x);
+}
+
+Result<UnitQ2_30> ArcTable::ArcLengthAt(uint32_t piece, UnitQ2_30 u) const {
+  GLIDEPATH_ASSERT(!spans_.empty());
+  const int32_t x = u.raw();
+  if (x < 0 || x > kUnitOneRaw) return Status::InvalidArgument();
+  // The first span past (piece, u) in the order of (piece, last u).
+  size_t lo = 0, hi = spans_.size();
+  while (lo < hi) {
+    const size_t mid = lo + (hi - lo) / 2;
+    const ArcTableSpanDesc& span = spans_[mid];
+    const bool before = span.piece < piece || (span.piece == piece && entries_[LastEntry(span)].u < x);
+    if (before) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  if (lo == spans_.size() || spans_[lo].piece != piece) return Status::OutOfRange();
+  const ArcTableSpanDesc& span = spans_[lo];
+  const Span<const ArcTableEntry> e = SpanEntries(span);
+  if (e[0].u > x) return Status::OutOfRange();  // only a skipped piece can leave such a gap
+  // The interval k with e[k].u <= u <= e[k + 1].u.
+  size_t a = 0, b = span.interval_count;
+  while (b - a > 1) {
+    const size_t mid = a + (b - a) / 2;
+    if (e[mid].u <= x) {
+      a = mid;
+    } else {
+      b = mid;
+    }
+  }
+  const HermiteCubic h = MakeHermite(e[a], e[a + 1], span.interval_width);
+  const int64_t target = static_cast<int64_t>(x) * (int64_t{1} << kExtraBits);
+  // The largest t with u(t) <= target; u(t) is monotone (the Fritsch-Carlson bound).
+  uint64_t t_lo = 0, t_hi = kOneQ32;
+  if (HermiteValue(h, t_hi) <= target) {
+    t_lo = t_hi;
+  } else {
+    while (t_hi - t_lo > 1) {
+      const uint64_t mid = t_lo + (t_hi - t_lo) / 2;
+      if (HermiteValue(h, mid) <= target) {
+        t_lo = mid;
+      } else {
+        t_hi = mid;
+      }
+    }
+  }
+  // s = s_begin + (k + t) * width, width in Q0.62: Q.32 * Q.62 >> 64 gives Q2.30.
+  const uint64_t intervals_q32 = (static_cast<uint64_t>(a) << 32) + t_lo;
+  const Int128 offset = ShiftRightRound(MulU64(intervals_q32, span.interval_width), 64);
+  int64_t s = span.s_begin + offset.ToInt64Unchecked();
+  if (s > span.s_end) s = span.s_end;
+  return UnitQ2_30::FromRaw(static_cast<int32_t>(s));
+}
+
+}  // namespace glidepath

@@ -1,0 +1,118 @@
+// Arc length by Gauss-Legendre quadrature: one rule per interval (uniform) or adaptive bisection.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "glidepath/host/arclength/gauss_legendre.h"
+#include "glidepath/host/arclength/methods.h"
+#include "glidepath/host/geometry/speed_minima.h"
+
+namespace glidepath::host {
+
+ArcLengthResult UniformGaussLength(const Path& path, const UniformGaussOptions& options) {
+  if (options.intervals_per_piece < 1) throw std::invalid_argument("uniform Gauss: intervals_per_piece must be >= 1");
+  const GaussRule& rule = GaussLegendreRule(options.points);
+  const int axes = path.axis_count();
+  ArcLengthResult result;
+  for (const CubicPiece& piece : path.pieces()) {
+    const auto speed = [&](double u) { return PieceSpeed(piece, axes, u); };
+    for (int k = 0; k < options.intervals_per_piece; ++k) {
+      const double a = static_cast<double>(k) / options.intervals_per_piece;
+      const double b = static_cast<double>(k + 1) / options.intervals_per_piece;
+      result.length += GaussIntegrate(rule, a, b, speed);
+    }
+    result.evaluations += static_cast<std::int64_t>(options.points) * options.intervals_per_piece;
+  }
+  return result;
+}
+
+namespace {
+
+// The recursion of adaptive Gauss over one smooth part of a piece.
+class AdaptiveGauss {
+ public:
+  AdaptiveGauss(const CubicPiece& piece, int axes, const AdaptiveGaussOptions& options, std::vector<GaussLeaf>* leaves)
+      : piece_(piece), axes_(axes), options_(options), rule_(GaussLegendreRule(options.points)), leaves_(leaves) {}
+
+  void Part(double a, double b, ArcLengthResult& result) {
+    const double whole = Rule(a, b, result);
+    floor_ = options_.tolerance * 1e-3 * std::fabs(whole);
+    Refine(a, b, whole, 0, result);
+  }
+
+ private:
+  double Rule(double a, double b, ArcLengthResult& result) {
+    result.evaluations += options_.points;
+    return GaussIntegrate(rule_, a, b, [&](double u) { return PieceSpeed(piece_, axes_, u); });
+  }
+
+  void Refine(double a, double b, double whole, int depth, ArcLengthResult& result) {
+    const double m = 0.5 * (a + b);
+    const double left = Rule(a, m, result), right = Rule(m, b, result);
+    const double halves = left + right, disagreement = std::fabs(halves - whole);
+    const bool agree = disagreement <= std::max(options_.tolerance * std::fabs(halves), floor_);
+    if (agree || depth >= options_.max_depth || !(m > a && m < b)) {
+      result.length += halves;
+      result.error_estimate += disagreement;
+      if (leaves_ != nullptr) {
+        leaves_->push_back({a, m, left});
+        leaves_->push_back({m, b, right});
+      }
+      return;
+    }
+    Refine(a, m, left, depth + 1, result);
+    Refine(m, b, right, depth + 1, result);
+  }
+
+  const CubicPiece& piece_;
+  int axes_;
+  const AdaptiveGaussOptions& options_;
+  const GaussRule& rule_;
+  std::vector<GaussLeaf>* leaves_;
+  double floor_ = 0.0;
+};
+
+}  // namespace
+
+ArcLengthResult AdaptiveGaussPieceLength(const CubicPiece& piece, int axes, double u0, double u1,
+                                         const AdaptiveGaussOptions& options, std::vector<GaussLeaf>* leaves) {
+  if (!(options.tolerance > 0.0) || options.max_depth < 0) {
+    throw std::invalid_argument("adaptive Gauss: needs tolerance > 0 and max_depth >= 0");
+  }
+  ArcLengthResult result;
+  result.error_estimate = 0.0;
+  if (!(u1 > u0)) return result;
+  AdaptiveGauss gauss(piece, axes, options, leaves);
+  double a = u0;
+  for (double split : InteriorSpeedMinima(piece, axes)) {
+    if (split <= a || split >= u1) continue;
+    gauss.Part(a, split, result);
+    a = split;
+  }
+  gauss.Part(a, u1, result);
+  return result;
+}
+
+ArcLengthResult AdaptiveGaussSmoothLength(const CubicPiece& piece, int axes, double u0, double u1,
+                                          const AdaptiveGaussOptions& options) {
+  ArcLengthResult result;
+  result.error_estimate = 0.0;
+  if (!(u1 > u0)) return result;
+  AdaptiveGauss gauss(piece, axes, options, nullptr);
+  gauss.Part(u0, u1, result);
+  return result;
+}
+
+ArcLengthResult AdaptiveGaussLength(const Path& path, const AdaptiveGaussOptions& options) {
+  ArcLengthResult result;
+  result.error_estimate = 0.0;
+  for (const CubicPiece& piece : path.pieces()) {
+    const ArcLengthResult part = AdaptiveGaussPieceLength(piece, path.axis_count(), 0.0, 1.0, options);
+    result.length += part.length;
+    result.evaluations += part.evaluations;
+    result.error_estimate += part.error_estimate;
+  }
+  return result;
+}
+
+}  // namespace glidepath::host
