@@ -1,0 +1,16 @@
+// Fritsch-Carlson slopes: the knot derivatives of a monotone piecewise-cubic Hermite interpolant.
+#pragma once
+
+#include <vector>
+
+#include "glidepath/host/profiles/profile_spec.h"
+
+namespace glidepath::host {
+
+// ds/dtau at each point, for points with strictly increasing tau and non-decreasing s: the mean
+// of the neighbouring secants (one-sided at the ends), zero beside a flat interval, then scaled
+// into Fritsch and Carlson's circle alpha^2 + beta^2 <= 9 on every interval, which makes each
+// Hermite cubic non-decreasing. The interpolant is C1; its second derivative jumps at the knots.
+std::vector<double> FritschCarlsonSlopes(const std::vector<TablePoint>& points);
+
+}  // namespace glidepath::host
