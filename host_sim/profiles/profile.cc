@@ -17,6 +17,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kHalfPi = kPi / 2;
+constexpr double kTauGrid = 1073741824.0;  // 2^30: the core's UnitQ2_30
 
 void RequireDuration(double duration_s) {
   if (!std::isfinite(duration_s) || !(duration_s > 0)) {
@@ -166,9 +167,15 @@ Profile Profile::Accel(double t1, double t2, double duration_s) {
   return Profile(ProfileType::kAccel, duration_s, 0, 0, std::move(pieces));
 }
 
-Profile Profile::Table(const std::vector<TablePoint>& points, double duration_s) {
+Profile Profile::Table(const std::vector<TablePoint>& points_in, double duration_s) {
   RequireDuration(duration_s);
-  if (const auto problem = FindTableProblem(points)) throw std::invalid_argument(problem->message);
+  if (const auto problem = FindTableProblem(points_in)) {
+    throw std::invalid_argument(problem->message);
+  }
+  // Knots on the 2^-30 grid of the core's tau: a steep piece's knot off the grid would move the
+  // core's curve by its slope times half a step. kMinTableStep keeps the knots in order.
+  std::vector<TablePoint> points = points_in;
+  for (TablePoint& p : points) p.tau = std::round(p.tau * kTauGrid) / kTauGrid;
   const std::vector<double> m = FritschCarlsonSlopes(points);
   std::vector<ReferencePiece> pieces;
   for (size_t k = 0; k + 1 < points.size(); ++k) {

@@ -144,13 +144,19 @@ TEST(TableProfile, InterpolatesMonotonically) {
                                           {0.45, 0.31}, {0.7, 0.95}, {1, 1}};
   const Profile p = Profile::Table(points, 4);
   CheckInvariants(p);
-  for (const TablePoint& pt : points) EXPECT_NEAR(p.Evaluate(pt.tau).s, pt.s, 1e-15);
+  // Knots sit on the core's 2^-30 grid of tau; the curve passes through each point there.
+  for (const TablePoint& pt : points) {
+    const double knot = std::round(pt.tau * 1073741824.0) / 1073741824.0;
+    EXPECT_LE(std::abs(knot - pt.tau), std::ldexp(1.0, -31));
+    EXPECT_NEAR(p.Evaluate(knot).s, pt.s, 1e-15);
+  }
+  EXPECT_EQ(p.pieces()[1].tau_begin, std::round(0.1 * 1073741824.0) / 1073741824.0);
   // A flat interval stays flat: no overshoot around it.
   for (int i = 0; i <= 100; ++i) EXPECT_NEAR(p.Evaluate(0.3 + 0.1 * i / 100).s, 0.3, 1e-15);
 }
 
 TEST(TableProfile, ReproducesAStraightLine) {
-  const Profile p = Profile::Table({{0, 0}, {0.2, 0.2}, {0.7, 0.7}, {1, 1}}, 1);
+  const Profile p = Profile::Table({{0, 0}, {0.25, 0.25}, {0.625, 0.625}, {1, 1}}, 1);
   for (int i = 0; i <= 100; ++i) {
     EXPECT_NEAR(p.Evaluate(i / 100.0).s, i / 100.0, 1e-15);
     EXPECT_NEAR(p.Evaluate(i / 100.0).ds_dtau, 1, 1e-14);

@@ -47,7 +47,8 @@ class Profile {
   // Constant acceleration on [0, t1], speed v0 = 2 / (1 + t2 - t1), constant deceleration on
   // [t2, 1]; 0 <= t1 <= t2 <= 1.
   static Profile Accel(double t1, double t2, double duration_s);
-  // The monotone cubic (Fritsch-Carlson) through the points; FindTableProblem must find none.
+  // The monotone cubic (Fritsch-Carlson) through the points, whose tau are first rounded to the
+  // core's 2^-30 grid (by at most 2^-31); FindTableProblem must find no problem with them.
   static Profile Table(const std::vector<TablePoint>& points, double duration_s);
   // The shortest rest-to-rest move of `length` path units with |v| <= v_max and |a| <= a_max
   // (a triangle when short); its duration follows. length >= 0 (0 gives duration 0).

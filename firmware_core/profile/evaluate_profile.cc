@@ -1,0 +1,119 @@
+// Evaluation of validated profiles: piece lookup, local coordinate by reciprocal, Horner in Q24.40.
+#include "glidepath/profile/evaluate_profile.h"
+
+#include "glidepath/base/assert.h"
+#include "glidepath/base/wide.h"
+#include "glidepath/profile/quarter_sine.h"
+
+namespace glidepath {
+
+namespace {
+
+constexpr int32_t kTauOne = int32_t{1} << 30;
+constexpr int64_t kOneQ32 = int64_t{1} << 32;
+constexpr int64_t kOneQ40 = int64_t{1} << 40;
+// pi / 2 in Q24.40.
+constexpr int64_t kHalfPiQ40 = 1727108826179;
+
+// a * b / 2^shift, rounded; validation keeps every use within int64.
+int64_t MulShift(int64_t a, int64_t b, int shift) {
+  return ShiftRightRound(MulS64(a, b), shift).ToInt64Unchecked();
+}
+
+// The last piece starting at or before tau.
+size_t FindPiece(Span<const ProfilePiece> pieces, int32_t tau) {
+  size_t lo = 0, hi = pieces.size();  // pieces[lo].tau_start <= tau < pieces[hi].tau_start
+  while (hi - lo > 1) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (pieces[mid].tau_start <= tau) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+struct Located {
+  const ProfilePiece* piece;
+  int64_t x;  // local coordinate in [0, 1], Q32
+};
+
+Located Locate(ProfileView profile, UnitQ2_30 tau) {
+  GLIDEPATH_ASSERT(!profile.pieces.empty());
+  GLIDEPATH_ASSERT(tau.raw() >= 0 && tau.raw() <= kTauOne);
+  const ProfilePiece& piece = profile.pieces[FindPiece(profile.pieces, tau.raw())];
+  const uint64_t offset = static_cast<uint64_t>(tau.raw() - piece.tau_start);
+  // offset * (2^62 / width) / 2^30 = offset / width in Q32.
+  int64_t x = ShiftRightRound(MulU64(offset, static_cast<uint64_t>(piece.inv_width)), 30)
+                  .ToInt64Unchecked();
+  if (x > kOneQ32) x = kOneQ32;
+  return Located{&piece, x};
+}
+
+}  // namespace
+
+ProfileSample EvaluateProfile(ProfileView profile, UnitQ2_30 tau) {
+  const Located at = Locate(profile, tau);
+  const int64_t* c = at.piece->coeff;
+  const int64_t x = at.x;
+  int64_t s = 0;      // Q24.40
+  int64_t slope = 0;  // ds/dx, Q24.40
+  switch (static_cast<PieceShape>(at.piece->shape)) {
+    case PieceShape::kCubic: {
+      s = MulShift(MulShift(MulShift(c[3], x, 32) + c[2], x, 32) + c[1], x, 32) + c[0];
+      slope = MulShift(MulShift(3 * c[3], x, 32) + 2 * c[2], x, 32) + c[1];
+      break;
+    }
+    case PieceShape::kSineRise: {
+      const int64_t cosine = QuarterSine(LocalQ32_32::FromRaw(kOneQ32 - x)).raw();
+      const int64_t sine = QuarterSine(LocalQ32_32::FromRaw(x)).raw();
+      s = c[0] + MulShift(c[1], kOneQ40 - cosine, 40);
+      slope = MulShift(MulShift(c[1], kHalfPiQ40, 40), sine, 40);
+      break;
+    }
+    case PieceShape::kSineFall: {
+      const int64_t sine = QuarterSine(LocalQ32_32::FromRaw(x)).raw();
+      const int64_t cosine = QuarterSine(LocalQ32_32::FromRaw(kOneQ32 - x)).raw();
+      s = c[0] + MulShift(c[1], sine, 40);
+      slope = MulShift(MulShift(c[1], kHalfPiQ40, 40), cosine, 40);
+      break;
+    }
+  }
+  int64_t s30 = RoundShift(s, 10);
+  if (s30 < 0) s30 = 0;
+  if (s30 > kTauOne) s30 = kTauOne;
+  // ds/dtau = slope / width; in raw units slope * inv_width / 2^40 (Q32).
+  const int64_t rate = slope <= 0 ? 0 : MulShift(slope, at.piece->inv_width, 40);
+  ProfileSample out;
+  out.s = UnitQ2_30::FromRaw(static_cast<int32_t>(s30));
+  out.ds_dtau = RateQ32_32::FromRaw(rate);
+  return out;
+}
+
+Result<RateQ32_32> EvaluateProfileCurvature(ProfileView profile, UnitQ2_30 tau) {
+  const Located at = Locate(profile, tau);
+  const int64_t* c = at.piece->coeff;
+  int64_t bend = 0;  // d2s/dx2, Q24.40
+  switch (static_cast<PieceShape>(at.piece->shape)) {
+    case PieceShape::kCubic:
+      bend = MulShift(6 * c[3], at.x, 32) + 2 * c[2];
+      break;
+    case PieceShape::kSineRise:
+    case PieceShape::kSineFall: {
+      const bool rise = at.piece->shape == static_cast<uint8_t>(PieceShape::kSineRise);
+      const int64_t wave = QuarterSine(LocalQ32_32::FromRaw(rise ? kOneQ32 - at.x : at.x)).raw();
+      const int64_t scale = MulShift(MulShift(c[1], kHalfPiQ40, 40), kHalfPiQ40, 40);
+      bend = rise ? MulShift(scale, wave, 40) : -MulShift(scale, wave, 40);
+      break;
+    }
+  }
+  // d2s/dtau2 = bend / width^2; in raw units bend * inv_width^2 / 2^72 (Q32), in two checked steps.
+  const Int128 per_width = ShiftRightRound(MulS64(bend, at.piece->inv_width), 40);
+  if (!per_width.FitsInt64()) return Status::Overflow();
+  const Int128 value = ShiftRightRound(MulS64(per_width.ToInt64Unchecked(), at.piece->inv_width), 32);
+  if (!value.FitsInt64()) return Status::Overflow();
+  return RateQ32_32::FromRaw(value.ToInt64Unchecked());
+}
+
+}  // namespace glidepath

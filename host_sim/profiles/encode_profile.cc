@@ -1,0 +1,85 @@
+// EncodeProfile: quantize breakpoints, re-expand each closed form on its local x, close the gaps.
+#include "glidepath/host/profiles/encode_profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace glidepath::host {
+
+namespace {
+
+constexpr double kTauScale = 1073741824.0;          // 2^30
+constexpr double kCoeffScale = 1099511627776.0;     // 2^40
+
+int32_t QuantizeTau(double tau) { return static_cast<int32_t>(std::llround(tau * kTauScale)); }
+int64_t QuantizeCoeff(double c) { return std::llround(c * kCoeffScale); }
+
+// s at a quantized breakpoint, in Q24.40: the profile's own value there, so that neighbouring
+// pieces agree on it by construction.
+int64_t ValueAt(const Profile& profile, int32_t tau) {
+  if (tau == 0) return 0;
+  if (tau == (int32_t{1} << 30)) return int64_t{1} << 40;
+  return QuantizeCoeff(profile.Evaluate(tau / kTauScale).s);
+}
+
+ProfilePiece EncodePiece(const Profile& profile, const ReferencePiece& ref, int32_t begin,
+                         int32_t end) {
+  ProfilePiece out{};
+  out.tau_start = begin;
+  const uint64_t width_raw = static_cast<uint64_t>(end - begin);
+  out.inv_width = static_cast<int64_t>(((uint64_t{1} << 62) + width_raw / 2) / width_raw);
+  const int64_t v0 = ValueAt(profile, begin);
+  const int64_t v1 = ValueAt(profile, end);
+  out.coeff[0] = v0;
+  if (ref.shape != ReferenceShape::kPolynomial) {
+    out.shape = static_cast<uint8_t>(ref.shape == ReferenceShape::kSineRise ? PieceShape::kSineRise
+                                                                            : PieceShape::kSineFall);
+    out.coeff[1] = v1 - v0;
+    return out;
+  }
+  out.shape = static_cast<uint8_t>(PieceShape::kCubic);
+  // The cubic Hermite interpolant of the closed form at the rounded ends: exact for a closed form
+  // of degree <= 3, ending exactly where the next piece starts (the values are shared), and
+  // non-decreasing because the end slopes are (extrapolating a flat end by 2^-31 can dip below
+  // zero by rounding; that is clamped). Slopes are in local units: ds/dtau times the width.
+  const double w = static_cast<double>(width_raw) / kTauScale;
+  const auto slope_at = [&](int32_t tau) {
+    const double d = tau / kTauScale - ref.anchor;
+    const double* c = ref.c;
+    return std::max(0.0, (c[1] + d * (2 * c[2] + 3 * c[3] * d)) * w);
+  };
+  const int64_t m0 = QuantizeCoeff(slope_at(begin));
+  const int64_t m1 = QuantizeCoeff(slope_at(end));
+  const int64_t rise = v1 - v0;
+  out.coeff[1] = m0;
+  out.coeff[2] = 3 * rise - 2 * m0 - m1;
+  out.coeff[3] = m0 + m1 - 2 * rise;
+  return out;
+}
+
+}  // namespace
+
+ProfileDesc EncodeProfile(const Profile& profile) {
+  ProfileDesc desc{};
+  desc.type = static_cast<uint8_t>(profile.type());
+  size_t count = 0;
+  for (const ReferencePiece& ref : profile.pieces()) {
+    const int32_t begin = QuantizeTau(ref.tau_begin);
+    const int32_t end = QuantizeTau(ref.tau_end);
+    if (end <= begin) continue;
+    if (count == kMaxProfilePieces) throw std::logic_error("a profile with too many pieces");
+    desc.pieces[count++] = EncodePiece(profile, ref, begin, end);
+  }
+  desc.piece_count = static_cast<uint16_t>(count);
+  const Status status = desc.Validate();
+  if (!status.ok()) {
+    throw std::logic_error(std::string("an encoded ") + ProfileTypeName(profile.type()) +
+                           " profile does not validate: " + status.name());
+  }
+  return desc;
+}
+
+}  // namespace glidepath::host
