@@ -1,0 +1,110 @@
+// ModbusDriver: a SetpointSink that streams target positions to Modbus servo drives.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glidepath/base/span.h"
+#include "glidepath/base/status.h"
+#include "glidepath/devices/setpoint.h"
+#include "glidepath/devices/setpoint_sink.h"
+#include "glidepath/drivers/modbus/drive_fault.h"
+#include "glidepath/drivers/modbus/link_budget.h"
+#include "glidepath/drivers/modbus/modbus_map.h"
+
+namespace glidepath::drivers {
+
+class ModbusLink;
+
+struct ModbusLinkCounters {
+  uint64_t requests = 0;    // requests sent, tries included
+  uint64_t retries = 0;
+  uint64_t reconnects = 0;
+  uint64_t timeouts = 0;
+};
+
+// Synchronous: Write() returns when the drives have acknowledged (or the tick is not a send
+// tick), so what the drives receive is exactly the decimated setpoint stream, whatever the timing.
+// The first fault is sticky: every later call returns kUnavailable and fault() keeps the first
+// cause. The caller then stops streaming and may call Disable(). Not thread-safe.
+//
+// Use:  ModbusDriver drive(LoadModbusMap(path), tick_hz);   // no I/O yet; warnings() is ready
+//       drive.Open();  for (tick...) drive.Write(tick, axes);  drive.Finish();  drive.Disable();
+class ModbusDriver final : public SetpointSink {
+ public:
+  ModbusDriver(ModbusMap map, uint32_t tick_hz);
+  ~ModbusDriver();
+  ModbusDriver(const ModbusDriver&) = delete;
+  ModbusDriver& operator=(const ModbusDriver&) = delete;
+
+  const ModbusMap& map() const { return map_; }
+  size_t axis_count() const { return map_.axes.size(); }
+  uint32_t send_every_ticks() const { return budget_.send_every_ticks; }
+  const LinkBudget& budget() const { return budget_; }
+  // Link-budget warnings, for the CLI to print before the run.
+  const std::vector<std::string>& warnings() const { return budget_.warnings; }
+
+  // Connects every link, reads every drive's status and actual position (a drive already in
+  // fault does not start), then writes the enable sequences.
+  // Returns: kOk; kUnavailable (fault() names the drive, the register and the error).
+  Status Open();
+
+  // Takes the setpoints of `tick`; on ticks that are multiples of send_every_ticks() writes every
+  // slave's targets (one write-multiple-registers request per slave) and, on every
+  // status_every_sends-th send, polls status and actual positions.
+  // Returns:
+  //   kOk: accepted (and, on a send tick, acknowledged by every drive).
+  //   kInvalidArgument: axes.size() is not axis_count().
+  //   kOutOfRange: a scaled position does not fit the drive's 32-bit register (a fault).
+  //   kUnavailable: a drive did not answer, answered with an exception, reported its fault bit,
+  //     or exceeded its following-error limit; or an earlier call failed. See fault().
+  Status Write(uint64_t tick, Span<const AxisSetpoint> axes) override;
+
+  // Ends a run: sends the last setpoints if decimation held them back, then polls until every
+  // axis is within the map's settle tolerance of its last target.
+  // Returns: kOk; kUnavailable (a drive failed, or did not settle in time: see fault()).
+  Status Finish();
+
+  // Reads every axis's actual position, in counts (the scale undone), in axis order.
+  // Returns: kOk; kInvalidArgument (counts.size() != axis_count()); kUnavailable (see fault()).
+  Status ReadActualPositions(Span<int32_t> counts);
+
+  // Best effort, also after a fault: writes every enable register's "off" sequence, one try each
+  // (point "off" at the drive's quick-stop command to let it ramp down on its own).
+  // Returns: kOk; kUnavailable when a drive did not take it (disable_errors() says which).
+  Status Disable();
+
+  // Positions read by Open(), in counts: where the drives stood before the run.
+  const std::vector<int32_t>& initial_positions() const { return initial_positions_; }
+  // The positions last acknowledged by the drives (sent targets), in counts.
+  const std::vector<int32_t>& last_sent() const { return last_sent_; }
+  const std::optional<DriveFault>& fault() const { return fault_; }
+  const std::vector<std::string>& disable_errors() const { return disable_errors_; }
+  ModbusLinkCounters counters() const;  // summed over the links
+  uint64_t sends() const { return sends_; }
+
+ private:
+  Status Fail(const DriveLayout& drive, int address, const std::string& role, const std::string& error);
+  Status Send();
+  Status Poll(std::vector<int32_t>* actual);
+  Status CheckStatus(const DriveLayout& drive, size_t axis, uint16_t status);
+
+  ModbusMap map_;
+  LinkBudget budget_;
+  std::vector<std::unique_ptr<ModbusLink>> links_;  // one per map link (unused ones stay closed)
+  bool open_ = false;
+  std::vector<int32_t> pending_;     // the latest setpoints, in counts
+  std::vector<uint16_t> scratch_;
+  bool held_ = false;                // pending_ differs from what was last sent
+  std::vector<int32_t> last_sent_;
+  std::vector<int32_t> initial_positions_;
+  uint64_t sends_ = 0;
+  std::optional<DriveFault> fault_;
+  std::vector<std::string> disable_errors_;
+};
+
+}  // namespace glidepath::drivers

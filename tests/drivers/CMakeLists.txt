@@ -1,0 +1,11 @@
+# tests/drivers: the Modbus driver against real libmodbus servers, the GPIO driver against a
+# libgpiod test double. Each suite is built only when its driver is.
+if(TARGET glidepath_modbus)
+  glidepath_add_gtest(drivers_modbus_tests
+    SOURCES fake_modbus_drive.cc setpoint_script.cc
+            modbus_map_test.cc modbus_codec_test.cc modbus_e2e_test.cc modbus_fault_test.cc
+    LIBS glidepath::modbus PkgConfig::libmodbus util)
+  target_compile_definitions(drivers_modbus_tests PRIVATE GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "tests/drivers: the Modbus driver is off, so are its tests")
+endif()

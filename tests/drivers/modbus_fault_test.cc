@@ -1,0 +1,133 @@
+// Modbus faults, over TCP and RTU: each stops the run in a controlled way with a clear message.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "fake_modbus_drive.h"
+#include "glidepath/drivers/modbus/modbus_driver.h"
+#include "modbus_test_maps.h"
+#include "setpoint_script.h"
+
+namespace glidepath::drivers::testing {
+namespace {
+
+constexpr uint32_t kTickHz = 1000;
+constexpr int kFaultAfter = 40;  // target writes served before the fault
+
+enum class Link { kTcp, kRtu };
+
+class ModbusFault : public ::testing::TestWithParam<Link> {
+ protected:
+  // Starts the fake with the script, and a driver on it (every tick sent, 100 ms timeout, one
+  // retry: generous, so that a loaded machine or an emulator does not time out a healthy reply).
+  void Start(FakeScript script, FakeAxis axis = FakeAxisAt(0), int following_limit = 0) {
+    nlohmann::json entry = AxisJson("slide", 1, 0);
+    if (following_limit > 0) entry["max_following_error_counts"] = following_limit;
+    nlohmann::json json;
+    if (GetParam() == Link::kTcp) {
+      fake_ = FakeModbusDrive::StartTcp({FakeSlave{1, {axis}}}, script);
+      json = TcpMap(fake_->port(), {entry});
+      link_ = "tcp 127.0.0.1:" + std::to_string(fake_->port());
+    } else {
+      fake_ = FakeModbusDrive::StartRtu(FakeSlave{1, {axis}}, script);
+      json = RtuMap(fake_->device(), {entry});
+      link_ = "rtu " + fake_->device();
+    }
+    json["link"]["response_timeout_ms"] = 100;
+    json["link"]["send_every_ticks"] = 1;
+    driver_ = std::make_unique<ModbusDriver>(ParseModbusMap(json, "test-map.json"), kTickHz);
+    ASSERT_TRUE(driver_->Open().ok()) << driver_->fault()->Message();
+  }
+
+  // Plays the move; expects it to stop with kUnavailable and returns the fault message.
+  std::string RunUntilStopped() {
+    stream_ = SmoothMove({0}, {50000}, 300, 0);
+    const auto start = std::chrono::steady_clock::now();
+    outcome_ = Play(*driver_, stream_);
+    elapsed_ms_ = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(outcome_.status, Status::Unavailable());
+    EXPECT_LT(outcome_.ticks_accepted, stream_.size());
+    if (!driver_->fault()) return "(no fault recorded)";
+    // Sticky: the run cannot go on after the fault, and Finish says so too.
+    const std::vector<AxisSetpoint>& next = stream_[outcome_.ticks_accepted];
+    EXPECT_EQ(driver_->Write(outcome_.ticks_accepted, Span<const AxisSetpoint>(next.data(), next.size())),
+              Status::Unavailable());
+    EXPECT_EQ(driver_->Finish(), Status::Unavailable());
+    return driver_->fault()->Message();
+  }
+
+  std::string Prefix(int address, const std::string& role) const {
+    return "modbus drive \"slide\" (slave 1 on " + link_ + "): register " + std::to_string(address) + " (" + role + "): ";
+  }
+
+  std::unique_ptr<FakeModbusDrive> fake_;
+  std::unique_ptr<ModbusDriver> driver_;
+  std::string link_;
+  SetpointStream stream_;
+  StreamOutcome outcome_;
+  long long elapsed_ms_ = 0;
+};
+
+TEST_P(ModbusFault, ServerKilledMidMove) {
+  Start({FakeFault::kDie, kFaultAfter});
+  const std::string message = RunUntilStopped();
+  // The drive got exactly the stream up to the stop, and nothing after it.
+  EXPECT_EQ(outcome_.ticks_accepted, static_cast<uint64_t>(kFaultAfter));
+  EXPECT_EQ(fake_->ReceivedTargets(1, 0), Decimated(stream_, 0, 1, kFaultAfter, false));
+  if (GetParam() == Link::kTcp) {
+    // The connection drops; the retry's reconnect is refused.
+    EXPECT_EQ(message, Prefix(0, "target position") + "failed after 2 tries (reconnecting: Connection refused)");
+    EXPECT_EQ(driver_->counters().reconnects, 1u);
+  } else {
+    EXPECT_EQ(message, Prefix(0, "target position") + "no answer after 2 tries (Connection timed out)");
+  }
+  EXPECT_LT(elapsed_ms_, 5000);  // bounded: a couple of timeouts, not a hang
+}
+
+TEST_P(ModbusFault, ExceptionReply) {
+  Start({FakeFault::kException, kFaultAfter, MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE});
+  const std::string message = RunUntilStopped();
+  EXPECT_EQ(outcome_.ticks_accepted, static_cast<uint64_t>(kFaultAfter));
+  EXPECT_EQ(message, Prefix(0, "target position") + "exception reply: Illegal data value (exception code 3)");
+  EXPECT_EQ(driver_->counters().retries, 0u);  // a definite answer is not retried
+}
+
+TEST_P(ModbusFault, FaultBit) {
+  Start({FakeFault::kFaultBit, kFaultAfter});
+  const std::string message = RunUntilStopped();
+  // The write of tick kFaultAfter is acknowledged, then its status poll shows the fault.
+  EXPECT_EQ(outcome_.ticks_accepted, static_cast<uint64_t>(kFaultAfter));
+  EXPECT_EQ(fake_->ReceivedTargets(1, 0).size(), static_cast<size_t>(kFaultAfter + 1));
+  EXPECT_EQ(message, Prefix(20, "status") + "fault bit 3 is set (status 0x0008, fault code 0x7500 in register 30)");
+  // Disable still reaches the faulted drive: its controller can take the off command.
+  EXPECT_TRUE(driver_->Disable().ok());
+  EXPECT_EQ(fake_->SingleWrites(1).back(), (std::pair<int, uint16_t>{40, 0}));
+}
+
+TEST_P(ModbusFault, ReplySlowerThanTheTimeout) {
+  Start({FakeFault::kSlowReply, kFaultAfter, 0, 400});  // longer than both tries together
+  const std::string message = RunUntilStopped();
+  EXPECT_EQ(outcome_.ticks_accepted, static_cast<uint64_t>(kFaultAfter));
+  EXPECT_EQ(message, Prefix(0, "target position") + "no answer after 2 tries (Connection timed out)");
+  EXPECT_EQ(driver_->counters().timeouts, 2u);
+}
+
+TEST_P(ModbusFault, FollowingErrorLimit) {
+  FakeAxis sluggish = FakeAxisAt(0);
+  sluggish.max_step = 30;  // 90 units per tick (a write and two reads), half the move's mean speed
+  Start({}, sluggish, 2000);
+  const std::string message = RunUntilStopped();
+  ASSERT_GT(outcome_.ticks_accepted, 0u);
+  EXPECT_NE(message.find(Prefix(10, "actual position") + "axis \"slide\" is -"), std::string::npos) << message;
+  EXPECT_NE(message.find("beyond its following-error limit of 2000"), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Links, ModbusFault, ::testing::Values(Link::kTcp, Link::kRtu),
+                         [](const ::testing::TestParamInfo<Link>& info) {
+                           return info.param == Link::kTcp ? std::string("Tcp") : std::string("Rtu");
+                         });
+
+}  // namespace
+}  // namespace glidepath::drivers::testing
