@@ -12,7 +12,9 @@ namespace glidepath {
 namespace units {
 struct Counts {};         // encoder or step counts
 struct CountsPerTick {};  // counts per tick of the interpolator clock
+struct CountsPerTickSquared {};  // counts per tick per tick (acceleration limits)
 struct Unitless {};       // normalized quantities: curve parameter u, arc-length fraction, time fraction
+struct CountsPerParam {}; // counts per unit of a normalized parameter: dC/du of a curve piece
 }  // namespace units
 
 // A fixed-point value raw / 2^FracBits in Unit. Rep is int32_t or int64_t. Conversions that can
@@ -93,11 +95,18 @@ using PositionQ32_32 = Fixed<int64_t, 32, units::Counts>;
 using VelocityQ32_32 = Fixed<int64_t, 32, units::CountsPerTick>;
 // The velocity feed-forward handed to drives: counts per tick with 16 fraction bits.
 using VelocityQ16_16 = Fixed<int32_t, 16, units::CountsPerTick>;
+// Accelerations (limits for controlled stops): counts per tick squared.
+using AccelQ32_32 = Fixed<int64_t, 32, units::CountsPerTickSquared>;
 // Normalized values in [0, 1] with 1.0 exactly representable (Q2.30 leaves room for 1 and a sign).
 // This is the format in which stages hand normalized time tau, arc-length fraction s and the
 // curve parameter u to each other.
 using UnitQ2_30 = Fixed<int32_t, 30, units::Unitless>;
 // Derivatives of normalized quantities (ds/dtau, du/ds), which may exceed 1.
 using RateQ32_32 = Fixed<int64_t, 32, units::Unitless>;
+// Curve coefficients (power basis, counts) and dC/du (counts per unit u): 24 fraction bits leave
+// 39 integer bits, room for Bezier power-basis coefficients (up to 8x the control points'
+// magnitude) over the whole int32 count range; see glidepath/curve/curve_pods.h.
+using CurveCoeffQ40_24 = Fixed<int64_t, 24, units::Counts>;
+using CurveSlopeQ40_24 = Fixed<int64_t, 24, units::CountsPerParam>;
 
 }  // namespace glidepath
