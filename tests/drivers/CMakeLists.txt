@@ -9,3 +9,16 @@ if(TARGET glidepath_modbus)
 else()
   message(STATUS "tests/drivers: the Modbus driver is off, so are its tests")
 endif()
+
+if(TARGET glidepath_gpio_objects)
+  # The libgpiod test double stands in for the real library: the driver's objects link to it.
+  add_library(fake_gpiod STATIC fake_gpiod.cc)
+  target_include_directories(fake_gpiod PUBLIC ${libgpiod_INCLUDE_DIRS})
+  target_compile_options(fake_gpiod PRIVATE -Wall -Wextra -Werror)
+  glidepath_add_gtest(drivers_gpio_tests
+    SOURCES gpio_map_test.cc gpio_driver_test.cc setpoint_script.cc
+    LIBS glidepath_gpio_objects fake_gpiod)
+  target_compile_definitions(drivers_gpio_tests PRIVATE GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "tests/drivers: the GPIO driver is off, so are its tests")
+endif()
