@@ -1,10 +1,14 @@
 # tests/drivers: the Modbus driver against real libmodbus servers, the GPIO driver against a
 # libgpiod test double. Each suite is built only when its driver is.
 if(TARGET glidepath_modbus)
+  # The fake drive (a real libmodbus server) and the scripted streams; tests/bench uses them too.
+  add_library(glidepath_fake_modbus_drive STATIC fake_modbus_drive.cc setpoint_script.cc)
+  target_include_directories(glidepath_fake_modbus_drive PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(glidepath_fake_modbus_drive PRIVATE -Wall -Wextra -Werror)
+  target_link_libraries(glidepath_fake_modbus_drive PUBLIC glidepath::modbus PkgConfig::libmodbus util)
   glidepath_add_gtest(drivers_modbus_tests
-    SOURCES fake_modbus_drive.cc setpoint_script.cc
-            modbus_map_test.cc modbus_codec_test.cc modbus_e2e_test.cc modbus_fault_test.cc
-    LIBS glidepath::modbus PkgConfig::libmodbus util)
+    SOURCES modbus_map_test.cc modbus_codec_test.cc modbus_e2e_test.cc modbus_fault_test.cc
+    LIBS glidepath_fake_modbus_drive)
   target_compile_definitions(drivers_modbus_tests PRIVATE GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 else()
   message(STATUS "tests/drivers: the Modbus driver is off, so are its tests")

@@ -1,6 +1,7 @@
 // Modbus end to end: the driver against real libmodbus servers over TCP and over a pty (RTU).
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <vector>
 
 #include "fake_modbus_drive.h"
@@ -159,6 +160,28 @@ TEST(ModbusTcp, NobodyListeningIsAClearErrorAtOpen) {
   EXPECT_EQ(driver.Open(), Status::Unavailable());
   EXPECT_EQ(driver.fault()->Message(), "modbus drive \"slide\" (slave 1 on tcp 127.0.0.1:" + std::to_string(port) +
                                            "): cannot connect: Connection refused");
+}
+
+TEST(ModbusTcp, TheShippedGenericMapDrivesADriveWithItsLayout) {
+  // The shipped map's registers and enable sequence, its link swapped for the fake's endpoint.
+  nlohmann::json json = nlohmann::json::parse(std::ifstream(GLIDEPATH_SOURCE_DIR "/drivers/modbus/maps/generic_drive.json"));
+  json["link"].erase("rtu");
+  json["link"].erase("reply_latency_us");
+  FakeAxis axis;  // target 0, actual 2, status 4, fault code 5
+  axis.enable = 6;
+  axis.enabled_value = 15;
+  auto fake = FakeModbusDrive::StartTcp({FakeSlave{1, {axis}}});
+  json["link"]["tcp"] = {{"host", "127.0.0.1"}, {"port", fake->port()}};
+  ModbusDriver driver(Parse(json), kTickHz);
+  ASSERT_TRUE(driver.Open().ok()) << driver.fault()->Message();
+  const SetpointStream stream = SmoothMove({0}, {4000}, 150, 0);
+  ASSERT_TRUE(Play(driver, stream).status.ok()) << driver.fault()->Message();
+  ASSERT_TRUE(driver.Finish().ok()) << driver.fault()->Message();
+  EXPECT_EQ(fake->ReceivedTargets(1, 0), Decimated(stream, 0, 1, stream.size(), true));
+  EXPECT_EQ(fake->Actual(1, 0), 4000);
+  ASSERT_TRUE(driver.Disable().ok());
+  const std::vector<std::pair<int, uint16_t>> writes = {{6, 6}, {6, 7}, {6, 15}, {6, 2}};
+  EXPECT_EQ(fake->SingleWrites(1), writes);
 }
 
 }  // namespace
