@@ -1,5 +1,9 @@
 # tests: GoogleTest suites per layer, benchmarks under bench/; every folder with a CMakeLists.txt.
-find_package(GTest REQUIRED)
+if(CMAKE_CROSSCOMPILING)
+  include(${PROJECT_SOURCE_DIR}/toolchain/googletest_from_source.cmake)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # Adds a GoogleTest executable and registers its tests with ctest.
