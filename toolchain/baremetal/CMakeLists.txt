@@ -39,6 +39,11 @@ function(glidepath_add_firmware name)
 endfunction()
 
 glidepath_add_firmware(core_selftest SOURCES core_selftest.cc LIBS glidepath::core glidepath_core_rules)
+# The instruction counter's check against a loop of known length (MPS2 boards only: it needs
+# the CMSDK timer).
+glidepath_add_firmware(icount_calibration SOURCES icount_calibration.cc instruction_counter.cc)
+target_link_libraries(icount_calibration PRIVATE glidepath_core_rules)
+
 # The negative test's image: breaks the rules on purpose (no -Werror rules either).
 glidepath_add_firmware(rule_breaker SOURCES bad_object.cc LIBS glidepath::core)
 
@@ -65,6 +70,14 @@ if(NOT GLIDEPATH_QEMU_SYSTEM_ARM)
   message(WARNING "qemu-system-arm not found: the ${cpu} images are built but not run")
   return()
 endif()
+# QEMU options under which the instruction counter is exact (see instruction_counter.h).
+set(GLIDEPATH_QEMU_ICOUNT -icount shift=3,align=off,sleep=off)
+list(GET qemu_machines 0 mps2_machine)
+add_test(NAME ${cpu}.qemu.${mps2_machine}.icount_calibration
+  COMMAND ${run_qemu} ${GLIDEPATH_QEMU_SYSTEM_ARM} ${mps2_machine} $<TARGET_FILE:icount_calibration>
+          "^icount calibration: exact" 60 ${GLIDEPATH_QEMU_ICOUNT})
+set_tests_properties(${cpu}.qemu.${mps2_machine}.icount_calibration PROPERTIES TIMEOUT 90)
+
 foreach(machine IN LISTS qemu_machines)
   add_test(NAME ${cpu}.qemu.${machine}.core_selftest
     COMMAND ${run_qemu} ${GLIDEPATH_QEMU_SYSTEM_ARM} ${machine} $<TARGET_FILE:core_selftest>
