@@ -59,17 +59,17 @@ if [ -n "$map" ]; then
     exit 2
   fi
   here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-  report() {  # report LABEL TEXT RODATA DATA BSS
-    printf 'check_link: %s: %s: flash %d bytes (.text %d + .rodata %d), RAM %d bytes (.data %d + .bss %d)\n' \
-      "$name" "$1" $(($2 + $3)) "$2" "$3" $(($4 + $5)) "$4" "$5"
+  report() {  # report SUBJECT TEXT RODATA DATA BSS
+    printf 'check_link: %s: flash %d bytes (.text %d + .rodata %d), RAM %d bytes (.data %d + .bss %d)\n' \
+      "$1" $(($2 + $3)) "$2" "$3" $(($4 + $5)) "$4" "$5"
   }
   lib="$(basename "$archive")"
   read -r text rodata data bss < <(awk -v archive="$lib" -f "$here/map_sizes.awk" "$map")
-  report "firmware_core linked (${lib} objects in the image)" "$text" "$rodata" "$data" "$bss"
+  report "$name: firmware_core linked (${lib} objects in the image)" "$text" "$rodata" "$data" "$bss"
   read -r text rodata data bss < <("$size" -A "$archive" | awk -f "$here/section_sizes.awk")
-  report "firmware_core archive (all objects, before --gc-sections)" "$text" "$rodata" "$data" "$bss"
+  report "firmware_core archive $lib (all objects, before --gc-sections)" "$text" "$rodata" "$data" "$bss"
   read -r text rodata data bss < <("$size" -A "$elf" | awk -f "$here/section_sizes.awk")
-  report "whole image" "$text" "$rodata" "$data" "$bss"
+  report "$name: whole image" "$text" "$rodata" "$data" "$bss"
 fi
 
 if [ -z "$expect" ]; then
