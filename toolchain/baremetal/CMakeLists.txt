@@ -91,11 +91,9 @@ endforeach()
 glidepath_add_firmware(icount_calibration SOURCES icount_calibration.cc instruction_counter.cc)
 glidepath_add_qemu_test(icount_calibration ${mps2_machine} "^icount calibration: exact" ICOUNT)
 
-# The interpolator's instructions per tick (issue 9's cost report), once the core has it.
-if(EXISTS ${PROJECT_SOURCE_DIR}/firmware_core/interpolator/include/glidepath/interpolator/interpolator.h)
-  glidepath_add_firmware(tick_cost SOURCES tick_cost.cc instruction_counter.cc)
-  glidepath_add_qemu_test(tick_cost ${mps2_machine} "^tick_cost: per axis-tick: [0-9]+" ICOUNT)
-endif()
+# The interpolator's instructions per tick (the cost report of toolchain/size_report.sh).
+glidepath_add_firmware(tick_cost SOURCES tick_cost.cc instruction_counter.cc)
+glidepath_add_qemu_test(tick_cost ${mps2_machine} "^tick_cost: per axis-tick: [0-9]+" ICOUNT)
 
 # The link check's negative test: an image that breaks the rules on purpose (calls new, computes
 # in double) must be rejected, and for each of those reasons.

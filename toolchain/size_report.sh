@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# size_report.sh: flash and RAM of firmware_core and of the bare-metal images for Cortex-M4 and
+# Cortex-M0+, and the interpolator's instructions per axis-tick, counted deterministically
+# under QEMU (-icount), with the share of a 168 MHz Cortex-M4 that six axes at 10 kHz take.
+#   ./toolchain/size_report.sh      builds the cortex-m4 and cortex-m0plus presets as needed
+# GLIDEPATH_JOBS=N sets the parallel build jobs. Needs the packages `./toolchain/dev` installs.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+baremetal="$root/toolchain/baremetal"
+jobs="${GLIDEPATH_JOBS:-$(nproc)}"
+presets=(cortex-m4 cortex-m0plus)
+declare -A cost_machine=([cortex-m4]=mps2-an386 [cortex-m0plus]=mps2-an385)
+# Images worth reporting, the firmware example first; those not built are skipped.
+images=(glidepath_firmware tick_cost core_selftest)
+
+for preset in "${presets[@]}"; do
+  [ -f "build/$preset/build.ninja" ] || cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset" -j "$jobs" >/dev/null
+done
+
+# sizes KIND FILE [MAP]: "FLASH RAM" in bytes; flash = .text + .rodata, RAM = .data + .bss.
+sizes() {
+  local text rodata data bss
+  case "$1" in
+    file) read -r text rodata data bss < <(arm-none-eabi-size -A "$2" | awk -f "$baremetal/section_sizes.awk") ;;
+    core-in-map) read -r text rodata data bss < <(awk -v archive=libglidepath_core.a -f "$baremetal/map_sizes.awk" "$2") ;;
+  esac
+  echo "$((text + rodata)) $((data + bss))"
+}
+
+echo "## Flash and RAM (bytes; flash = .text + .rodata, RAM = .data + .bss; the stack is not counted)"
+echo
+echo "| build | what | flash | RAM |"
+echo "|---|---|---:|---:|"
+for preset in "${presets[@]}"; do
+  dir="build/$preset"
+  read -r flash ram < <(sizes file "$dir/firmware_core/libglidepath_core.a")
+  echo "| $preset | firmware_core archive, every object | $flash | $ram |"
+  for image in "${images[@]}"; do
+    elf="$dir/toolchain/baremetal/$image.elf"
+    [ -f "$elf" ] || continue
+    read -r flash ram < <(sizes core-in-map "${elf%.elf}.map")
+    echo "| $preset | $image.elf: firmware_core objects linked | $flash | $ram |"
+    read -r flash ram < <(sizes file "$elf")
+    echo "| $preset | $image.elf: whole image | $flash | $ram |"
+  done
+done
+
+echo
+echo "## Interpolator cost (tick_cost.elf under qemu-system-arm -icount shift=3: exact instruction counts, +-5 per tick)"
+echo
+echo "| build | machine | 1 axis: per tick, avg / max | 6 axes: per tick, avg / max | per axis-tick (6-axis tick / 6) | per added axis |"
+echo "|---|---|---:|---:|---:|---:|"
+declare -A six_avg six_max
+for preset in "${presets[@]}"; do
+  machine="${cost_machine[$preset]}"
+  out="$("$baremetal/run_qemu.sh" qemu-system-arm "$machine" "build/$preset/toolchain/baremetal/tick_cost.elf" \
+         '^tick_cost: per axis-tick' 120 -icount shift=3,align=off,sleep=off)" || {
+    printf '%s\n' "$out" >&2
+    echo "size_report: tick_cost failed on $machine" >&2
+    exit 1
+  }
+  one="$(sed -nE 's/^tick_cost: 1 axis: ([0-9.]+) per tick on average, ([0-9]+) at most$/\1 \/ \2/p' <<<"$out")"
+  six="$(sed -nE 's/^tick_cost: 6 axes: ([0-9.]+) per tick on average, ([0-9]+) at most$/\1 \/ \2/p' <<<"$out")"
+  per_axis="$(sed -nE 's/^tick_cost: per axis-tick: ([0-9.]+) instructions.*each added axis: ([0-9.]+)$/\1 | \2/p' <<<"$out")"
+  echo "| $preset | $machine | $one | $six | $per_axis |"
+  six_avg[$preset]="${six%% *}"
+  six_max[$preset]="${six##* }"
+done
+
+echo
+awk -v avg="${six_avg[cortex-m4]}" -v max="${six_max[cortex-m4]}" 'BEGIN {
+  rate = 10000; clock = 168e6
+  printf "Six axes at 10 kHz on a 168 MHz Cortex-M4: %.0f instructions per tick on average (%d at most),\n", avg, max
+  printf "%.2f M instructions/s: %.1f %% of the CPU at one cycle per instruction, %.1f %% at two\n", avg * rate / 1e6, 100 * avg * rate / clock, 200 * avg * rate / clock
+  printf "(loads, taken branches and flash wait states cost extra cycles); the worst tick takes %.1f us at one cycle per instruction.\n", max / clock * 1e6
+}'
