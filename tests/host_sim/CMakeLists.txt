@@ -4,7 +4,4 @@ if(host_test_sources)
   glidepath_add_gtest(host_sim_tests SOURCES ${host_test_sources} LIBS glidepath::host)
   target_compile_definitions(host_sim_tests PRIVATE
     GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLIDEPATH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  # zlib inflates the headless-Chromium screenshot of plot.svg (plot_render_test.cc).
-  find_package(ZLIB REQUIRED)
-  target_link_libraries(host_sim_tests PRIVATE ZLIB::ZLIB)
 endif()

@@ -41,8 +41,9 @@ Shot Screenshot(const std::string& chromium, const std::string& svg, int width, 
   const fs::path png_path = dir / "shot.png";
   const fs::path profile = dir / "profile";
   std::ofstream(svg_path) << svg;
+  // `timeout` so that a browser that hangs fails the test instead of stalling the suite.
   const std::string command =
-      chromium + " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+      "timeout 120 " + chromium + " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
       " --disable-background-networking --disable-component-update --disable-sync"
       " --hide-scrollbars --user-data-dir=" + profile.string() +
       " --screenshot=" + png_path.string() + " --window-size=" + std::to_string(width) + "," +

@@ -1,13 +1,13 @@
-// DecodePng: the least PNG decoder a screenshot check needs (8-bit RGB or RGBA, no interlace),
-// with zlib for the inflate.
+// DecodePng: the least PNG decoder a screenshot check needs (8-bit RGB or RGBA, no interlace).
 #pragma once
 
-#include <zlib.h>
-
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 #include <vector>
+
+#include "inflate.h"
 
 namespace glidepath::host::png {
 
@@ -58,12 +58,11 @@ inline std::string Decode(const std::vector<uint8_t>& file, Image* out) {
   }
   if (channels == 0) return "no IHDR";
   const size_t stride = static_cast<size_t>(out->width) * channels;
-  std::vector<uint8_t> raw((stride + 1) * out->height);
-  uLongf raw_size = static_cast<uLongf>(raw.size());
-  if (uncompress(raw.data(), &raw_size, compressed.data(), static_cast<uLong>(compressed.size())) != Z_OK ||
-      raw_size != raw.size()) {
-    return "cannot inflate the image data";
-  }
+  std::vector<uint8_t> raw;
+  raw.reserve((stride + 1) * out->height);
+  const std::string inflated = inflate::Zlib(compressed, &raw);
+  if (!inflated.empty()) return "cannot inflate the image data: " + inflated;
+  if (raw.size() != (stride + 1) * out->height) return "image data of the wrong size";
   std::vector<uint8_t> pixels(stride * out->height);
   for (uint32_t y = 0; y < out->height; ++y) {
     const uint8_t filter = raw[y * (stride + 1)];
