@@ -145,3 +145,65 @@ TEST(PlotSvg, HasLabelledPanelsLegendAndMarks) {
 
 }  // namespace
 }  // namespace glidepath::host
+
+#include <filesystem>
+#include <fstream>
+
+#include "glidepath/host/output/sim_outputs.h"
+
+namespace glidepath::host {
+namespace {
+
+TEST(SimOutputs, WritesTraceAndPlotAndSummaries) {
+  const synthetic::Synthetic s = synthetic::CameraSlider();
+  auto source = s.Source();
+  PlantConfig plants;
+  plants.axes.resize(3);
+  plants.axes[0].stepper = true;
+  Fault estop;
+  estop.type = FaultType::kEstop;
+  estop.at_tick = 4000;
+  char pattern[] = "/tmp/glidepath_simout_XXXXXX";
+  ASSERT_NE(mkdtemp(pattern), nullptr);
+  const std::string dir = std::string(pattern) + "/out";
+  SimRunResult result;
+  {
+    OutputDir out(dir);
+    SimRunSettings settings;
+    settings.title = "slider";
+    settings.progress = false;
+    result = RunSimulationToDir(s.program, plants, {estop}, *source, settings, out);
+    out.Commit();
+  }
+  ASSERT_EQ(result.report.outcome, SimOutcome::kStopped);
+  std::ifstream trace(dir + "/trace.csv");
+  std::string line;
+  size_t lines = 0;
+  std::string last;
+  while (std::getline(trace, line)) {
+    ++lines;
+    last = line;
+  }
+  EXPECT_EQ(lines, result.report.ticks + 1);
+  EXPECT_NE(last.find(",stopped"), std::string::npos) << last;
+  std::ifstream plot(dir + "/plot.svg");
+  std::getline(plot, line);
+  EXPECT_EQ(line.rfind("<?xml", 0), 0u);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/.trace.csv.partial"));
+
+  const nlohmann::json j = SimResultJson(s.program, plants, result);
+  EXPECT_EQ(j["outcome"], "stopped");
+  EXPECT_EQ(j["axes"]["slide"]["kind"], "stepper");
+  EXPECT_EQ(j["axes"]["pan"]["kind"], "servo");
+  EXPECT_EQ(j["stop"]["cause"], "e-stop");
+  EXPECT_DOUBLE_EQ(j["stop"]["request_s"].get<double>(), 4.0);
+  EXPECT_FALSE(j.contains("jitter_us"));
+  const std::string text = SimResultText(s.program, plants, result);
+  EXPECT_EQ(text.rfind("sim: e-stop at 4.000 s: every axis at rest at", 0), 0u) << text;
+  EXPECT_NE(text.find("  slide: stepper, "), std::string::npos);
+  EXPECT_NE(text.find("  stop pan: from "), std::string::npos);
+  std::filesystem::remove_all(pattern);
+}
+
+}  // namespace
+}  // namespace glidepath::host

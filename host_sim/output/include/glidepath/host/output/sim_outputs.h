@@ -1,0 +1,45 @@
+// SimOutputs: one simulation run with its files (trace.csv, plot.svg) and its summary.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glidepath/host/fakes/realtime_clock.h"
+#include "glidepath/host/output/output_dir.h"
+#include "glidepath/host/sim/faults.h"
+#include "glidepath/host/sim/plant_config.h"
+#include "glidepath/host/sim/simulation.h"
+
+namespace glidepath::host {
+
+struct SimRunSettings {
+  std::string title;      // plot.svg's heading
+  bool realtime = false;  // pace the ticks on the host clock (RealtimeClock) and report jitter
+  bool progress = true;   // the progress line on stderr (shown only on a terminal, after 1 s)
+};
+
+struct SimRunResult {
+  SimReport report;
+  std::optional<JitterReport> jitter;  // with realtime
+};
+
+// Builds the fake machine, runs `source` through it (FakeClock or RealtimeClock), and adds
+// trace.csv and plot.svg to `out` (the caller commits `out` with its own files).
+SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& plants,
+                                const std::vector<Fault>& faults, TickSource& source,
+                                const SimRunSettings& settings, OutputDir& out);
+
+// The run as JSON, for summary.json's "sim" member: outcome, message, ticks, underrun ticks,
+// trigger pulses, per axis the largest following error (counts and units), drive-limit ticks,
+// steps; the stop, and the jitter when real-time.
+nlohmann::json SimResultJson(const SimProgram& program, const PlantConfig& plants,
+                             const SimRunResult& result);
+
+// The same in a few lines of text for the terminal.
+std::string SimResultText(const SimProgram& program, const PlantConfig& plants,
+                          const SimRunResult& result);
+
+}  // namespace glidepath::host

@@ -1,0 +1,136 @@
+// SimOutputs: the rig, the clock, the sinks, the files and the summaries of one run.
+#include "glidepath/host/output/sim_outputs.h"
+
+#include <cstdio>
+
+#include "glidepath/host/fakes/fake_clock.h"
+#include "glidepath/host/output/plot_recorder.h"
+#include "glidepath/host/output/plot_svg.h"
+#include "glidepath/host/output/trace_csv.h"
+
+namespace glidepath::host {
+
+SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& plants,
+                                const std::vector<Fault>& faults, TickSource& source,
+                                const SimRunSettings& settings, OutputDir& out) {
+  SimRig rig(program, plants);
+  TraceCsvWriter trace(out.Open("trace.csv"), program);
+  PlotRecorder recorder(program);
+  ProgressLine progress = settings.progress ? ProgressLine::ForStderr(source.program_ticks())
+                                            : ProgressLine(stderr, false, 0);
+  SimRunOptions options;
+  options.sinks = {&trace, &recorder};
+  options.progress = &progress;
+
+  SimRunResult result;
+  if (settings.realtime) {
+    RealtimeClock clock(program.tick_hz, source.program_ticks());
+    result.report = RunSimulation(program, faults, source, clock, rig, options);
+    result.jitter = clock.Report();
+  } else {
+    FakeClock clock(program.tick_hz);
+    result.report = RunSimulation(program, faults, source, clock, rig, options);
+  }
+  trace.Flush();
+  out.WriteFile("plot.svg", RenderPlotSvg(settings.title, program, plants, result.report, recorder));
+  return result;
+}
+
+nlohmann::json SimResultJson(const SimProgram& program, const PlantConfig& plants,
+                             const SimRunResult& result) {
+  const SimReport& r = result.report;
+  nlohmann::json j;
+  j["outcome"] = SimOutcomeName(r.outcome);
+  j["message"] = r.message;
+  j["ticks"] = r.ticks;
+  j["underrun_ticks"] = r.underrun_ticks;
+  j["trigger_pulses"] = r.trigger_pulses;
+  nlohmann::json axes = nlohmann::json::object();
+  for (size_t i = 0; i < program.axes.size(); ++i) {
+    const SimAxis& axis = program.axes[i];
+    const AxisRunSummary& s = r.axes[i];
+    nlohmann::json a;
+    if (plants.axes[i].stepper) {
+      a["kind"] = "stepper";
+      a["forward_steps"] = s.forward_steps;
+      a["backward_steps"] = s.backward_steps;
+      a["peak_step_hz"] = s.peak_step_hz;
+    } else {
+      a["kind"] = "servo";
+      a["max_following_error_counts"] = s.max_following_error;
+      a["max_following_error"] = s.max_following_error / axis.counts_per_unit;
+      a["drive_limit_ticks"] = s.saturated_ticks;
+    }
+    axes[axis.name] = a;
+  }
+  j["axes"] = axes;
+  if (r.stop) {
+    nlohmann::json stop;
+    stop["cause"] = r.stop->cause;
+    stop["request_s"] = static_cast<double>(r.stop->request_tick) / program.tick_hz;
+    stop["rest_s"] = static_cast<double>(r.stop->rest_tick) / program.tick_hz;
+    nlohmann::json stop_axes = nlohmann::json::object();
+    for (size_t i = 0; i < program.axes.size(); ++i) {
+      const AxisStop& a = r.stop->axes[i];
+      stop_axes[program.axes[i].name] = {{"velocity", a.velocity_at_request},
+                                         {"distance", a.distance},
+                                         {"v2_over_2a", a.bound_distance},
+                                         {"rest_position", a.rest_position},
+                                         {"rest_counts", a.rest_counts}};
+    }
+    stop["axes"] = stop_axes;
+    j["stop"] = stop;
+  }
+  if (result.jitter) {
+    const JitterReport& jt = *result.jitter;
+    j["jitter_us"] = {{"min", jt.min_ns / 1e3}, {"median", jt.median_ns / 1e3}, {"p99", jt.p99_ns / 1e3},
+                      {"max", jt.max_ns / 1e3}, {"overruns", jt.overruns}, {"ticks", jt.ticks}};
+  }
+  return j;
+}
+
+std::string SimResultText(const SimProgram& program, const PlantConfig& plants,
+                          const SimRunResult& result) {
+  const SimReport& r = result.report;
+  std::string text = std::string("sim: ") + r.message + "\n";
+  char line[256];
+  for (size_t i = 0; i < program.axes.size(); ++i) {
+    const SimAxis& axis = program.axes[i];
+    const AxisRunSummary& s = r.axes[i];
+    if (plants.axes[i].stepper) {
+      std::snprintf(line, sizeof line, "  %s: stepper, %llu steps forward, %llu back, peak %.0f steps/s\n",
+                    axis.name.c_str(), static_cast<unsigned long long>(s.forward_steps),
+                    static_cast<unsigned long long>(s.backward_steps), s.peak_step_hz);
+    } else {
+      std::snprintf(line, sizeof line, "  %s: servo, max following error %.2f counts (%.4g %s)%s\n",
+                    axis.name.c_str(), s.max_following_error, s.max_following_error / axis.counts_per_unit,
+                    axis.unit.c_str(), s.saturated_ticks > 0 ? ", drive limits reached" : "");
+    }
+    text += line;
+  }
+  std::snprintf(line, sizeof line, "  trigger pulses %llu, underrun ticks %llu\n",
+                static_cast<unsigned long long>(r.trigger_pulses),
+                static_cast<unsigned long long>(r.underrun_ticks));
+  text += line;
+  if (r.stop) {
+    for (size_t i = 0; i < program.axes.size(); ++i) {
+      const AxisStop& a = r.stop->axes[i];
+      std::snprintf(line, sizeof line, "  stop %s: from %.4g %s/s over %.4g %s (v^2/2a %.4g), at rest at %.6g\n",
+                    program.axes[i].name.c_str(), a.velocity_at_request, program.axes[i].unit.c_str(),
+                    a.distance, program.axes[i].unit.c_str(), a.bound_distance, a.rest_position);
+      text += line;
+    }
+  }
+  if (result.jitter) {
+    const JitterReport& jt = *result.jitter;
+    std::snprintf(line, sizeof line,
+                  "  real time: %llu ticks, lateness min %.1f us, median %.1f us, p99 %.1f us, max %.1f us, "
+                  "%llu overruns\n",
+                  static_cast<unsigned long long>(jt.ticks), jt.min_ns / 1e3, jt.median_ns / 1e3,
+                  jt.p99_ns / 1e3, jt.max_ns / 1e3, static_cast<unsigned long long>(jt.overruns));
+    text += line;
+  }
+  return text;
+}
+
+}  // namespace glidepath::host
