@@ -341,6 +341,14 @@ void Runner::TrackDwell(uint64_t tick, bool dwelling) {
 }
 
 void Runner::Finish(uint64_t ticks) {
+  // After a stop, a failure or an error the drives are disabled (the stop came first, so the
+  // axes are at rest); a completed program leaves them enabled, holding position.
+  if (report_.stop || report_.outcome == SimOutcome::kError) {
+    for (size_t i = 0; i < n_; ++i) {
+      // Best effort on the way out: a line that cannot be driven changes nothing now.
+      rig_.enable_output(i).Set(false).IgnoreError();
+    }
+  }
   report_.ticks = ticks;
   report_.underrun_ticks = source_.underrun_ticks();
   const uint32_t hz = program_.tick_hz;

@@ -315,7 +315,10 @@ TEST(SimLoop, UnreadableEstopInputStops) {
   const SimReport report = RunSimulation(s.program, {}, *source, clock, rig, SimRunOptions{});
   ASSERT_EQ(report.outcome, SimOutcome::kStopped);
   EXPECT_EQ(report.stop->cause, "e-stop input unreadable");
-  EXPECT_TRUE(rig.gpio().output("enable.slide")->active());
+  // Enabled at the start, disabled once at rest.
+  EXPECT_FALSE(rig.gpio().output("enable.slide")->active());
+  EXPECT_EQ(rig.gpio().output("enable.slide")->activations(), 1u);
+  EXPECT_EQ(rig.gpio().output("enable.slide")->deactivations(), 1u);
 }
 
 TEST(SimLoop, SameRunSameTrace) {
