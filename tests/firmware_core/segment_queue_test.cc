@@ -86,7 +86,7 @@ bool SameAxes(const Segment<3>& a, const Segment<3>& b) {
 TEST(SegmentQueue, TwoThreadStressLosesDuplicatesAndReordersNothing) {
   constexpr uint32_t kItems = 2000000;
   const std::vector<Segment<3>> pool = MakePool();
-  static SegmentQueue<Segment<3>, 64> q;  // ~10 KB: static keeps it off the test's stack
+  static SegmentQueue<Segment<3>, 256> q;  // ~40 KB: static keeps it off the test's stack
   std::atomic<bool> producer_done{false};
   std::thread producer([&] {
     Segment<3> s;
