@@ -5,6 +5,7 @@
 #include <stdint.h>
 
 #include <atomic>
+#include <utility>
 
 #include "glidepath/base/assert.h"
 #include "glidepath/base/fixed.h"
@@ -81,13 +82,12 @@ class Interpolator {
     }
     axis_count_ = static_cast<int>(start.size());
     for (int i = 0; i < axis_count_; ++i) {
-      position_[i] = start[static_cast<size_t>(i)].raw();
+      position_[i] = start[static_cast<size_t>(i)].raw() + kRoundingBias;
       d1_[i] = d2_[i] = d3_[i] = 0;
-      producer_end_[i] = position_[i];
+      producer_end_[i] = start[static_cast<size_t>(i)].raw();
     }
     remaining_ = 0;
     last_ = false;
-    saturate_ = false;
     tag_ = 0;
     state_ = RunState::kIdle;
     tick_count_ = underrun_ticks_ = 0;
@@ -102,17 +102,13 @@ class Interpolator {
   // One tick: writes out[i] for every axis (out.size() must be axis_count()) and reports the run
   // state. Never fails: bad segments are refused at TryPush.
   RunState Tick(Span<AxisSetpoint> out) {
-    GLIDEPATH_ASSERT(axis_count_ > 0 && out.size() == static_cast<size_t>(axis_count_));
+    GLIDEPATH_ASSERT(out.size() == static_cast<size_t>(axis_count_));
     ++tick_count_;
     if (remaining_ == 0 && !StartNext()) {
       Hold(out.data());
       return state_;
     }
-    if (saturate_) {
-      AdvanceSaturating(out.data());
-    } else {
-      Advance(out.data());
-    }
+    // This tick gives the motion's last setpoint: report where that leaves us.
     if (--remaining_ == 0) {
       if (state_ == RunState::kStopping) {
         state_ = RunState::kStopped;
@@ -120,7 +116,7 @@ class Interpolator {
         state_ = RunState::kFinished;
       }
     }
-    return state_;
+    return advance_(*this, out.data());
   }
 
   // Starts a controlled stop (e-stop, limit switch): discards every queued segment and brings all
@@ -172,7 +168,7 @@ class Interpolator {
       d1[i] = step[i] < 0 ? -first_step : first_step;
       d2[i] = step[i] < 0 ? static_cast<int64_t>(q) : -static_cast<int64_t>(q);
       const Result<AxisCubic> profile =
-          AxisCubic::FromDifferences(PositionQ32_32::FromRaw(position_[i]), d1[i], d2[i], 0, t);
+          AxisCubic::FromDifferences(position(i), d1[i], d2[i], 0, t);
       if (!profile.ok()) {
         HoldNow();
         return profile.status();
@@ -186,7 +182,7 @@ class Interpolator {
       d3_[i] = 0;
     }
     remaining_ = t;
-    saturate_ = !fits;
+    advance_ = PickAdvance(fits);
     last_ = false;
     state_ = RunState::kStopping;
     Publish(rest);
@@ -209,7 +205,7 @@ class Interpolator {
   // Consumer: the exact position of axis i after the last tick, and the running segment's tag.
   PositionQ32_32 position(int axis) const {
     GLIDEPATH_ASSERT(axis >= 0 && axis < axis_count_);
-    return PositionQ32_32::FromRaw(position_[axis]);
+    return PositionQ32_32::FromRaw(position_[axis] - kRoundingBias);
   }
   uint32_t tag() const { return tag_; }
   int axis_count() const { return axis_count_; }
@@ -298,13 +294,26 @@ class Interpolator {
     return v < 0 ? ~static_cast<uint64_t>(v) + 1u : static_cast<uint64_t>(v);
   }
 
-  // v / 2^shift to nearest, ties away from zero, as RoundShift() but without a branch; needs
-  // |v| + 2^(shift-1) <= INT64_MAX (true for positions within kMaxPositionRaw and for
-  // feed-forward sums of segments whose feed-forward fits). Relies on >> of a negative value
-  // being arithmetic, as it is on every compiler the project uses (and defined so in C++20).
-  static constexpr int64_t RoundShiftFast(int64_t v, int shift) {
-    const int64_t non_negative = static_cast<int64_t>(~static_cast<uint64_t>(v) >> 63);
-    return (v + ((int64_t{1} << (shift - 1)) - 1) + non_negative) >> shift;
+  // Positions are stored plus 2^31 - 1, so that rounding to counts (to nearest, ties away from
+  // zero) is one add and a shift: for q = P + 2^31 - 1, round(P / 2^32) = (q + [q >= 0]) >> 32.
+  // Adding [q >= 0] can carry into bit 32 only when P's low word is exactly 2^31 (a tie), and
+  // then q and P have the same sign. Logical shifts and a truncation give the same low 32 bits
+  // as arithmetic ones and vectorize on every SIMD unit. |P| <= kMaxPositionRaw keeps q in range.
+  static constexpr int64_t kRoundingBias = (int64_t{1} << 31) - 1;
+
+  static constexpr uint64_t NonNegative(int64_t v) { return ~static_cast<uint64_t>(v) >> 63; }
+
+  static constexpr int32_t RoundBiasedPosition(int64_t q) {
+    return static_cast<int32_t>(static_cast<uint32_t>((static_cast<uint64_t>(q) + NonNegative(q)) >> 32));
+  }
+
+  // The feed-forward (s_prev + s_next) / 2 in Q16.16 is twice_step / 2^17, rounded the same way:
+  // (v + 2^16 - 1 + [v >= 0]) >> 17, exact in the low 32 bits while |v| fits 2^48 (a segment
+  // whose feed-forward fits). (Written with [v >= 0] rather than -[v < 0]: compilers turn the
+  // latter into an arithmetic shift, which SSE2 lacks.)
+  static constexpr int32_t RoundFeedForward(int64_t twice_step) {
+    const uint64_t v = static_cast<uint64_t>(twice_step) + ((uint64_t{1} << 16) - 1u) + NonNegative(twice_step);
+    return static_cast<int32_t>(static_cast<uint32_t>(v >> 17));
   }
 
   static int32_t SaturatedFeedForward(int64_t twice_step) {
@@ -314,34 +323,46 @@ class Interpolator {
     return static_cast<int32_t>(v);
   }
 
-  // The inner loop: three additions per axis, then rounding.
-  void Advance(AxisSetpoint* out) {
-    const int n = axis_count_;
-    for (int i = 0; i < n; ++i) {
-      const int64_t step = d1_[i];
-      const int64_t next_step = step + d2_[i];
-      const int64_t p = position_[i] + step;
-      position_[i] = p;
-      d1_[i] = next_step;
-      d2_[i] += d3_[i];
-      out[i].position = static_cast<int32_t>(RoundShiftFast(p, 32));
-      out[i].velocity = VelocityQ16_16::FromRaw(static_cast<int32_t>(RoundShiftFast(step + next_step, 17)));
+  // The inner loop: three additions per axis, then rounding. Every value is loaded before any
+  // is stored and the arrays are marked unaliased (a GCC/Clang extension); with the axis count a
+  // constant, compilers unroll the loop and vectorize it where the target has 64-bit SIMD lanes.
+  template <int N, bool kSaturate>
+  static RunState AdvanceAxes(Interpolator& self, AxisSetpoint* __restrict out) {
+    int64_t* __restrict position = self.position_;
+    int64_t* __restrict d1 = self.d1_;
+    int64_t* __restrict d2 = self.d2_;
+    const int64_t* __restrict d3 = self.d3_;
+    for (int i = 0; i < N; ++i) {
+      const int64_t p = position[i], step = d1[i], change = d2[i], jerk = d3[i];
+      const int64_t next_position = p + step;
+      const int64_t next_step = step + change;
+      position[i] = next_position;
+      d1[i] = next_step;
+      d2[i] = change + jerk;
+      out[i].position = RoundBiasedPosition(next_position);
+      out[i].velocity = VelocityQ16_16::FromRaw(kSaturate ? SaturatedFeedForward(step + next_step)
+                                                          : RoundFeedForward(step + next_step));
     }
+    return self.state_;
   }
 
-  // The same for segments with steps beyond the feed-forward format.
-  void AdvanceSaturating(AxisSetpoint* out) {
-    const int n = axis_count_;
-    for (int i = 0; i < n; ++i) {
-      const int64_t step = d1_[i];
-      const int64_t next_step = step + d2_[i];
-      const int64_t p = position_[i] + step;
-      position_[i] = p;
-      d1_[i] = next_step;
-      d2_[i] += d3_[i];
-      out[i].position = static_cast<int32_t>(RoundShiftFast(p, 32));
-      out[i].velocity = VelocityQ16_16::FromRaw(SaturatedFeedForward(step + next_step));
-    }
+  // One instance of the loop per axis count and feed-forward kind, picked when a motion starts:
+  // constant work per tick and no loop bookkeeping per axis.
+  using AdvanceFn = RunState (*)(Interpolator&, AxisSetpoint*);
+  struct AdvanceTable {
+    AdvanceFn fast[kAxes];
+    AdvanceFn saturating[kAxes];
+  };
+  template <size_t... I>
+  static constexpr AdvanceTable MakeAdvanceTable(std::index_sequence<I...>) {
+    return AdvanceTable{{&AdvanceAxes<static_cast<int>(I) + 1, false>...},
+                        {&AdvanceAxes<static_cast<int>(I) + 1, true>...}};
+  }
+  static constexpr AdvanceTable kAdvance = MakeAdvanceTable(std::make_index_sequence<kAxes>{});
+
+  AdvanceFn PickAdvance(bool feed_forward_fits) const {
+    const size_t lanes = static_cast<size_t>(axis_count_ - 1);
+    return feed_forward_fits ? kAdvance.fast[lanes] : kAdvance.saturating[lanes];
   }
 
   void Hold(AxisSetpoint* out) {
@@ -352,7 +373,7 @@ class Interpolator {
     if (state_ == RunState::kUnderrun) ++underrun_ticks_;
     const int n = axis_count_;
     for (int i = 0; i < n; ++i) {
-      out[i].position = static_cast<int32_t>(RoundShiftFast(position_[i], 32));
+      out[i].position = RoundBiasedPosition(position_[i]);
       out[i].velocity = VelocityQ16_16::FromRaw(0);
     }
   }
@@ -381,7 +402,7 @@ class Interpolator {
     for (int i = 0; i < n; ++i) {
       const AxisCubic& axis = segment.axes[i];
       // TryPush checked continuity against the producer's view, which matches ours.
-      GLIDEPATH_ASSERT(axis.start_position().raw() == position_[i]);
+      GLIDEPATH_ASSERT(axis.start_position().raw() + kRoundingBias == position_[i]);
       d1_[i] = axis.d1();
       d2_[i] = axis.d2();
       d3_[i] = axis.d3();
@@ -389,7 +410,7 @@ class Interpolator {
     remaining_ = segment.ticks;
     last_ = segment.last;
     tag_ = segment.tag;
-    saturate_ = !queued.feed_forward_fits;
+    advance_ = PickAdvance(queued.feed_forward_fits);
     state_ = RunState::kMoving;
   }
 
@@ -398,7 +419,7 @@ class Interpolator {
     last_ = false;
     state_ = RunState::kStopped;
     int64_t rest[kAxes];
-    for (int i = 0; i < axis_count_; ++i) rest[i] = position_[i];
+    for (int i = 0; i < axis_count_; ++i) rest[i] = position(i).raw();
     Publish(rest);
   }
 
@@ -424,7 +445,7 @@ class Interpolator {
   uint32_t remaining_ = 0;  // ticks left in the running segment or stop
   int axis_count_ = 0;
   bool last_ = false;
-  bool saturate_ = false;
+  AdvanceFn advance_ = nullptr;  // the loop for the running motion (set when it starts)
   RunState state_ = RunState::kIdle;
   uint32_t tag_ = 0;
   uint64_t tick_count_ = 0;
