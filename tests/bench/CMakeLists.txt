@@ -1,10 +1,14 @@
-# Google Benchmark programs: every *_bench.cc here is one executable named after it. Run them with
-# ./toolchain/dev bench; they are never part of ctest.
+# tests/bench: Google Benchmark programs named *_bench; `./toolchain/dev bench` runs them all.
 find_package(benchmark REQUIRED)
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
-foreach(source IN LISTS bench_sources)
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE glidepath::core benchmark::benchmark)
-  target_compile_options(${name} PRIVATE -Wall -Wextra -Werror)
-endforeach()
+
+# modbus_bench: setpoint writes per second, Modbus TCP on loopback, against the tests' fake drive.
+if(TARGET glidepath_modbus)
+  add_executable(modbus_bench modbus_bench.cc)
+  target_link_libraries(modbus_bench PRIVATE glidepath_fake_modbus_drive benchmark::benchmark)
+endif()
+
+# interpolator_bench: Interpolator::Tick() for 1, 3, 6 and 8 axes beside direct Horner evaluation
+# in double; its --probe mode is what toolchain/callgrind_tick.sh counts.
+add_executable(interpolator_bench interpolator_bench.cc)
+target_link_libraries(interpolator_bench PRIVATE glidepath::core benchmark::benchmark)
+target_compile_options(interpolator_bench PRIVATE -Wall -Wextra -Werror)

@@ -169,6 +169,14 @@ constexpr Result<int64_t> MulShiftRound(int64_t a, int64_t b, int shift) {
   return r.ToInt64Unchecked();
 }
 
+// v / divisor rounded by the project's rule, as an int64; divisor must not be 0 (a bug).
+// Returns kOverflow when the quotient leaves int64.
+constexpr Result<int64_t> DivideRound(Int128 v, uint32_t divisor) {
+  const Int128 q = DivRound(v, divisor);
+  if (!q.FitsInt64()) return Status::Overflow();
+  return q.ToInt64Unchecked();
+}
+
 // a + b, or kOverflow when it would leave int64.
 constexpr Result<int64_t> CheckedAdd(int64_t a, int64_t b) {
   int64_t sum = 0;
