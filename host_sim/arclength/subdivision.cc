@@ -1,8 +1,10 @@
 // Arc length by adaptive subdivision on chordal deviation (Approach II), with forced levels first.
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
 #include "glidepath/host/arclength/methods.h"
+#include "glidepath/host/geometry/speed_minima.h"
 
 namespace glidepath::host {
 
@@ -13,6 +15,10 @@ struct Interval {
   Point ca, cb;
   int depth;
 };
+
+// A minimum of the speed below this fraction of the piece's control polygon length (its mean
+// speed, roughly) counts as a zero.
+constexpr double kSpeedZeroFraction = 1e-3;
 
 }  // namespace
 
@@ -34,8 +40,26 @@ ArcLengthResult SubdivisionLength(const Path& path, const SubdivisionOptions& op
     }
     const double epsilon =
         options.tolerance * (Distance(start, p1, axes) + Distance(p1, p2, axes) + Distance(p2, end, axes));
+    // Where the speed vanishes the curve may turn back on itself, and a chord cannot see that (a
+    // piece retracing a line has no chordal deviation at all): split there first.
+    std::vector<double> bounds = {0.0};
+    if (options.split_at_speed_zeros) {
+      const double polygon = epsilon / options.tolerance;
+      for (double u : InteriorSpeedMinima(piece, axes)) {
+        if (PieceSpeed(piece, axes, u) <= kSpeedZeroFraction * polygon) bounds.push_back(u);
+      }
+    }
+    bounds.push_back(1.0);
+    std::vector<Interval> stack;
+    Point ca = start;
+    for (std::size_t k = 0; k + 1 < bounds.size(); ++k) {
+      const Point cb = k + 2 == bounds.size() ? end : PiecePosition(piece, axes, bounds[k + 1]);
+      if (k + 2 < bounds.size()) ++result.evaluations;
+      stack.push_back({bounds[k], bounds[k + 1], ca, cb, 0});
+      ca = cb;
+    }
+    std::reverse(stack.begin(), stack.end());
     // The seed's stack: [m, b] is pushed before [a, m], so that the intervals pop in order of u.
-    std::vector<Interval> stack = {{0.0, 1.0, start, end, 0}};
     while (!stack.empty()) {
       const Interval in = stack.back();
       stack.pop_back();

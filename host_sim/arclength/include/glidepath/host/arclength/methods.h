@@ -27,13 +27,19 @@ ArcLengthResult ForwardDifferencingLength(const Path& path, int steps_per_piece 
 // 2. Adaptive subdivision by chordal deviation (Approach II): an interval [a, b] is split when
 // |C(a)C(m)| + |C(m)C(b)| - |C(a)C(b)| exceeds epsilon = tolerance * (the piece's control
 // polygon length), after `min_depth` forced levels (the bare test stops at once on a curve whose
-// midpoint lies on its chord). The result is a sum of chords, a lower bound; error_estimate is
-// the sum of the accepted deviations, which bounds the error once the intervals are small (the
-// chord error then falls by 4 per halving, so the error is about a third of it).
+// midpoint lies on its chord). A chord is blind where the curve turns back on itself (a piece
+// retracing a line has no chordal deviation at all), so with split_at_speed_zeros each piece is
+// first cut where its speed nearly vanishes (an interior minimum below 1e-3 of its control
+// polygon length). The result is a sum of chords, a lower bound; error_estimate is the sum of
+// the accepted deviations: an estimate, not a bound. Where the chords are in their asymptotic
+// regime the chord error falls by 4 per halving and the error is about a third of it; a leaf with
+// an inflection at its centre (the S-curve, in small) hides more (seen on 1,000 random chains:
+// up to 3 times the estimate).
 struct SubdivisionOptions {
   double tolerance = 1e-9;
   int min_depth = 2;
   int max_depth = 40;
+  bool split_at_speed_zeros = true;
 };
 ArcLengthResult SubdivisionLength(const Path& path, const SubdivisionOptions& options = {});
 
@@ -80,8 +86,9 @@ ArcLengthResult AdaptiveGaussSmoothLength(const CubicPiece& piece, int axes, dou
                                           const AdaptiveGaussOptions& options = {});
 
 // The reference: GSL's QAGS (21-point Gauss-Kronrod, bisection, epsilon-algorithm extrapolation)
-// over each piece to `relative_tolerance`, independent of the code above. error_estimate is
-// GSL's absolute error estimate, summed. Throws std::runtime_error when QAGS reports failure
+// over each piece to `relative_tolerance`, independent of the code above; in its QAGP form, with
+// the roots of every component of C' (GSL's quadratic solver) as break points, since |C'| has a
+// kink where all of them vanish. error_estimate is GSL's absolute error estimate, summed. Throws std::runtime_error when QAGS reports failure
 // (other than that roundoff stopped it below the tolerance asked for).
 ArcLengthResult QagsLength(const Path& path, double relative_tolerance = 1e-13);
 ArcLengthResult QagsPieceLength(const CubicPiece& piece, int axes, double u0, double u1,

@@ -1,0 +1,116 @@
+// ArcLengthTable: cumulative entries, LENGTH against QAGS, and the inverse at and near zero speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "glidepath/host/arclength/arc_length_table.h"
+#include "glidepath/host/geometry/builders.h"
+#include "glidepath/host/geometry/speed_minima.h"
+#include "random_paths.h"
+
+namespace glidepath::host {
+namespace {
+
+// LENGTH(start, at) by QAGS alone.
+double QagsLengthTo(const Path& path, ChainParam at) {
+  double s = 0.0;
+  for (std::size_t p = 0; p < at.piece; ++p) s += QagsPieceLength(path.piece(p), path.axis_count(), 0.0, 1.0).length;
+  return s + QagsPieceLength(path.piece(at.piece), path.axis_count(), 0.0, at.u).length;
+}
+
+TEST(ArcLengthTable, RowsAreCumulativeAcrossPieces) {
+  const Path path = MakeBezierPath(2, {{0, 0}, {1, 1}, {2, -1}, {3, 0}, {4, 1}, {4, 2}, {3, 3}});
+  const ArcLengthTable table(path);
+  const std::vector<ArcTableRow> rows = table.Rows();
+  ASSERT_GT(rows.size(), 4u);
+  EXPECT_EQ(rows.front().s, 0.0);
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_GE(rows[k].s, rows[k - 1].s);
+    if (rows[k].at.piece == rows[k - 1].at.piece) {
+      EXPECT_GT(rows[k].at.u, rows[k - 1].at.u);
+    }
+  }
+  EXPECT_DOUBLE_EQ(rows.back().s, table.length());
+  EXPECT_NEAR(table.length(), QagsLength(path).length, 1e-12 * table.length());
+  EXPECT_NEAR(table.PieceLength(0), 3.274803959431881, 1e-13);
+  EXPECT_GT(table.build_evaluations(), 0);
+}
+
+TEST(ArcLengthTable, LengthMatchesQagsAcrossPieces) {
+  std::mt19937_64 rng(77);
+  for (int chain = 0; chain < 100; ++chain) {
+    const Path path = testing::RandomChain(rng, 1 + static_cast<int>(rng() % 4));
+    const ArcLengthTable table(path);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int k = 0; k < 5; ++k) {
+      ChainParam a{rng() % path.piece_count(), unit(rng)}, b{rng() % path.piece_count(), unit(rng)};
+      const double expected = QagsLengthTo(path, b) - QagsLengthTo(path, a);
+      EXPECT_NEAR(table.Length(a, b), expected, 1e-11 * table.length());
+    }
+  }
+}
+
+// For random s: LENGTH(from, Inverse(from, s)) = s, within 1e-10 of the length.
+void CheckInverse(const Path& path, std::mt19937_64& rng, int samples) {
+  const ArcLengthTable table(path);
+  const double length = table.length();
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < samples; ++k) {
+    const ChainParam from{rng() % path.piece_count(), unit(rng)};
+    const double s = unit(rng) * (length - table.LengthTo(from));
+    const ChainParam to = table.Inverse(from, s);
+    ASSERT_LT(to.piece, path.piece_count());
+    ASSERT_GE(to.u, 0.0);
+    ASSERT_LE(to.u, 1.0);
+    EXPECT_NEAR(QagsLengthTo(path, to) - QagsLengthTo(path, from), s, 1e-10 * length);
+  }
+}
+
+TEST(ArcLengthTable, InverseOnRandomChains) {
+  std::mt19937_64 rng(78);
+  for (int chain = 0; chain < 100; ++chain) CheckInverse(testing::RandomChain(rng, 1 + static_cast<int>(rng() % 8)), rng, 10);
+}
+
+TEST(ArcLengthTable, InverseThroughZeroSpeedPoints) {
+  std::mt19937_64 rng(79);
+  // An interior cusp, a retraced line and a Bezier with P0 = P1 (zero speed at the start).
+  const Path cusp(2, {testing::CuspPiece(rng, 2, 5.0)});
+  ASSERT_EQ(InteriorSpeedMinima(cusp.piece(0), 2).size(), 1u);
+  CheckInverse(cusp, rng, 200);
+  CheckInverse(Path(1, {testing::RandomPiece(rng, 1, testing::PieceKind::kBackAndForthLine)}), rng, 200);
+  const Path still_start = MakeBezierPath(2, {{0, 0}, {0, 0}, {1, 2}, {3, 1}});
+  CheckInverse(still_start, rng, 200);
+  // Exactly at the cusp and at the zero-speed start.
+  const ArcLengthTable table(cusp);
+  const double us = InteriorSpeedMinima(cusp.piece(0), 2)[0];
+  const double s_cusp = table.LengthTo({0, us});
+  EXPECT_NEAR(table.Inverse({0, 0.0}, s_cusp).u, us, 1e-6);  // zero speed: u is loosely tied to s
+  const ArcLengthTable start_table(still_start);
+  EXPECT_EQ(start_table.Inverse({0, 0.0}, 0.0).u, 0.0);
+}
+
+TEST(ArcLengthTable, InverseConvergesTo1e12InU) {
+  // Where the speed is well away from zero, u is determined to 1e-12 or better.
+  const Path path = MakeCatmullRomPath(3, {{0, 0, 0}, {10, 3, 1}, {12, 9, 4}, {20, 10, 2}});
+  const ArcLengthTable table(path);
+  std::mt19937_64 rng(80);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < 300; ++k) {
+    const ChainParam at{rng() % path.piece_count(), unit(rng)};
+    const ChainParam back = table.ParamAt(table.LengthTo(at));
+    ASSERT_EQ(back.piece, at.piece);
+    EXPECT_NEAR(back.u, at.u, 1e-12);
+  }
+}
+
+TEST(ArcLengthTable, RejectsLengthsOutsideThePath) {
+  const ArcLengthTable table(MakePolylinePath(1, {{0}, {2}}));
+  EXPECT_THROW(table.ParamAt(-0.1), std::invalid_argument);
+  EXPECT_THROW(table.Inverse({0, 0.5}, 1.5), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(table.Inverse({0, 0.5}, 1.0).u, 1.0);
+  EXPECT_DOUBLE_EQ(table.ParamAt(2.0 + 1e-13).u, 1.0);  // within rounding of the end: clamped
+}
+
+}  // namespace
+}  // namespace glidepath::host
