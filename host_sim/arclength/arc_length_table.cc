@@ -44,7 +44,9 @@ double ArcLengthTable::LengthTo(ChainParam at) const {
   const auto after = std::upper_bound(e.begin(), e.end(), u, [](double x, const Entry& entry) { return x < entry.u; });
   const Entry& before = *(after - 1);
   if (before.u == u) return before.s;
-  return before.s + AdaptiveGaussSmoothLength(path_.piece(at.piece), path_.axis_count(), before.u, u, options_).length;
+  return before.s + AdaptiveGaussSmoothLength(path_.piece(at.piece), path_.axis_count(), before.u, u, options_,
+                                              PieceLength(at.piece))
+                        .length;
 }
 
 ChainParam ArcLengthTable::Inverse(ChainParam from, double s) const { return ParamAt(LengthTo(from) + s); }
@@ -78,7 +80,8 @@ double ArcLengthTable::PieceParamAt(std::size_t piece, double s_from_start) cons
   const double mean_speed = (right.s - left.s) / (right.u - left.u);
   double u = lo + (target - left.s) / (right.s - left.s) * (hi - lo);
   for (int iteration = 0; iteration < 200; ++iteration) {
-    const double f = left.s + AdaptiveGaussSmoothLength(cubic, axes, left.u, u, options_).length - target;
+    const double f =
+        left.s + AdaptiveGaussSmoothLength(cubic, axes, left.u, u, options_, PieceLength(piece)).length - target;
     if (f == 0.0) return u;
     if (f > 0.0) {
       hi = u;

@@ -34,9 +34,10 @@ class AdaptiveGauss {
   AdaptiveGauss(const CubicPiece& piece, int axes, const AdaptiveGaussOptions& options, std::vector<GaussLeaf>* leaves)
       : piece_(piece), axes_(axes), options_(options), rule_(GaussLegendreRule(options.points)), leaves_(leaves) {}
 
-  void Part(double a, double b, ArcLengthResult& result) {
+  // `scale` is the length the accuracy is relative to; 0 means the part's own.
+  void Part(double a, double b, ArcLengthResult& result, double scale = 0.0) {
     const double whole = Rule(a, b, result);
-    floor_ = options_.tolerance * 1e-3 * std::fabs(whole);
+    floor_ = options_.tolerance * 1e-3 * (scale > 0.0 ? scale : std::fabs(whole));
     Refine(a, b, whole, 0, result);
   }
 
@@ -94,12 +95,12 @@ ArcLengthResult AdaptiveGaussPieceLength(const CubicPiece& piece, int axes, doub
 }
 
 ArcLengthResult AdaptiveGaussSmoothLength(const CubicPiece& piece, int axes, double u0, double u1,
-                                          const AdaptiveGaussOptions& options) {
+                                          const AdaptiveGaussOptions& options, double scale) {
   ArcLengthResult result;
   result.error_estimate = 0.0;
   if (!(u1 > u0)) return result;
   AdaptiveGauss gauss(piece, axes, options, nullptr);
-  gauss.Part(u0, u1, result);
+  gauss.Part(u0, u1, result, scale);
   return result;
 }
 

@@ -81,9 +81,13 @@ ArcLengthResult AdaptiveGaussPieceLength(const CubicPiece& piece, int axes, doub
                                          std::vector<GaussLeaf>* leaves = nullptr);
 
 // Adaptive Gauss over [u0, u1] of one piece without splitting first: for intervals known to hold
-// no interior speed minimum (the parts of an ArcLengthTable's entries).
+// no interior speed minimum (the parts of an ArcLengthTable's entries). Intervals whose halves
+// agree within tolerance * 1e-3 * `scale` are accepted too (scale 0: the interval's own length):
+// next to a zero of the speed, |C'| computed in double carries rounding noise far above 1e-12
+// of the tiny local length, and without a floor on the whole piece's scale the bisection would
+// chase that noise.
 ArcLengthResult AdaptiveGaussSmoothLength(const CubicPiece& piece, int axes, double u0, double u1,
-                                          const AdaptiveGaussOptions& options = {});
+                                          const AdaptiveGaussOptions& options = {}, double scale = 0.0);
 
 // The reference: GSL's QAGS (21-point Gauss-Kronrod, bisection, epsilon-algorithm extrapolation)
 // over each piece to `relative_tolerance`, independent of the code above; in its QAGP form, with
