@@ -41,7 +41,9 @@ bool ReciprocalMatches(int64_t inv_width, int32_t width) {
   const Int128 product = MulU64(static_cast<uint64_t>(inv_width), static_cast<uint64_t>(width));
   const Int128 diff = Sub(product, Int128::FromInt64(int64_t{1} << 62));
   if (!diff.FitsInt64()) return false;
-  return 2 * Abs(diff.ToInt64Unchecked()) <= int64_t{width};
+  const int64_t d = diff.ToInt64Unchecked();
+  const int64_t half = int64_t{width} / 2;  // |d| <= width / 2, written so that nothing overflows
+  return d >= -half && d <= half;
 }
 
 // ds/dtau = (local slope) * inv_width / 2^72 must stay below 2^30: local slope * inv_width < 2^102.

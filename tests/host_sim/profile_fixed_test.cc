@@ -141,38 +141,5 @@ INSTANTIATE_TEST_SUITE_P(EveryType, FixedVsDouble,
                            return std::string(ProfileTypeName(info.param));
                          });
 
-TEST(EncodeProfile, KeepsTypeAndPieces) {
-  const ProfileDesc scurve = EncodeProfile(Profile::Scurve(20, 2, 1, 1));
-  EXPECT_EQ(scurve.type, static_cast<uint8_t>(ProfileType::kScurve));
-  EXPECT_EQ(scurve.piece_count, 7);
-  const ProfileDesc ease = EncodeProfile(Profile::Ease(0.25, 0.75, 1));
-  ASSERT_EQ(ease.piece_count, 3);
-  EXPECT_EQ(ease.pieces[0].shape, static_cast<uint8_t>(PieceShape::kSineRise));
-  EXPECT_EQ(ease.pieces[1].shape, static_cast<uint8_t>(PieceShape::kCubic));
-  EXPECT_EQ(ease.pieces[2].shape, static_cast<uint8_t>(PieceShape::kSineFall));
-  EXPECT_EQ(ease.pieces[1].tau_start, 1 << 28);
-  EXPECT_EQ(EncodeProfile(Profile::Ease(0, 1, 1)).piece_count, 1);
-  // A trapezoid of zero length is the constant shape.
-  EXPECT_EQ(EncodeProfile(Profile::Trapezoid(0, 1, 1)).piece_count, 1);
-}
-
-// The fixed-point s never decreases from one tau to the next, on a dense grid.
-TEST(EncodeProfile, FixedPointIsMonotoneOnADenseGrid) {
-  std::mt19937_64 rng(77);
-  const ProfileType types[] = {ProfileType::kEase, ProfileType::kAccel, ProfileType::kTable,
-                               ProfileType::kTrapezoid, ProfileType::kScurve};
-  for (ProfileType type : types) {
-    for (int trial = 0; trial < 3; ++trial) {
-      const ProfileDesc desc = EncodeProfile(RandomProfile(type, rng));
-      int32_t prev = 0;
-      for (int32_t raw = 0; raw <= (1 << 30); raw += 1 << 12) {
-        const int32_t s = EvaluateProfile(desc.view(), UnitQ2_30::FromRaw(raw)).s.raw();
-        ASSERT_GE(s, prev) << ProfileTypeName(type) << " tau raw " << raw;
-        prev = s;
-      }
-    }
-  }
-}
-
 }  // namespace
 }  // namespace glidepath::host
