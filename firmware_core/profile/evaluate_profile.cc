@@ -111,7 +111,8 @@ Result<RateQ32_32> EvaluateProfileCurvature(ProfileView profile, UnitQ2_30 tau) 
   // d2s/dtau2 = bend / width^2; in raw units bend * inv_width^2 / 2^72 (Q32), in two checked steps.
   const Int128 per_width = ShiftRightRound(MulS64(bend, at.piece->inv_width), 40);
   if (!per_width.FitsInt64()) return Status::Overflow();
-  const Int128 value = ShiftRightRound(MulS64(per_width.ToInt64Unchecked(), at.piece->inv_width), 32);
+  const Int128 value =
+      ShiftRightRound(MulS64(per_width.ToInt64Unchecked(), at.piece->inv_width), 32);
   if (!value.FitsInt64()) return Status::Overflow();
   return RateQ32_32::FromRaw(value.ToInt64Unchecked());
 }

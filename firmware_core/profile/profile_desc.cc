@@ -16,12 +16,18 @@ constexpr int64_t kSlopeSlack = int64_t{1} << 8;
 
 size_t MaxPieces(ProfileType type) {
   switch (type) {
-    case ProfileType::kConstant: return 1;
-    case ProfileType::kEase: return 3;
-    case ProfileType::kAccel: return 3;
-    case ProfileType::kTable: return kMaxProfilePieces;
-    case ProfileType::kTrapezoid: return 3;
-    case ProfileType::kScurve: return 7;
+    case ProfileType::kConstant:
+      return 1;
+    case ProfileType::kEase:
+      return 3;
+    case ProfileType::kAccel:
+      return 3;
+    case ProfileType::kTable:
+      return kMaxProfilePieces;
+    case ProfileType::kTrapezoid:
+      return 3;
+    case ProfileType::kScurve:
+      return 7;
   }
   return 0;
 }
@@ -58,7 +64,8 @@ bool CubicNonDecreasing(const int64_t c[4]) {
   const int64_t at0 = c[1];
   const int64_t at1 = c[1] + 2 * c[2] + 3 * c[3];
   if (at0 < -kSlopeSlack || at1 < -kSlopeSlack) return false;
-  // An interior minimum exists when the parabola opens upwards with its vertex -c2/(3 c3) in (0, 1).
+  // An interior minimum exists when the parabola opens upwards with its vertex -c2/(3 c3)
+  // inside (0, 1).
   if (c[3] > 0 && c[2] < 0 && c[2] > -3 * c[3]) {
     // min = c1 - c2^2 / (3 c3) >= -slack  <=>  3 c3 (c1 + slack) >= c2^2
     const Int128 lhs = MulS64(3 * c[3], c[1] + kSlopeSlack);
@@ -101,12 +108,18 @@ Status ValidatePiece(ProfileType type, const ProfilePiece& piece, int32_t width,
 
 const char* ProfileTypeName(ProfileType type) {
   switch (type) {
-    case ProfileType::kConstant: return "constant";
-    case ProfileType::kEase: return "ease";
-    case ProfileType::kAccel: return "accel";
-    case ProfileType::kTable: return "table";
-    case ProfileType::kTrapezoid: return "trapezoid";
-    case ProfileType::kScurve: return "scurve";
+    case ProfileType::kConstant:
+      return "constant";
+    case ProfileType::kEase:
+      return "ease";
+    case ProfileType::kAccel:
+      return "accel";
+    case ProfileType::kTable:
+      return "table";
+    case ProfileType::kTrapezoid:
+      return "trapezoid";
+    case ProfileType::kScurve:
+      return "scurve";
   }
   return nullptr;
 }

@@ -1,4 +1,4 @@
-// EncodeProfile: quantize breakpoints, re-expand each closed form on its local x, close the gaps.
+// EncodeProfile: Q2.30 breakpoints; each piece a Hermite cubic (or a sine) between shared values.
 #include "glidepath/host/profiles/encode_profile.h"
 
 #include <algorithm>
@@ -11,8 +11,8 @@ namespace glidepath::host {
 
 namespace {
 
-constexpr double kTauScale = 1073741824.0;          // 2^30
-constexpr double kCoeffScale = 1099511627776.0;     // 2^40
+constexpr double kTauScale = 1073741824.0;       // 2^30
+constexpr double kCoeffScale = 1099511627776.0;  // 2^40
 
 int32_t QuantizeTau(double tau) { return static_cast<int32_t>(std::llround(tau * kTauScale)); }
 int64_t QuantizeCoeff(double c) { return std::llround(c * kCoeffScale); }
@@ -35,8 +35,8 @@ ProfilePiece EncodePiece(const Profile& profile, const ReferencePiece& ref, int3
   const int64_t v1 = ValueAt(profile, end);
   out.coeff[0] = v0;
   if (ref.shape != ReferenceShape::kPolynomial) {
-    out.shape = static_cast<uint8_t>(ref.shape == ReferenceShape::kSineRise ? PieceShape::kSineRise
-                                                                            : PieceShape::kSineFall);
+    out.shape = static_cast<uint8_t>(
+        ref.shape == ReferenceShape::kSineRise ? PieceShape::kSineRise : PieceShape::kSineFall);
     out.coeff[1] = v1 - v0;
     return out;
   }

@@ -53,8 +53,8 @@ LimitedMotion PlanScurveMotion(double length, double v_max, double a_max, double
   RequirePositive(v_max, "v_max");
   RequirePositive(a_max, "a_max");
   RequirePositive(j_max, "j_max");
-  double jerk_time = 0;    // each of the four jerk phases
-  double const_time = 0;   // each of the two constant-acceleration phases
+  double jerk_time = 0;   // each of the four jerk phases
+  double const_time = 0;  // each of the two constant-acceleration phases
   double cruise_time = 0;
   double peak_v = 0;
   // Accelerating from rest to v_max: does the acceleration reach a_max on the way?
@@ -88,8 +88,8 @@ LimitedMotion PlanScurveMotion(double length, double v_max, double a_max, double
   m.duration = 4 * jerk_time + 2 * const_time + cruise_time;
   m.peak_velocity = peak_v;
   m.peak_acceleration = peak_a;
-  m.phases = {{jerk_time, 0, j_max},       {const_time, peak_a, 0},   {jerk_time, peak_a, -j_max},
-              {cruise_time, 0, 0},         {jerk_time, 0, -j_max},    {const_time, -peak_a, 0},
+  m.phases = {{jerk_time, 0, j_max},      {const_time, peak_a, 0}, {jerk_time, peak_a, -j_max},
+              {cruise_time, 0, 0},        {jerk_time, 0, -j_max},  {const_time, -peak_a, 0},
               {jerk_time, -peak_a, j_max}};
   return m;
 }

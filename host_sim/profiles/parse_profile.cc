@@ -57,11 +57,12 @@ class Reader {
       std::string list;
       for (const char* name : allowed) list += std::string(list.empty() ? "" : ", ") + name;
       if (item.key() == "duration_s") {
-        Fail(Key(item.key()), "a " + type_name +
-                             " profile computes its duration from its limits; duration_s is not allowed");
+        Fail(Key(item.key()),
+             "a " + type_name +
+                 " profile computes its duration from its limits; duration_s is not allowed");
       }
       Fail(Key(item.key()), "unknown key \"" + item.key() + "\" in a " + type_name +
-                           " profile (allowed: " + list + ")");
+                                " profile (allowed: " + list + ")");
     }
     for (const char* name : required) {
       if (!j_.contains(name)) Fail("", "a " + type_name + " profile needs \"" + name + "\"");
@@ -121,7 +122,8 @@ class Reader {
 
 }  // namespace
 
-ProfileSpec ParseProfile(const nlohmann::json& j, const std::string& file, const std::string& pointer) {
+ProfileSpec ParseProfile(const nlohmann::json& j, const std::string& file,
+                         const std::string& pointer) {
   const Reader r(j, file, pointer);
   if (!j.is_object()) r.Fail("", "a profile must be an object with a \"type\"");
   if (!j.contains("type")) r.Fail("", "a profile needs a \"type\"");
@@ -166,7 +168,7 @@ ProfileSpec ParseProfile(const nlohmann::json& j, const std::string& file, const
     spec.j_max = r.Positive("j_max");
   } else {
     r.Fail("/type", "unknown profile type \"" + type +
-                       "\" (known: constant, ease, accel, table, trapezoid, scurve)");
+                        "\" (known: constant, ease, accel, table, trapezoid, scurve)");
   }
   if (j.contains("duration_s")) spec.duration_s = r.Positive("duration_s");
   spec.fit = r.Fit();

@@ -45,7 +45,8 @@ ReferencePiece Polynomial(double begin, double end, double anchor, double c0, do
   return p;
 }
 
-ReferencePiece Sine(ReferenceShape shape, double begin, double end, double value, double amplitude) {
+ReferencePiece Sine(ReferenceShape shape, double begin, double end, double value,
+                    double amplitude) {
   ReferencePiece p;
   p.tau_begin = begin;
   p.tau_end = end;
@@ -147,8 +148,8 @@ Profile Profile::Ease(double k1, double k2, double duration_s) {
   RequireDuration(duration_s);
   RequireFractions(k1, k2, "k1", "k2");
   const double f = 2 * k1 / kPi + (k2 - k1) + 2 * (1 - k2) / kPi;
-  const double rise = 2 * k1 / (kPi * f);          // s(k1)
-  const double fall = 2 * (1 - k2) / (kPi * f);    // 1 - s(k2)
+  const double rise = 2 * k1 / (kPi * f);        // s(k1)
+  const double fall = 2 * (1 - k2) / (kPi * f);  // 1 - s(k2)
   std::vector<ReferencePiece> pieces;
   if (k1 > 0) pieces.push_back(Sine(ReferenceShape::kSineRise, 0, k1, 0, rise));
   if (k2 > k1) pieces.push_back(Polynomial(k1, k2, k1, rise, 1 / f));
@@ -184,7 +185,8 @@ Profile Profile::Table(const std::vector<TablePoint>& points_in, double duration
     const double secant = (points[k + 1].s - points[k].s) / h;
     const double c3 = (m[k] + m[k + 1] - 2 * secant) / (h * h);
     if (k + 2 < points.size()) {
-      pieces.push_back(Polynomial(t0, t1, t0, points[k].s, m[k], (3 * secant - 2 * m[k] - m[k + 1]) / h, c3));
+      pieces.push_back(
+          Polynomial(t0, t1, t0, points[k].s, m[k], (3 * secant - 2 * m[k] - m[k + 1]) / h, c3));
     } else {
       // The last piece is anchored at tau = 1, where s = 1 exactly.
       pieces.push_back(Polynomial(t0, t1, t1, points[k + 1].s, m[k + 1],

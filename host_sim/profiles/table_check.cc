@@ -29,7 +29,8 @@ std::optional<TableProblem> FindTableProblem(const std::vector<TablePoint>& poin
       return TableProblem{i, "point " + std::to_string(i) + " is not finite"};
     }
     if (i == 0) {
-      if (p.tau != 0 || p.s != 0) return TableProblem{i, Describe(i, p) + ": the first point must be [0, 0]"};
+      if (p.tau != 0 || p.s != 0)
+        return TableProblem{i, Describe(i, p) + ": the first point must be [0, 0]"};
       continue;
     }
     const TablePoint& prev = points[i - 1];
@@ -38,8 +39,8 @@ std::optional<TableProblem> FindTableProblem(const std::vector<TablePoint>& poin
                                  Describe(i - 1, prev)};
     }
     if (p.tau - prev.tau < kMinTableStep) {
-      return TableProblem{i, Describe(i, p) + ": tau must advance by at least 2^-24 from " +
-                                 Describe(i - 1, prev)};
+      return TableProblem{
+          i, Describe(i, p) + ": tau must advance by at least 2^-24 from " + Describe(i - 1, prev)};
     }
     if (p.s < prev.s) {
       return TableProblem{i, Describe(i, p) + ": s decreases after " + Describe(i - 1, prev) +

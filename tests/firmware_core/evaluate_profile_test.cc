@@ -1,11 +1,11 @@
 // EvaluateProfile on hand-built descriptors: exact constant, the accel closed form, curvature.
+#include "glidepath/profile/evaluate_profile.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <random>
-
-#include "glidepath/profile/evaluate_profile.h"
 
 namespace glidepath {
 namespace {
@@ -17,7 +17,8 @@ constexpr double kRateScale = 4294967296.0;
 
 double Rate(RateQ32_32 r) { return static_cast<double>(r.raw()) / kRateScale; }
 
-ProfilePiece Cubic(int32_t tau_start, int32_t width, int64_t c0, int64_t c1, int64_t c2, int64_t c3) {
+ProfilePiece Cubic(int32_t tau_start, int32_t width, int64_t c0, int64_t c1, int64_t c2,
+                   int64_t c3) {
   ProfilePiece p{};
   p.tau_start = tau_start;
   p.shape = static_cast<uint8_t>(PieceShape::kCubic);
@@ -87,8 +88,7 @@ TEST(EvaluateProfile, AccelMatchesItsClosedForm) {
   }
   EXPECT_EQ(EvaluateProfile(d.view(), UnitQ2_30::FromRaw(kTauOne)).s.raw(), kTauOne);
   // On the breakpoint the starting piece is used: the cruise speed.
-  EXPECT_NEAR(Rate(EvaluateProfile(d.view(), UnitQ2_30::FromRaw(1 << 28)).ds_dtau),
-              4.0 / 3, 1e-9);
+  EXPECT_NEAR(Rate(EvaluateProfile(d.view(), UnitQ2_30::FromRaw(1 << 28)).ds_dtau), 4.0 / 3, 1e-9);
 }
 
 TEST(EvaluateProfile, CurvatureOfAccel) {
@@ -113,7 +113,8 @@ TEST(EvaluateProfile, CurvatureOverflowIsAStatus) {
   d.pieces[0] = Cubic(0, 1 << 10, 0, 0, kOne / 2, 0);
   d.pieces[1] = Cubic(1 << 10, kTauOne - (1 << 10), kOne / 2, kOne / 2, 0, 0);
   ASSERT_EQ(d.Validate(), Status::Ok());
-  EXPECT_EQ(EvaluateProfileCurvature(d.view(), UnitQ2_30::FromRaw(100)).status(), Status::Overflow());
+  EXPECT_EQ(EvaluateProfileCurvature(d.view(), UnitQ2_30::FromRaw(100)).status(),
+            Status::Overflow());
   EXPECT_TRUE(EvaluateProfileCurvature(d.view(), UnitQ2_30::FromRaw(1 << 20)).ok());
   // s and ds/dtau stay within their formats there: ds/dtau = x / width, up to 2^20.
   const ProfileSample s = EvaluateProfile(d.view(), UnitQ2_30::FromRaw((1 << 10) - 1));

@@ -1,17 +1,18 @@
 // ProfileDesc::Validate: hand-built descriptors accepted, and each broken invariant refused.
+#include "glidepath/profile/profile_desc.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstring>
-
-#include "glidepath/profile/profile_desc.h"
 
 namespace glidepath {
 namespace {
 
 constexpr int64_t kOne = int64_t{1} << 40;
 
-ProfilePiece Cubic(int32_t tau_start, int32_t width, int64_t c0, int64_t c1, int64_t c2, int64_t c3) {
+ProfilePiece Cubic(int32_t tau_start, int32_t width, int64_t c0, int64_t c1, int64_t c2,
+                   int64_t c3) {
   ProfilePiece p{};
   p.tau_start = tau_start;
   p.shape = static_cast<uint8_t>(PieceShape::kCubic);
@@ -38,10 +39,10 @@ ProfileDesc Accel() {
   d.type = static_cast<uint8_t>(ProfileType::kAccel);
   d.piece_count = 3;
   const int32_t q = 1 << 28;
-  const int64_t s1 = kOne / 6;  // s(1/4) = v0 t1 / 2 = 1/6
-  d.pieces[0] = Cubic(0, q, 0, 0, s1, 0);                      // s1 x^2
-  d.pieces[1] = Cubic(q, 2 * q, s1, kOne - 2 * s1, 0, 0);      // linear to 5/6
-  d.pieces[2] = Cubic(3 * q, q, kOne - s1, 2 * s1, -s1, 0);    // 5/6 + 2 s1 x - s1 x^2
+  const int64_t s1 = kOne / 6;                               // s(1/4) = v0 t1 / 2 = 1/6
+  d.pieces[0] = Cubic(0, q, 0, 0, s1, 0);                    // s1 x^2
+  d.pieces[1] = Cubic(q, 2 * q, s1, kOne - 2 * s1, 0, 0);    // linear to 5/6
+  d.pieces[2] = Cubic(3 * q, q, kOne - s1, 2 * s1, -s1, 0);  // 5/6 + 2 s1 x - s1 x^2
   return d;
 }
 
@@ -75,10 +76,10 @@ TEST(ProfileDesc, RefusesEachBrokenInvariant) {
       [](ProfileDesc& d) { d.pieces[1].reserved[2] = 9; },
       [](ProfileDesc& d) { d.pieces[1].inv_width += 2; },
       [](ProfileDesc& d) { d.pieces[1].inv_width = -d.pieces[1].inv_width; },
-      [](ProfileDesc& d) { d.pieces[0].coeff[0] = 1; },                  // s(0) != 0
-      [](ProfileDesc& d) { d.pieces[2].coeff[3] = 1; },                  // s(1) != 1
-      [](ProfileDesc& d) { d.pieces[1].coeff[1] -= 1; },                 // a gap between pieces
-      [](ProfileDesc& d) { d.pieces[1].coeff[3] = int64_t{1} << 45; },   // coefficient too large
+      [](ProfileDesc& d) { d.pieces[0].coeff[0] = 1; },                 // s(0) != 0
+      [](ProfileDesc& d) { d.pieces[2].coeff[3] = 1; },                 // s(1) != 1
+      [](ProfileDesc& d) { d.pieces[1].coeff[1] -= 1; },                // a gap between pieces
+      [](ProfileDesc& d) { d.pieces[1].coeff[3] = int64_t{1} << 45; },  // coefficient too large
       // Piece 1 bends backwards: same ends, but slope -0.1 at its start.
       [](ProfileDesc& d) {
         d.pieces[1].coeff[1] = -kOne / 10;

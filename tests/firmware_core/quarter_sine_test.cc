@@ -1,10 +1,10 @@
 // QuarterSine: at least 24 bits (measured: 34) against sin(pi x / 2), exact ends, monotone.
+#include "glidepath/profile/quarter_sine.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
-
-#include "glidepath/profile/quarter_sine.h"
 
 namespace glidepath {
 namespace {
@@ -26,10 +26,12 @@ TEST(QuarterSine, AtLeast24BitsAndMonotoneOnADenseGrid) {
   int64_t prev = -1;
   const int64_t steps = int64_t{1} << 20;
   for (int64_t i = 0; i <= steps; ++i) {
-    const int64_t x = i * (kOneQ32 / steps) + (i == steps ? 0 : (i * 2654435761) % (kOneQ32 / steps));
+    const int64_t x =
+        i * (kOneQ32 / steps) + (i == steps ? 0 : (i * 2654435761) % (kOneQ32 / steps));
     const int64_t s = QuarterSine(LocalQ32_32::FromRaw(x)).raw();
     const double exact = std::sin(kPi / 2 * static_cast<double>(x) / static_cast<double>(kOneQ32));
-    worst = std::max(worst, std::abs(static_cast<double>(s) / static_cast<double>(kOneQ40) - exact));
+    worst =
+        std::max(worst, std::abs(static_cast<double>(s) / static_cast<double>(kOneQ40) - exact));
     ASSERT_GE(s, prev) << x;
     ASSERT_LE(s, kOneQ40);
     prev = s;

@@ -1,11 +1,12 @@
 // EncodeProfile: the descriptor's structure, fixed-point monotonicity, and corruption refused.
+#include "glidepath/host/profiles/encode_profile.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
-#include "glidepath/host/profiles/encode_profile.h"
 #include "glidepath/host/profiles/profile.h"
 #include "glidepath/profile/evaluate_profile.h"
 
@@ -76,7 +77,8 @@ TEST(EncodeProfile, EverySingleBitCorruptionIsRefusedOrHarmless) {
             continue;
           }
           ASSERT_EQ(byte, offsetof(ProfilePiece, shape))
-              << ProfileTypeName(p.type()) << " piece " << piece << " byte " << byte << " bit " << bit;
+              << ProfileTypeName(p.type()) << " piece " << piece << " byte " << byte << " bit "
+              << bit;
           ++harmless;
           int32_t prev = 0;
           for (int32_t raw = 0; raw <= kTauOne; raw += 1 << 16) {
@@ -90,7 +92,8 @@ TEST(EncodeProfile, EverySingleBitCorruptionIsRefusedOrHarmless) {
     }
   }
   EXPECT_GT(refused, 1000);
-  std::printf("  single-bit flips: %d refused, %d harmless shape changes accepted\n", refused, harmless);
+  std::printf("  single-bit flips: %d refused, %d harmless shape changes accepted\n", refused,
+              harmless);
 }
 
 TEST(EncodeProfile, CorruptHeadersAreRefused) {

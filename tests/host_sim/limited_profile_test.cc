@@ -116,7 +116,8 @@ TEST(ScurveProfile, EveryRegimeHasItsClosedForm) {
     EXPECT_NEAR(m.duration, c.duration, 1e-14 * c.duration);
     EXPECT_NEAR(m.duration, ScurveDurationByBisection(c.l, c.v, c.a, c.j), 1e-12 * c.duration);
     EXPECT_EQ(m.peak_velocity == c.v, c.v_reached) << m.peak_velocity;
-    EXPECT_EQ(std::abs(m.peak_acceleration - c.a) < 1e-15 * c.a, c.a_reached) << m.peak_acceleration;
+    EXPECT_EQ(std::abs(m.peak_acceleration - c.a) < 1e-15 * c.a, c.a_reached)
+        << m.peak_acceleration;
     const Profile p = Profile::Scurve(c.l, c.v, c.a, c.j);
     EXPECT_EQ(p.duration_s(), m.duration);
     const Peaks peaks = Sample(p, 20000);

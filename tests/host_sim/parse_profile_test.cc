@@ -1,11 +1,12 @@
 // ParseProfile: every profile type read back, and every bad parameter refused at its pointer.
+#include "glidepath/host/profiles/parse_profile.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "glidepath/host/profiles/parse_profile.h"
 #include "glidepath/host/support/input_error.h"
 
 namespace glidepath::host {
@@ -38,7 +39,8 @@ TEST(ParseProfile, ReadsEveryType) {
   EXPECT_DOUBLE_EQ(ease.duration_s, 8);
   EXPECT_FALSE(ease.fit);
 
-  ProfileSpec accel = Parse(json::parse(R"({"type":"accel","t1":0,"t2":1,"duration_s":2.5,"fit":true})"));
+  ProfileSpec accel =
+      Parse(json::parse(R"({"type":"accel","t1":0,"t2":1,"duration_s":2.5,"fit":true})"));
   EXPECT_EQ(accel.type, ProfileType::kAccel);
   EXPECT_EQ(accel.t1, 0);
   EXPECT_EQ(accel.t2, 1);
@@ -92,7 +94,8 @@ TEST(ParseProfile, RefusesEveryBadParameterAtItsPointer) {
       {R"({"type": "ease", "k1": 0.1, "k2": 1.2, "duration_s": 8})", "/k2", "[0, 1]"},
       {R"({"type": "ease", "k1": 0.1, "duration_s": 8})", "", "\"k2\""},
       {R"({"type": "ease", "k1": null, "k2": 0.5, "duration_s": 8})", "/k1", "number"},
-      {R"({"type": "ease", "k1": 0.1, "k2": 0.5, "t1": 0.2, "duration_s": 8})", "/t1", "unknown key"},
+      {R"({"type": "ease", "k1": 0.1, "k2": 0.5, "t1": 0.2, "duration_s": 8})", "/t1",
+       "unknown key"},
       {R"({"type": "accel", "t1": 1.5, "t2": 0.8, "duration_s": 8})", "/t1", "[0, 1]"},
       {R"({"type": "accel", "t1": -0.5, "t2": 0.8, "duration_s": 8})", "/t1", "[0, 1]"},
       {R"({"type": "accel", "t1": 0.5, "t2": 1.01, "duration_s": 8})", "/t2", "[0, 1]"},
@@ -114,8 +117,10 @@ TEST(ParseProfile, RefusesEveryBadParameterAtItsPointer) {
        "pair"},
       {R"({"type": "table", "points": [[0, 0], [0.5, "x"], [1, 1]], "duration_s": 1})",
        "/points/1/1", "number"},
-      {R"({"type": "table", "points": [[0, 0.1], [1, 1]], "duration_s": 1})", "/points/0", "[0, 0]"},
-      {R"({"type": "table", "points": [[0, 0], [1, 0.9]], "duration_s": 1})", "/points/1", "[1, 1]"},
+      {R"({"type": "table", "points": [[0, 0.1], [1, 1]], "duration_s": 1})", "/points/0",
+       "[0, 0]"},
+      {R"({"type": "table", "points": [[0, 0], [1, 0.9]], "duration_s": 1})", "/points/1",
+       "[1, 1]"},
       {R"({"type": "table", "points": [[0, 0], [0.5, 0.6], [0.7, 0.5], [0.8, 0.4], [1, 1]],
            "duration_s": 1})",
        "/points/2", "s decreases"},

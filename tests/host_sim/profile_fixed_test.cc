@@ -15,7 +15,7 @@
 namespace glidepath::host {
 namespace {
 
-constexpr double kTauScale = 1073741824.0;  // 2^30
+constexpr double kTauScale = 1073741824.0;   // 2^30
 constexpr double kRateScale = 4294967296.0;  // 2^32
 const double kBound = std::ldexp(1.0, -24);
 
@@ -61,7 +61,8 @@ Deviation Compare(const Profile& p, int samples, std::mt19937_64& rng) {
     EXPECT_GE(fixed.ds_dtau.raw(), 0);
   }
   EXPECT_EQ(EvaluateProfile(desc.view(), UnitQ2_30::FromRaw(0)).s.raw(), 0);
-  EXPECT_EQ(EvaluateProfile(desc.view(), UnitQ2_30::FromRaw(int32_t{1} << 30)).s.raw(), int32_t{1} << 30);
+  EXPECT_EQ(EvaluateProfile(desc.view(), UnitQ2_30::FromRaw(int32_t{1} << 30)).s.raw(),
+            int32_t{1} << 30);
   return dev;
 }
 
@@ -101,12 +102,19 @@ Profile RandomProfile(ProfileType type, std::mt19937_64& rng) {
   };
   double a = 0, b = 0;
   switch (type) {
-    case ProfileType::kConstant: return Profile::Constant(1);
-    case ProfileType::kEase: pair(a, b); return Profile::Ease(a, b, 1);
-    case ProfileType::kAccel: pair(a, b); return Profile::Accel(a, b, 1);
-    case ProfileType::kTable: return Profile::Table(RandomTable(rng), 1);
+    case ProfileType::kConstant:
+      return Profile::Constant(1);
+    case ProfileType::kEase:
+      pair(a, b);
+      return Profile::Ease(a, b, 1);
+    case ProfileType::kAccel:
+      pair(a, b);
+      return Profile::Accel(a, b, 1);
+    case ProfileType::kTable:
+      return Profile::Table(RandomTable(rng), 1);
     case ProfileType::kTrapezoid:
-      return Profile::Trapezoid(log_uniform(1e-3, 1e4), log_uniform(1e-2, 1e3), log_uniform(1e-2, 1e5));
+      return Profile::Trapezoid(log_uniform(1e-3, 1e4), log_uniform(1e-2, 1e3),
+                                log_uniform(1e-2, 1e5));
     case ProfileType::kScurve:
       return Profile::Scurve(log_uniform(1e-3, 1e4), log_uniform(1e-2, 1e3), log_uniform(1e-2, 1e4),
                              log_uniform(1e-1, 1e6));

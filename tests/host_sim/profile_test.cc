@@ -1,4 +1,6 @@
 // Reference profiles: ends, continuity, monotonicity and the seed's closed forms for each type.
+#include "glidepath/host/profiles/profile.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <vector>
 
 #include "glidepath/host/profiles/build_profile.h"
-#include "glidepath/host/profiles/profile.h"
 
 namespace glidepath::host {
 namespace {
@@ -76,12 +77,13 @@ double SeedEase(double t, double k1, double k2) {
   const double f = 2 * k1 / kPi + k2 - k1 + 2 * (1 - k2) / kPi;
   if (k1 > 0 && t <= k1) return 2 * k1 / kPi * (std::sin((t / k1 - 1) * kPi / 2) + 1) / f;
   if (t <= k2) return (t + 2 * k1 / kPi - k1) / f;
-  return (2 * (1 - k2) / kPi * std::sin(kPi * (t - k2) / (2 * (1 - k2))) + k2 - k1 + 2 * k1 / kPi) / f;
+  return (2 * (1 - k2) / kPi * std::sin(kPi * (t - k2) / (2 * (1 - k2))) + k2 - k1 + 2 * k1 / kPi) /
+         f;
 }
 
 TEST(EaseProfile, MatchesTheSeedAndCruisesAtOneOverF) {
-  const double cases[][2] = {{0.2, 0.8}, {0.1, 0.3}, {0.5, 0.5}, {0, 0.6}, {0.4, 1}, {0, 1},
-                             {0, 0},     {1, 1},     {1e-6, 1 - 1e-6}};
+  const double cases[][2] = {{0.2, 0.8}, {0.1, 0.3}, {0.5, 0.5}, {0, 0.6},        {0.4, 1},
+                             {0, 1},     {0, 0},     {1, 1},     {1e-6, 1 - 1e-6}};
   for (const auto& c : cases) {
     const double k1 = c[0], k2 = c[1];
     SCOPED_TRACE(testing::Message() << "k1 " << k1 << " k2 " << k2);
@@ -92,8 +94,8 @@ TEST(EaseProfile, MatchesTheSeedAndCruisesAtOneOverF) {
       const double t = i / 1000.0;
       EXPECT_NEAR(p.Evaluate(t).s, SeedEase(t, k1, k2), 1e-14);
       if (t > k1 && t < k2) {
-      EXPECT_NEAR(p.Evaluate(t).ds_dtau, 1 / f, 1e-14);
-    }
+        EXPECT_NEAR(p.Evaluate(t).ds_dtau, 1 / f, 1e-14);
+      }
     }
     // Starts and ends at rest where there is an ease piece.
     if (k1 > 0) {
@@ -126,21 +128,21 @@ TEST(AccelProfile, MatchesTheSeedAndCruisesAtV0) {
       const double t = i / 1000.0;
       EXPECT_NEAR(p.Evaluate(t).s, SeedAccel(t, t1, t2), 1e-14);
       if (t > t1 && t < t2) {
-      EXPECT_NEAR(p.Evaluate(t).ds_dtau, v0, 1e-14);
-    }
+        EXPECT_NEAR(p.Evaluate(t).ds_dtau, v0, 1e-14);
+      }
       if (t < t1) {
-      EXPECT_NEAR(p.Evaluate(t).d2s_dtau2, v0 / t1, 1e-12);
-    }
+        EXPECT_NEAR(p.Evaluate(t).d2s_dtau2, v0 / t1, 1e-12);
+      }
       if (t > t2) {
-      EXPECT_NEAR(p.Evaluate(t).d2s_dtau2, -v0 / (1 - t2), 1e-12);
-    }
+        EXPECT_NEAR(p.Evaluate(t).d2s_dtau2, -v0 / (1 - t2), 1e-12);
+      }
     }
     EXPECT_NEAR(p.Evaluate(t1).ds_dtau, v0, 1e-14);
   }
 }
 
 TEST(TableProfile, InterpolatesMonotonically) {
-  const std::vector<TablePoint> points = {{0, 0},   {0.1, 0.02}, {0.3, 0.3}, {0.4, 0.3},
+  const std::vector<TablePoint> points = {{0, 0},       {0.1, 0.02}, {0.3, 0.3}, {0.4, 0.3},
                                           {0.45, 0.31}, {0.7, 0.95}, {1, 1}};
   const Profile p = Profile::Table(points, 4);
   CheckInvariants(p);
@@ -193,6 +195,20 @@ TEST(TableProfile, RandomMonotoneDataStaysMonotone) {
 TEST(TableProfile, RefusesNonMonotoneData) {
   EXPECT_THROW(Profile::Table({{0, 0}, {0.5, 0.6}, {0.6, 0.5}, {1, 1}}, 1), std::invalid_argument);
   EXPECT_THROW(Profile::Table({{0, 0}, {0.5, 0.6}, {0.4, 0.7}, {1, 1}}, 1), std::invalid_argument);
+}
+
+TEST(LimitedProfiles, PassTheCommonChecks) {
+  // Cruise and triangle trapezoids; S-curves in each regime (C2: acceleration continuous too).
+  CheckInvariants(Profile::Trapezoid(100, 20, 50));
+  CheckInvariants(Profile::Trapezoid(4, 20, 50));
+  CheckInvariants(Profile::Trapezoid(1e-6, 1e3, 1e-2));
+  const double scurves[][4] = {
+      {20, 2, 1, 1}, {10, 1, 2, 1}, {10, 100, 1, 1}, {2, 100, 100, 1}, {1e3, 250, 1500, 2e4}};
+  for (const auto& c : scurves) {
+    SCOPED_TRACE(testing::Message()
+                 << "L " << c[0] << " v " << c[1] << " a " << c[2] << " j " << c[3]);
+    CheckInvariants(Profile::Scurve(c[0], c[1], c[2], c[3]), /*c2=*/true);
+  }
 }
 
 TEST(Profile, RefusesBadParameters) {

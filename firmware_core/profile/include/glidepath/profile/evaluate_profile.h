@@ -9,8 +9,8 @@ namespace glidepath {
 
 // The profile at one normalized time: the formats the table stage takes.
 struct ProfileSample {
-  UnitQ2_30 s;          // in [0, 1]
-  RateQ32_32 ds_dtau;   // >= 0, below 2^30 (ValidateProfile's bound)
+  UnitQ2_30 s;         // in [0, 1]
+  RateQ32_32 ds_dtau;  // >= 0, below 2^30 (ValidateProfile's bound)
 };
 
 // s and ds/dtau at tau. `profile` must have passed ValidateProfile (the arithmetic then cannot

@@ -31,7 +31,7 @@ const char* ProfileTypeName(ProfileType type);
 // How one piece maps its local coordinate x in [0, 1] to s. S(x) is sin(pi x / 2).
 enum class PieceShape : uint8_t {
   kCubic = 1,     // s = c0 + c1 x + c2 x^2 + c3 x^3
-  kSineRise = 2,  // s = c0 + c1 (1 - S(1 - x)), i.e. c0 + c1 (1 - cos(pi x / 2)): ease's first piece
+  kSineRise = 2,  // s = c0 + c1 (1 - S(1 - x)) = c0 + c1 (1 - cos(pi x / 2)): ease's first
   kSineFall = 3,  // s = c0 + c1 S(x): ease's last piece
 };
 
@@ -43,8 +43,8 @@ struct ProfilePiece {
   int32_t tau_start;    // UnitQ2_30 raw
   uint8_t shape;        // PieceShape
   uint8_t reserved[3];  // zero
-  int64_t inv_width;    // round(2^62 / width_raw), width_raw = next tau_start - tau_start (Q2.30 raw)
-  int64_t coeff[4];     // CoeffQ24_40 raw: c0..c3 above; sine pieces use c0 and c1 only
+  int64_t inv_width;  // round(2^62 / width_raw), width_raw = next tau_start - tau_start (Q2.30 raw)
+  int64_t coeff[4];   // CoeffQ24_40 raw: c0..c3 above; sine pieces use c0 and c1 only
 };
 static_assert(sizeof(ProfilePiece) == 48, "ProfilePiece is part of the plan format");
 

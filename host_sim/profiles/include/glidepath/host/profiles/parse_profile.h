@@ -21,6 +21,7 @@ namespace glidepath::host {
 // a non-finite number; duration_s <= 0; k1, k2, t1 or t2 outside [0, 1]; k1 > k2 or t1 > t2 (at
 // k1 or t1); v_max, a_max or j_max <= 0; and table points that break FindTableProblem's rules
 // (at the first offending point).
-ProfileSpec ParseProfile(const nlohmann::json& j, const std::string& file, const std::string& pointer);
+ProfileSpec ParseProfile(const nlohmann::json& j, const std::string& file,
+                         const std::string& pointer);
 
 }  // namespace glidepath::host

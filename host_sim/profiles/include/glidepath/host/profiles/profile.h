@@ -72,10 +72,10 @@ class Profile {
   // The move length the limits were solved for (trapezoid and scurve; 0 for the others).
   double length() const { return length_; }
 
-  // s, ds/dtau and d2s/dtau2 at tau (clamped to [0, 1]); s(0) = 0 and s(1) = 1 exactly. At a breakpoint the piece starting
-  // there is used; d2s/dtau2 may jump there (accel, table, trapezoid) and ds/dtau too where the
-  // profile starts or ends at non-zero speed (accel with t1 = 0 or t2 = 1, ease with k1 = 0 or
-  // k2 = 1).
+  // s, ds/dtau and d2s/dtau2 at tau (clamped to [0, 1]); s(0) = 0 and s(1) = 1 exactly. At a
+  // breakpoint the piece starting there is used. d2s/dtau2 may jump at breakpoints (accel, table,
+  // trapezoid); ds/dtau is continuous inside, but a profile may start or end at non-zero speed
+  // (accel with t1 = 0 or t2 = 1, ease with k1 = 0 or k2 = 1).
   ProfileState Evaluate(double tau) const;
 
   // The closed-form pieces, in tau order, covering [0, 1] without gaps: the encoder's input.

@@ -17,14 +17,14 @@ struct TablePoint {
 // ParseProfile guarantees the ranges noted here.
 struct ProfileSpec {
   ProfileType type = ProfileType::kConstant;
-  double duration_s = 0;            // constant, ease, accel, table: > 0; trapezoid, scurve: 0
-  double k1 = 0, k2 = 0;            // ease: 0 <= k1 <= k2 <= 1
-  double t1 = 0, t2 = 0;            // accel: 0 <= t1 <= t2 <= 1
-  std::vector<TablePoint> points;   // table: 2..kMaxProfilePieces+1 points, (0,0) .. (1,1)
-  double v_max = 0;                 // trapezoid, scurve: > 0, path units/s
-  double a_max = 0;                 // trapezoid, scurve: > 0, path units/s^2
-  double j_max = 0;                 // scurve: > 0, path units/s^3
-  bool fit = false;                 // stretch the duration until the axis limits hold
+  double duration_s = 0;           // constant, ease, accel, table: > 0; trapezoid, scurve: 0
+  double k1 = 0, k2 = 0;           // ease: 0 <= k1 <= k2 <= 1
+  double t1 = 0, t2 = 0;           // accel: 0 <= t1 <= t2 <= 1
+  std::vector<TablePoint> points;  // table: 2..kMaxProfilePieces+1 points, (0,0) .. (1,1)
+  double v_max = 0;                // trapezoid, scurve: > 0, path units/s
+  double a_max = 0;                // trapezoid, scurve: > 0, path units/s^2
+  double j_max = 0;                // scurve: > 0, path units/s^3
+  bool fit = false;                // stretch the duration until the axis limits hold
 };
 
 // Table points: at most one per piece the core can hold, plus one.
