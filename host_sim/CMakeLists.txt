@@ -22,7 +22,3 @@ target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json GSL::gs
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
-
-# JSON for the scenario reader (host_sim/scenario) and the outputs.
-find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json)

@@ -1,0 +1,72 @@
+// PlanReader: validates a plan blob once, then decodes it one move at a time.
+#pragma once
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "glidepath/base/span.h"
+#include "glidepath/base/status.h"
+#include "glidepath/plan/move_storage.h"
+#include "glidepath/plan/plan_error.h"
+#include "glidepath/plan/plan_format.h"
+
+namespace glidepath {
+
+// Reads a plan in place: the blob may sit in flash, at any alignment, and must outlive the
+// reader. Nothing is trusted until Open() has checked all of it; a corrupt, truncated or
+// inconsistent blob gets a status and never a read out of bounds.
+class PlanReader {
+ public:
+  PlanReader() = default;
+
+  // Checks the whole blob: size, magic, version, header, CRC-32, axis records, then every move
+  // decoded into `scratch` (every record through its own Validate, the joins between pieces
+  // and between moves, the runs), and finally the header's totals and maxima. On failure the
+  // reader stays closed and `error` (when given) says where.
+  // Returns:
+  //   kOk
+  //   kCorruptData  anything wrong with the blob
+  //   kFull         a move needs more pieces, spans or entries than `scratch` holds
+  [[nodiscard]] Status Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanError* error = nullptr);
+
+  bool is_open() const { return open_; }
+  const PlanHeader& header() const { return header_; }
+  const PlanAxis& axis(uint32_t i) const {
+    GLIDEPATH_ASSERT(open_ && i < header_.axis_count);
+    return axes_[i];
+  }
+  Span<const uint8_t> blob() const { return blob_; }
+
+  // Back to the first move.
+  void Rewind();
+  // The index of the move NextMove() decodes next.
+  uint32_t next_move() const { return next_move_; }
+
+  // Decodes the next move into `out` (validated again: a buffer may be smaller than the one Open
+  // used, and RAM is not flash). Costs time proportional to the move's record, not the plan's.
+  // Returns:
+  //   kOk
+  //   kEmpty        every move has been read
+  //   kFull         the move does not fit `out`
+  //   kCorruptData  only if the blob changed since Open
+  //   kInvalidArgument  the reader is not open
+  [[nodiscard]] Status NextMove(MoveStorage& out, PlanError* error = nullptr);
+
+  // Run `run` (0 .. move.run_count() - 1) of a move decoded from this reader, in O(1).
+  // Returns: kOk; kOutOfRange for a run index past the move's runs; kCorruptData when the run
+  // is not 1..kMaxSegmentTicks ticks or has a zero count (never for a blob that passed Open).
+  [[nodiscard]] Status ReadRun(const MoveStorage& move, uint32_t run, PlanRun* out) const;
+
+ private:
+  Status DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes, PlanError* error) const;
+
+  Span<const uint8_t> blob_;
+  bool open_ = false;
+  PlanHeader header_{};
+  PlanAxis axes_[kMaxPlanAxes];
+  size_t first_move_offset_ = 0;
+  size_t next_offset_ = 0;
+  uint32_t next_move_ = 0;
+};
+
+}  // namespace glidepath

@@ -1,0 +1,317 @@
+// PlanReader: the checks of Open(), the per-move decoder, and random access to segment runs.
+#include "glidepath/plan/plan_reader.h"
+
+#include "glidepath/plan/byte_reader.h"
+#include "glidepath/plan/crc32.h"
+#include "glidepath/segment/axis_cubic.h"
+
+namespace glidepath {
+
+namespace {
+
+// Records the failure (when asked) and passes the status on.
+Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index, size_t offset) {
+  if (error != nullptr) {
+    error->status = status;
+    error->field = field;
+    error->move = move;
+    error->index = index;
+    error->byte_offset = static_cast<uint32_t>(offset);
+  }
+  return status;
+}
+
+Status ReadCurveRecord(ByteReader& r, CurveCoeffs* out) {
+  GLIDEPATH_TRY(r.ReadI64(&out->a));
+  GLIDEPATH_TRY(r.ReadI64(&out->b));
+  GLIDEPATH_TRY(r.ReadI64(&out->c));
+  return r.ReadI64(&out->d);
+}
+
+Status ReadSpanRecord(ByteReader& r, ArcTableSpanDesc* out) {
+  GLIDEPATH_TRY(r.ReadU32(&out->piece));
+  GLIDEPATH_TRY(r.ReadU32(&out->first_entry));
+  GLIDEPATH_TRY(r.ReadU32(&out->interval_count));
+  GLIDEPATH_TRY(r.ReadI32(&out->s_begin));
+  GLIDEPATH_TRY(r.ReadI32(&out->s_end));
+  GLIDEPATH_TRY(r.ReadU32(&out->reserved));
+  GLIDEPATH_TRY(r.ReadU64(&out->index_scale));
+  return r.ReadU64(&out->interval_width);
+}
+
+Status ReadEntryRecord(ByteReader& r, ArcTableEntry* out) {
+  GLIDEPATH_TRY(r.ReadI32(&out->u));
+  GLIDEPATH_TRY(r.ReadU32(&out->reserved));
+  return r.ReadI64(&out->du_ds);
+}
+
+Status ReadProfilePiece(ByteReader& r, ProfilePiece* out) {
+  GLIDEPATH_TRY(r.ReadI32(&out->tau_start));
+  GLIDEPATH_TRY(r.ReadU8(&out->shape));
+  for (uint8_t& byte : out->reserved) GLIDEPATH_TRY(r.ReadU8(&byte));
+  GLIDEPATH_TRY(r.ReadI64(&out->inv_width));
+  for (int64_t& c : out->coeff) GLIDEPATH_TRY(r.ReadI64(&c));
+  return Status::Ok();
+}
+
+Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
+  ByteReader r(blob);
+  GLIDEPATH_TRY(r.Seek(offset));
+  PlanRun run;
+  GLIDEPATH_TRY(r.ReadU32(&run.segment_ticks));
+  GLIDEPATH_TRY(r.ReadU32(&run.count));
+  if (run.segment_ticks < 1 || run.segment_ticks > kMaxSegmentTicks || run.count < 1) return Status::CorruptData();
+  *out = run;
+  return Status::Ok();
+}
+
+}  // namespace
+
+const char* PlanFieldName(PlanField field) {
+  switch (field) {
+    case PlanField::kNone: return "none";
+    case PlanField::kSize: return "size";
+    case PlanField::kMagic: return "magic";
+    case PlanField::kVersion: return "version";
+    case PlanField::kHeader: return "header";
+    case PlanField::kChecksum: return "checksum";
+    case PlanField::kCapacity: return "capacity";
+    case PlanField::kAxis: return "axis";
+    case PlanField::kMoveRecord: return "record";
+    case PlanField::kCurve: return "curve";
+    case PlanField::kTable: return "table";
+    case PlanField::kProfile: return "profile";
+    case PlanField::kRuns: return "runs";
+    case PlanField::kJoin: return "join";
+    case PlanField::kTotals: return "totals";
+  }
+  return "unknown";
+}
+
+Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanError* error) {
+  open_ = false;
+  blob_ = Span<const uint8_t>();
+  const Status corrupt = Status::CorruptData();
+  if (blob.size() < kPlanHeaderBytes + kPlanChecksumBytes) return Fail(error, corrupt, PlanField::kSize, 0, 0, 0);
+  ByteReader r(blob);
+  for (uint8_t expected : kPlanMagic) {
+    uint8_t byte = 0;
+    GLIDEPATH_TRY(r.ReadU8(&byte));
+    if (byte != expected) return Fail(error, corrupt, PlanField::kMagic, 0, 0, 0);
+  }
+  uint16_t version = 0, header_bytes = 0, reserved16 = 0;
+  GLIDEPATH_TRY(r.ReadU16(&version));
+  if (version != kPlanVersion) return Fail(error, corrupt, PlanField::kVersion, 0, 0, 4);
+  GLIDEPATH_TRY(r.ReadU16(&header_bytes));
+  PlanHeader h;
+  GLIDEPATH_TRY(r.ReadU32(&h.total_bytes));
+  if (header_bytes != kPlanHeaderBytes) return Fail(error, corrupt, PlanField::kHeader, 0, 0, 6);
+  if (h.total_bytes != blob.size()) return Fail(error, corrupt, PlanField::kSize, 0, 0, 8);
+
+  // The checksum covers everything before it; check it before trusting any count.
+  const size_t crc_offset = blob.size() - kPlanChecksumBytes;
+  ByteReader crc_reader(blob);
+  uint32_t stored_crc = 0;
+  GLIDEPATH_TRY(crc_reader.Seek(crc_offset));
+  GLIDEPATH_TRY(crc_reader.ReadU32(&stored_crc));
+  if (Crc32::Of(blob.first(crc_offset)) != stored_crc) {
+    return Fail(error, corrupt, PlanField::kChecksum, 0, 0, crc_offset);
+  }
+
+  uint8_t axis_count = 0, reserved8 = 0;
+  uint32_t reserved32 = 0;
+  GLIDEPATH_TRY(r.ReadU32(&h.tick_hz));
+  GLIDEPATH_TRY(r.ReadU32(&h.move_count));
+  GLIDEPATH_TRY(r.ReadU8(&axis_count));
+  GLIDEPATH_TRY(r.ReadU8(&reserved8));
+  GLIDEPATH_TRY(r.ReadU16(&reserved16));
+  GLIDEPATH_TRY(r.ReadU64(&h.total_ticks));
+  GLIDEPATH_TRY(r.ReadU32(&h.max_pieces));
+  GLIDEPATH_TRY(r.ReadU32(&h.max_spans));
+  GLIDEPATH_TRY(r.ReadU32(&h.max_entries));
+  GLIDEPATH_TRY(r.ReadU32(&reserved32));
+  h.axis_count = axis_count;
+  if (h.tick_hz == 0 || h.move_count == 0 || axis_count < 1 || axis_count > kMaxPlanAxes || reserved8 != 0 ||
+      reserved16 != 0 || reserved32 != 0) {
+    return Fail(error, corrupt, PlanField::kHeader, 0, 0, 12);
+  }
+  if (h.max_pieces > scratch.piece_capacity() || h.max_spans > scratch.span_capacity() ||
+      h.max_entries > scratch.entry_capacity() ||
+      static_cast<uint64_t>(h.max_pieces) * axis_count > scratch.coeff_storage_.size()) {
+    return Fail(error, Status::Full(), PlanField::kCapacity, 0, 0, 32);
+  }
+
+  for (uint32_t i = 0; i < axis_count; ++i) {
+    const size_t at = r.position();
+    PlanAxis axis;
+    int64_t v_max = 0, a_max = 0;
+    GLIDEPATH_TRY(r.ReadI32(&axis.min_counts));
+    GLIDEPATH_TRY(r.ReadI32(&axis.max_counts));
+    GLIDEPATH_TRY(r.ReadI64(&v_max));
+    GLIDEPATH_TRY(r.ReadI64(&a_max));
+    if (axis.min_counts > axis.max_counts || v_max < 0 || a_max < 0) {
+      return Fail(error, corrupt, PlanField::kAxis, 0, i, at);
+    }
+    axis.v_max = VelocityQ32_32::FromRaw(v_max);
+    axis.a_max = AccelQ32_32::FromRaw(a_max);
+    axes_[i] = axis;
+  }
+
+  // Every move, decoded and checked; the totals follow from them.
+  header_ = h;
+  blob_ = blob;
+  size_t offset = r.position();
+  first_move_offset_ = offset;
+  uint64_t ticks = 1;
+  uint32_t max_pieces = 0, max_spans = 0, max_entries = 0;
+  PositionQ32_32 previous_end[kMaxPlanAxes];
+  for (uint32_t m = 0; m < h.move_count; ++m) {
+    size_t record_bytes = 0;
+    const Status decoded = DecodeMove(offset, m, scratch, &record_bytes, error);
+    if (!decoded.ok()) {
+      blob_ = Span<const uint8_t>();
+      return decoded;
+    }
+    for (uint32_t a = 0; a < axis_count && m > 0; ++a) {
+      if (scratch.start(a) != previous_end[a]) {
+        blob_ = Span<const uint8_t>();
+        return Fail(error, corrupt, PlanField::kJoin, m, a, offset);
+      }
+    }
+    for (uint32_t a = 0; a < axis_count; ++a) previous_end[a] = scratch.end(a);
+    ticks += static_cast<uint64_t>(scratch.ticks()) + scratch.dwell_ticks();
+    const uint32_t pieces = scratch.curve().piece_count();
+    const uint32_t spans = scratch.table().span_count();
+    const uint32_t entries = static_cast<uint32_t>(scratch.table().entries().size());
+    if (pieces > max_pieces) max_pieces = pieces;
+    if (spans > max_spans) max_spans = spans;
+    if (entries > max_entries) max_entries = entries;
+    offset += record_bytes;
+  }
+  if (offset != crc_offset || ticks != h.total_ticks || max_pieces != h.max_pieces || max_spans != h.max_spans ||
+      max_entries != h.max_entries) {
+    blob_ = Span<const uint8_t>();
+    return Fail(error, corrupt, PlanField::kTotals, 0, 0, offset);
+  }
+  open_ = true;
+  Rewind();
+  return Status::Ok();
+}
+
+void PlanReader::Rewind() {
+  next_offset_ = first_move_offset_;
+  next_move_ = 0;
+}
+
+Status PlanReader::NextMove(MoveStorage& out, PlanError* error) {
+  if (!open_) return Status::InvalidArgument();
+  if (next_move_ >= header_.move_count) return Status::Empty();
+  size_t record_bytes = 0;
+  GLIDEPATH_TRY(DecodeMove(next_offset_, next_move_, out, &record_bytes, error));
+  next_offset_ += record_bytes;
+  ++next_move_;
+  return Status::Ok();
+}
+
+Status PlanReader::ReadRun(const MoveStorage& move, uint32_t run, PlanRun* out) const {
+  if (run >= move.run_count()) return Status::OutOfRange();
+  return ReadRunAt(blob_, move.runs_offset_ + static_cast<size_t>(run) * kPlanRunBytes, out);
+}
+
+Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes,
+                              PlanError* error) const {
+  const Status corrupt = Status::CorruptData();
+  ByteReader r(blob_);
+  if (!r.Seek(offset).ok()) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  uint32_t bytes = 0, ticks = 0, dwell = 0, trigger = 0, pieces = 0, spans = 0, entries = 0, runs = 0, reserved32 = 0;
+  uint8_t profile_type = 0, reserved8 = 0;
+  uint16_t profile_pieces = 0;
+  const bool framed = r.ReadU32(&bytes).ok() && r.ReadU32(&ticks).ok() && r.ReadU32(&dwell).ok() &&
+                      r.ReadU32(&trigger).ok() && r.ReadU32(&pieces).ok() && r.ReadU32(&spans).ok() &&
+                      r.ReadU32(&entries).ok() && r.ReadU32(&runs).ok() && r.ReadU8(&profile_type).ok() &&
+                      r.ReadU8(&reserved8).ok() && r.ReadU16(&profile_pieces).ok() && r.ReadU32(&reserved32).ok();
+  if (!framed) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  const uint32_t axes = header_.axis_count;
+  // The size the counts imply, in 64 bits so that no count can wrap it.
+  const uint64_t implied = kPlanMoveHeaderBytes + uint64_t{pieces} * axes * kPlanCurveRecordBytes +
+                           uint64_t{spans} * kPlanSpanRecordBytes + uint64_t{entries} * kPlanEntryRecordBytes +
+                           uint64_t{profile_pieces} * kPlanProfilePieceBytes + uint64_t{runs} * kPlanRunBytes;
+  if (implied != bytes || bytes > blob_.size() - offset || ticks < 1 || trigger > dwell || runs < 1 ||
+      reserved8 != 0 || reserved32 != 0 || pieces < 1 || spans < 1 || profile_pieces < 1) {
+    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  }
+  if (pieces > out.piece_capacity() || uint64_t{pieces} * axes > out.coeff_storage_.size() ||
+      spans > out.span_capacity() || entries > out.entry_capacity() || profile_pieces > kMaxProfilePieces) {
+    return Fail(error, Status::Full(), PlanField::kCapacity, index, 0, offset);
+  }
+
+  // Curve records, then the view that validates them, then the joins between its pieces.
+  const size_t curve_at = r.position();
+  const uint32_t records = pieces * axes;
+  for (uint32_t i = 0; i < records; ++i) {
+    if (!ReadCurveRecord(r, &out.coeff_storage_[i]).ok()) return Fail(error, corrupt, PlanField::kCurve, index, i, curve_at);
+  }
+  const Result<Curve> curve = Curve::Create(CurveDesc{pieces, axes}, Span<const CurveCoeffs>(out.coeff_storage_.data(), records));
+  if (!curve.ok()) return Fail(error, corrupt, PlanField::kCurve, index, 0, curve_at);
+  for (uint32_t p = 0; p + 1 < pieces; ++p) {
+    for (uint32_t a = 0; a < axes; ++a) {
+      const PositionQ32_32 end = EvaluatePosition(curve->coeffs(p, a), UnitQ2_30::FromRaw(kUnitOneRaw));
+      const PositionQ32_32 start = EvaluatePosition(curve->coeffs(p + 1, a), UnitQ2_30::FromRaw(0));
+      if (end != start) return Fail(error, corrupt, PlanField::kCurve, index, p + 1, curve_at);
+    }
+  }
+
+  const size_t table_at = r.position();
+  for (uint32_t i = 0; i < spans; ++i) {
+    if (!ReadSpanRecord(r, &out.span_storage_[i]).ok()) return Fail(error, corrupt, PlanField::kTable, index, i, table_at);
+  }
+  for (uint32_t i = 0; i < entries; ++i) {
+    if (!ReadEntryRecord(r, &out.entry_storage_[i]).ok()) return Fail(error, corrupt, PlanField::kTable, index, i, table_at);
+  }
+  const Result<ArcTable> table =
+      ArcTable::Create(Span<const ArcTableSpanDesc>(out.span_storage_.data(), spans),
+                       Span<const ArcTableEntry>(out.entry_storage_.data(), entries), pieces);
+  if (!table.ok()) return Fail(error, corrupt, PlanField::kTable, index, 0, table_at);
+
+  const size_t profile_at = r.position();
+  out.profile_.type = profile_type;
+  out.profile_.reserved = 0;
+  out.profile_.piece_count = profile_pieces;
+  out.profile_.reserved2 = 0;
+  for (uint32_t i = 0; i < profile_pieces; ++i) {
+    if (!ReadProfilePiece(r, &out.profile_.pieces[i]).ok()) {
+      return Fail(error, corrupt, PlanField::kProfile, index, i, profile_at);
+    }
+  }
+  if (!out.profile_.Validate().ok()) return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
+
+  // Runs stay in the blob; here they are only checked to add up to the move's ticks.
+  const size_t runs_at = r.position();
+  uint64_t run_ticks = 0;
+  for (uint32_t i = 0; i < runs; ++i) {
+    PlanRun run;
+    if (!ReadRunAt(blob_, runs_at + static_cast<size_t>(i) * kPlanRunBytes, &run).ok()) {
+      return Fail(error, corrupt, PlanField::kRuns, index, i, runs_at);
+    }
+    run_ticks += uint64_t{run.segment_ticks} * run.count;
+    if (run_ticks > ticks) return Fail(error, corrupt, PlanField::kRuns, index, i, runs_at);
+  }
+  if (run_ticks != ticks) return Fail(error, corrupt, PlanField::kRuns, index, runs, runs_at);
+
+  out.index_ = index;
+  out.ticks_ = ticks;
+  out.dwell_ticks_ = dwell;
+  out.trigger_ticks_ = trigger;
+  out.run_count_ = runs;
+  out.runs_offset_ = runs_at;
+  out.curve_ = *curve;
+  out.table_ = *table;
+  for (uint32_t a = 0; a < axes; ++a) {
+    out.start_[a] = EvaluatePosition(curve->coeffs(0, a), UnitQ2_30::FromRaw(0));
+    out.end_[a] = EvaluatePosition(curve->coeffs(pieces - 1, a), UnitQ2_30::FromRaw(kUnitOneRaw));
+  }
+  *record_bytes = bytes;
+  return Status::Ok();
+}
+
+}  // namespace glidepath

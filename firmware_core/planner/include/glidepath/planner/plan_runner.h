@@ -1,0 +1,152 @@
+// PlanRunner: a plan blob streamed to setpoints, the planner stage feeding the interpolator.
+#pragma once
+
+#include <stdint.h>
+
+#include "glidepath/base/span.h"
+#include "glidepath/base/status.h"
+#include "glidepath/devices/setpoint.h"
+#include "glidepath/interpolator/interpolator.h"
+#include "glidepath/interpolator/run_state.h"
+#include "glidepath/plan/move_storage.h"
+#include "glidepath/plan/plan_error.h"
+#include "glidepath/plan/plan_reader.h"
+#include "glidepath/planner/segment_planner.h"
+
+namespace glidepath {
+
+// What one tick was, besides its setpoints.
+struct TickInfo {
+  uint64_t tick = 0;        // 0 for the start position, then 1, 2, ...
+  RunState state = RunState::kIdle;
+  uint32_t move = 0;        // the move (or the dwell after it) this tick belongs to
+  bool dwell = false;       // holding after a move
+  bool trigger = false;     // the camera-trigger output should be on
+};
+
+// Everything a firmware needs to run a plan from flash, in fixed storage: the reader, one move's
+// buffer (MoveBuffer<MaxPieces, MaxSpans, MaxEntries, MaxAxes>), the planner stage and the
+// interpolator with its queue of QueueCapacity segments.
+//
+// Contexts: Load() before anything runs; PlanStep()/Fill() in the main loop (the producer);
+// Tick() in the tick interrupt (the consumer). The setpoints depend only on the plan and the tick
+// index, never on when PlanStep() ran, as long as it keeps the queue from running dry (an
+// underrun holds position and is counted by the interpolator).
+template <int MaxAxes, uint32_t QueueCapacity, uint32_t MaxPieces, uint32_t MaxSpans, uint32_t MaxEntries>
+class PlanRunner {
+  static_assert(MaxAxes >= 1 && MaxAxes <= static_cast<int>(kMaxPlanAxes), "MaxAxes must be 1..8");
+
+ public:
+  using InterpolatorType = Interpolator<MaxAxes, QueueCapacity>;
+  using SegmentType = Segment<MaxAxes>;
+
+  PlanRunner() = default;
+  PlanRunner(const PlanRunner&) = delete;
+  PlanRunner& operator=(const PlanRunner&) = delete;
+
+  // Validates the whole plan, decodes its first move and puts every axis at the start.
+  // Returns: the codes of PlanReader::Open (kCorruptData, kFull), with `error` saying where;
+  // kInvalidArgument when the plan has more axes than MaxAxes.
+  [[nodiscard]] Status Load(Span<const uint8_t> blob, PlanError* error = nullptr) {
+    loaded_ = false;
+    GLIDEPATH_TRY(reader_.Open(blob, move_, error));
+    if (reader_.header().axis_count > static_cast<uint32_t>(MaxAxes)) return Status::InvalidArgument();
+    GLIDEPATH_TRY(planner_.Start(reader_, move_));
+    PositionQ32_32 start[MaxAxes];
+    for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.start(a);
+    GLIDEPATH_TRY(interpolator_.Reset(Span<const PositionQ32_32>(start, axis_count())));
+    next_tick_ = 0;
+    finished_seen_ = false;
+    have_pending_ = false;
+    planner_status_ = Status::Ok();
+    loaded_ = true;
+    return Status::Ok();
+  }
+
+  // Producer: plans and queues at most one segment.
+  // Returns:
+  //   kOk     one segment queued
+  //   kFull   the queue is full; call again after some ticks
+  //   kEmpty  the whole program is queued
+  //   kUnavailable  a stop is pending (see interpolator().AcknowledgeStop)
+  //   otherwise the planner's failure, which also stays in planner_status(); the interpolator
+  //   then runs dry and holds (never for a plan the host certified)
+  [[nodiscard]] Status PlanStep() {
+    if (!loaded_) return Status::InvalidArgument();
+    if (!planner_status_.ok()) return planner_status_;
+    if (!have_pending_) {
+      if (planner_.done()) return Status::Empty();
+      const Status made = planner_.Next(&pending_);
+      if (made == Status::Empty()) return made;
+      if (!made.ok()) {
+        planner_status_ = made;
+        return made;
+      }
+      have_pending_ = true;
+    }
+    const Status pushed = interpolator_.TryPush(pending_);
+    if (pushed.ok()) have_pending_ = false;
+    return pushed;
+  }
+
+  // Producer: PlanStep() until the queue is full or the program is queued.
+  // Returns: kOk (queue full or all queued); a failure of PlanStep().
+  [[nodiscard]] Status Fill() {
+    for (;;) {
+      const Status step = PlanStep();
+      if (step.ok()) continue;
+      if (step == Status::Full() || step == Status::Empty()) return Status::Ok();
+      return step;
+    }
+  }
+
+  // Consumer: the setpoints of the next tick into out[0 .. axis_count()). The first call gives
+  // tick 0, the start position; each later call advances the interpolator by one tick.
+  TickInfo Tick(Span<AxisSetpoint> out) {
+    GLIDEPATH_ASSERT(loaded_ && out.size() == axis_count());
+    TickInfo info;
+    info.tick = next_tick_++;
+    if (info.tick == 0) {
+      for (uint32_t a = 0; a < axis_count(); ++a) {
+        out[a].position = static_cast<int32_t>(interpolator_.position(static_cast<int>(a)).RoundToInteger());
+        out[a].velocity = VelocityQ16_16::FromRaw(0);
+      }
+      info.state = interpolator_.state();
+      return info;
+    }
+    info.state = interpolator_.Tick(out);
+    // A segment ran this tick while moving or stopping, or on the tick the program finished.
+    const bool ran = info.state == RunState::kMoving || info.state == RunState::kStopping ||
+                     (info.state == RunState::kFinished && !finished_seen_);
+    if (info.state == RunState::kFinished) finished_seen_ = true;
+    const uint32_t tag = interpolator_.tag();
+    info.move = tag & kSegmentTagMoveMask;
+    info.dwell = ran && (tag & kSegmentTagDwell) != 0;
+    info.trigger = ran && info.state != RunState::kStopping && (tag & kSegmentTagTrigger) != 0;
+    return info;
+  }
+
+  uint32_t axis_count() const { return reader_.header().axis_count; }
+  const PlanHeader& header() const { return reader_.header(); }
+  const PlanAxis& axis(uint32_t i) const { return reader_.axis(i); }
+  // The last tick of the program (header().total_ticks - 1); Tick() beyond it holds the end.
+  uint64_t last_tick() const { return reader_.header().total_ticks - 1; }
+  uint64_t next_tick() const { return next_tick_; }
+  Status planner_status() const { return planner_status_; }
+  InterpolatorType& interpolator() { return interpolator_; }
+  const InterpolatorType& interpolator() const { return interpolator_; }
+
+ private:
+  PlanReader reader_;
+  MoveBuffer<MaxPieces, MaxSpans, MaxEntries, static_cast<uint32_t>(MaxAxes)> move_;
+  SegmentPlanner<MaxAxes> planner_;
+  InterpolatorType interpolator_;
+  SegmentType pending_{};
+  bool have_pending_ = false;
+  bool loaded_ = false;
+  bool finished_seen_ = false;
+  uint64_t next_tick_ = 0;
+  Status planner_status_;
+};
+
+}  // namespace glidepath

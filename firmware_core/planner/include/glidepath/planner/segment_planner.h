@@ -1,0 +1,189 @@
+// SegmentPlanner: the core planner stage, a plan's moves turned into Hermite segments one by one.
+#pragma once
+
+#include <stdint.h>
+
+#include "glidepath/base/fixed.h"
+#include "glidepath/base/status.h"
+#include "glidepath/plan/move_storage.h"
+#include "glidepath/plan/plan_reader.h"
+#include "glidepath/planner/move_sampler.h"
+#include "glidepath/segment/axis_cubic.h"
+#include "glidepath/segment/segment.h"
+
+namespace glidepath {
+
+// What a segment is, in Segment::tag: the move index in the low bits, and flags.
+inline constexpr uint32_t kSegmentTagTrigger = uint32_t{1} << 31;  // the camera-trigger pulse is on
+inline constexpr uint32_t kSegmentTagDwell = uint32_t{1} << 30;    // holding after the move
+inline constexpr uint32_t kSegmentTagMoveMask = (uint32_t{1} << 30) - 1;
+
+// Each call to Next() makes one segment: for a move, it samples the move at the segment's end
+// tick (MoveSampler: one profile evaluation, one table lookup, one curve evaluation) and builds
+// every axis's cubic Hermite from the previous boundary to it; for a dwell, a hold. The segment
+// lengths are the plan's runs. Each segment starts exactly where the one before it ended
+// (AxisCubic::end_position), as the interpolator requires, and aims at the exactly sampled point,
+// so that rounding never accumulates. Bounded time per call, except the call that begins a move,
+// which decodes that move (time proportional to its record).
+template <int MaxAxes = kDefaultMaxAxes>
+class SegmentPlanner {
+ public:
+  using SegmentType = Segment<MaxAxes>;
+
+  // Rewinds `reader` (which must be open) and decodes its first move into `move`. Both must
+  // outlive the planner's use.
+  // Returns: kOk; kInvalidArgument when the reader is not open or has more axes than MaxAxes;
+  // the codes of PlanReader::NextMove.
+  [[nodiscard]] Status Start(PlanReader& reader, MoveStorage& move) {
+    if (!reader.is_open() || reader.header().axis_count > static_cast<uint32_t>(MaxAxes)) {
+      return Status::InvalidArgument();
+    }
+    reader_ = &reader;
+    move_ = &move;
+    axis_count_ = reader.header().axis_count;
+    planned_ticks_ = 0;
+    reader.Rewind();
+    GLIDEPATH_TRY(BeginMove());
+    for (uint32_t a = 0; a < axis_count_; ++a) end_[a] = move.start(a);
+    return Status::Ok();
+  }
+
+  // The program's start, where the first segment begins (valid after Start).
+  PositionQ32_32 start(uint32_t axis) const {
+    GLIDEPATH_ASSERT(axis < axis_count_);
+    return start_[axis];
+  }
+  uint32_t axis_count() const { return axis_count_; }
+  // Ticks covered by the segments made so far.
+  uint64_t planned_ticks() const { return planned_ticks_; }
+  bool done() const { return phase_ == Phase::kDone; }
+
+  // Makes the next segment.
+  // Returns:
+  //   kOk     *out holds it (out->last on the program's final segment)
+  //   kEmpty  the program is complete
+  //   kInvalidArgument  Start() was not called
+  //   otherwise the codes of MoveSampler::Sample, AxisCubic::FromHermite and PlanReader (for a
+  //   plan that passed the host's certifier: none)
+  [[nodiscard]] Status Next(SegmentType* out) {
+    if (reader_ == nullptr) return Status::InvalidArgument();
+    switch (phase_) {
+      case Phase::kMove: return NextMoveSegment(out);
+      case Phase::kTrigger:
+      case Phase::kDwell: return NextHold(out);
+      case Phase::kDone: return Status::Empty();
+    }
+    return Status::Empty();
+  }
+
+ private:
+  enum class Phase : uint8_t { kMove, kTrigger, kDwell, kDone };
+
+  Status BeginMove() {
+    GLIDEPATH_TRY(reader_->NextMove(*move_));
+    if (move_->index() == 0) {
+      for (uint32_t a = 0; a < axis_count_; ++a) start_[a] = move_->start(a);
+    }
+    sampler_.Start(*move_, axis_count_);
+    j_ = 0;
+    run_ = 0;
+    repeats_left_ = 0;
+    phase_ = Phase::kMove;
+    return sampler_.Sample(0, &boundary_);
+  }
+
+  bool IsFinalMove() const { return move_->index() + 1 == reader_->header().move_count; }
+
+  // After the move's last segment, or the dwell's: the next part of the program.
+  Status FinishPart() {
+    if (phase_ == Phase::kMove && move_->trigger_ticks() > 0) {
+      phase_ = Phase::kTrigger;
+      hold_left_ = move_->trigger_ticks();
+      return Status::Ok();
+    }
+    if ((phase_ == Phase::kMove || phase_ == Phase::kTrigger) && move_->dwell_ticks() > move_->trigger_ticks()) {
+      phase_ = Phase::kDwell;
+      hold_left_ = move_->dwell_ticks() - move_->trigger_ticks();
+      return Status::Ok();
+    }
+    if (IsFinalMove()) {
+      phase_ = Phase::kDone;
+      return Status::Ok();
+    }
+    return BeginMove();
+  }
+
+  // True when nothing follows the part now ending.
+  bool NothingFollows(bool in_move) const {
+    if (!IsFinalMove()) return false;
+    if (in_move) return move_->dwell_ticks() == 0;
+    return phase_ == Phase::kDwell || move_->dwell_ticks() == move_->trigger_ticks();
+  }
+
+  Status NextMoveSegment(SegmentType* out) {
+    if (repeats_left_ == 0) {
+      PlanRun run;
+      GLIDEPATH_TRY(reader_->ReadRun(*move_, run_, &run));
+      ++run_;
+      repeats_left_ = run.count;
+      run_ticks_ = run.segment_ticks;
+    }
+    const uint32_t end_tick = j_ + run_ticks_;
+    if (end_tick > move_->ticks() || end_tick < j_) return Status::CorruptData();
+    MovePoint next;
+    GLIDEPATH_TRY(sampler_.Sample(end_tick, &next));
+    for (uint32_t a = 0; a < axis_count_; ++a) {
+      const Result<AxisCubic> cubic =
+          AxisCubic::FromHermite(end_[a], boundary_.velocity[a], next.position[a], next.velocity[a], run_ticks_);
+      if (!cubic.ok()) return cubic.status();
+      out->axes[a] = *cubic;
+    }
+    for (uint32_t a = 0; a < axis_count_; ++a) end_[a] = out->axes[a].end_position();
+    out->ticks = run_ticks_;
+    out->axis_count = static_cast<uint8_t>(axis_count_);
+    out->tag = move_->index() & kSegmentTagMoveMask;
+    boundary_ = next;
+    j_ = end_tick;
+    --repeats_left_;
+    planned_ticks_ += run_ticks_;
+    const bool move_done = j_ == move_->ticks();
+    out->last = move_done && NothingFollows(true);
+    if (move_done) GLIDEPATH_TRY(FinishPart());
+    return Status::Ok();
+  }
+
+  Status NextHold(SegmentType* out) {
+    const uint32_t ticks = hold_left_ < kMaxSegmentTicks ? hold_left_ : kMaxSegmentTicks;
+    for (uint32_t a = 0; a < axis_count_; ++a) {
+      const Result<AxisCubic> hold = AxisCubic::FromDifferences(end_[a], 0, 0, 0, ticks);
+      if (!hold.ok()) return hold.status();
+      out->axes[a] = *hold;
+    }
+    out->ticks = ticks;
+    out->axis_count = static_cast<uint8_t>(axis_count_);
+    out->tag = (move_->index() & kSegmentTagMoveMask) | kSegmentTagDwell |
+               (phase_ == Phase::kTrigger ? kSegmentTagTrigger : 0u);
+    hold_left_ -= ticks;
+    planned_ticks_ += ticks;
+    out->last = hold_left_ == 0 && NothingFollows(false);
+    if (hold_left_ == 0) GLIDEPATH_TRY(FinishPart());
+    return Status::Ok();
+  }
+
+  PlanReader* reader_ = nullptr;
+  MoveStorage* move_ = nullptr;
+  MoveSampler sampler_;
+  uint32_t axis_count_ = 0;
+  Phase phase_ = Phase::kDone;
+  uint32_t j_ = 0;             // the move's tick at the last boundary
+  uint32_t run_ = 0;           // the next run to read
+  uint32_t repeats_left_ = 0;  // segments left in the current run
+  uint32_t run_ticks_ = 0;
+  uint32_t hold_left_ = 0;     // ticks left in the trigger pulse or the dwell
+  uint64_t planned_ticks_ = 0;
+  MovePoint boundary_{};       // the sample at j_
+  PositionQ32_32 start_[MaxAxes];
+  PositionQ32_32 end_[MaxAxes];  // where the last segment ended
+};
+
+}  // namespace glidepath

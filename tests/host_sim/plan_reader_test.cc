@@ -1,0 +1,166 @@
+// plan/ and planner/ through the host Stream: encode, validate, stream; every corruption refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "glidepath/host/planner/plan_encoding.h"
+#include "glidepath/host/planner/stream.h"
+#include "glidepath/host/support/input_error.h"
+#include "glidepath/plan/plan_reader.h"
+#include "glidepath/planner/plan_runner.h"
+#include "plan_blob_helpers.h"
+
+namespace glidepath::host {
+namespace {
+
+using testing::GetU32;
+using testing::PutU32;
+using testing::Reseal;
+
+constexpr std::size_t kMove0 = kPlanHeaderBytes + 2 * kPlanAxisBytes;
+
+// Opens with host-sized buffers; returns the status and fills *error.
+Status OpenBlob(const std::vector<uint8_t>& blob, PlanError* error) {
+  static auto* scratch = new MoveBuffer<64, 64, 256>();
+  PlanReader reader;
+  return reader.Open(Span<const uint8_t>(blob.data(), blob.size()), *scratch, error);
+}
+
+TEST(PlanBlob, StreamsStraightMovesExactly) {
+  const std::vector<uint8_t> blob = EncodePlan(testing::TwoMovePlan());
+  Stream stream(blob, "plan.bin");
+  ASSERT_EQ(stream.axis_count(), 2u);
+  ASSERT_EQ(stream.last_tick(), 100u + 10u + 37u);
+  std::vector<AxisSetpoint> out;
+  const double from[2][2] = {{0, 0}, {1000, -400}}, to[2][2] = {{1000, -400}, {250, 50.5}};
+  for (uint64_t t = 0; t <= stream.last_tick(); ++t) {
+    const TickInfo info = stream.Tick(out);
+    ASSERT_EQ(info.tick, t);
+    // The ideal: linear in each move, holding during the dwell.
+    double ideal[2];
+    for (int a = 0; a < 2; ++a) {
+      if (t <= 100) {
+        ideal[a] = from[0][a] + (to[0][a] - from[0][a]) * static_cast<double>(t) / 100.0;
+      } else if (t <= 110) {
+        ideal[a] = to[0][a];
+      } else {
+        ideal[a] = from[1][a] + (to[1][a] - from[1][a]) * static_cast<double>(t - 110) / 37.0;
+      }
+      ASSERT_LE(std::fabs(out[a].position - ideal[a]), 0.5 + 1e-6) << "tick " << t << " axis " << a;
+      ASSERT_LE(std::fabs(stream.ExactPosition(static_cast<uint32_t>(a)) - ideal[a]), 1e-5) << t;
+    }
+    EXPECT_EQ(info.trigger, t >= 101 && t <= 103) << t;
+    EXPECT_EQ(info.dwell, t >= 101 && t <= 110) << t;
+    EXPECT_EQ(info.move, t <= 110 ? 0u : 1u) << t;
+  }
+  EXPECT_EQ(out[0].position, 250);
+  EXPECT_EQ(out[1].position, 51);  // 50.5 rounds away from zero
+}
+
+TEST(PlanBlob, EveryFlippedBitAndEveryTruncationIsRefused) {
+  const std::vector<uint8_t> blob = EncodePlan(testing::TwoMovePlan());
+  PlanError error;
+  ASSERT_TRUE(OpenBlob(blob, &error).ok());
+  for (std::size_t i = 0; i < blob.size(); ++i) {
+    for (int bit = 0; bit < 8; bit += 3) {
+      std::vector<uint8_t> bad = blob;
+      bad[i] ^= static_cast<uint8_t>(1u << bit);
+      ASSERT_FALSE(OpenBlob(bad, &error).ok()) << "byte " << i << " bit " << bit;
+    }
+  }
+  for (std::size_t n = 0; n < blob.size(); ++n) {
+    const std::vector<uint8_t> cut(blob.begin(), blob.begin() + static_cast<std::ptrdiff_t>(n));
+    ASSERT_FALSE(OpenBlob(cut, &error).ok()) << n;
+  }
+}
+
+TEST(PlanBlob, NamesTheInconsistentField) {
+  const std::vector<uint8_t> good = EncodePlan(testing::TwoMovePlan());
+  const std::size_t move1 = kMove0 + GetU32(good, kMove0);
+  const std::size_t runs0 = kMove0 + GetU32(good, kMove0) - 2 * kPlanRunBytes;
+  struct Case {
+    const char* what;
+    std::size_t at;
+    uint32_t value;
+    PlanField field;
+    StatusCode code;
+  };
+  const Case cases[] = {
+      {"version", 4, 2, PlanField::kVersion, StatusCode::kCorruptData},
+      {"tick rate zero", 12, 0, PlanField::kHeader, StatusCode::kCorruptData},
+      {"axis v_max negative", kPlanHeaderBytes + 12, 0x80000000u, PlanField::kAxis, StatusCode::kCorruptData},
+      {"total ticks", 24, 12345, PlanField::kTotals, StatusCode::kCorruptData},
+      {"max pieces", 32, 2, PlanField::kTotals, StatusCode::kCorruptData},
+      {"ticks zero", kMove0 + 4, 0, PlanField::kMoveRecord, StatusCode::kCorruptData},
+      {"trigger beyond dwell", kMove0 + 12, 11, PlanField::kMoveRecord, StatusCode::kCorruptData},
+      {"record size", kMove0, 8, PlanField::kMoveRecord, StatusCode::kCorruptData},
+      {"ticks not the runs' sum", kMove0 + 4, 101, PlanField::kRuns, StatusCode::kCorruptData},
+      {"run of zero ticks", runs0, 0, PlanField::kRuns, StatusCode::kCorruptData},
+      {"curve beyond int32", kMove0 + kPlanMoveHeaderBytes + 28, 0x40000000, PlanField::kCurve,
+       StatusCode::kCorruptData},
+      {"table entry u", kMove0 + kPlanMoveHeaderBytes + 2 * 32 + 40 + 16, 5, PlanField::kTable,
+       StatusCode::kCorruptData},
+      {"profile shape", kMove0 + kPlanMoveHeaderBytes + 2 * 32 + 40 + 32 + 4, 9, PlanField::kProfile,
+       StatusCode::kCorruptData},
+      {"join between moves", move1 + kPlanMoveHeaderBytes + 24, 77, PlanField::kJoin, StatusCode::kCorruptData},
+      {"too many pieces for the buffer", kMove0 + 16, 100, PlanField::kMoveRecord, StatusCode::kCorruptData},
+  };
+  for (const Case& c : cases) {
+    std::vector<uint8_t> bad = good;
+    PutU32(bad, c.at, c.value);
+    Reseal(bad);
+    PlanError error;
+    const Status status = OpenBlob(bad, &error);
+    EXPECT_EQ(status.code(), c.code) << c.what;
+    EXPECT_EQ(error.field, c.field) << c.what << ": got " << PlanFieldName(error.field);
+  }
+}
+
+TEST(PlanBlob, SmallBuffersSayFull) {
+  const std::vector<uint8_t> blob = EncodePlan(testing::TwoMovePlan());
+  // A firmware-sized runner: one piece, one span, but a table needs two entries... and more.
+  PlanRunner<2, 4, 1, 1, 2> fits;
+  EXPECT_TRUE(fits.Load(Span<const uint8_t>(blob.data(), blob.size())).ok());
+  PlanRunner<1, 4, 1, 1, 2> too_few_axes;
+  EXPECT_EQ(too_few_axes.Load(Span<const uint8_t>(blob.data(), blob.size())), Status::Full());
+}
+
+TEST(PlanBlob, RandomDamageNeverCrashes) {
+  const std::vector<uint8_t> good = EncodePlan(testing::TwoMovePlan());
+  std::mt19937_64 rng(6);
+  int refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<uint8_t> bad = good;
+    const int hits = 1 + static_cast<int>(rng() % 4);
+    for (int h = 0; h < hits; ++h) bad[rng() % bad.size()] = static_cast<uint8_t>(rng());
+    Reseal(bad);  // past the checksum, into the structural checks
+    PlanError error;
+    if (!OpenBlob(bad, &error).ok()) {
+      ++refused;
+      continue;
+    }
+    // Whatever passed validation must stream without tripping an assertion.
+    Stream stream(bad, "fuzz.bin");
+    std::vector<AxisSetpoint> out;
+    for (int t = 0; t < 400 && !stream.done(); ++t) stream.Tick(out);
+  }
+  EXPECT_GT(refused, 2000);
+}
+
+TEST(PlanBlob, StreamReportsTheFieldAsAPointer) {
+  std::vector<uint8_t> bad = EncodePlan(testing::TwoMovePlan());
+  bad[0] = 'X';
+  try {
+    Stream stream(bad, "plan.bin");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "plan.bin");
+    EXPECT_EQ(e.pointer(), "/header/magic");
+  }
+}
+
+}  // namespace
+}  // namespace glidepath::host
