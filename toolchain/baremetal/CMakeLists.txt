@@ -95,6 +95,19 @@ glidepath_add_qemu_test(icount_calibration ${mps2_machine} "^icount calibration:
 glidepath_add_firmware(tick_cost SOURCES tick_cost.cc instruction_counter.cc)
 glidepath_add_qemu_test(tick_cost ${mps2_machine} "^tick_cost: per axis-tick: [0-9]+" ICOUNT)
 
+# The synthetic program streamed as firmware streams a plan: producer in the main loop,
+# interpolator in the SysTick interrupt; the hash must equal the host's (tests/toolchain/).
+# Under -icount the interrupts fall on the same instructions every run; without it they follow
+# the host's clock, and the stream must not change.
+glidepath_add_firmware(stream_check SOURCES stream_check.cc periodic_tick.cc)
+set(stream_ok "^stream: ok: interrupt-driven, inline and expected streams are identical")
+glidepath_add_qemu_test(stream_check ${mps2_machine} "${stream_ok}" ICOUNT)
+if(BUILD_TESTING AND GLIDEPATH_QEMU_SYSTEM_ARM)
+  add_test(NAME ${cpu}.qemu.${mps2_machine}.stream_check.real_time
+    COMMAND ${run_qemu} ${GLIDEPATH_QEMU_SYSTEM_ARM} ${mps2_machine} $<TARGET_FILE:stream_check> "${stream_ok}" 120)
+  set_tests_properties(${cpu}.qemu.${mps2_machine}.stream_check.real_time PROPERTIES TIMEOUT 150)
+endif()
+
 # The link check's negative test: an image that breaks the rules on purpose (calls new, computes
 # in double) must be rejected, and for each of those reasons.
 glidepath_add_firmware(rule_breaker SOURCES bad_object.cc NO_LINK_CHECK)
