@@ -85,6 +85,12 @@ json ParseJsonText(const std::string& text, const std::string& file) {
     switch (event) {
       case json::parse_event_t::object_start:
       case json::parse_event_t::array_start: {
+        // Each frame holds its pointer, so unbounded nesting would cost memory quadratic in the
+        // depth (and nlohmann copies recurse): refuse it before it grows.
+        if (stack.size() >= kMaxJsonDepth) {
+          throw InputError(file, ChildPointer(stack.back()),
+                           "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        }
         Frame frame;
         frame.is_array = event == json::parse_event_t::array_start;
         frame.pointer = stack.empty() ? std::string() : ChildPointer(stack.back());
@@ -120,6 +126,11 @@ json ParseJsonText(const std::string& text, const std::string& file) {
     const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
     throw InputError(file, "", "invalid JSON at " + Position(text, e.byte == 0 ? 0 : e.byte - 1) +
                                    ": " + detail);
+  } catch (const json::out_of_range& e) {
+    // A number beyond a double's range ("1e400"): nlohmann gives no position, only the number.
+    const std::string what = e.what();
+    const std::size_t colon = what.find("] ");
+    throw InputError(file, "", "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
   }
   if (!duplicate_pointer.empty()) {
     throw InputError(file, duplicate_pointer, "duplicate key");

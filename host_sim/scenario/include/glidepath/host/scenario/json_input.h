@@ -13,8 +13,13 @@ namespace glidepath::host {
 // The whole file as text. Throws InputError(file, "", ...) when it cannot be read.
 std::string ReadTextFile(const std::string& file);
 
-// Parses JSON text. Throws InputError naming the line and column of a syntax error, and the
-// pointer of a key that appears twice in one object (nlohmann would silently keep the last).
+// The deepest nesting of arrays and objects ParseJsonText accepts (a scenario needs about 6).
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+// Parses JSON text. Throws InputError naming the line and column of a syntax error, the pointer
+// of a key that appears twice in one object (nlohmann would silently keep the last), and the
+// pointer of the first array or object nested deeper than kMaxJsonDepth; a number too large for
+// a double is a syntax error too.
 nlohmann::json ParseJsonText(const std::string& text, const std::string& file);
 
 // RFC 6901 pointers: the pointer of a member or element under `pointer`.

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# tests/fuzz/run.sh [SECONDS] [TARGET...]: build the libFuzzer targets (the `fuzz` preset: clang 14,
+# ASan + UBSan) and run each for SECONDS (default 30), one after the other. Fails on any crash,
+# sanitizer report, leak, uncaught exception, timeout (an input slower than GLIDEPATH_FUZZ_TIMEOUT
+# seconds, default 10) or out-of-memory. Findings land in build/fuzz/fuzz-work/TARGET/artifacts/;
+# reproduce one with `build/fuzz/tests/fuzz/TARGET_fuzz FILE`, then save it, minimized, under
+# tests/fuzz/regressions/TARGET/ so that every build replays it.
+#   tests/fuzz/run.sh            every target, 30 s each (what CI runs)
+#   tests/fuzz/run.sh 3600 plan  one target for an hour
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+cd "$root"
+
+seconds="${1:-30}"
+[ $# -gt 0 ] && shift
+if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
+  echo "run.sh: SECONDS must be a positive integer, not '$seconds'" >&2
+  exit 2
+fi
+all_targets=(scenario)
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
+timeout_s="${GLIDEPATH_FUZZ_TIMEOUT:-10}"
+jobs="${GLIDEPATH_JOBS:-$(nproc)}"
+
+if [ ! -f build/fuzz/build.ninja ]; then
+  cmake --preset fuzz >/dev/null
+fi
+cmake --build --preset fuzz -j "$jobs" --target "${targets[@]/%/_fuzz}"
+
+failed=0
+results=()
+for target in "${targets[@]}"; do
+  work="build/fuzz/fuzz-work/$target"
+  mkdir -p "$work/corpus" "$work/artifacts"
+  options=(-max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb=2048
+           -artifact_prefix="$work/artifacts/" -print_final_stats=1)
+  [ -f "tests/fuzz/$target.dict" ] && options+=(-dict="tests/fuzz/$target.dict")
+  # The work corpus (first folder) grows in the build tree; the seeds in the source tree stay as
+  # they are. Saved regressions are seeds too.
+  seeds=("tests/fuzz/corpus/$target")
+  [ -d "tests/fuzz/regressions/$target" ] && seeds+=("tests/fuzz/regressions/$target")
+  printf '\n======== fuzz %s: %s s ========\n' "$target" "$seconds"
+  log="$work/last.log"
+  status=0
+  "build/fuzz/tests/fuzz/${target}_fuzz" "${options[@]}" "$work/corpus" "${seeds[@]}" >"$log" 2>&1 || status=$?
+  tail -n 25 "$log"
+  runs="$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log" | tail -1)"
+  rate="$(sed -nE 's/^stat::average_exec_per_sec: *([0-9]+)/\1/p' "$log" | tail -1)"
+  cov="$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | cut -d' ' -f2)"
+  if [ "$status" -eq 0 ] && ! grep -qE 'ERROR: (libFuzzer|AddressSanitizer|LeakSanitizer)|runtime error:|fuzz finding:' "$log"; then
+    verdict=ok
+  else
+    verdict=FAILED
+    failed=$((failed + 1))
+  fi
+  results+=("$(printf '  %-10s %-7s %6s s %10s runs %7s exec/s  cov %s' "$target" "$verdict" "$seconds" "${runs:-?}" "${rate:-?}" "${cov:-?}")")
+done
+
+printf '\n======== fuzz summary ========\n'
+printf '%s\n' "${results[@]}"
+if [ "$failed" -ne 0 ]; then
+  echo "run.sh: $failed of ${#targets[@]} targets found a problem; see build/fuzz/fuzz-work/*/last.log and artifacts/" >&2
+  exit 1
+fi
