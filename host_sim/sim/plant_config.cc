@@ -1,0 +1,79 @@
+// PlantConfig: defaults, "servo" and "stepper" for all, "stepper_axes", per-axis overrides.
+#include "glidepath/host/sim/plant_config.h"
+
+#include "glidepath/host/scenario/json_input.h"
+#include "glidepath/host/support/input_error.h"
+
+namespace glidepath::host {
+
+namespace {
+
+// Applies the servo keys present in `fields` (units converted to counts by `scale`).
+void ApplyServo(const JsonFields& fields, double scale, ServoSettings* servo) {
+  if (auto v = fields.OptionalPositiveNumber("natural_hz")) servo->natural_hz = *v;
+  if (auto v = fields.OptionalPositiveNumber("damping")) servo->damping = *v;
+  if (auto v = fields.OptionalPositiveNumber("v_limit")) servo->velocity_limit = scale * *v;
+  if (auto v = fields.OptionalPositiveNumber("a_limit")) servo->acceleration_limit = scale * *v;
+  if (auto v = fields.OptionalPositiveNumber("following_error_limit")) {
+    servo->following_error_limit = scale * *v;
+  }
+}
+
+void ApplyStepper(const JsonFields& fields, StepperSettings* stepper) {
+  if (auto v = fields.OptionalPositiveNumber("max_step_hz")) stepper->max_step_hz = *v;
+}
+
+const std::initializer_list<const char*> kServoKeys = {"natural_hz", "damping", "v_limit", "a_limit",
+                                                       "following_error_limit"};
+
+}  // namespace
+
+PlantConfig ParsePlantConfig(const nlohmann::json* sim, const std::string& file,
+                             const SimProgram& program) {
+  PlantConfig config;
+  config.axes.resize(program.axes.size());
+  if (sim == nullptr) return config;
+  const JsonFields fields(*sim, file, "/sim", {"servo", "stepper", "stepper_axes", "axes"});
+
+  if (fields.Has("stepper_axes")) {
+    const nlohmann::json& names = fields.Array("stepper_axes");
+    for (size_t k = 0; k < names.size(); ++k) {
+      const std::string pointer = PointerAppend(fields.PointerOf("stepper_axes"), k);
+      if (!names[k].is_string()) throw InputError(file, pointer, "expected an axis name");
+      const std::string name = names[k].get<std::string>();
+      const int axis = program.AxisIndex(name);
+      if (axis < 0) throw InputError(file, pointer, "no axis is named \"" + name + "\"");
+      if (config.axes[axis].stepper) throw InputError(file, pointer, "axis \"" + name + "\" is listed twice");
+      config.axes[axis].stepper = true;
+    }
+  }
+  if (fields.Has("servo")) {
+    const JsonFields servo(fields.Get("servo"), file, fields.PointerOf("servo"), kServoKeys);
+    for (size_t i = 0; i < program.axes.size(); ++i) {
+      ApplyServo(servo, program.axes[i].counts_per_unit, &config.axes[i].servo);
+    }
+  }
+  if (fields.Has("stepper")) {
+    const JsonFields stepper(fields.Get("stepper"), file, fields.PointerOf("stepper"), {"max_step_hz"});
+    for (AxisPlant& plant : config.axes) ApplyStepper(stepper, &plant.stepper_settings);
+  }
+  if (fields.Has("axes")) {
+    const nlohmann::json& axes = fields.Get("axes");
+    if (!axes.is_object()) fields.Fail("axes", "expected an object keyed by axis name");
+    for (const auto& item : axes.items()) {
+      const std::string pointer = PointerAppend(fields.PointerOf("axes"), item.key());
+      const int axis = program.AxisIndex(item.key());
+      if (axis < 0) throw InputError(file, pointer, "no axis is named \"" + item.key() + "\"");
+      AxisPlant& plant = config.axes[axis];
+      if (plant.stepper) {
+        ApplyStepper(JsonFields(item.value(), file, pointer, {"max_step_hz"}), &plant.stepper_settings);
+      } else {
+        ApplyServo(JsonFields(item.value(), file, pointer, kServoKeys),
+                   program.axes[axis].counts_per_unit, &plant.servo);
+      }
+    }
+  }
+  return config;
+}
+
+}  // namespace glidepath::host
