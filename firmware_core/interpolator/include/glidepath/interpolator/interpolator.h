@@ -60,11 +60,6 @@ class Interpolator {
   static constexpr int kMaxAxes = MaxAxes;
   static constexpr uint32_t kQueueCapacity = QueueCapacity;
 
- private:
-  static constexpr size_t kAxes = static_cast<size_t>(MaxAxes);
-
- public:
-
   Interpolator() = default;
   Interpolator(const Interpolator&) = delete;
   Interpolator& operator=(const Interpolator&) = delete;
@@ -284,6 +279,8 @@ class Interpolator {
   }
 
  private:
+  static constexpr size_t kAxes = static_cast<size_t>(MaxAxes);
+
   struct Queued {
     SegmentType segment;
     uint32_t generation = 0;  // the stop generation the producer had acknowledged
