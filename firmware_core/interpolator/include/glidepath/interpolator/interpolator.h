@@ -235,7 +235,8 @@ class Interpolator {
   // Producer: how many segments TryPush() can take now (at least).
   uint32_t free_slots() const { return queue_.capacity() - queue_.size(); }
 
-  // Producer (or anyone): true from RequestStop()/HoldNow() until the producer acknowledges.
+  // Producer: true from RequestStop()/HoldNow() until the producer acknowledges (the consumer
+  // knows from state()).
   bool stop_requested() const {
     return published_generation_.load(std::memory_order_acquire) != producer_generation_;
   }
