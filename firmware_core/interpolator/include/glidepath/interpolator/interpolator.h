@@ -60,11 +60,6 @@ class Interpolator {
   static constexpr int kMaxAxes = MaxAxes;
   static constexpr uint32_t kQueueCapacity = QueueCapacity;
 
- private:
-  static constexpr size_t kAxes = static_cast<size_t>(MaxAxes);
-
- public:
-
   Interpolator() = default;
   Interpolator(const Interpolator&) = delete;
   Interpolator& operator=(const Interpolator&) = delete;
@@ -240,7 +235,8 @@ class Interpolator {
   // Producer: how many segments TryPush() can take now (at least).
   uint32_t free_slots() const { return queue_.capacity() - queue_.size(); }
 
-  // Producer (or anyone): true from RequestStop()/HoldNow() until the producer acknowledges.
+  // Producer: true from RequestStop()/HoldNow() until the producer acknowledges (the consumer
+  // knows from state()).
   bool stop_requested() const {
     return published_generation_.load(std::memory_order_acquire) != producer_generation_;
   }
@@ -284,6 +280,8 @@ class Interpolator {
   }
 
  private:
+  static constexpr size_t kAxes = static_cast<size_t>(MaxAxes);
+
   struct Queued {
     SegmentType segment;
     uint32_t generation = 0;  // the stop generation the producer had acknowledged
