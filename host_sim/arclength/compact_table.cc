@@ -20,6 +20,8 @@ constexpr double kOneQ30 = 1073741824.0;
 constexpr double kOneQ32 = 4294967296.0;
 using U128 = unsigned __int128;  // host only: the core itself never uses it
 constexpr double kSampleTarget = 0.95;
+// Samples per interval while searching for the entry count; the one kept is checked densely.
+constexpr std::int64_t kSearchSamples = 4;
 
 // One span's records, before its entries get their place in the table.
 struct Candidate {
@@ -85,7 +87,9 @@ class Builder {
     return m;
   }
 
-  Candidate Fit(std::uint32_t piece, double ua, double ub, std::int32_t ra, std::int32_t rb, std::uint32_t n) const {
+  // The span [ra, rb] with n intervals, checked at every entry and `per` points inside each interval.
+  Candidate Fit(std::uint32_t piece, double ua, double ub, std::int32_t ra, std::int32_t rb, std::uint32_t n,
+                std::int64_t per) const {
     const std::int64_t w = rb - ra;
     Candidate c;
     c.span.piece = piece;
@@ -114,8 +118,6 @@ class Builder {
       if (k < n) m = std::min(m, MaxSlope(3 * (std::int64_t{c.entries[k + 1].u - c.entries[k].u} << kExtra), c.span.interval_width));
       c.entries[k].du_ds = m;
     }
-    // Dense samples: every entry, and samples_per_interval points inside each interval.
-    const std::int64_t per = options_.samples_per_interval;
     for (std::uint32_t k = 0; k <= n; ++k) {
       const std::int32_t at = static_cast<std::int32_t>(ra + (w * k + n / 2) / n);
       c.max_error = std::max(c.max_error, ErrorAt(c, at));
@@ -144,16 +146,14 @@ class Builder {
     const double tolerance = kSampleTarget * options_.tolerance_counts;
     const std::uint32_t cap =
         static_cast<std::uint32_t>(std::min<std::int64_t>(options_.max_intervals_per_span, rb - ra));
-    Candidate best;
     bool found = false;
     std::uint32_t pass = 0, fail = 0, n = 1;
     double fail_error = 0.0;
     for (int attempt = 0; attempt < 24; ++attempt) {
-      Candidate c = Fit(piece, ua, ub, ra, rb, n);
+      Candidate c = Fit(piece, ua, ub, ra, rb, n, kSearchSamples);
       if (c.max_error <= tolerance) {
         found = true;
         pass = n;
-        best = std::move(c);
       } else {
         // Where the error falls much slower than the Hermite interpolant's N^-4 (a square-root
         // u(s) next to a zero of the speed), more entries cannot pay: halve the span instead.
@@ -172,9 +172,15 @@ class Builder {
       const double predicted = std::ceil(n * std::pow(ratio, 0.25) * 1.1);
       n = static_cast<std::uint32_t>(std::min<double>(cap, std::max<double>(n + 1, predicted)));
     }
-    if (found) {
-      Emit(best);
-      return;
+    // The search looked at a few samples per interval; the table keeps only what passes the dense
+    // check, adding intervals while it does not.
+    for (std::uint32_t m = pass; found && m <= cap; ++m) {
+      Candidate dense = Fit(piece, ua, ub, ra, rb, m, options_.samples_per_interval);
+      if (dense.max_error <= tolerance) {
+        Emit(dense);
+        return;
+      }
+      fail_error = dense.max_error;
     }
     if (rb - ra < 2) {
       throw std::runtime_error("compact arc table: piece " + std::to_string(piece) + " cannot meet " +

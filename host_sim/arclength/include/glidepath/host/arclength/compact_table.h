@@ -46,9 +46,10 @@ struct CompactArcTable {
 // Builds the smallest table this method finds that meets the tolerance. Spans start at every
 // piece junction and every interior speed minimum (see arc_table_pods.h for why); in each span
 // the entry count is the smallest that meets 95 % of options.tolerance_counts on dense samples
-// (16 per interval and every entry; the 5 % covers peaks between samples), searched by prediction from the Hermite error's N^-4 decay and then bisection; a
-// span that needs more than max_intervals_per_span is halved in s and each half fitted alone
-// (near a zero of the speed, where u(s) behaves like a square root, this grades the spans
+// (16 per interval and every entry; the 5 % covers peaks between samples), searched on 4 samples
+// per interval by prediction from the Hermite error's N^-4 decay and then bisection; a
+// span that needs more than max_intervals_per_span (or whose error stops falling like N^-4) is
+// halved in s and each half fitted alone (near a zero of the speed, where u(s) behaves like a square root, this grades the spans
 // geometrically). Every sample compares the core's own lookup and curve evaluation (the same
 // integer code the firmware runs) with the path evaluated at the exact u(s) from `table`.
 // Entry slopes are du/ds = L / |C'(u)|, limited to 3 times the secant of each neighbouring
