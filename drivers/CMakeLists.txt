@@ -15,3 +15,6 @@ foreach(driver IN ITEMS modbus gpio)
     add_subdirectory(${driver})
   endif()
 endforeach()
+
+# The HardwareRig of `glidepath run`, over whichever drivers were built.
+add_subdirectory(rig)

@@ -26,3 +26,11 @@ if(TARGET glidepath_gpio_objects)
 else()
   message(STATUS "tests/drivers: the GPIO driver is off, so are its tests")
 endif()
+
+if(TARGET glidepath_modbus AND TARGET glidepath_gpio_objects)
+  # The rig's objects, with the GPIO driver's, against the libgpiod test double.
+  glidepath_add_gtest(drivers_rig_tests
+    SOURCES rig_test.cc
+    LIBS glidepath_driver_rig_objects glidepath_gpio_objects fake_gpiod glidepath_fake_modbus_drive)
+  target_compile_definitions(drivers_rig_tests PRIVATE GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
