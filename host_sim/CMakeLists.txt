@@ -13,10 +13,16 @@ foreach(include_dir IN LISTS stage_include_dirs)
 endforeach()
 target_link_libraries(glidepath_host PUBLIC glidepath::core)
 
+# geometry + arclength: nlohmann-json for ParsePath and the length/compare reports; GSL for the
+# QAGS arc-length oracle.
+find_package(nlohmann_json REQUIRED)
+find_package(GSL REQUIRED)
+target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json GSL::gsl)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 
-# JSON for the scenario reader (host_sim/scenario) and the outputs.
+# JSON for the scenario reader (host_sim/scenario), the sim's faults and plant settings, the outputs.
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json)
