@@ -33,14 +33,19 @@ nlohmann::json LoadMapFile(const std::string& path) {
   if (!in) throw MapError(path, "", std::string("cannot read the file: ") + std::strerror(errno));
   std::stringstream text;
   text << in.rdbuf();
+  return ParseMapText(text.str(), path);
+}
+
+nlohmann::json ParseMapText(const std::string& text, const std::string& file) {
   try {
-    return nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.what() starts with "[json.exception.parse_error.101] "; the rest says where and why.
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    // A syntax error (parse_error) or a number beyond a double (out_of_range 406, found by the
+    // fuzzer). e.what() starts with "[json.exception.parse_error.101] "; the rest says why.
     std::string what = e.what();
     const size_t end_of_tag = what.find("] ");
     if (end_of_tag != std::string::npos) what = what.substr(end_of_tag + 2);
-    throw MapError(path, "", "not valid JSON: " + what);
+    throw MapError(file, "", "not valid JSON: " + what);
   }
 }
 

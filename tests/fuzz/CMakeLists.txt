@@ -35,3 +35,11 @@ function(glidepath_add_fuzz_target name)
 endfunction()
 
 glidepath_add_fuzz_target(scenario SOURCES scenario_fuzz.cc LIBS glidepath::host)
+
+# The drivers' map readers, when the drivers are built (they need libmodbus and libgpiod).
+if(TARGET glidepath_modbus)
+  glidepath_add_fuzz_target(modbus_map SOURCES modbus_map_fuzz.cc LIBS glidepath::modbus PkgConfig::libmodbus)
+endif()
+if(TARGET glidepath_gpio)
+  glidepath_add_fuzz_target(gpio_map SOURCES gpio_map_fuzz.cc LIBS glidepath::gpio)
+endif()

@@ -1,20 +1,14 @@
 // The contract every reader's InputError must keep, checked by the fuzz targets on each rejection.
 #pragma once
 
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "finding.h"
 #include "glidepath/host/support/input_error.h"
 
 namespace glidepath::fuzz {
-
-[[noreturn]] inline void Finding(const std::string& what) {
-  std::fprintf(stderr, "fuzz finding: %s\n", what.c_str());
-  std::abort();
-}
 
 // The error names `file`, says something, and its pointer (if any) is a valid RFC 6901 pointer
 // that names a value of `document`, or a missing member of a value that exists.

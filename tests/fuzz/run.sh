@@ -18,7 +18,7 @@ if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
   echo "run.sh: SECONDS must be a positive integer, not '$seconds'" >&2
   exit 2
 fi
-all_targets=(scenario)
+all_targets=(scenario modbus_map gpio_map)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
 timeout_s="${GLIDEPATH_FUZZ_TIMEOUT:-10}"
@@ -55,7 +55,7 @@ for target in "${targets[@]}"; do
     verdict=FAILED
     failed=$((failed + 1))
   fi
-  results+=("$(printf '  %-10s %-7s %6s s %10s runs %7s exec/s  cov %s' "$target" "$verdict" "$seconds" "${runs:-?}" "${rate:-?}" "${cov:-?}")")
+  results+=("$(printf '  %-12s %-7s %6s s %10s runs %7s exec/s  cov %s' "$target" "$verdict" "$seconds" "${runs:-?}" "${rate:-?}" "${cov:-?}")")
 done
 
 printf '\n======== fuzz summary ========\n'
