@@ -43,3 +43,13 @@ endif()
 if(TARGET glidepath_gpio)
   glidepath_add_fuzz_target(gpio_map SOURCES gpio_map_fuzz.cc LIBS glidepath::gpio)
 endif()
+
+# The Modbus driver against a scripted drive over real libmodbus TCP (threads: the server).
+if(TARGET glidepath_modbus)
+  find_package(Threads REQUIRED)
+  glidepath_add_fuzz_target(modbus_reply SOURCES modbus_reply_fuzz.cc scripted_modbus_server.cc
+                            LIBS glidepath::modbus Threads::Threads)
+endif()
+
+add_test(NAME fuzz.corpus_size
+         COMMAND ${CMAKE_COMMAND} -DFUZZ_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_corpus_size.cmake)

@@ -1,0 +1,20 @@
+# Fails when the fuzz seeds and regressions in the tree grow past what they are for: a handful of
+# files per target and 50 KB in all (libFuzzer's growing work corpus lives in the build tree).
+# Run as: cmake -DFUZZ_DIR=<tests/fuzz> -P check_corpus_size.cmake
+file(GLOB targets LIST_DIRECTORIES true ${FUZZ_DIR}/corpus/* ${FUZZ_DIR}/regressions/*)
+set(total 0)
+foreach(dir IN LISTS targets)
+  file(GLOB files ${dir}/*)
+  list(LENGTH files count)
+  if(count GREATER 12)
+    message(FATAL_ERROR "${dir} holds ${count} files; keep at most 12 (minimize with libFuzzer's -merge=1)")
+  endif()
+  foreach(f IN LISTS files)
+    file(SIZE ${f} size)
+    math(EXPR total "${total} + ${size}")
+  endforeach()
+endforeach()
+if(total GREATER 51200)
+  message(FATAL_ERROR "fuzz corpora and regressions take ${total} bytes; keep them under 50 KB")
+endif()
+message(STATUS "fuzz corpora and regressions: ${total} bytes")
