@@ -6,3 +6,9 @@ if(TARGET glidepath_modbus)
   add_executable(modbus_bench modbus_bench.cc)
   target_link_libraries(modbus_bench PRIVATE glidepath_fake_modbus_drive benchmark::benchmark)
 endif()
+
+# interpolator_bench: Interpolator::Tick() for 1, 3, 6 and 8 axes beside direct Horner evaluation
+# in double; its --probe mode is what toolchain/callgrind_tick.sh counts.
+add_executable(interpolator_bench interpolator_bench.cc)
+target_link_libraries(interpolator_bench PRIVATE glidepath::core benchmark::benchmark)
+target_compile_options(interpolator_bench PRIVATE -Wall -Wextra -Werror)
