@@ -22,8 +22,8 @@ namespace host = glidepath::host;
 
 constexpr const char* kFile = "fuzz.json";
 
-// The program the simulator's readers check against: the axes, and each move's ticks from its
-// given duration (1 s for the computed ones, which need the planner).
+// The program the simulator's readers check against: the axes, and the program's ticks from each
+// move's given duration (1 s for the computed ones, which need the planner).
 host::SimProgram ProgramOf(const host::Scenario& scenario,
                            const std::vector<host::ProfileSpec>& profiles) {
   host::SimProgram program;
@@ -35,15 +35,9 @@ host::SimProgram ProgramOf(const host::Scenario& scenario,
   for (std::size_t i = 0; i < scenario.moves.size(); ++i) {
     const host::MoveSpec& move = scenario.moves[i];
     const double duration = profiles[i].duration_s > 0 ? profiles[i].duration_s : 1.0;
-    host::SimMove timed;
-    timed.start_tick = tick;
-    timed.end_tick = tick + host::MoveTicks(duration, scenario.tick_hz, host::DurationKind::kGiven, kFile,
-                                            move.pointer + "/profile/duration_s");
-    timed.dwell_end_tick = timed.end_tick + host::DwellTicks(move.dwell_s, scenario.tick_hz, kFile,
-                                                             move.pointer + "/dwell_s");
-    timed.trigger_pulse_s = move.trigger_pulse_s.value_or(0.0);
-    tick = timed.dwell_end_tick;
-    program.moves.push_back(timed);
+    const uint64_t end_tick = tick + host::MoveTicks(duration, scenario.tick_hz, host::DurationKind::kGiven,
+                                                     kFile, move.pointer + "/profile/duration_s");
+    tick = end_tick + host::DwellTicks(move.dwell_s, scenario.tick_hz, kFile, move.pointer + "/dwell_s");
   }
   program.program_ticks = tick + 1;
   return program;
