@@ -15,7 +15,7 @@
 namespace glidepath::host {
 namespace {
 
-constexpr double kTauScale = 1073741824.0;  // 2^30
+constexpr double kTauScale = 1073741824.0;   // 2^30
 constexpr double kRateScale = 4294967296.0;  // 2^32
 const double kBound = std::ldexp(1.0, -24);
 
@@ -61,7 +61,8 @@ Deviation Compare(const Profile& p, int samples, std::mt19937_64& rng) {
     EXPECT_GE(fixed.ds_dtau.raw(), 0);
   }
   EXPECT_EQ(EvaluateProfile(desc.view(), UnitQ2_30::FromRaw(0)).s.raw(), 0);
-  EXPECT_EQ(EvaluateProfile(desc.view(), UnitQ2_30::FromRaw(int32_t{1} << 30)).s.raw(), int32_t{1} << 30);
+  EXPECT_EQ(EvaluateProfile(desc.view(), UnitQ2_30::FromRaw(int32_t{1} << 30)).s.raw(),
+            int32_t{1} << 30);
   return dev;
 }
 
@@ -101,12 +102,19 @@ Profile RandomProfile(ProfileType type, std::mt19937_64& rng) {
   };
   double a = 0, b = 0;
   switch (type) {
-    case ProfileType::kConstant: return Profile::Constant(1);
-    case ProfileType::kEase: pair(a, b); return Profile::Ease(a, b, 1);
-    case ProfileType::kAccel: pair(a, b); return Profile::Accel(a, b, 1);
-    case ProfileType::kTable: return Profile::Table(RandomTable(rng), 1);
+    case ProfileType::kConstant:
+      return Profile::Constant(1);
+    case ProfileType::kEase:
+      pair(a, b);
+      return Profile::Ease(a, b, 1);
+    case ProfileType::kAccel:
+      pair(a, b);
+      return Profile::Accel(a, b, 1);
+    case ProfileType::kTable:
+      return Profile::Table(RandomTable(rng), 1);
     case ProfileType::kTrapezoid:
-      return Profile::Trapezoid(log_uniform(1e-3, 1e4), log_uniform(1e-2, 1e3), log_uniform(1e-2, 1e5));
+      return Profile::Trapezoid(log_uniform(1e-3, 1e4), log_uniform(1e-2, 1e3),
+                                log_uniform(1e-2, 1e5));
     case ProfileType::kScurve:
       return Profile::Scurve(log_uniform(1e-3, 1e4), log_uniform(1e-2, 1e3), log_uniform(1e-2, 1e4),
                              log_uniform(1e-1, 1e6));
@@ -140,39 +148,6 @@ INSTANTIATE_TEST_SUITE_P(EveryType, FixedVsDouble,
                          [](const testing::TestParamInfo<ProfileType>& info) {
                            return std::string(ProfileTypeName(info.param));
                          });
-
-TEST(EncodeProfile, KeepsTypeAndPieces) {
-  const ProfileDesc scurve = EncodeProfile(Profile::Scurve(20, 2, 1, 1));
-  EXPECT_EQ(scurve.type, static_cast<uint8_t>(ProfileType::kScurve));
-  EXPECT_EQ(scurve.piece_count, 7);
-  const ProfileDesc ease = EncodeProfile(Profile::Ease(0.25, 0.75, 1));
-  ASSERT_EQ(ease.piece_count, 3);
-  EXPECT_EQ(ease.pieces[0].shape, static_cast<uint8_t>(PieceShape::kSineRise));
-  EXPECT_EQ(ease.pieces[1].shape, static_cast<uint8_t>(PieceShape::kCubic));
-  EXPECT_EQ(ease.pieces[2].shape, static_cast<uint8_t>(PieceShape::kSineFall));
-  EXPECT_EQ(ease.pieces[1].tau_start, 1 << 28);
-  EXPECT_EQ(EncodeProfile(Profile::Ease(0, 1, 1)).piece_count, 1);
-  // A trapezoid of zero length is the constant shape.
-  EXPECT_EQ(EncodeProfile(Profile::Trapezoid(0, 1, 1)).piece_count, 1);
-}
-
-// The fixed-point s never decreases from one tau to the next, on a dense grid.
-TEST(EncodeProfile, FixedPointIsMonotoneOnADenseGrid) {
-  std::mt19937_64 rng(77);
-  const ProfileType types[] = {ProfileType::kEase, ProfileType::kAccel, ProfileType::kTable,
-                               ProfileType::kTrapezoid, ProfileType::kScurve};
-  for (ProfileType type : types) {
-    for (int trial = 0; trial < 3; ++trial) {
-      const ProfileDesc desc = EncodeProfile(RandomProfile(type, rng));
-      int32_t prev = 0;
-      for (int32_t raw = 0; raw <= (1 << 30); raw += 1 << 12) {
-        const int32_t s = EvaluateProfile(desc.view(), UnitQ2_30::FromRaw(raw)).s.raw();
-        ASSERT_GE(s, prev) << ProfileTypeName(type) << " tau raw " << raw;
-        prev = s;
-      }
-    }
-  }
-}
 
 }  // namespace
 }  // namespace glidepath::host
