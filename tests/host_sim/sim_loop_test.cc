@@ -174,6 +174,22 @@ TEST(SimLoop, EstopBringsEveryAxisToAControlledStop) {
   EXPECT_EQ(run.trace.rows.back().state, SourceState::kStopped);
 }
 
+TEST(SimLoop, StepperStepsMatchTheStreamThroughUnderrunAndStop) {
+  const Synthetic s = CameraSlider();
+  PlantConfig plants = Servos(3);
+  plants.axes[0].stepper = true;
+  const SimRun run = Simulate(s, plants, {MakeFault(FaultType::kStarve, 0.8, 1000, -1, 0.4),
+                                          MakeFault(FaultType::kEstop, 4.2, 1000)});
+  ASSERT_EQ(run.report.outcome, SimOutcome::kStopped) << run.report.message;
+  EXPECT_GT(run.report.underrun_ticks, 0u);
+  const AxisRunSummary& slide = run.report.axes[0];
+  EXPECT_EQ(static_cast<int64_t>(slide.forward_steps) - static_cast<int64_t>(slide.backward_steps),
+            slide.net_setpoint_change);
+  EXPECT_EQ(slide.forward_steps + slide.backward_steps, slide.setpoint_path_counts);
+  EXPECT_EQ(run.report.stop->axes[0].rest_counts, run.trace.rows.back().axes[0].setpoint);
+  for (const TraceRow& row : run.trace.rows) ASSERT_EQ(row.axes[0].following_error, 0.0) << "tick " << row.tick;
+}
+
 TEST(SimLoop, LimitSwitchStopsAndNamesTheAxis) {
   const Synthetic s = CameraSlider();
   const SimRun run = Simulate(s, Servos(3), {MakeFault(FaultType::kLimit, 4.0, 1000, 1)});
