@@ -10,10 +10,12 @@ namespace glidepath::host {
 std::string PlanErrorPointer(const PlanError& error) {
   switch (error.field) {
     case PlanField::kNone:
+    case PlanField::kHeader:
+      return "/header";
     case PlanField::kSize:
+      return "/header/total_bytes";
     case PlanField::kMagic:
     case PlanField::kVersion:
-    case PlanField::kHeader:
     case PlanField::kTotals:
       return std::string("/header/") + PlanFieldName(error.field);
     case PlanField::kChecksum:
@@ -57,7 +59,9 @@ std::string PlanErrorMessage(const PlanError& error) {
 }
 
 Stream::Stream(std::vector<uint8_t> blob, const std::string& file)
-    : blob_(std::move(blob)), runner_(std::make_unique<HostPlanRunner>()) {
+    // Default-initialized (new T, not make_unique<T>()): value-initialization would zero its
+    // megabytes of buffers, which PlanReader fills before use anyway.
+    : blob_(std::move(blob)), runner_(new HostPlanRunner) {
   PlanError error;
   const Status loaded = runner_->Load(Span<const uint8_t>(blob_.data(), blob_.size()), &error);
   if (!loaded.ok()) {

@@ -1,9 +1,13 @@
 // The scenario reader: top level, axes and moves, each object with a closed set of keys.
 #include "glidepath/host/scenario/scenario.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
+#include "glidepath/host/geometry/parse_path.h"
+#include "glidepath/host/profiles/parse_profile.h"
 #include "glidepath/host/scenario/json_input.h"
 #include "glidepath/host/support/input_error.h"
 
@@ -44,24 +48,40 @@ AxisSpec ReadAxis(const json& value, const std::string& file, const std::string&
   return axis;
 }
 
-MoveSpec ReadMove(const json& value, const std::string& file, const std::string& pointer) {
+MoveSpec ReadMove(const json& value, const std::string& file, const std::string& pointer, int axes) {
   const JsonFields fields(value, file, pointer, {"path", "profile", "dwell_s", "trigger_pulse_s"});
   MoveSpec move;
   move.pointer = pointer;
-  move.path = fields.Get("path");
-  if (!move.path.is_object()) fields.Fail("path", "expected an object");
-  move.profile = fields.Get("profile");
-  if (!move.profile.is_object()) fields.Fail("profile", "expected an object");
-  // "fit" belongs to the plan, not to the shape of the profile: take it out here.
-  if (move.profile.contains("fit")) {
-    const std::string fit_pointer = PointerAppend(fields.PointerOf("profile"), "fit");
-    if (!move.profile["fit"].is_boolean()) throw InputError(file, fit_pointer, "expected true or false");
-    move.fit = move.profile["fit"].get<bool>();
-    move.profile.erase("fit");
-  }
+  move.path = ParsePath(fields.Get("path"), file, fields.PointerOf("path"), axes);
+  move.profile = ParseProfile(fields.Get("profile"), file, fields.PointerOf("profile"));
   move.dwell_s = fields.OptionalNonNegativeNumber("dwell_s").value_or(0.0);
   move.trigger_pulse_s = fields.OptionalNonNegativeNumber("trigger_pulse_s");
   return move;
+}
+
+std::string FormatPoint(const Point& p, int axes) {
+  std::string out = "(";
+  for (int i = 0; i < axes; ++i) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%.12g", p[i]);
+    out += std::string(i ? ", " : "") + number;
+  }
+  return out + ")";
+}
+
+// A move starts where the one before it ends: the core's stream has no jumps.
+void CheckJoin(const Scenario& scenario, std::size_t i) {
+  const int axes = static_cast<int>(scenario.axes.size());
+  const Point end = scenario.moves[i - 1].path->End();
+  const Point start = scenario.moves[i].path->Start();
+  for (int a = 0; a < axes; ++a) {
+    const double scale = std::max({1.0, std::fabs(end[a]), std::fabs(start[a])});
+    if (std::fabs(end[a] - start[a]) > 1e-9 * scale) {
+      throw InputError(scenario.file, PointerAppend(scenario.moves[i].pointer, "path"),
+                       "the path starts at " + FormatPoint(start, axes) + " but move " + std::to_string(i - 1) +
+                           " ends at " + FormatPoint(end, axes));
+    }
+  }
 }
 
 }  // namespace
@@ -101,8 +121,10 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
 
   const json& moves = fields.Array("moves");
   if (moves.empty()) fields.Fail("moves", "must list at least one move");
+  const int axis_count = static_cast<int>(scenario.axes.size());
   for (std::size_t i = 0; i < moves.size(); ++i) {
-    scenario.moves.push_back(ReadMove(moves[i], file, PointerAppend("/moves", i)));
+    scenario.moves.push_back(ReadMove(moves[i], file, PointerAppend("/moves", i), axis_count));
+    if (i > 0) CheckJoin(scenario, i);
   }
 
   if (fields.Has("faults")) {

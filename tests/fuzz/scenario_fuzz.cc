@@ -7,8 +7,6 @@
 #include <exception>
 #include <string>
 
-#include "glidepath/host/geometry/parse_path.h"
-#include "glidepath/host/profiles/parse_profile.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/host/scenario/timing.h"
 #include "glidepath/host/sim/faults.h"
@@ -44,13 +42,10 @@ host::SimProgram ProgramOf(const host::Scenario& scenario,
 }
 
 void ReadEverything(const std::string& text) {
+  // The scenario reader runs ParsePath and ParseProfile on every move itself.
   const host::Scenario scenario = host::ParseScenario(text, kFile);
-  const int axes = static_cast<int>(scenario.axes.size());
   std::vector<host::ProfileSpec> profiles;
-  for (const host::MoveSpec& move : scenario.moves) {
-    host::ParsePath(move.path, kFile, move.pointer + "/path", axes);
-    profiles.push_back(host::ParseProfile(move.profile, kFile, move.pointer + "/profile"));
-  }
+  for (const host::MoveSpec& move : scenario.moves) profiles.push_back(move.profile);
   const host::SimProgram program = ProgramOf(scenario, profiles);
   const host::PlantConfig plants =
       host::ParsePlantConfig(scenario.sim ? &*scenario.sim : nullptr, kFile, program);

@@ -53,7 +53,8 @@ TEST(HostileJson, DeepNestingIsRefusedAtTheFirstTooDeepValue) {
 TEST(HostileJson, NestingUpToTheLimitIsStillJson) {
   // kMaxJsonDepth levels parse; the error is then the scenario's own (sim is not an object).
   const InputError e = ErrorOf("{\"tick_hz\": 1000, \"axes\": [{\"name\": \"x\", \"counts_per_unit\": 1}],"
-                               " \"moves\": [{\"path\": {}, \"profile\": {}}], \"sim\": " +
+                               " \"moves\": [{\"path\": {\"type\": \"polyline\", \"points\": [[0], [1]]},"
+                               " \"profile\": {\"type\": \"constant\", \"duration_s\": 1}}], \"sim\": " +
                                Nested(kMaxJsonDepth - 1) + "}");
   EXPECT_EQ(e.pointer(), "/sim");
   EXPECT_EQ(ParseJsonText(Nested(kMaxJsonDepth), "x.json").size(), 1u);

@@ -50,11 +50,11 @@ TEST(Scenario, ReadsEveryField) {
   EXPECT_FALSE(s.axes[1].min.has_value());
   EXPECT_EQ(s.axes[1].unit, "unit");
   ASSERT_EQ(s.moves.size(), 2u);
-  EXPECT_TRUE(s.moves[0].fit);
-  EXPECT_FALSE(s.moves[0].profile.contains("fit"));
+  EXPECT_TRUE(s.moves[0].profile.fit);
+  EXPECT_EQ(s.moves[0].path->piece_count(), 1u);
+  EXPECT_DOUBLE_EQ(s.moves[1].profile.duration_s, 2.0);
   EXPECT_DOUBLE_EQ(s.moves[0].dwell_s, 0.5);
   EXPECT_DOUBLE_EQ(*s.moves[0].trigger_pulse_s, 0.01);
-  EXPECT_FALSE(s.moves[1].fit);
   EXPECT_EQ(s.moves[1].pointer, "/moves/1");
   EXPECT_TRUE(s.faults.has_value());
   EXPECT_TRUE(s.sim.has_value());
@@ -84,8 +84,10 @@ TEST(Scenario, NamesTheOffendingValue) {
       {"/moves/1/speed", 3, "/moves/1/speed"},
       {"/moves/1/dwell_s", -1, "/moves/1/dwell_s"},
       {"/moves/0/trigger_pulse_s", -0.1, "/moves/0/trigger_pulse_s"},
-      {"/moves/0/profile/fit", 1, "/moves/0/profile/fit"},
       {"/moves/0/path", 3, "/moves/0/path"},
+      {"/moves/1/path/points/0", json::array({10, 6}), "/moves/1/path"},
+      {"/moves/1/path/points/1", json::array({0}), "/moves/1/path/points/1"},
+      {"/moves/1/profile/duration_s", -2, "/moves/1/profile/duration_s"},
       {"/faults", json::object(), "/faults"},
       {"/sim", json::array(), "/sim"},
   };

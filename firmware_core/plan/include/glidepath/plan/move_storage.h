@@ -91,9 +91,11 @@ class MoveBuffer : public MoveStorage {
                     Span<ArcTableSpanDesc>(spans_, MaxSpans), Span<ArcTableEntry>(entries_, MaxEntries)) {}
 
  private:
-  CurveCoeffs coeffs_[MaxPieces * MaxAxes] = {};
-  ArcTableSpanDesc spans_[MaxSpans] = {};
-  ArcTableEntry entries_[MaxEntries] = {};
+  // Left uninitialized on purpose: PlanReader writes every record before anything reads it, and
+  // a host-sized buffer is megabytes that need not be touched.
+  CurveCoeffs coeffs_[MaxPieces * MaxAxes];
+  ArcTableSpanDesc spans_[MaxSpans];
+  ArcTableEntry entries_[MaxEntries];
 };
 
 }  // namespace glidepath

@@ -8,6 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glidepath/host/geometry/path.h"
+#include "glidepath/host/profiles/profile_spec.h"
+
 namespace glidepath::host {
 
 // One axis: how user units map to counts, and the optional limits the plan checks.
@@ -22,9 +25,8 @@ struct AxisSpec {
 
 // One move: a path, a speed profile along it, then an optional dwell and camera trigger.
 struct MoveSpec {
-  nlohmann::json path;     // validated by ParsePath (geometry stage)
-  nlohmann::json profile;  // validated by ParseProfile (profile stage); "fit" removed
-  bool fit = false;        // profile's "fit": stretch the duration until the axis limits hold
+  std::optional<Path> path;  // from ParsePath (geometry stage); always set after parsing
+  ProfileSpec profile;       // from ParseProfile (profile stage), "fit" included
   double dwell_s = 0;      // >= 0
   std::optional<double> trigger_pulse_s;  // >= 0: a pulse at the start of the dwell
   std::string pointer;                    // "/moves/N"
@@ -49,7 +51,9 @@ inline constexpr uint32_t kMinTickHz = 1;
 inline constexpr uint32_t kMaxTickHz = 1000000;
 
 // Parses a scenario. Throws InputError(file, pointer, message) for anything wrong: syntax,
-// unknown keys, missing or mistyped values, values outside their domain.
+// unknown keys, missing or mistyped values, values outside their domain, a path or profile that
+// ParsePath or ParseProfile refuses, and a move that does not start where the one before it
+// ends (within 1e-9 of the coordinates' magnitude).
 Scenario ParseScenario(const std::string& text, const std::string& file);
 // Reads and parses the file.
 Scenario ReadScenarioFile(const std::string& file);

@@ -1,0 +1,7 @@
+# The `glidepath` command line: plan, sim, stream, length, compare, demo.
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(glidepath main.cc commands.cc)
+target_link_libraries(glidepath PRIVATE glidepath::host CLI11::CLI11)
+target_compile_options(glidepath PRIVATE -Wall -Wextra -Werror)
+# `glidepath demo` finds the examples in the source tree it was built from.
+target_compile_definitions(glidepath PRIVATE GLIDEPATH_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/host_sim/examples")

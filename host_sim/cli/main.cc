@@ -1,0 +1,83 @@
+// glidepath: the command line. Bad input prints "glidepath: error: FILE: /pointer: message", exit 2.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "commands.h"
+#include "glidepath/host/scenario/scenario.h"
+#include "glidepath/host/support/input_error.h"
+
+namespace {
+
+constexpr int kBadInput = 2;
+
+int Main(int argc, char** argv) {
+  using namespace glidepath::host;
+  CLI::App app{"glidepath: fixed-point trajectories, planned, certified and streamed"};
+  app.require_subcommand(1);
+  cli::PlanArgs plan_args, sim_args;
+  double plan_hz = 0, sim_hz = 0;
+  std::string stream_plan, stream_out, length_file, compare_file, demo_out = "glidepath-demo";
+  bool compare_json = false;
+
+  CLI::App* plan = app.add_subcommand("plan", "plan and certify SCENARIO: DIR/plan.bin, plan.h, report.json");
+  plan->add_option("scenario", plan_args.scenario, "scenario JSON file")->required();
+  plan->add_option("-o,--output", plan_args.out_dir, "output directory")->required();
+  CLI::Option* plan_hz_option = plan->add_option("--tick-hz", plan_hz, "override the scenario's tick_hz");
+
+  CLI::App* sim = app.add_subcommand("sim", "plan, certify and stream SCENARIO: DIR/setpoints.csv, summary.json");
+  sim->add_option("scenario", sim_args.scenario, "scenario JSON file")->required();
+  sim->add_option("-o,--output", sim_args.out_dir, "output directory")->required();
+  CLI::Option* sim_hz_option = sim->add_option("--tick-hz", sim_hz, "override the scenario's tick_hz");
+
+  CLI::App* stream = app.add_subcommand("stream", "stream a plan.bin through the core: DIR/setpoints.csv, summary.json");
+  stream->add_option("plan", stream_plan, "plan.bin written by `glidepath plan`")->required();
+  stream->add_option("-o,--output", stream_out, "output directory")->required();
+
+  CLI::App* length = app.add_subcommand("length", "print each move's arc length (JSON)");
+  length->add_option("scenario", length_file, "scenario JSON file")->required();
+
+  CLI::App* compare = app.add_subcommand("compare", "compare the arc-length methods on SCENARIO's paths");
+  compare->add_option("scenario", compare_file, "scenario JSON file")->required();
+  compare->add_flag("--json", compare_json, "print JSON instead of a table");
+
+  CLI::App* demo = app.add_subcommand("demo", "simulate the camera-slider example and say where the outputs are");
+  demo->add_option("-o,--output", demo_out, "output directory (default: ./glidepath-demo)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "glidepath: error: %s\n", e.what());
+    return kBadInput;
+  }
+  try {
+    if (*plan_hz_option) plan_args.tick_hz = CheckTickHz(plan_hz, "--tick-hz", "");
+    if (*sim_hz_option) sim_args.tick_hz = CheckTickHz(sim_hz, "--tick-hz", "");
+    if (*plan) return cli::RunPlan(plan_args);
+    if (*sim) return cli::RunSim(sim_args);
+    if (*stream) return cli::RunStream(stream_plan, stream_out);
+    if (*length) return cli::RunLength(length_file);
+    if (*compare) return cli::RunCompare(compare_file, compare_json);
+    if (*demo) return cli::RunDemo(demo_out);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "glidepath: error: %s\n", e.what());
+    return kBadInput;
+  }
+  return kBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "glidepath: internal error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,119 @@
+// PlanReportJson and SimSummaryJson.
+#include "glidepath/host/output/plan_reports.h"
+
+#include <algorithm>
+
+#include "glidepath/profile/profile_desc.h"
+
+namespace glidepath::host {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr double kQ30 = 1073741824.0;
+constexpr double kQ32 = 4294967296.0;
+
+json CertificationJson(const Program& program) {
+  const Certification& c = program.certification;
+  return json{{"bound_counts", c.bound_counts},
+              {"max_deviation_counts", c.max_deviation_counts},
+              {"max_unrounded_deviation_counts", c.max_unrounded_deviation_counts},
+              {"worst_tick", c.worst_tick},
+              {"worst_axis", program.axes[c.worst_axis].name},
+              {"ticks_checked", c.ticks}};
+}
+
+json TableJson(const PlannedMove& move) {
+  json spans = json::array(), entries = json::array();
+  for (const ArcTableSpanDesc& span : move.compact.spans) {
+    spans.push_back({{"piece", span.piece}, {"s_begin", span.s_begin / kQ30}, {"s_end", span.s_end / kQ30},
+                     {"intervals", span.interval_count}});
+    for (uint32_t i = 0; i <= span.interval_count; ++i) {
+      const ArcTableEntry& e = move.compact.entries[span.first_entry + i];
+      const double s = (span.s_begin + (span.s_end - span.s_begin) * (static_cast<double>(i) / span.interval_count)) / kQ30;
+      entries.push_back(json::array({s, span.piece, e.u / kQ30, e.du_ds / kQ32}));
+    }
+  }
+  return json{{"spans", move.compact.spans.size()},
+              {"entries", move.compact.entries.size()},
+              {"bytes", move.compact.spans.size() * kPlanSpanRecordBytes + move.compact.entries.size() * kPlanEntryRecordBytes},
+              {"tolerance_counts", move.table_tolerance_counts},
+              {"verified_max_error_counts", move.compact.max_error_counts},
+              {"span_list", spans},
+              {"entry_list", entries}};
+}
+
+}  // namespace
+
+json PlanReportJson(const Program& program) {
+  json moves = json::array();
+  for (const PlannedMove& move : program.moves) {
+    json runs = json::array();
+    for (const PlanRun& run : move.runs) runs.push_back(json::array({run.segment_ticks, run.count}));
+    json pieces = json::array();
+    for (std::size_t p = 0; p < move.path->piece_count(); ++p) pieces.push_back(move.table->PieceLength(p));
+    json entry = {{"index", move.index},
+                  {"start_tick", move.start_tick},
+                  {"ticks", move.ticks},
+                  {"duration_s", move.duration_s()},
+                  {"requested_duration_s", move.requested_duration_s},
+                  {"fit", move.fit},
+                  {"stretched", move.stretched},
+                  {"dwell_ticks", move.dwell_ticks},
+                  {"trigger_ticks", move.trigger_ticks},
+                  {"length", move.table->length()},
+                  {"piece_lengths", pieces},
+                  {"curve_pieces", move.curve.desc.piece_count},
+                  {"profile", {{"type", ProfileTypeName(move.profile_type)}, {"pieces", move.profile_desc.piece_count}}},
+                  {"segments", move.segments},
+                  {"segment_runs", runs},
+                  {"table", TableJson(move)},
+                  {"max_deviation_counts", move.max_deviation_counts},
+                  {"max_unrounded_deviation_counts", move.max_unrounded_deviation_counts}};
+    moves.push_back(std::move(entry));
+  }
+  json axes = json::array();
+  for (const AxisSpec& axis : program.axes) {
+    axes.push_back({{"name", axis.name}, {"unit", axis.unit}, {"counts_per_unit", axis.counts_per_unit}});
+  }
+  return json{{"format", "glidepath plan v1"},
+              {"plan_bytes", program.blob.size()},
+              {"tick_hz", program.tick_hz},
+              {"ticks", program.last_tick + 1},
+              {"duration_s", program.duration_s()},
+              {"tolerance_counts", program.tolerance_counts},
+              {"axes", axes},
+              {"moves", moves},
+              {"certified", CertificationJson(program)},
+              {"notes", program.notes}};
+}
+
+json SimSummaryJson(const Program& program) {
+  json axes = json::array();
+  for (std::size_t a = 0; a < program.axis_count(); ++a) {
+    double v = 0, acc = 0;
+    for (const PlannedMove& move : program.moves) {
+      v = std::max(v, move.max_velocity[a]);
+      acc = std::max(acc, move.max_acceleration[a]);
+    }
+    axes.push_back({{"name", program.axes[a].name},
+                    {"unit", program.axes[a].unit},
+                    {"max_velocity", v},
+                    {"max_acceleration", acc}});
+  }
+  const Certification& c = program.certification;
+  return json{{"ticks", program.last_tick + 1},
+              {"duration_s", program.duration_s()},
+              {"tick_hz", program.tick_hz},
+              {"max_deviation_counts", c.max_deviation_counts},
+              {"bound_counts", c.bound_counts},
+              {"max_unrounded_deviation_counts", c.max_unrounded_deviation_counts},
+              {"stream_fnv1a64", c.stream_fnv1a64},
+              {"moves", program.moves.size()},
+              {"plan_bytes", program.blob.size()},
+              {"axes", axes},
+              {"notes", program.notes}};
+}
+
+}  // namespace glidepath::host

@@ -1,0 +1,98 @@
+// Program: a scenario planned for the core, move by move, with everything the outputs report.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glidepath/host/arclength/arc_length_table.h"
+#include "glidepath/host/arclength/compact_table.h"
+#include "glidepath/host/geometry/path.h"
+#include "glidepath/host/profiles/profile.h"
+#include "glidepath/host/reference/reference_move.h"
+#include "glidepath/host/scenario/scenario.h"
+#include "glidepath/plan/plan_format.h"
+#include "glidepath/profile/profile_desc.h"
+
+namespace glidepath::host {
+
+// One move after planning: its geometry and profile (the reference), the core's records, the
+// segment runs the certifier settled on, and the figures.
+struct PlannedMove {
+  std::size_t index = 0;
+  std::string pointer;  // "/moves/N"
+  std::unique_ptr<Path> path;
+  std::unique_ptr<ArcLengthTable> table;
+  std::unique_ptr<Profile> profile;          // s(tau); its own duration is not used
+  std::unique_ptr<ReferenceMove> reference;  // over ticks / tick_hz seconds
+
+  ProfileType profile_type = ProfileType::kConstant;
+  double requested_duration_s = 0;  // as given, or as computed from the limits
+  bool fit = false;
+  bool stretched = false;  // "fit" made it longer
+  uint32_t ticks = 0;
+  uint32_t dwell_ticks = 0;
+  uint32_t trigger_ticks = 0;
+  uint64_t start_tick = 0;  // the program tick of the move's tick 0
+  double duration_s() const;
+
+  CoreCurve curve;
+  CompactArcTable compact;
+  double table_tolerance_counts = 0;
+  ProfileDesc profile_desc{};
+  std::vector<PlanRun> runs;
+  uint64_t segments = 0;
+
+  std::vector<double> max_velocity;      // per axis, units/s (reference, at ticks)
+  std::vector<double> max_acceleration;  // per axis, units/s^2 (reference, velocity steps included)
+  double max_deviation_counts = 0;       // certified, rounded setpoints
+  double max_unrounded_deviation_counts = 0;
+};
+
+// The outcome of certification: the core's stream from the blob against the reference.
+struct Certification {
+  double bound_counts = 0;  // 0.5 + tolerance_counts
+  double max_deviation_counts = 0;
+  double max_unrounded_deviation_counts = 0;
+  uint64_t worst_tick = 0;
+  uint32_t worst_axis = 0;
+  uint64_t ticks = 0;
+  std::string stream_fnv1a64;
+};
+
+struct Program {
+  std::string file;
+  uint32_t tick_hz = 0;
+  double tolerance_counts = 0;
+  std::vector<AxisSpec> axes;
+  std::vector<double> counts_per_unit;
+  std::vector<PlannedMove> moves;
+  uint64_t last_tick = 0;  // ticks run 0 .. last_tick
+  std::vector<uint8_t> blob;
+  Certification certification;
+  std::vector<std::string> notes;  // what the planner did on its own ("fit" stretches)
+
+  double duration_s() const { return static_cast<double>(last_tick) / tick_hz; }
+  std::size_t axis_count() const { return axes.size(); }
+};
+
+class TickObserver;
+
+struct PlanOptions {
+  std::optional<uint32_t> tick_hz;  // overrides the scenario's (the CLI's --tick-hz)
+  // Sees every tick of the certification run (setpoints.csv rides on it). If planning fails
+  // after it has seen ticks, the caller discards what it wrote.
+  TickObserver* observer = nullptr;
+};
+
+// Plans a scenario and certifies it: every path and profile parsed and built, the axis limits
+// checked (and "fit" moves stretched), the core's records made, segment lengths and table sizes
+// refined until the core's stream, run on the host from the encoded blob, stays within
+// 0.5 + tolerance_counts of the reference at every tick of every axis. Throws InputError (file,
+// pointer, message) for bad input, for limits the program breaks, and for a program that cannot
+// be certified.
+Program PlanScenario(const Scenario& scenario, const PlanOptions& options = {});
+
+}  // namespace glidepath::host

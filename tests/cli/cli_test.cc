@@ -1,0 +1,245 @@
+// The glidepath binary: good runs write their files; 20+ bad scenarios and 10+ corrupt plan blobs
+// each exit 2 with "glidepath: error: FILE: /pointer: message" and leave no output behind.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glidepath/plan/crc32.h"
+#include "glidepath/plan/plan_format.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kWork = fs::path(GLIDEPATH_BINARY_DIR) / "cli_test_work";
+
+struct CliRun {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+CliRun Glidepath(const std::string& args) {
+  fs::create_directories(kWork);
+  const fs::path out = kWork / "stdout.txt", err = kWork / "stderr.txt";
+  const std::string command = std::string(GLIDEPATH_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int raw = std::system(command.c_str());
+  CliRun run;
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  run.out = Slurp(out);
+  run.err = Slurp(err);
+  return run;
+}
+
+fs::path Write(const std::string& name, const std::string& text) {
+  fs::create_directories(kWork);
+  const fs::path path = kWork / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+bool NoOutputs(const fs::path& dir) { return !fs::exists(dir) || fs::is_empty(dir); }
+
+json BaseScenario() {
+  return json::parse(R"({
+    "tick_hz": 1000,
+    "axes": [{"name": "x", "unit": "mm", "counts_per_unit": 80, "min": -10, "max": 200, "v_max": 100, "a_max": 2000},
+             {"name": "y", "unit": "mm", "counts_per_unit": 80}],
+    "moves": [{"path": {"type": "bezier", "points": [[0, 0], [30, 0], [60, 20], [90, 20]]},
+               "profile": {"type": "ease", "k1": 0.3, "k2": 0.7, "duration_s": 2},
+               "dwell_s": 0.5, "trigger_pulse_s": 0.05},
+              {"path": {"type": "polyline", "points": [[90, 20], [0, 0]]},
+               "profile": {"type": "trapezoid", "v_max": 50, "a_max": 500}}]
+  })");
+}
+
+// Expects exit 2, one error line naming `file` and `pointer`, and nothing in `dir`.
+void ExpectRefused(const CliRun& run, const std::string& file, const std::string& pointer, const fs::path& dir,
+                   const std::string& what) {
+  EXPECT_EQ(run.status, 2) << what << "\n" << run.err;
+  const std::string prefix = "glidepath: error: " + file + ": " + (pointer.empty() ? "" : pointer + ": ");
+  EXPECT_EQ(run.err.rfind(prefix, 0), 0u) << what << "\n  expected prefix: " << prefix << "\n  got: " << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << what << ": " << run.err;
+  EXPECT_TRUE(NoOutputs(dir)) << what << ": output files left in " << dir;
+}
+
+TEST(Cli, PlanAndSimWriteTheirFiles) {
+  const fs::path scenario = Write("good.json", BaseScenario().dump());
+  const fs::path dir = kWork / "good_out";
+  fs::remove_all(dir);
+  CliRun run = Glidepath("plan " + scenario.string() + " -o " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  for (const char* name : {"plan.bin", "plan.h", "report.json"}) EXPECT_TRUE(fs::exists(dir / name)) << name;
+  const json report = json::parse(Slurp(dir / "report.json"));
+  EXPECT_LE(report["certified"]["max_deviation_counts"].get<double>(), 0.75);
+  EXPECT_EQ(report["moves"].size(), 2u);
+  EXPECT_GE(report["moves"][0]["table"]["entries"].get<int>(), 2);
+
+  run = Glidepath("sim " + scenario.string() + " -o " + dir.string() + " --tick-hz 2000");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json summary = json::parse(Slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["tick_hz"], 2000);
+  EXPECT_EQ(summary["stream_fnv1a64"].get<std::string>().size(), 16u);
+  std::istringstream csv(Slurp(dir / "setpoints.csv"));
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "tick,time_s,x,y");
+  std::size_t rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, summary["ticks"].get<std::size_t>());
+
+  // The stream of the plan blob alone hashes the same as the simulation.
+  const fs::path streamed = kWork / "streamed";
+  fs::remove_all(streamed);
+  run = Glidepath("plan " + scenario.string() + " -o " + dir.string() + " --tick-hz 2000");
+  ASSERT_EQ(run.status, 0) << run.err;
+  run = Glidepath("stream " + (dir / "plan.bin").string() + " -o " + streamed.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(json::parse(Slurp(streamed / "summary.json"))["stream_fnv1a64"], summary["stream_fnv1a64"]);
+
+  run = Glidepath("length " + scenario.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_GT(json::parse(run.out)["total"].get<double>(), 180.0);
+}
+
+TEST(Cli, RefusesBadScenarios) {
+  struct Case {
+    const char* where;  // JSON pointer to change in the base scenario
+    json value;         // new value; null removes the key
+    const char* pointer;
+  };
+  const Case cases[] = {
+      {"/speed", 5, "/speed"},
+      {"/tick_hz", 0, "/tick_hz"},
+      {"/tick_hz", 10.5, "/tick_hz"},
+      {"/tolerance_counts", -0.1, "/tolerance_counts"},
+      {"/axes", json::array(), "/axes"},
+      {"/axes/0/counts_per_unit", 0, "/axes/0/counts_per_unit"},
+      {"/axes/1/name", "x", "/axes/1/name"},
+      {"/axes/0/gain", 2, "/axes/0/gain"},
+      {"/axes/0/v_max", "fast", "/axes/0/v_max"},
+      {"/moves", json::array(), "/moves"},
+      {"/moves/0/speed", 1, "/moves/0/speed"},
+      {"/moves/0/path/type", "spline", "/moves/0/path/type"},
+      {"/moves/0/path/points/3", nullptr, "/moves/0/path/points"},
+      {"/moves/0/path/points/1", json::array({30}), "/moves/0/path/points/1"},
+      {"/moves/0/profile/type", "wobble", "/moves/0/profile/type"},
+      {"/moves/0/profile/k1", 0.9, "/moves/0/profile/k1"},
+      {"/moves/0/profile/duration_s", 0, "/moves/0/profile/duration_s"},
+      {"/moves/0/dwell_s", -1, "/moves/0/dwell_s"},
+      {"/moves/0/trigger_pulse_s", 0.8, "/moves/0/trigger_pulse_s"},
+      {"/moves/1/path/points/0", json::array({91, 20}), "/moves/1/path"},
+      {"/moves/0/profile/duration_s", 0.5, "/moves/0/profile"},   // v_max exceeded, no "fit"
+      {"/axes/0/max", 50, "/moves/0/path"},                       // position beyond max
+      {"/axes/1/a_max", 100, "/moves/1/profile"},                 // acceleration over a_max
+      {"/faults", json::object(), "/faults"},
+      {"/sim", 3, "/sim"},
+      {"/moves/1/profile/v_max", -1, "/moves/1/profile/v_max"},
+      {"/axes/1/counts_per_unit", 1e9, "/moves/0/path"},          // beyond the int32 count range
+  };
+  int index = 0;
+  for (const Case& c : cases) {
+    json scenario = BaseScenario();
+    const json::json_pointer where(c.where);
+    if (c.value.is_null()) {
+      scenario[where.parent_pointer()].erase(std::stoul(where.back()));
+    } else {
+      scenario[where] = c.value;
+    }
+    const std::string name = "bad" + std::to_string(index++) + ".json";
+    const fs::path file = Write(name, scenario.dump());
+    const fs::path dir = kWork / ("bad_out" + std::to_string(index));
+    fs::remove_all(dir);
+    const char* command = index % 2 ? "sim " : "plan ";
+    ExpectRefused(Glidepath(command + file.string() + " -o " + dir.string()), file.string(), c.pointer, dir, c.where);
+  }
+  // Not JSON, no such file, and a bad flag.
+  const fs::path broken = Write("broken.json", "{\"tick_hz\": 1000,,}");
+  const fs::path dir = kWork / "bad_out_misc";
+  fs::remove_all(dir);
+  ExpectRefused(Glidepath("sim " + broken.string() + " -o " + dir.string()), broken.string(), "", dir, "syntax");
+  ExpectRefused(Glidepath("sim " + (kWork / "missing.json").string() + " -o " + dir.string()),
+                (kWork / "missing.json").string(), "", dir, "missing file");
+  const fs::path good = Write("good_for_flags.json", BaseScenario().dump());
+  ExpectRefused(Glidepath("sim " + good.string() + " -o " + dir.string() + " --tick-hz 0"), "--tick-hz", "", dir,
+                "--tick-hz 0");
+}
+
+void Reseal(std::string& blob) {
+  const std::size_t n = blob.size() - 4;
+  const uint32_t crc = glidepath::Crc32::Of(
+      glidepath::Span<const uint8_t>(reinterpret_cast<const uint8_t*>(blob.data()), n));
+  for (int i = 0; i < 4; ++i) blob[n + i] = static_cast<char>(crc >> (8 * i));
+}
+
+void PutU32(std::string& blob, std::size_t at, uint32_t v) {
+  for (int i = 0; i < 4; ++i) blob[at + i] = static_cast<char>(v >> (8 * i));
+}
+
+TEST(Cli, RefusesCorruptPlanBlobs) {
+  const fs::path scenario = Write("blob_source.json", BaseScenario().dump());
+  const fs::path plan_dir = kWork / "blob_plan";
+  fs::remove_all(plan_dir);
+  ASSERT_EQ(Glidepath("plan " + scenario.string() + " -o " + plan_dir.string()).status, 0);
+  const std::string good = Slurp(plan_dir / "plan.bin");
+  const std::size_t move0 = glidepath::kPlanHeaderBytes + 2 * glidepath::kPlanAxisBytes;
+  const std::size_t curve0 = move0 + glidepath::kPlanMoveHeaderBytes;
+  uint32_t pieces = 0, spans = 0;
+  for (int i = 0; i < 4; ++i) {
+    pieces |= static_cast<uint32_t>(static_cast<uint8_t>(good[move0 + 16 + i])) << (8 * i);
+    spans |= static_cast<uint32_t>(static_cast<uint8_t>(good[move0 + 20 + i])) << (8 * i);
+  }
+  const std::size_t table0 = curve0 + pieces * 2 * glidepath::kPlanCurveRecordBytes;
+  const std::size_t entries0 = table0 + spans * glidepath::kPlanSpanRecordBytes;
+
+  struct Case {
+    const char* what;
+    std::string blob;
+    const char* pointer;
+  };
+  std::vector<Case> cases;
+  auto edit = [&](const char* what, const char* pointer, auto change, bool reseal) {
+    std::string blob = good;
+    change(blob);
+    if (reseal) Reseal(blob);
+    cases.push_back({what, blob, pointer});
+  };
+  edit("empty", "/header/total_bytes", [](std::string& b) { b.clear(); }, false);
+  edit("truncated", "/header/total_bytes", [](std::string& b) { b.resize(b.size() / 2); }, false);
+  edit("trailing bytes", "/header/total_bytes", [](std::string& b) { b += "xx"; }, false);
+  edit("bad magic", "/header/magic", [](std::string& b) { b[1] = 'X'; }, false);
+  edit("future version", "/header/version", [](std::string& b) { b[4] = 9; }, false);
+  edit("flipped bit", "/checksum", [&](std::string& b) { b[entries0 + 3] ^= 0x04; }, false);
+  edit("no axes", "/header", [](std::string& b) { b[20] = 0; }, true);
+  edit("total ticks", "/header/totals", [](std::string& b) { b[24] ^= 0x01; }, true);
+  edit("move ticks", "/moves/0/runs", [&](std::string& b) { b[move0 + 4] ^= 0x01; }, true);
+  edit("trigger longer than dwell", "/moves/0/record", [&](std::string& b) { PutU32(b, move0 + 12, 1u << 30); }, true);
+  edit("curve beyond int32", "/moves/0/curve", [&](std::string& b) { b[curve0 + 31] = 0x7F; }, true);
+  edit("table span range", "/moves/0/table", [&](std::string& b) { PutU32(b, table0 + 12, 5); }, true);
+  edit("table entry u", "/moves/0/table", [&](std::string& b) { PutU32(b, entries0 + 16, 0x7FFFFFFF); }, true);
+  edit("axis v_max negative", "/axes/0", [&](std::string& b) { b[glidepath::kPlanHeaderBytes + 15] = char(0x80); }, true);
+  ASSERT_GE(cases.size(), 10u);
+  int index = 0;
+  for (const Case& c : cases) {
+    const fs::path blob = Write("corrupt" + std::to_string(index) + ".bin", c.blob);
+    const fs::path dir = kWork / ("corrupt_out" + std::to_string(index++));
+    fs::remove_all(dir);
+    ExpectRefused(Glidepath("stream " + blob.string() + " -o " + dir.string()), blob.string(), c.pointer, dir, c.what);
+  }
+}
+
+}  // namespace
