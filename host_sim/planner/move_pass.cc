@@ -13,7 +13,7 @@ namespace glidepath::host {
 namespace {
 
 constexpr double kRawPerCount = 4294967296.0;  // Q32.32
-constexpr uint32_t kRing = 512;                // > kMaxPlannerSegmentTicks + 1
+constexpr uint32_t kRing = 1024;               // > kMaxPlannerSegmentTicks + 1
 constexpr double kSlack = 1e-9;                // relative slack on limits (the profiles' own)
 // Below this change of direction (radians) a join is smooth; above it the velocity steps.
 constexpr double kCornerAngle = 1e-7;

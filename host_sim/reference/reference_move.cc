@@ -99,24 +99,25 @@ double ReferenceCursor::LengthBetween(std::size_t piece, double u0, double u1) c
 }
 
 // The x in piece `piece` with LENGTH(u, x) = delta (clamped to the piece); *length gets
-// LENGTH(u, x) as computed.
-double ReferenceCursor::Solve(std::size_t piece, double u, double delta, double* length) const {
+// LENGTH(u, x). `rest` is the table's length from u to the piece's end, so that the exact rest is
+// integrated only when the step may reach it.
+double ReferenceCursor::Solve(std::size_t piece, double u, double delta, double rest, double* length) const {
   const CubicPiece& p = move_.path().piece(piece);
   const int axes = move_.path().axis_count();
   *length = 0;
   if (delta == 0) return u;
   double lo = delta > 0 ? u : 0.0, hi = delta > 0 ? 1.0 : u;
-  if (delta > 0) {
-    const double rest = LengthBetween(piece, u, 1.0);
-    if (rest <= delta) {
-      *length = rest;
+  if (delta > 0 && delta >= rest - 1e-6 * std::max(1.0, move_.length())) {
+    const double exact_rest = LengthBetween(piece, u, 1.0);
+    if (exact_rest <= delta) {
+      *length = exact_rest;
       return 1.0;
     }
   }
   // Second-order start: u(sigma) ~ u + delta / |C'| - delta^2 (C'.C'') / (2 |C'|^4).
-  const Point d1 = PieceDerivative(p, axes, u);
-  const Point d2 = PieceSecondDerivative(p, axes, u);
-  const double speed2 = Dot(d1, d1, axes);
+  Point d1 = PieceDerivative(p, axes, u);
+  Point d2 = PieceSecondDerivative(p, axes, u);
+  double speed2 = Dot(d1, d1, axes);
   const double cusp = CuspSpeed(p, axes);
   double x = 0.5 * (lo + hi);
   if (speed2 > cusp * cusp) {
@@ -132,8 +133,22 @@ double ReferenceCursor::Solve(std::size_t piece, double u, double delta, double*
     } else {
       lo = x;
     }
-    const double speed = PieceSpeed(p, axes, x);
-    double next = speed > cusp ? x - f / speed : lo - 1.0;
+    d1 = PieceDerivative(p, axes, x);
+    d2 = PieceSecondDerivative(p, axes, x);
+    speed2 = Dot(d1, d1, axes);
+    double next = lo - 1.0;
+    if (speed2 > cusp * cusp) {
+      // Newton with Halley's correction (f' = |C'|, f'' = C'.C'' / |C'|): cubic convergence, so
+      // from a residual below 1e-4 of the step the next one is below 1e-12 of it and needs no
+      // further integration to confirm.
+      const double speed = std::sqrt(speed2);
+      const double curvature = Dot(d1, d2, axes) / speed;
+      next = x - 2 * f * speed / (2 * speed2 - f * curvature);
+      if (next > lo && next < hi && std::fabs(f) <= 1e-4 * std::fabs(delta)) {
+        *length = delta;
+        return next;
+      }
+    }
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (next == x || hi - lo <= 1e-16) return x;
     x = next;
@@ -154,7 +169,8 @@ ReferenceState ReferenceCursor::Advance(double tau) {
   }
   const double delta = arc - arc_;
   double step = 0;
-  const double u = Solve(at_.piece, at_.u, delta, &step);
+  const double rest = table.PieceStart(at_.piece + 1) - arc_;
+  const double u = Solve(at_.piece, at_.u, delta, rest, &step);
   arc_ += step;
   at_.u = u;
   return move_.Kinematics(at_, arc, rate, accel);

@@ -12,3 +12,9 @@ endif()
 add_executable(interpolator_bench interpolator_bench.cc)
 target_link_libraries(interpolator_bench PRIVATE glidepath::core benchmark::benchmark)
 target_compile_options(interpolator_bench PRIVATE -Wall -Wextra -Werror)
+
+# pipeline_bench: plan blob -> planner stage -> queue -> interpolator in axis-ticks/s, beside
+# direct C(u(L s(tau))) in double per tick, and the host's plan + certify; --write-one-hour FILE.
+add_executable(pipeline_bench pipeline_bench.cc)
+target_link_libraries(pipeline_bench PRIVATE glidepath::host benchmark::benchmark)
+target_compile_options(pipeline_bench PRIVATE -Wall -Wextra -Werror)

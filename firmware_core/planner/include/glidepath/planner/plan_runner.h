@@ -52,7 +52,7 @@ class PlanRunner {
     GLIDEPATH_TRY(reader_.Open(blob, move_, error));
     if (reader_.header().axis_count > static_cast<uint32_t>(MaxAxes)) return Status::InvalidArgument();
     GLIDEPATH_TRY(planner_.Start(reader_, move_));
-    PositionQ32_32 start[MaxAxes];
+    PositionQ32_32 start[kMaxPlanAxes];
     for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.start(a);
     GLIDEPATH_TRY(interpolator_.Reset(Span<const PositionQ32_32>(start, axis_count())));
     next_tick_ = 0;
@@ -76,6 +76,8 @@ class PlanRunner {
     if (!planner_status_.ok()) return planner_status_;
     if (!have_pending_) {
       if (planner_.done()) return Status::Empty();
+      // Cheap when the queue is full, which is most calls from a main loop that polls.
+      if (interpolator_.free_slots() == 0) return Status::Full();
       const Status made = planner_.Next(&pending_);
       if (made == Status::Empty()) return made;
       if (!made.ok()) {

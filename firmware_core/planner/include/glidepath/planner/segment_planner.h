@@ -182,8 +182,8 @@ class SegmentPlanner {
   uint32_t hold_left_ = 0;     // ticks left in the trigger pulse or the dwell
   uint64_t planned_ticks_ = 0;
   MovePoint boundary_{};       // the sample at j_
-  PositionQ32_32 start_[MaxAxes];
-  PositionQ32_32 end_[MaxAxes];  // where the last segment ended
+  PositionQ32_32 start_[kMaxPlanAxes];  // sized for any plan, so no index can pass the end
+  PositionQ32_32 end_[kMaxPlanAxes];    // where the last segment ended
 };
 
 }  // namespace glidepath

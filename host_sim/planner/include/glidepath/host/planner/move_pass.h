@@ -15,8 +15,8 @@
 namespace glidepath::host {
 
 // The longest segment the planner makes, in ticks ("a few hundred"): the core's per-segment work
-// is then spread over many ticks, and AxisCubic's quantization stays below 2e-5 counts.
-inline constexpr uint32_t kMaxPlannerSegmentTicks = 256;
+// is then spread over many ticks, and AxisCubic's quantization stays below 1.3e-4 counts.
+inline constexpr uint32_t kMaxPlannerSegmentTicks = 512;
 
 // A limit the reference breaks at one tick.
 struct LimitViolation {

@@ -51,8 +51,9 @@ class ReferenceMove {
 };
 
 // Sequential evaluation for non-decreasing tau, as the certifier walks tick by tick: the inverse
-// of arc length by Newton-Raphson from the previous place (f' = |C'|), with LENGTH over the step
-// by adaptive Gauss-Legendre, bracketed and falling back to bisection where |C'| is near zero.
+// of arc length by Newton-Raphson from the previous place (f' = |C'|, with Halley's correction
+// from f'' = C'.C''/|C'|), with LENGTH over the step by adaptive Gauss-Legendre, bracketed and
+// falling back to bisection where |C'| is near zero.
 // Agrees with ReferenceMove::At to about 1e-12 of the move's length.
 class ReferenceCursor {
  public:
@@ -61,7 +62,7 @@ class ReferenceCursor {
 
  private:
   double LengthBetween(std::size_t piece, double u0, double u1) const;
-  double Solve(std::size_t piece, double u, double delta, double* length) const;
+  double Solve(std::size_t piece, double u, double delta, double rest, double* length) const;
 
   const ReferenceMove& move_;
   ChainParam at_{};
