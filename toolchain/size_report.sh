@@ -13,7 +13,7 @@ jobs="${GLIDEPATH_JOBS:-$(nproc)}"
 presets=(cortex-m4 cortex-m0plus)
 declare -A cost_machine=([cortex-m4]=mps2-an386 [cortex-m0plus]=mps2-an385)
 # Images worth reporting, the firmware example first; those not built are skipped.
-images=(glidepath_firmware tick_cost core_selftest)
+images=(glidepath_firmware stream_check tick_cost core_selftest)
 
 for preset in "${presets[@]}"; do
   [ -f "build/$preset/build.ninja" ] || cmake --preset "$preset" >/dev/null
