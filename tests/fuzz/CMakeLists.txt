@@ -53,3 +53,6 @@ endif()
 
 add_test(NAME fuzz.corpus_size
          COMMAND ${CMAKE_COMMAND} -DFUZZ_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_corpus_size.cmake)
+
+# The core's plan loader and runtime: firmware code, so only the core library.
+glidepath_add_fuzz_target(plan SOURCES plan_fuzz.cc LIBS glidepath::core)

@@ -18,7 +18,7 @@ if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]]; then
   echo "run.sh: SECONDS must be a positive integer, not '$seconds'" >&2
   exit 2
 fi
-all_targets=(scenario modbus_map gpio_map modbus_reply)
+all_targets=(scenario plan modbus_map gpio_map modbus_reply)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all_targets[@]}")
 timeout_s="${GLIDEPATH_FUZZ_TIMEOUT:-10}"
