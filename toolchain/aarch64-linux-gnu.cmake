@@ -13,3 +13,10 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 # whose library has no arm64 package installed then turns itself off at configure time.
 set(ENV{PKG_CONFIG_LIBDIR} "/usr/lib/aarch64-linux-gnu/pkgconfig:/usr/aarch64-linux-gnu/lib/pkgconfig:/usr/share/pkgconfig")
 set(ENV{PKG_CONFIG_PATH} "")
+
+# GSL: Debian's libgsl-dev cannot be installed for two architectures at once, so the cross build
+# uses the host's (architecture-independent) headers and the arm64 runtime libraries that
+# toolchain/dev installs through multiarch (libgsl27:arm64, libgslcblas0:arm64).
+set(GSL_INCLUDE_DIR /usr/include CACHE PATH "GSL headers (shared with the host)")
+set(GSL_LIBRARY /usr/lib/aarch64-linux-gnu/libgsl.so.27 CACHE FILEPATH "arm64 libgsl")
+set(GSL_CBLAS_LIBRARY /usr/lib/aarch64-linux-gnu/libgslcblas.so.0 CACHE FILEPATH "arm64 libgslcblas")

@@ -1,4 +1,9 @@
 # tests/bench: Google Benchmark programs named *_bench; `./toolchain/dev bench` runs them all.
+# Benchmarks measure the host they run on; a cross build (run under an emulator) has none.
+if(CMAKE_CROSSCOMPILING)
+  message(STATUS "tests/bench: benchmarks are host-only; skipped in this cross build")
+  return()
+endif()
 find_package(benchmark REQUIRED)
 
 # modbus_bench: setpoint writes per second, Modbus TCP on loopback, against the tests' fake drive.
