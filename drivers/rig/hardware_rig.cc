@@ -22,8 +22,9 @@ DriverChoice ParseDriverFlag(const std::string& flag) {
   throw MapError("--driver", "", "\"" + flag + "\" is not a driver: use sim, modbus:MAPFILE or gpio:MAPFILE");
 }
 
-std::unique_ptr<HardwareRig> HardwareRig::Create(const DriverChoice& choice, const std::vector<std::string>& axis_names,
-                                                 uint32_t tick_hz) {
+std::unique_ptr<HardwareRig> HardwareRig::Create(const DriverChoice& choice,
+                                                 [[maybe_unused]] const std::vector<std::string>& axis_names,
+                                                 [[maybe_unused]] uint32_t tick_hz) {
   switch (choice.kind) {
     case DriverChoice::Kind::kModbus:
 #if GLIDEPATH_HAVE_MODBUS
@@ -33,7 +34,6 @@ std::unique_ptr<HardwareRig> HardwareRig::Create(const DriverChoice& choice, con
 #endif
     case DriverChoice::Kind::kGpio:
 #if GLIDEPATH_HAVE_GPIO
-      (void)tick_hz;
       return CreateGpioRig(choice.map_path, axis_names);
 #else
       throw MapError("--driver", "", "this build has no GPIO driver (libgpiod-dev was missing when it was configured)");
