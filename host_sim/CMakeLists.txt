@@ -19,6 +19,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(GSL REQUIRED)
 target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json GSL::gsl)
 
+# run: `glidepath run` drives the real machine through the drivers' HardwareRig.
+target_link_libraries(glidepath_host PUBLIC glidepath::driver_rig)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

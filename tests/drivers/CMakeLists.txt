@@ -34,3 +34,8 @@ if(TARGET glidepath_modbus AND TARGET glidepath_gpio_objects)
     LIBS glidepath_driver_rig_objects glidepath_gpio_objects fake_gpiod glidepath_fake_modbus_drive)
   target_compile_definitions(drivers_rig_tests PRIVATE GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+if(TARGET glidepath_modbus)
+  # `glidepath run`'s loop (host_sim/run) over test rigs and the fake Modbus drive.
+  glidepath_add_gtest(drivers_run_tests SOURCES hardware_run_test.cc LIBS glidepath::host glidepath_fake_modbus_drive)
+endif()
