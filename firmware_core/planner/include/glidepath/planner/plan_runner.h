@@ -46,7 +46,10 @@ class PlanRunner {
 
   // Validates the whole plan, decodes its first move and puts every axis at the start.
   // Returns: the codes of PlanReader::Open (kCorruptData, kFull), with `error` saying where;
-  // kInvalidArgument when the plan has more axes than MaxAxes.
+  // kInvalidArgument when the plan has more axes than MaxAxes; kOverflow when the first move's
+  // start cannot be sampled (SegmentPlanner::Start) and kOutOfRange when the start lies beyond
+  // the interpolator's range, both for plans that pass validation but no certifier would write
+  // (`error` then untouched).
   [[nodiscard]] Status Load(Span<const uint8_t> blob, PlanError* error = nullptr) {
     loaded_ = false;
     GLIDEPATH_TRY(reader_.Open(blob, move_, error));

@@ -33,7 +33,7 @@ class SegmentPlanner {
   // Rewinds `reader` (which must be open) and decodes its first move into `move`. Both must
   // outlive the planner's use.
   // Returns: kOk; kInvalidArgument when the reader is not open or has more axes than MaxAxes;
-  // the codes of PlanReader::NextMove.
+  // the codes of PlanReader::NextMove; those of MoveSampler::Sample for the first move's start.
   [[nodiscard]] Status Start(PlanReader& reader, MoveStorage& move) {
     if (!reader.is_open() || reader.header().axis_count > static_cast<uint32_t>(MaxAxes)) {
       return Status::InvalidArgument();
