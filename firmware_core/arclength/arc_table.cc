@@ -105,8 +105,9 @@ Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableE
     if (expected_entries > entries.size()) return Status::CorruptData();
     if (span.piece >= piece_count) return Status::CorruptData();
     if (i == 0 ? span.s_begin != 0 : span.s_begin != spans[i - 1].s_end) return Status::CorruptData();
-    for (uint32_t e = span.first_entry; e <= LastEntry(span); ++e) GLIDEPATH_TRY(entries[e].Validate());
-    for (uint32_t e = span.first_entry; e < LastEntry(span); ++e) {
+    // expected_entries <= entries.size() above: every index below is in range.
+    for (size_t e = span.first_entry; e <= LastEntry(span); ++e) GLIDEPATH_TRY(entries[e].Validate());
+    for (size_t e = span.first_entry; e < LastEntry(span); ++e) {
       const ArcTableEntry& e0 = entries[e];
       const ArcTableEntry& e1 = entries[e + 1];
       if (e1.u < e0.u) return Status::CorruptData();

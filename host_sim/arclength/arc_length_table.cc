@@ -78,7 +78,19 @@ double ArcLengthTable::PieceParamAt(std::size_t piece, double s_from_start) cons
   const int axes = path_.axis_count();
   double lo = left.u, hi = right.u;
   const double mean_speed = (right.s - left.s) / (right.u - left.u);
+  // First guess: the cubic Hermite interpolant of u(s) over the entry interval, with the slopes
+  // du/ds = 1/|C'| at its ends (linear where an end has almost no speed); usually within 1e-6,
+  // so that Newton needs one or two steps.
   double u = lo + (target - left.s) / (right.s - left.s) * (hi - lo);
+  {
+    const double v0 = PieceSpeed(cubic, axes, lo), v1 = PieceSpeed(cubic, axes, hi);
+    if (v0 > 0.1 * mean_speed && v1 > 0.1 * mean_speed) {
+      const double h = right.s - left.s, t = (target - left.s) / h;
+      const double m0 = h / v0, m1 = h / v1, rise = hi - lo;
+      const double hermite = lo + t * (m0 + t * ((3 * rise - 2 * m0 - m1) + t * (m0 + m1 - 2 * rise)));
+      if (hermite > lo && hermite < hi) u = hermite;
+    }
+  }
   for (int iteration = 0; iteration < 200; ++iteration) {
     const double f =
         left.s + AdaptiveGaussSmoothLength(cubic, axes, left.u, u, options_, PieceLength(piece)).length - target;

@@ -56,8 +56,8 @@ TEST(Curve, HornerIsWithinTwoToTheMinus22Counts) {
 
 TEST(Curve, EndsAreExact) {
   const CurveCoeffs c{-123456789012345, 98765432109876, 5555555555555, -4444444444444};
-  EXPECT_EQ(EvaluatePosition(c, UnitQ2_30::FromRaw(0)).raw(), c.d << 8);
-  EXPECT_EQ(EvaluatePosition(c, UnitQ2_30::FromRaw(int32_t{1} << 30)).raw(), (c.a + c.b + c.c + c.d) << 8);
+  EXPECT_EQ(EvaluatePosition(c, UnitQ2_30::FromRaw(0)).raw(), c.d * 256);
+  EXPECT_EQ(EvaluatePosition(c, UnitQ2_30::FromRaw(int32_t{1} << 30)).raw(), (c.a + c.b + c.c + c.d) * 256);
   EXPECT_EQ(EvaluateDerivative(c, UnitQ2_30::FromRaw(0)).raw(), c.c);
 }
 
