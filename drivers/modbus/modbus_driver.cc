@@ -50,7 +50,39 @@ ModbusDriver::ModbusDriver(ModbusMap map, uint32_t tick_hz)
   last_sent_.assign(map_.axes.size(), 0);
 }
 
-ModbusDriver::~ModbusDriver() = default;
+ModbusDriver::~ModbusDriver() { StopSender(); }
+
+void ModbusDriver::StopSender() {
+  if (!sender_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  sender_.join();
+}
+
+void ModbusDriver::SenderLoop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return job_ || quit_; });
+    if (quit_) return;
+    lock.unlock();
+    // The caller waits in WaitForSender before it touches the driver's state again.
+    Send(job_targets_).IgnoreError();  // a failure is kept in fault_
+    lock.lock();
+    job_ = false;
+    wake_.notify_all();
+  }
+}
+
+Status ModbusDriver::WaitForSender() {
+  if (sender_.joinable()) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [this] { return !job_; });
+  }
+  return fault_ ? Status::Unavailable() : Status::Ok();
+}
 
 ModbusLinkCounters ModbusDriver::counters() const {
   ModbusLinkCounters sum;
@@ -64,8 +96,10 @@ ModbusLinkCounters ModbusDriver::counters() const {
 }
 
 Status ModbusDriver::Fail(const DriveLayout& drive, int address, const std::string& role, const std::string& error) {
+  // One thread at a time gets here: the sender during a send, the caller while it is idle.
   if (!fault_) {
     fault_ = DriveFault{drive.label, drive.slave, links_[drive.link]->label(), address, role, error};
+    failed_.store(true, std::memory_order_release);
   }
   return Status::Unavailable();
 }
@@ -93,15 +127,17 @@ Status ModbusDriver::Open() {
     }
   }
   open_ = true;
+  if (map_.timing.pipelined) sender_ = std::thread([this] { SenderLoop(); });
   return Status::Ok();
 }
 
 Status ModbusDriver::Write(uint64_t tick, Span<const AxisSetpoint> axes) {
   if (axes.size() != map_.axes.size()) return Status::InvalidArgument();
-  if (fault_) return Status::Unavailable();
+  if (failed_.load(std::memory_order_acquire)) return Status::Unavailable();
   GLIDEPATH_ASSERT(open_);
   for (size_t i = 0; i < axes.size(); ++i) {
     if (!CountsToDrive(axes[i].position, map_.axes[i].scale)) {
+      if (!WaitForSender().ok()) return Status::Unavailable();  // the sender failed first
       for (const DriveLayout& drive : map_.drives) {
         for (size_t a : drive.axes) {
           if (a != i) continue;
@@ -117,24 +153,32 @@ Status ModbusDriver::Write(uint64_t tick, Span<const AxisSetpoint> axes) {
   }
   held_ = true;
   if (tick % budget_.send_every_ticks != 0) return Status::Ok();
-  return Send();
+  held_ = false;
+  if (!sender_.joinable()) return Send(pending_);
+  GLIDEPATH_TRY(WaitForSender());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_targets_ = pending_;
+    job_ = true;
+  }
+  wake_.notify_all();
+  return Status::Ok();
 }
 
-Status ModbusDriver::Send() {
+Status ModbusDriver::Send(const std::vector<int32_t>& targets) {
   for (const DriveLayout& drive : map_.drives) {
     scratch_.assign(2 * drive.axes.size(), 0);
     for (size_t k = 0; k < drive.axes.size(); ++k) {
       const AxisMap& axis = map_.axes[drive.axes[k]];
       // Checked in Write, so the conversion succeeds.
-      PutInt32(*CountsToDrive(pending_[drive.axes[k]], axis.scale), axis.word_order, &scratch_[2 * k]);
+      PutInt32(*CountsToDrive(targets[drive.axes[k]], axis.scale), axis.word_order, &scratch_[2 * k]);
     }
     std::string error;
     if (!links_[drive.link]->WriteRegisters(drive.slave, drive.target_start, scratch_, false, &error)) {
       return Fail(drive, drive.target_start, "target position", error);
     }
   }
-  last_sent_ = pending_;
-  held_ = false;
+  last_sent_ = targets;
   ++sends_;
   if (sends_ % static_cast<uint64_t>(map_.timing.status_every_sends) != 0) return Status::Ok();
   return Poll(nullptr);
@@ -204,9 +248,9 @@ Status ModbusDriver::Poll(std::vector<int32_t>* actual) {
 }
 
 Status ModbusDriver::Finish() {
-  if (fault_) return Status::Unavailable();
+  GLIDEPATH_TRY(WaitForSender());
   GLIDEPATH_ASSERT(open_);
-  if (held_) GLIDEPATH_TRY(Send());
+  if (held_) GLIDEPATH_TRY(Send(pending_));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(map_.settle.timeout_ms);
   std::vector<int32_t> actual;
   for (;;) {
@@ -240,7 +284,7 @@ Status ModbusDriver::Finish() {
 
 Status ModbusDriver::ReadActualPositions(Span<int32_t> counts) {
   if (counts.size() != map_.axes.size()) return Status::InvalidArgument();
-  if (fault_) return Status::Unavailable();
+  GLIDEPATH_TRY(WaitForSender());
   std::vector<int32_t> actual;
   GLIDEPATH_TRY(Poll(&actual));
   for (size_t i = 0; i < actual.size(); ++i) counts[i] = actual[i];
@@ -248,6 +292,7 @@ Status ModbusDriver::ReadActualPositions(Span<int32_t> counts) {
 }
 
 Status ModbusDriver::Disable() {
+  WaitForSender().IgnoreError();  // disabling is wanted after a failed send too
   disable_errors_.clear();
   for (const DriveLayout& drive : map_.drives) {
     for (const EnableRegister& enable : drive.enables) {

@@ -51,7 +51,8 @@ LinkMap ReadRtu(const MapNode& node) {
   return link;
 }
 
-LinkTiming ReadTiming(const MapNode& link) {
+// Pipelining is the default on RTU, where one send spans several ticks.
+LinkTiming ReadTiming(const MapNode& link, bool rtu) {
   LinkTiming t;
   t.response_timeout_ms = static_cast<int>(link.IntegerOr("response_timeout_ms", t.response_timeout_ms, 1, 10000));
   t.byte_timeout_ms = static_cast<int>(link.IntegerOr("byte_timeout_ms", t.byte_timeout_ms, 0, 10000));
@@ -61,6 +62,7 @@ LinkTiming ReadTiming(const MapNode& link) {
   t.reply_latency_us = static_cast<int>(link.IntegerOr("reply_latency_us", t.reply_latency_us, 0, 1000000));
   t.send_every_ticks = static_cast<int>(link.IntegerOr("send_every_ticks", t.send_every_ticks, 0, 100000));
   t.status_every_sends = static_cast<int>(link.IntegerOr("status_every_sends", t.status_every_sends, 1, 100000));
+  t.pipelined = link.BooleanOr("pipelined", rtu);
   return t;
 }
 
@@ -240,12 +242,13 @@ ModbusMap ParseModbusMap(const nlohmann::json& json, const std::string& file) {
 
   const MapNode link = root["link"];
   link.AllowOnly({"tcp", "rtu", "response_timeout_ms", "byte_timeout_ms", "retries", "reconnects",
-                  "reconnect_delay_ms", "reply_latency_us", "send_every_ticks", "status_every_sends"});
+                  "reconnect_delay_ms", "reply_latency_us", "send_every_ticks", "status_every_sends",
+                  "pipelined"});
   const auto tcp = link.Find("tcp");
   const auto rtu = link.Find("rtu");
   if (tcp.has_value() == rtu.has_value()) link.Fail("must have exactly one of \"tcp\" and \"rtu\"");
   map.links.push_back(tcp ? ReadTcp(*tcp) : ReadRtu(*rtu));
-  map.timing = ReadTiming(link);
+  map.timing = ReadTiming(link, map.links[0].transport == Transport::kRtu);
   if (map.links[0].transport == Transport::kTcp && map.timing.reply_latency_us != 0) {
     link["reply_latency_us"].Fail("only an RTU link has a reply latency in its budget");
   }

@@ -17,8 +17,12 @@ constexpr uint32_t kTickHz = 1000;
 constexpr int kFaultAfter = 40;  // target writes served before the fault
 
 enum class Link { kTcp, kRtu };
+struct Mode {
+  Link link;
+  bool pipelined;
+};
 
-class ModbusFault : public ::testing::TestWithParam<Link> {
+class ModbusFault : public ::testing::TestWithParam<Mode> {
  protected:
   // Starts the fake with the script, and a driver on it (every tick sent, 100 ms timeout, one
   // retry: generous, so that a loaded machine or an emulator does not time out a healthy reply).
@@ -26,7 +30,7 @@ class ModbusFault : public ::testing::TestWithParam<Link> {
     nlohmann::json entry = AxisJson("slide", 1, 0);
     if (following_limit > 0) entry["max_following_error_counts"] = following_limit;
     nlohmann::json json;
-    if (GetParam() == Link::kTcp) {
+    if (GetParam().link == Link::kTcp) {
       fake_ = FakeModbusDrive::StartTcp({FakeSlave{1, {axis}}}, script);
       json = TcpMap(fake_->port(), {entry});
       link_ = "tcp 127.0.0.1:" + std::to_string(fake_->port());
@@ -37,6 +41,7 @@ class ModbusFault : public ::testing::TestWithParam<Link> {
     }
     json["link"]["response_timeout_ms"] = 100;
     json["link"]["send_every_ticks"] = 1;
+    json["link"]["pipelined"] = GetParam().pipelined;
     driver_ = std::make_unique<ModbusDriver>(ParseModbusMap(json, "test-map.json"), kTickHz);
     ASSERT_TRUE(driver_->Open().ok()) << driver_->fault()->Message();
   }
@@ -58,6 +63,11 @@ class ModbusFault : public ::testing::TestWithParam<Link> {
     return driver_->fault()->Message();
   }
 
+  // Ticks accepted before the stop: pipelined, a send's failure surfaces at the next send tick.
+  uint64_t Accepted(int sends_served) const {
+    return static_cast<uint64_t>(sends_served) + (GetParam().pipelined ? 1 : 0);
+  }
+
   std::string Prefix(int address, const std::string& role) const {
     return "modbus drive \"slide\" (slave 1 on " + link_ + "): register " + std::to_string(address) + " (" + role + "): ";
   }
@@ -74,9 +84,9 @@ TEST_P(ModbusFault, ServerKilledMidMove) {
   Start({FakeFault::kDie, kFaultAfter});
   const std::string message = RunUntilStopped();
   // The drive got exactly the stream up to the stop, and nothing after it.
-  EXPECT_EQ(outcome_.ticks_accepted, static_cast<uint64_t>(kFaultAfter));
+  EXPECT_EQ(outcome_.ticks_accepted, Accepted(kFaultAfter));
   EXPECT_EQ(fake_->ReceivedTargets(1, 0), Decimated(stream_, 0, 1, kFaultAfter, false));
-  if (GetParam() == Link::kTcp) {
+  if (GetParam().link == Link::kTcp) {
     // The connection drops; the retry's reconnect is refused.
     EXPECT_EQ(message, Prefix(0, "target position") + "failed after 2 tries (reconnecting: Connection refused)");
     EXPECT_EQ(driver_->counters().reconnects, 1u);
@@ -89,7 +99,7 @@ TEST_P(ModbusFault, ServerKilledMidMove) {
 TEST_P(ModbusFault, ExceptionReply) {
   Start({FakeFault::kException, kFaultAfter, MODBUS_EXCEPTION_ILLEGAL_DATA_VALUE});
   const std::string message = RunUntilStopped();
-  EXPECT_EQ(outcome_.ticks_accepted, static_cast<uint64_t>(kFaultAfter));
+  EXPECT_EQ(outcome_.ticks_accepted, Accepted(kFaultAfter));
   EXPECT_EQ(message, Prefix(0, "target position") + "exception reply: Illegal data value (exception code 3)");
   EXPECT_EQ(driver_->counters().retries, 0u);  // a definite answer is not retried
 }
@@ -98,7 +108,7 @@ TEST_P(ModbusFault, FaultBit) {
   Start({FakeFault::kFaultBit, kFaultAfter});
   const std::string message = RunUntilStopped();
   // The write of tick kFaultAfter is acknowledged, then its status poll shows the fault.
-  EXPECT_EQ(outcome_.ticks_accepted, static_cast<uint64_t>(kFaultAfter));
+  EXPECT_EQ(outcome_.ticks_accepted, Accepted(kFaultAfter));
   EXPECT_EQ(fake_->ReceivedTargets(1, 0).size(), static_cast<size_t>(kFaultAfter + 1));
   EXPECT_EQ(message, Prefix(20, "status") + "fault bit 3 is set (status 0x0008, fault code 0x7500 in register 30)");
   // Disable still reaches the faulted drive: its controller can take the off command.
@@ -109,7 +119,7 @@ TEST_P(ModbusFault, FaultBit) {
 TEST_P(ModbusFault, ReplySlowerThanTheTimeout) {
   Start({FakeFault::kSlowReply, kFaultAfter, 0, 400});  // longer than both tries together
   const std::string message = RunUntilStopped();
-  EXPECT_EQ(outcome_.ticks_accepted, static_cast<uint64_t>(kFaultAfter));
+  EXPECT_EQ(outcome_.ticks_accepted, Accepted(kFaultAfter));
   EXPECT_EQ(message, Prefix(0, "target position") + "no answer after 2 tries (Connection timed out)");
   EXPECT_EQ(driver_->counters().timeouts, 2u);
 }
@@ -124,9 +134,12 @@ TEST_P(ModbusFault, FollowingErrorLimit) {
   EXPECT_NE(message.find("beyond its following-error limit of 2000"), std::string::npos) << message;
 }
 
-INSTANTIATE_TEST_SUITE_P(Links, ModbusFault, ::testing::Values(Link::kTcp, Link::kRtu),
-                         [](const ::testing::TestParamInfo<Link>& info) {
-                           return info.param == Link::kTcp ? std::string("Tcp") : std::string("Rtu");
+INSTANTIATE_TEST_SUITE_P(Links, ModbusFault,
+                         ::testing::Values(Mode{Link::kTcp, false}, Mode{Link::kTcp, true}, Mode{Link::kRtu, true},
+                                           Mode{Link::kRtu, false}),
+                         [](const ::testing::TestParamInfo<Mode>& info) {
+                           return std::string(info.param.link == Link::kTcp ? "Tcp" : "Rtu") +
+                                  (info.param.pipelined ? "Pipelined" : "Synchronous");
                          });
 
 }  // namespace

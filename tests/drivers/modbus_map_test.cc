@@ -27,6 +27,7 @@ TEST(ModbusMap, ShippedGenericDriveMapLoads) {
   ASSERT_EQ(map.links.size(), 1u);
   EXPECT_EQ(map.links[0].Label(), "rtu /dev/ttyUSB0");
   EXPECT_EQ(map.links[0].parity, 'E');
+  EXPECT_TRUE(map.timing.pipelined);  // the RTU default
   ASSERT_EQ(map.axes.size(), 1u);
   EXPECT_EQ(map.axes[0].enable.on, (std::vector<uint16_t>{6, 7, 15}));
   ASSERT_EQ(map.drives.size(), 1u);
@@ -40,6 +41,7 @@ TEST(ModbusMap, AxesOfOneSlaveFormOneWriteBlockInRegisterOrder) {
   // Listed tilt first, but pan's target comes first in the registers.
   const ModbusMap map =
       ParseModbusMap(TcpMap(1502, {AxisJson("tilt", 1, 1), AxisJson("pan", 1, 0), AxisJson("x", 2, 0)}), "t.json");
+  EXPECT_FALSE(map.timing.pipelined);  // the TCP default
   ASSERT_EQ(map.drives.size(), 2u);
   EXPECT_EQ(map.drives[0].label, "tilt+pan");
   EXPECT_EQ(map.drives[0].target_start, 0);

@@ -1,11 +1,15 @@
 // ModbusDriver: a SetpointSink that streams target positions to Modbus servo drives.
 #pragma once
 
+#include <atomic>
+#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "glidepath/base/span.h"
@@ -27,10 +31,16 @@ struct ModbusLinkCounters {
   uint64_t timeouts = 0;
 };
 
-// Synchronous: Write() returns when the drives have acknowledged (or the tick is not a send
-// tick), so what the drives receive is exactly the decimated setpoint stream, whatever the timing.
+// What the drives receive is exactly the decimated setpoint stream, whatever the timing:
+// - synchronous (the TCP default): a send tick's Write returns when every drive has acknowledged;
+// - pipelined (the RTU default, map link "pipelined"): a send tick's Write waits for the previous
+//   send to end, reports its failure if it failed, and hands this send to the driver's sender
+//   thread, so that a send spanning N ticks does not stall the tick loop. A failure then surfaces
+//   at the next send tick's Write (or at Finish), one send later, always the same one.
 // The first fault is sticky: every later call returns kUnavailable and fault() keeps the first
-// cause. The caller then stops streaming and may call Disable(). Not thread-safe.
+// cause. The caller then stops streaming and may call Disable(). Not thread-safe (the sender is
+// internal); last_sent(), sends() and counters() are settled after Finish, Disable,
+// ReadActualPositions or a failed call.
 //
 // Use:  ModbusDriver drive(LoadModbusMap(path), tick_hz);   // no I/O yet; warnings() is ready
 //       drive.Open();  for (tick...) drive.Write(tick, axes);  drive.Finish();  drive.Disable();
@@ -89,7 +99,12 @@ class ModbusDriver final : public SetpointSink {
 
  private:
   Status Fail(const DriveLayout& drive, int address, const std::string& role, const std::string& error);
-  Status Send();
+  // Writes `targets` to every slave, then polls when due. Runs on the sender thread when pipelined.
+  Status Send(const std::vector<int32_t>& targets);
+  // Pipelined: waits until the sender is idle. Returns: kUnavailable when a send failed.
+  Status WaitForSender();
+  void SenderLoop();
+  void StopSender();
   Status Poll(std::vector<int32_t>* actual);
   Status CheckStatus(const DriveLayout& drive, size_t axis, uint16_t status);
 
@@ -104,7 +119,16 @@ class ModbusDriver final : public SetpointSink {
   std::vector<int32_t> initial_positions_;
   uint64_t sends_ = 0;
   std::optional<DriveFault> fault_;
+  std::atomic<bool> failed_{false};  // fault_ is set (readable from any thread)
   std::vector<std::string> disable_errors_;
+
+  // The sender (pipelined): one send at a time, handed over under mutex_.
+  std::thread sender_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool job_ = false;      // a send is waiting or running
+  bool quit_ = false;
+  std::vector<int32_t> job_targets_;
 };
 
 }  // namespace glidepath::drivers

@@ -74,6 +74,7 @@ struct LinkTiming {
   int reply_latency_us = 0;       // RTU budget: the drive's time to answer beyond the 3.5-character gap
   int send_every_ticks = 0;       // 0: computed from the link budget
   int status_every_sends = 1;     // poll status and actual position on every Nth send
+  bool pipelined = false;         // a sender thread carries each send while the ticks go on
 };
 
 // What Finish() waits for: every axis within tolerance of its last target.
