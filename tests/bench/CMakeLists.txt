@@ -1,4 +1,9 @@
 # tests/bench: Google Benchmark programs named *_bench; `./toolchain/dev bench` runs them all.
+# Benchmarks measure the host they run on; a cross build (run under an emulator) has none.
+if(CMAKE_CROSSCOMPILING)
+  message(STATUS "tests/bench: benchmarks are host-only; skipped in this cross build")
+  return()
+endif()
 find_package(benchmark REQUIRED)
 
 # modbus_bench: setpoint writes per second, Modbus TCP on loopback, against the tests' fake drive.
@@ -12,3 +17,9 @@ endif()
 add_executable(interpolator_bench interpolator_bench.cc)
 target_link_libraries(interpolator_bench PRIVATE glidepath::core benchmark::benchmark)
 target_compile_options(interpolator_bench PRIVATE -Wall -Wextra -Werror)
+
+# pipeline_bench: plan blob -> planner stage -> queue -> interpolator in axis-ticks/s, beside
+# direct C(u(L s(tau))) in double per tick, and the host's plan + certify; --write-one-hour FILE.
+add_executable(pipeline_bench pipeline_bench.cc)
+target_link_libraries(pipeline_bench PRIVATE glidepath::host benchmark::benchmark)
+target_compile_options(pipeline_bench PRIVATE -Wall -Wextra -Werror)

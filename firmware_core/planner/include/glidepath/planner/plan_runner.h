@@ -46,13 +46,16 @@ class PlanRunner {
 
   // Validates the whole plan, decodes its first move and puts every axis at the start.
   // Returns: the codes of PlanReader::Open (kCorruptData, kFull), with `error` saying where;
-  // kInvalidArgument when the plan has more axes than MaxAxes.
+  // kInvalidArgument when the plan has more axes than MaxAxes; kOverflow when the first move's
+  // start cannot be sampled (SegmentPlanner::Start) and kOutOfRange when the start lies beyond
+  // the interpolator's range, both for plans that pass validation but no certifier would write
+  // (`error` then untouched).
   [[nodiscard]] Status Load(Span<const uint8_t> blob, PlanError* error = nullptr) {
     loaded_ = false;
     GLIDEPATH_TRY(reader_.Open(blob, move_, error));
     if (reader_.header().axis_count > static_cast<uint32_t>(MaxAxes)) return Status::InvalidArgument();
     GLIDEPATH_TRY(planner_.Start(reader_, move_));
-    PositionQ32_32 start[MaxAxes];
+    PositionQ32_32 start[kMaxPlanAxes];
     for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.start(a);
     GLIDEPATH_TRY(interpolator_.Reset(Span<const PositionQ32_32>(start, axis_count())));
     next_tick_ = 0;
@@ -76,6 +79,8 @@ class PlanRunner {
     if (!planner_status_.ok()) return planner_status_;
     if (!have_pending_) {
       if (planner_.done()) return Status::Empty();
+      // Cheap when the queue is full, which is most calls from a main loop that polls.
+      if (interpolator_.free_slots() == 0) return Status::Full();
       const Status made = planner_.Next(&pending_);
       if (made == Status::Empty()) return made;
       if (!made.ok()) {

@@ -33,7 +33,7 @@ class SegmentPlanner {
   // Rewinds `reader` (which must be open) and decodes its first move into `move`. Both must
   // outlive the planner's use.
   // Returns: kOk; kInvalidArgument when the reader is not open or has more axes than MaxAxes;
-  // the codes of PlanReader::NextMove.
+  // the codes of PlanReader::NextMove; those of MoveSampler::Sample for the first move's start.
   [[nodiscard]] Status Start(PlanReader& reader, MoveStorage& move) {
     if (!reader.is_open() || reader.header().axis_count > static_cast<uint32_t>(MaxAxes)) {
       return Status::InvalidArgument();
@@ -182,8 +182,8 @@ class SegmentPlanner {
   uint32_t hold_left_ = 0;     // ticks left in the trigger pulse or the dwell
   uint64_t planned_ticks_ = 0;
   MovePoint boundary_{};       // the sample at j_
-  PositionQ32_32 start_[MaxAxes];
-  PositionQ32_32 end_[MaxAxes];  // where the last segment ended
+  PositionQ32_32 start_[kMaxPlanAxes];  // sized for any plan, so no index can pass the end
+  PositionQ32_32 end_[kMaxPlanAxes];    // where the last segment ended
 };
 
 }  // namespace glidepath
