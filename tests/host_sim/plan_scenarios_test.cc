@@ -12,6 +12,7 @@
 #include "glidepath/host/output/setpoints_csv.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/stream.h"
+#include "glidepath/host/scenario/json_input.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/host/support/input_error.h"
 #include "plan_program_checks.h"
@@ -39,6 +40,18 @@ TEST(PlanScenarios, EveryExampleIsCertified) {
     ++examples;
   }
   EXPECT_GE(examples, 4);
+}
+
+// The full example in the top-level README is a scenario that plans and certifies.
+TEST(PlanScenarios, TheReadmeExampleIsCertified) {
+  const std::string readme = ReadTextFile((fs::path(GLIDEPATH_SOURCE_DIR) / "README.md").string());
+  const std::size_t section = readme.find("## The scenario file");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t begin = readme.find("```json\n", section);
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = readme.find("```", begin + 8);
+  const Scenario scenario = ParseScenario(readme.substr(begin + 8, end - begin - 8), "README.md");
+  PlanAndCheck(scenario, "README example");
 }
 
 TEST(PlanScenarios, TwoHundredRandomScenariosAreCertified) {
