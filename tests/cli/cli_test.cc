@@ -21,7 +21,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const fs::path kWork = fs::path(GLIDEPATH_BINARY_DIR) / "cli_test_work";
+const fs::path kWorkRoot = fs::path(GLIDEPATH_BINARY_DIR) / "cli_test_work";
+
+// A directory per test, since ctest runs the tests in parallel processes.
+fs::path Work() {
+  return kWorkRoot / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
 
 struct CliRun {
   int status = -1;
@@ -34,8 +39,9 @@ std::string Slurp(const fs::path& path) {
 }
 
 CliRun Glidepath(const std::string& args) {
-  fs::create_directories(kWork);
-  const fs::path out = kWork / "stdout.txt", err = kWork / "stderr.txt";
+  const fs::path work = Work();
+  fs::create_directories(work);
+  const fs::path out = work / "stdout.txt", err = work / "stderr.txt";
   const std::string command = std::string(GLIDEPATH_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
   const int raw = std::system(command.c_str());
   CliRun run;
@@ -46,8 +52,8 @@ CliRun Glidepath(const std::string& args) {
 }
 
 fs::path Write(const std::string& name, const std::string& text) {
-  fs::create_directories(kWork);
-  const fs::path path = kWork / name;
+  fs::create_directories(Work());
+  const fs::path path = Work() / name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -79,7 +85,7 @@ void ExpectRefused(const CliRun& run, const std::string& file, const std::string
 
 TEST(Cli, PlanAndSimWriteTheirFiles) {
   const fs::path scenario = Write("good.json", BaseScenario().dump());
-  const fs::path dir = kWork / "good_out";
+  const fs::path dir = Work() / "good_out";
   fs::remove_all(dir);
   CliRun run = Glidepath("plan " + scenario.string() + " -o " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
@@ -103,7 +109,7 @@ TEST(Cli, PlanAndSimWriteTheirFiles) {
   EXPECT_EQ(rows, summary["ticks"].get<std::size_t>());
 
   // The stream of the plan blob alone hashes the same as the simulation.
-  const fs::path streamed = kWork / "streamed";
+  const fs::path streamed = Work() / "streamed";
   fs::remove_all(streamed);
   run = Glidepath("plan " + scenario.string() + " -o " + dir.string() + " --tick-hz 2000");
   ASSERT_EQ(run.status, 0) << run.err;
@@ -162,18 +168,18 @@ TEST(Cli, RefusesBadScenarios) {
     }
     const std::string name = "bad" + std::to_string(index++) + ".json";
     const fs::path file = Write(name, scenario.dump());
-    const fs::path dir = kWork / ("bad_out" + std::to_string(index));
+    const fs::path dir = Work() / ("bad_out" + std::to_string(index));
     fs::remove_all(dir);
     const char* command = index % 2 ? "sim " : "plan ";
     ExpectRefused(Glidepath(command + file.string() + " -o " + dir.string()), file.string(), c.pointer, dir, c.where);
   }
   // Not JSON, no such file, and a bad flag.
   const fs::path broken = Write("broken.json", "{\"tick_hz\": 1000,,}");
-  const fs::path dir = kWork / "bad_out_misc";
+  const fs::path dir = Work() / "bad_out_misc";
   fs::remove_all(dir);
   ExpectRefused(Glidepath("sim " + broken.string() + " -o " + dir.string()), broken.string(), "", dir, "syntax");
-  ExpectRefused(Glidepath("sim " + (kWork / "missing.json").string() + " -o " + dir.string()),
-                (kWork / "missing.json").string(), "", dir, "missing file");
+  ExpectRefused(Glidepath("sim " + (Work() / "missing.json").string() + " -o " + dir.string()),
+                (Work() / "missing.json").string(), "", dir, "missing file");
   const fs::path good = Write("good_for_flags.json", BaseScenario().dump());
   ExpectRefused(Glidepath("sim " + good.string() + " -o " + dir.string() + " --tick-hz 0"), "--tick-hz", "", dir,
                 "--tick-hz 0");
@@ -192,7 +198,7 @@ void PutU32(std::string& blob, std::size_t at, uint32_t v) {
 
 TEST(Cli, RefusesCorruptPlanBlobs) {
   const fs::path scenario = Write("blob_source.json", BaseScenario().dump());
-  const fs::path plan_dir = kWork / "blob_plan";
+  const fs::path plan_dir = Work() / "blob_plan";
   fs::remove_all(plan_dir);
   ASSERT_EQ(Glidepath("plan " + scenario.string() + " -o " + plan_dir.string()).status, 0);
   const std::string good = Slurp(plan_dir / "plan.bin");
@@ -236,7 +242,7 @@ TEST(Cli, RefusesCorruptPlanBlobs) {
   int index = 0;
   for (const Case& c : cases) {
     const fs::path blob = Write("corrupt" + std::to_string(index) + ".bin", c.blob);
-    const fs::path dir = kWork / ("corrupt_out" + std::to_string(index++));
+    const fs::path dir = Work() / ("corrupt_out" + std::to_string(index++));
     fs::remove_all(dir);
     ExpectRefused(Glidepath("stream " + blob.string() + " -o " + dir.string()), blob.string(), c.pointer, dir, c.what);
   }
