@@ -5,7 +5,9 @@
 #include <exception>
 
 #include "commands.h"
+#include "glidepath/drivers/map_error.h"
 #include "glidepath/host/scenario/scenario.h"
+#include "run_command.h"
 #include "glidepath/host/support/input_error.h"
 
 namespace {
@@ -42,6 +44,13 @@ int Main(int argc, char** argv) {
   compare->add_option("scenario", compare_file, "scenario JSON file")->required();
   compare->add_flag("--json", compare_json, "print JSON instead of a table");
 
+  cli::RunArgs run_args;
+  double run_hz = 0;
+  CLI::App* run = app.add_subcommand("run", "plan SCENARIO and run it in real time on the fakes or real drives");
+  run->add_option("scenario", run_args.scenario, "scenario JSON file")->required();
+  run->add_option("--driver", run_args.driver, "sim (the fakes, the default), modbus:MAPFILE or gpio:MAPFILE");
+  CLI::Option* run_hz_option = run->add_option("--tick-hz", run_hz, "override the scenario's tick_hz");
+
   CLI::App* demo = app.add_subcommand("demo", "simulate the camera-slider example and say where the outputs are");
   demo->add_option("-o,--output", demo_out, "output directory (default: ./glidepath-demo)");
 
@@ -58,13 +67,18 @@ int Main(int argc, char** argv) {
   try {
     if (*plan_hz_option) plan_args.tick_hz = CheckTickHz(plan_hz, "--tick-hz", "");
     if (*sim_hz_option) sim_args.tick_hz = CheckTickHz(sim_hz, "--tick-hz", "");
+    if (*run_hz_option) run_args.tick_hz = CheckTickHz(run_hz, "--tick-hz", "");
     if (*plan) return cli::RunPlan(plan_args);
     if (*sim) return cli::RunSim(sim_args);
     if (*stream) return cli::RunStream(stream_plan, stream_out);
     if (*length) return cli::RunLength(length_file);
     if (*compare) return cli::RunCompare(compare_file, compare_json);
     if (*demo) return cli::RunDemo(demo_out);
+    if (*run) return cli::RunRun(run_args);
   } catch (const InputError& e) {
+    std::fprintf(stderr, "glidepath: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const glidepath::drivers::MapError& e) {  // a driver map, a missing chip, --driver
     std::fprintf(stderr, "glidepath: error: %s\n", e.what());
     return kBadInput;
   }
