@@ -29,15 +29,19 @@ std::string Slurp(const fs::path& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// ctest runs the tests of this file in parallel processes: every file is named after its test.
+std::string TestName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+
 fs::path Write(const std::string& name, const std::string& text) {
   fs::create_directories(kWork);
-  std::ofstream(kWork / name) << text;
-  return kWork / name;
+  const fs::path path = kWork / (TestName() + "." + name);
+  std::ofstream(path) << text;
+  return path;
 }
 
 CliRun Glidepath(const std::string& args) {
   fs::create_directories(kWork);
-  const fs::path out = kWork / "stdout.txt", err = kWork / "stderr.txt";
+  const fs::path out = kWork / (TestName() + ".stdout"), err = kWork / (TestName() + ".stderr");
   const int raw = std::system((std::string(GLIDEPATH_CLI) + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
 }
