@@ -13,8 +13,10 @@ HardwareRunReport Ended(HardwareRunReport report, HardwareOutcome outcome, std::
   return report;
 }
 
-// The first input asking for a stop, or "" when none does.
-std::string StopCause(drivers::HardwareRig& rig, const std::vector<std::string>& axis_names) {
+// The first input asking for a stop, or "" when none does. A limit switch counts while its axis
+// moves toward it: an axis that starts on its switch (homed there) or backs off it may move.
+std::string StopCause(drivers::HardwareRig& rig, const std::vector<std::string>& axis_names,
+                      const std::vector<AxisSetpoint>& setpoints) {
   if (DigitalInput* estop = rig.estop()) {
     const Result<bool> pressed = estop->Read();
     if (!pressed.ok()) return "e-stop input unreadable (" + rig.error() + "), taken as an e-stop";
@@ -24,10 +26,12 @@ std::string StopCause(drivers::HardwareRig& rig, const std::vector<std::string>&
     for (int end = 0; end < 2; ++end) {
       DigitalInput* limit = end == 0 ? rig.limit_min(axis) : rig.limit_max(axis);
       if (limit == nullptr) continue;
+      const int32_t velocity = setpoints[axis].velocity.raw();
+      const bool toward = end == 0 ? velocity < 0 : velocity > 0;
       const Result<bool> hit = limit->Read();
       const std::string which = std::string(end == 0 ? "min" : "max") + " limit switch of axis \"" + axis_names[axis] + "\"";
       if (!hit.ok()) return which + " unreadable (" + rig.error() + "), taken as an e-stop";
-      if (*hit) return which;
+      if (*hit && toward) return which;
     }
   }
   return "";
@@ -102,7 +106,7 @@ HardwareRunReport RunOnHardware(TickSource& source, TickClock& clock, drivers::H
     }
 
     if (stop_cause.empty()) {
-      stop_cause = StopCause(rig, axis_names);
+      stop_cause = StopCause(rig, axis_names, setpoints);
       if (!stop_cause.empty()) {
         report.stop_request_tick = tick;
         if (!source.RequestStop().ok()) {

@@ -70,6 +70,8 @@ class TestRig final : public drivers::HardwareRig, public SetpointSink {
   void Stop() override { stopped = true; }
   std::string error() const override { return "test drive: register 0 (target position): no answer"; }
   DigitalInput* estop() override { return &estop_line; }
+  DigitalInput* limit_min(size_t) override { return &min_line; }
+  DigitalInput* limit_max(size_t) override { return &max_line; }
   DigitalOutput* trigger() override { return &trigger_line; }
 
   uint64_t press_estop_at = UINT64_MAX;
@@ -80,6 +82,8 @@ class TestRig final : public drivers::HardwareRig, public SetpointSink {
   bool finished = false, stopped = false;
   Line estop_line;
   Line trigger_line;
+  Line min_line;
+  Line max_line;
   TestRig() { trigger_line.log = &trigger_log; }
 };
 
@@ -115,6 +119,24 @@ TEST(HardwareRun, AnEstopBringsTheAxesToAControlledStop) {
   EXPECT_LT(rig.written.back(), 50000);
   EXPECT_EQ(rig.written[rig.written.size() - 1], rig.written[rig.written.size() - 2]);
   EXPECT_TRUE(rig.stopped);
+}
+
+TEST(HardwareRun, ALimitSwitchCountsOnlyWhileTheAxisMovesTowardIt) {
+  SampledSource source = Move(5000, 200, 0);
+  FakeClock clock(kTickHz);
+  TestRig rig;
+  rig.min_line.level = true;  // homed onto its min switch: moving away is allowed
+  const HardwareRunReport away = RunOnHardware(source, clock, rig, {"slide"}, 5000);
+  EXPECT_EQ(away.outcome, HardwareOutcome::kCompleted) << away.message;
+
+  SampledSource again = Move(5000, 200, 0);
+  FakeClock clock2(kTickHz);
+  TestRig toward;
+  toward.max_line.level = true;  // the max switch is pressed: moving up runs into it
+  const HardwareRunReport report = RunOnHardware(again, clock2, toward, {"slide"}, 5000);
+  EXPECT_EQ(report.outcome, HardwareOutcome::kStopped);
+  EXPECT_EQ(report.message.rfind("max limit switch of axis \"slide\" at tick ", 0), 0u) << report.message;
+  EXPECT_LE(report.stop_request_tick, 2u) << report.message;  // the first tick that moves up
 }
 
 TEST(HardwareRun, ADeviceFailureEndsTheRunWithTheRigsMessage) {

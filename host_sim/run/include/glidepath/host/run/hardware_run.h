@@ -36,7 +36,8 @@ int HardwareExitCode(HardwareOutcome outcome);
 // elsewhere refuses). Then per tick: take the source's setpoints, wait for the tick's deadline,
 // write them to the rig (a failure stops the rig and ends the run), drive the camera trigger
 // as the tick says, and read the e-stop and the limit switches (a read failure counts as an
-// e-stop) to request the runtime's controlled stop, once. The run ends when the source is
+// e-stop; a limit counts while its axis moves toward it) to request the runtime's controlled
+// stop, once. The run ends when the source is
 // finished or stopped at rest; then the rig finishes (Modbus: the drives settle) and is stopped.
 // Bounded: program ticks plus `max_stop_ticks`; no device failure can hang it (the drivers'
 // timeouts bound each call).
