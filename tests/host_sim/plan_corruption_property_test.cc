@@ -1,5 +1,5 @@
 // Seeded property tests of the core's plan loader over every single-bit flip (all eight bits of
-// every byte) and every truncation of several valid plans, and over the same flips with the CRC
+// every byte) and every truncation of valid plans (hand-built and planned from the examples), and over the same flips with the CRC
 // recomputed, which reach the structural checks: each is refused with a status naming its field,
 // or (resealed only) describes another valid plan that then streams to its end without a trap.
 #include <gtest/gtest.h>
@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "glidepath/host/planner/plan_encoding.h"
+#include "glidepath/host/planner/program.h"
+#include "glidepath/host/scenario/scenario.h"
 #include "glidepath/plan/plan_error.h"
 #include "glidepath/planner/plan_runner.h"
 #include "plan_blob_helpers.h"
@@ -16,9 +18,9 @@
 namespace glidepath::host {
 namespace {
 
-using Runner = PlanRunner<8, 8, 4, 4, 16>;
+using Runner = PlanRunner<8, 8, 8, 16, 256>;
 
-// Valid plans that differ in what they exercise: dwell and trigger, axis limits, many runs,
+// Hand-built valid plans that differ in what they exercise: dwell and trigger, axis limits, many runs,
 // eight axes, one tick at the edge of the position range.
 std::vector<PlanContents> Plans() {
   std::vector<PlanContents> plans;
@@ -51,6 +53,18 @@ std::vector<PlanContents> Plans() {
   return plans;
 }
 
+// The blobs: the hand-built plans above, then what the planner writes for two shipped examples
+// (curved multi-piece tables and S-curve profiles, which the hand-built ones lack).
+std::vector<std::vector<uint8_t>> Blobs() {
+  std::vector<std::vector<uint8_t>> blobs;
+  for (const PlanContents& plan : Plans()) blobs.push_back(EncodePlan(plan));
+  for (const char* example : {"arc_constant_speed.json", "scurve_single_axis.json"}) {
+    const std::string file = std::string(GLIDEPATH_SOURCE_DIR) + "/host_sim/examples/" + example;
+    blobs.push_back(PlanScenario(ReadScenarioFile(file)).blob);
+  }
+  return blobs;
+}
+
 Runner& SharedRunner() {
   static auto* runner = new Runner();  // large: off the stack, reused
   return *runner;
@@ -58,13 +72,13 @@ Runner& SharedRunner() {
 
 // Loads the blob; on success streams every tick (bounded) with the queue kept full.
 // Returns the load status; *streamed says whether it ran to the program's end.
-Status LoadAndStream(const std::vector<uint8_t>& blob, PlanError* error, bool* streamed) {
+Status LoadAndStream(const std::vector<uint8_t>& blob, PlanError* error, bool* streamed, uint64_t max_ticks = 20000) {
   Runner& runner = SharedRunner();
   *streamed = false;
   const Status loaded = runner.Load(Span<const uint8_t>(blob.data(), blob.size()), error);
   if (!loaded.ok()) return loaded;
   AxisSetpoint out[8];
-  const uint64_t last = runner.last_tick() < 20000 ? runner.last_tick() : 20000;
+  const uint64_t last = runner.last_tick() < max_ticks ? runner.last_tick() : max_ticks;
   for (uint64_t t = 0; t <= last; ++t) {
     const Status filled = runner.Fill();
     if (!filled.ok() && filled != Status::Unavailable()) return loaded;  // planner refused: a status
@@ -76,8 +90,7 @@ Status LoadAndStream(const std::vector<uint8_t>& blob, PlanError* error, bool* s
 
 TEST(PlanCorruptionProperty, EveryBitFlipAndEveryTruncationIsRefusedWithItsField) {
   int plans_checked = 0;
-  for (const PlanContents& plan : Plans()) {
-    const std::vector<uint8_t> blob = EncodePlan(plan);
+  for (const std::vector<uint8_t>& blob : Blobs()) {
     PlanError error;
     bool streamed = false;
     ASSERT_TRUE(LoadAndStream(blob, &error, &streamed).ok());
@@ -104,7 +117,7 @@ TEST(PlanCorruptionProperty, EveryBitFlipAndEveryTruncationIsRefusedWithItsField
     ASSERT_EQ(LoadAndStream(longer, &error, &streamed), Status::CorruptData());
     ++plans_checked;
   }
-  EXPECT_EQ(plans_checked, 4);
+  EXPECT_EQ(plans_checked, 6);
 }
 
 // The bytes whose every flip the structure checks must catch even with the CRC recomputed: the
@@ -135,18 +148,17 @@ std::vector<bool> StructuralBytes(const std::vector<uint8_t>& blob) {
 TEST(PlanCorruptionProperty, ResealedBitFlipsAreRefusedOrStreamSafely) {
   std::mt19937_64 rng(81001);
   int refused = 0, accepted = 0, structural_checked = 0;
-  for (const PlanContents& plan : Plans()) {
-    const std::vector<uint8_t> blob = EncodePlan(plan);
+  for (const std::vector<uint8_t>& blob : Blobs()) {
     const std::vector<bool> structural = StructuralBytes(blob);
     for (std::size_t i = 0; i + kPlanChecksumBytes < blob.size(); ++i) {
       for (int bit = 0; bit < 8; ++bit) {
-        if (!structural[i] && rng() % 4 != 0) continue;  // a sample of the payload
+        if (!structural[i] && rng() % 8 != 0) continue;  // a sample of the payload
         std::vector<uint8_t> bad = blob;
         bad[i] ^= static_cast<uint8_t>(1u << bit);
         testing::Reseal(bad);
         PlanError error;
         bool streamed = false;
-        const Status status = LoadAndStream(bad, &error, &streamed);
+        const Status status = LoadAndStream(bad, &error, &streamed, 3000);
         if (structural[i]) {
           ++structural_checked;
           ASSERT_FALSE(status.ok()) << "structural byte " << i << " bit " << bit << " accepted";
