@@ -14,6 +14,10 @@
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/stream.h"
+#include "glidepath/host/planner/stream_tick_source.h"
+#include "glidepath/host/output/sim_outputs.h"
+#include "glidepath/host/sim/faults.h"
+#include "glidepath/host/sim/plant_config.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/host/support/input_error.h"
 
@@ -71,12 +75,36 @@ int RunSim(const PlanArgs& args) {
   options.observer = &csv;
   const Program program = PlanScenario(scenario, options);
   csv.Finish();
-  out.WriteFile("summary.json", SimSummaryJson(program).dump(2) + "\n");
+
+  // The plan through the fake machine: its "sim" settings and scripted "faults" are read (and
+  // refused, with nothing written) before anything runs.
+  const SimProgram sim_program = MakeSimProgram(program);
+  const PlantConfig plants = ParsePlantConfig(scenario.sim ? &*scenario.sim : nullptr, scenario.file, sim_program);
+  const std::vector<Fault> faults =
+      ParseFaults(scenario.faults ? &*scenario.faults : nullptr, scenario.file, sim_program, plants);
+  Stream stream(program.blob, args.scenario);
+  StreamTickSource source(stream);
+  SimRunSettings settings;
+  settings.title = "glidepath sim: " + std::filesystem::path(args.scenario).filename().string();
+  settings.realtime = args.realtime;
+  const SimRunResult result = RunSimulationToDir(sim_program, plants, faults, source, settings, out);
+
+  nlohmann::json summary = SimSummaryJson(program);
+  summary["sim"] = SimResultJson(sim_program, plants, result);
+  out.WriteFile("summary.json", summary.dump(2) + "\n");
   out.WriteFile("plan.bin", std::string(program.blob.begin(), program.blob.end()));
   out.Commit();
   PrintSummary(program);
-  std::printf("stream_fnv1a64 %s\nwrote %s, %s\n", program.certification.stream_fnv1a64.c_str(),
-              out.PathOf("setpoints.csv").c_str(), out.PathOf("summary.json").c_str());
+  std::printf("stream_fnv1a64 %s\n%s", program.certification.stream_fnv1a64.c_str(),
+              SimResultText(sim_program, plants, result).c_str());
+  std::printf("wrote %s, %s, %s, %s\n", out.PathOf("setpoints.csv").c_str(), out.PathOf("summary.json").c_str(),
+              out.PathOf("trace.csv").c_str(), out.PathOf("plot.svg").c_str());
+  // A stop that the scenario scripted is the run doing its job; a failed drive or a runtime
+  // error is not, and the exit status says so (the outputs show what happened).
+  if (result.report.outcome == SimOutcome::kDriveFailed || result.report.outcome == SimOutcome::kError) {
+    std::fprintf(stderr, "glidepath: sim: %s\n", result.report.message.c_str());
+    return 3;
+  }
   return 0;
 }
 
@@ -139,7 +167,8 @@ int RunDemo(const std::string& out_dir) {
   args.scenario = scenario;
   args.out_dir = out_dir;
   const int status = RunSim(args);
-  std::printf("outputs in %s\n", std::filesystem::absolute(out_dir).string().c_str());
+  std::printf("outputs in %s; the plot: %s\n", std::filesystem::absolute(out_dir).string().c_str(),
+              (std::filesystem::absolute(out_dir) / "plot.svg").string().c_str());
   return status;
 }
 

@@ -26,10 +26,11 @@ int Main(int argc, char** argv) {
   plan->add_option("-o,--output", plan_args.out_dir, "output directory")->required();
   CLI::Option* plan_hz_option = plan->add_option("--tick-hz", plan_hz, "override the scenario's tick_hz");
 
-  CLI::App* sim = app.add_subcommand("sim", "plan, certify and stream SCENARIO: DIR/setpoints.csv, summary.json");
+  CLI::App* sim = app.add_subcommand("sim", "plan, certify, stream SCENARIO through fake devices: DIR/setpoints.csv, summary.json, trace.csv, plot.svg");
   sim->add_option("scenario", sim_args.scenario, "scenario JSON file")->required();
   sim->add_option("-o,--output", sim_args.out_dir, "output directory")->required();
   CLI::Option* sim_hz_option = sim->add_option("--tick-hz", sim_hz, "override the scenario's tick_hz");
+  sim->add_flag("--realtime", sim_args.realtime, "pace the ticks on the host clock and report the tick jitter");
 
   CLI::App* stream = app.add_subcommand("stream", "stream a plan.bin through the core: DIR/setpoints.csv, summary.json");
   stream->add_option("plan", stream_plan, "plan.bin written by `glidepath plan`")->required();

@@ -1,9 +1,6 @@
-// The simulation over the plan's runtime (planner stage, segment queue, interpolator): faults
-// answered by the core itself, through the fake devices.
+// The simulation over the plan's runtime (StreamTickSource: planner stage, segment queue,
+// interpolator): faults answered by the core itself, through the fake devices.
 #include <gtest/gtest.h>
-
-// With the plan stage's Stream and its test helpers in the tree (until then: nothing to test).
-#if __has_include("glidepath/host/planner/stream.h") && __has_include("plan_blob_helpers.h")
 
 #include <cmath>
 #include <vector>
@@ -12,7 +9,7 @@
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/host/profiles/encode_profile.h"
 #include "glidepath/host/profiles/profile.h"
-#include "glidepath/host/sim/plan_stream_source.h"
+#include "glidepath/host/planner/stream_tick_source.h"
 #include "glidepath/host/sim/simulation.h"
 #include "plan_blob_helpers.h"
 
@@ -45,7 +42,9 @@ PlanCase Case() {
   PlanCase c;
   PlanContents plan;
   plan.tick_hz = 1000;
-  plan.axes = {PlanAxis{}, PlanAxis{}};
+  PlanAxis axis;
+  axis.a_max = AccelQ32_32::FromRaw(static_cast<int64_t>(0.12 * 4294967296.0));  // 120000 counts/s^2
+  plan.axes = {axis, axis};
   plan.moves.push_back(EasedMove({0, 0}, {40000, -16000}, 2000, 500, 50));
   plan.moves.push_back(EasedMove({40000, -16000}, {0, 0}, 1500, 0, 0));
   c.blob = EncodePlan(plan);
@@ -64,7 +63,7 @@ Ran RunCase(const std::vector<Fault>& faults) {
   PlanCase c = Case();
   Stream stream(c.blob, "plan.bin");
   c.program.program_ticks = stream.last_tick() + 1;
-  PlanStreamSource source(stream, c.program.axes);
+  StreamTickSource source(stream);
   FakeClock clock(1000);
   PlantConfig plants;
   plants.axes.resize(2);
@@ -163,5 +162,3 @@ TEST(PlanSource, DeadDriveStopsTheOthersThroughTheCore) {
 
 }  // namespace
 }  // namespace glidepath::host
-
-#endif  // the plan stage is in the tree
