@@ -91,6 +91,7 @@ ModbusLinkCounters ModbusDriver::counters() const {
     sum.retries += link->counters().retries;
     sum.reconnects += link->counters().reconnects;
     sum.timeouts += link->counters().timeouts;
+    sum.resyncs += link->counters().resyncs;
   }
   return sum;
 }

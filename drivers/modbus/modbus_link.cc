@@ -30,7 +30,8 @@ void SetTimeout(modbus_t* ctx, int ms, int (*set)(modbus_t*, uint32_t, uint32_t)
 }  // namespace
 
 ModbusLink::ModbusLink(const LinkMap& link, const LinkTiming& timing)
-    : label_(link.Label()), timing_(timing), reconnects_left_(timing.reconnects) {
+    : label_(link.Label()), timing_(timing), tcp_(link.transport == Transport::kTcp),
+      reconnects_left_(timing.reconnects) {
   if (link.transport == Transport::kTcp) {
     const std::string service = std::to_string(link.port);
     ctx_ = modbus_new_tcp_pi(link.host.c_str(), service.c_str());
@@ -69,6 +70,18 @@ bool ModbusLink::Open(std::string* error) {
 void ModbusLink::Close() {
   if (ctx_ != nullptr && connected_) modbus_close(ctx_);
   connected_ = false;
+  resync_pending_ = false;
+}
+
+bool ModbusLink::Resync(std::string* error) {
+  resync_pending_ = false;
+  ++counters_.resyncs;
+  if (modbus_connect(ctx_) != 0) {
+    *error = std::string("reopening after a late reply: ") + modbus_strerror(errno);
+    return false;
+  }
+  connected_ = true;
+  return true;
 }
 
 bool ModbusLink::Reconnect(std::string* error) {
@@ -99,7 +112,9 @@ bool ModbusLink::Transact(int slave, bool single_try, Request request, std::stri
   bool timed_out = false;
   for (int attempt = 0; attempt < tries; ++attempt) {
     if (attempt > 0) ++counters_.retries;
-    if (!connected_) {
+    if (!connected_ && resync_pending_) {
+      if (!Resync(&last)) continue;
+    } else if (!connected_) {
       if (single_try) {
         last = "the connection is lost";
         break;
@@ -121,6 +136,9 @@ bool ModbusLink::Transact(int slave, bool single_try, Request request, std::stri
     if (timed_out) ++counters_.timeouts;
     if (IsBrokenLink(err)) {
       Close();
+    } else if (tcp_ && (timed_out || err == EMBBADDATA)) {
+      Close();
+      resync_pending_ = true;
     } else {
       modbus_flush(ctx_);  // a late or garbled reply must not answer the next request
     }

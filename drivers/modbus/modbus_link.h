@@ -13,9 +13,10 @@
 namespace glidepath::drivers {
 
 // Every request goes through Transact: up to 1 + retries tries; a timeout or a garbled reply
-// flushes the line before the next try, a broken connection is reopened (within the run's
-// reconnect budget), and an exception reply ends the request at once (except "busy", which is
-// retried). Errors come back as text for the driver's fault message.
+// flushes the line before the next try (over TCP it reopens the socket instead, since a late
+// reply would otherwise answer the next request), a broken connection is reopened (within the
+// run's reconnect budget), and an exception reply ends the request at once (except "busy", which
+// is retried). Errors come back as text for the driver's fault message.
 class ModbusLink {
  public:
   ModbusLink(const LinkMap& link, const LinkTiming& timing);
@@ -42,12 +43,17 @@ class ModbusLink {
   template <typename Request>
   bool Transact(int slave, bool single_try, Request request, std::string* error);
   bool Reconnect(std::string* error);
+  bool Resync(std::string* error);
 
   std::string label_;
   LinkTiming timing_;
   modbus_t* ctx_ = nullptr;
   std::string create_error_;
+  bool tcp_ = false;
   bool connected_ = false;
+  // The socket was closed on purpose after a timeout or a stray reply (TCP): the next try opens
+  // a fresh one outside the reconnect budget, which is for links that were lost.
+  bool resync_pending_ = false;
   int reconnects_left_ = 0;
   ModbusLinkCounters counters_;
 };

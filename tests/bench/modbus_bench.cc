@@ -29,6 +29,8 @@ void BM_ModbusTcpWrite(benchmark::State& state) {
   nlohmann::json json = TcpMap(fake->port(), axis_json);
   json["link"]["send_every_ticks"] = 1;
   json["link"]["status_every_sends"] = poll ? 1 : 100000;
+  // A benchmark measures; it does not fail on a shared machine's scheduling hiccup.
+  json["link"]["response_timeout_ms"] = 2000;
   ModbusDriver driver(ParseModbusMap(json, "bench.json"), 1000);
   if (!driver.Open().ok()) {
     state.SkipWithError(driver.fault()->Message().c_str());

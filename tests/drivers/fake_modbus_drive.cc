@@ -185,6 +185,10 @@ bool FakeModbusDrive::Handle(const uint8_t* request, int length) {
           slave->registers->tab_registers[axis.fault_code] = 0x7500;
         }
         break;
+      case FakeFault::kSlowReplyOnce:
+        if (slow_reply_served_) break;
+        slow_reply_served_ = true;
+        [[fallthrough]];
       case FakeFault::kSlowReply:
         lock.unlock();
         if (!SleepUnlessStopped(script_.reply_delay_ms)) return true;

@@ -34,7 +34,8 @@ struct FakeSlave {
   std::vector<FakeAxis> axes;
 };
 
-enum class FakeFault { kNone, kDie, kException, kFaultBit, kSlowReply };
+// kSlowReplyOnce delays only the first reply of the fault, by reply_delay_ms; the rest are on time.
+enum class FakeFault { kNone, kDie, kException, kFaultBit, kSlowReply, kSlowReplyOnce };
 
 // What goes wrong from the first target write after `after_target_writes` of them were served
 // (counted over all slaves); from then on every request is affected.
@@ -96,6 +97,7 @@ class FakeModbusDrive {
   std::string device_;
   int target_writes_ = 0;
   bool fault_started_ = false;
+  bool slow_reply_served_ = false;
   int requests_ = 0;
   mutable std::mutex mutex_;
   std::atomic<bool> stop_{false};

@@ -1,9 +1,11 @@
 // Modbus faults, over TCP and RTU: each stops the run in a controlled way with a clear message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fake_modbus_drive.h"
 #include "glidepath/drivers/modbus/modbus_driver.h"
@@ -122,6 +124,26 @@ TEST_P(ModbusFault, ReplySlowerThanTheTimeout) {
   EXPECT_EQ(outcome_.ticks_accepted, Accepted(kFaultAfter));
   EXPECT_EQ(message, Prefix(0, "target position") + "no answer after 2 tries (Connection timed out)");
   EXPECT_EQ(driver_->counters().timeouts, 2u);
+}
+
+// One reply later than the timeout, then the drive is on time again: the run goes on. Over TCP
+// the late reply must not answer the next request, so the socket is reopened (outside the
+// reconnect budget); the retried write repeats a target the drive already has.
+TEST_P(ModbusFault, OneLateReplyIsRetriedAndTheRunCompletes) {
+  Start({FakeFault::kSlowReplyOnce, kFaultAfter, 0, 150});  // the retry comes in time
+  stream_ = SmoothMove({0}, {50000}, 300, 0);
+  outcome_ = Play(*driver_, stream_);
+  ASSERT_EQ(outcome_.status, Status::Ok()) << (driver_->fault() ? driver_->fault()->Message() : "");
+  ASSERT_TRUE(driver_->Finish().ok()) << (driver_->fault() ? driver_->fault()->Message() : "");
+  EXPECT_EQ(outcome_.ticks_accepted, stream_.size());
+  std::vector<int32_t> received = fake_->ReceivedTargets(1, 0);
+  received.erase(std::unique(received.begin(), received.end()), received.end());
+  std::vector<int32_t> expected = Decimated(stream_, 0, 1, stream_.size(), false);
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  EXPECT_EQ(received, expected);
+  EXPECT_EQ(driver_->counters().timeouts, 1u);
+  EXPECT_EQ(driver_->counters().resyncs, GetParam().link == Link::kTcp ? 1u : 0u);
+  EXPECT_EQ(driver_->counters().reconnects, 0u);
 }
 
 TEST_P(ModbusFault, FollowingErrorLimit) {

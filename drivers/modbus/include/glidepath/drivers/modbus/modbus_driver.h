@@ -29,6 +29,7 @@ struct ModbusLinkCounters {
   uint64_t retries = 0;
   uint64_t reconnects = 0;
   uint64_t timeouts = 0;
+  uint64_t resyncs = 0;     // TCP sockets reopened after a timeout or a stray reply
 };
 
 // What the drives receive is exactly the decimated setpoint stream, whatever the timing:
