@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # tests/fuzz/run.sh [SECONDS] [TARGET...]: build the libFuzzer targets (the `fuzz` preset: clang 14,
-# ASan + UBSan) and run each for SECONDS (default 30), one after the other. Fails on any crash,
-# sanitizer report, leak, uncaught exception, timeout (an input slower than GLIDEPATH_FUZZ_TIMEOUT
-# seconds, default 10) or out-of-memory. Findings land in build/fuzz/fuzz-work/TARGET/artifacts/;
-# reproduce one with `build/fuzz/tests/fuzz/TARGET_fuzz FILE`, then save it, minimized, under
-# tests/fuzz/regressions/TARGET/ so that every build replays it.
+# ASan + UBSan) and run each for SECONDS (default 30), GLIDEPATH_JOBS of them at once (default: the
+# number of cores). Fails on any crash, sanitizer report, leak, uncaught exception, timeout (an
+# input slower than GLIDEPATH_FUZZ_TIMEOUT seconds, default 10) or out-of-memory. Findings land in
+# build/fuzz/fuzz-work/TARGET/artifacts/; reproduce one with `build/fuzz/tests/fuzz/TARGET_fuzz
+# FILE`, then save it, minimized, under tests/fuzz/regressions/TARGET/ so that every build replays
+# it.
 #   tests/fuzz/run.sh            every target, 30 s each (what CI runs)
 #   tests/fuzz/run.sh 3600 plan  one target for an hour
 set -euo pipefail
@@ -29,23 +30,44 @@ if [ ! -f build/fuzz/build.ninja ]; then
 fi
 cmake --build --preset fuzz -j "$jobs" --target "${targets[@]/%/_fuzz}"
 
+# fuzz_one TARGET: runs one target for $seconds into its work folder (last.log, artifacts/).
+fuzz_one() {
+  local target="$1" work="build/fuzz/fuzz-work/$1"
+  mkdir -p "$work/corpus" "$work/artifacts"
+  local options=(-max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb=2048
+                 -artifact_prefix="$work/artifacts/" -print_final_stats=1)
+  [ -f "tests/fuzz/$target.dict" ] && options+=(-dict="tests/fuzz/$target.dict")
+  # The work corpus (first folder) grows in the build tree; the seeds in the source tree stay as
+  # they are. Saved regressions are seeds too.
+  local seeds=("tests/fuzz/corpus/$target")
+  [ -d "tests/fuzz/regressions/$target" ] && seeds+=("tests/fuzz/regressions/$target")
+  local status=0
+  "build/fuzz/tests/fuzz/${target}_fuzz" "${options[@]}" "$work/corpus" "${seeds[@]}" >"$work/last.log" 2>&1 || status=$?
+  echo "$status" >"$work/status"
+}
+
+# Each libFuzzer process uses one core: run up to $jobs of them at a time.
+printf '\n======== fuzz: %s targets, %s s each, %s at a time ========\n' "${#targets[@]}" "$seconds" "$jobs"
+running=0
+for target in "${targets[@]}"; do
+  rm -f "build/fuzz/fuzz-work/$target/status"
+  fuzz_one "$target" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait || true
+
 failed=0
 results=()
 for target in "${targets[@]}"; do
   work="build/fuzz/fuzz-work/$target"
-  mkdir -p "$work/corpus" "$work/artifacts"
-  options=(-max_total_time="$seconds" -timeout="$timeout_s" -rss_limit_mb=2048
-           -artifact_prefix="$work/artifacts/" -print_final_stats=1)
-  [ -f "tests/fuzz/$target.dict" ] && options+=(-dict="tests/fuzz/$target.dict")
-  # The work corpus (first folder) grows in the build tree; the seeds in the source tree stay as
-  # they are. Saved regressions are seeds too.
-  seeds=("tests/fuzz/corpus/$target")
-  [ -d "tests/fuzz/regressions/$target" ] && seeds+=("tests/fuzz/regressions/$target")
-  printf '\n======== fuzz %s: %s s ========\n' "$target" "$seconds"
   log="$work/last.log"
-  status=0
-  "build/fuzz/tests/fuzz/${target}_fuzz" "${options[@]}" "$work/corpus" "${seeds[@]}" >"$log" 2>&1 || status=$?
-  tail -n 25 "$log"
+  status="$(cat "$work/status" 2>/dev/null || echo 1)"
+  printf '\n======== fuzz %s: %s s ========\n' "$target" "$seconds"
+  tail -n 25 "$log" 2>/dev/null || true
   runs="$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log" | tail -1)"
   rate="$(sed -nE 's/^stat::average_exec_per_sec: *([0-9]+)/\1/p' "$log" | tail -1)"
   cov="$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | cut -d' ' -f2)"
