@@ -86,27 +86,40 @@ constexpr Int128 MulS128S64(Int128 a, int64_t b) {
 }
 
 // num / den rounded by the project's rule (to nearest, ties away from zero); den > 0.
-// Shift-and-subtract for the low word, so that 32-bit targets need only 64-bit division.
+// Long division of the low word in chunks: each step brings in as many bits as the remainder
+// has leading zeros and divides in 64 bits, so that 32-bit targets need only 64-bit division
+// and a divisor of b bits takes about 64 / (64 - b) steps instead of 64.
 constexpr Int128 DivRound(Int128 num, uint64_t den) {
   GLIDEPATH_ASSERT(den != 0);
   const bool negative = num.is_negative();
   const Int128 mag = negative ? Negate(num) : num;
   const uint64_t hi = static_cast<uint64_t>(mag.hi);
   uint64_t q_hi = hi / den;
-  uint64_t r = hi % den;
+  uint64_t r = hi % den;  // always below den from here on
   uint64_t q_lo = 0;
   if (r == 0) {
     q_lo = mag.lo / den;
     r = mag.lo % den;
   } else {
-    for (int bit = 63; bit >= 0; --bit) {
-      const bool carry = (r >> 63) != 0;  // r << 1 needs a 65th bit: then it surely exceeds den
-      r = (r << 1) | ((mag.lo >> bit) & 1u);
-      q_lo <<= 1;
-      if (carry || r >= den) {
-        r -= den;
-        q_lo |= 1u;
+    uint64_t rest = mag.lo;  // the bits of the low word not yet brought in, at the top
+    int remaining = 64;
+    while (remaining > 0) {
+      const int zeros = r == 0 ? 64 : __builtin_clzll(r);
+      if (zeros == 0) {
+        // r has its top bit set: r * 2 + bit needs a 65th bit, so it surely exceeds den.
+        r = ((r << 1) | (rest >> 63)) - den;
+        q_lo = (q_lo << 1) | 1u;
+        rest <<= 1;
+        --remaining;
+        continue;
       }
+      const int take = zeros < remaining ? zeros : remaining;
+      const uint64_t chunk = take == 64 ? rest : rest >> (64 - take);
+      const uint64_t value = (take == 64 ? 0 : r << take) | chunk;  // below den * 2^take
+      q_lo = (take == 64 ? 0 : q_lo << take) | (value / den);
+      r = value % den;
+      rest = take == 64 ? 0 : rest << take;
+      remaining -= take;
     }
   }
   if (r >= den - r) {  // remainder at least half of den: round the magnitude up
