@@ -19,9 +19,11 @@ void ResetAt(Interp& interp, std::initializer_list<int64_t> raw) {
   ASSERT_TRUE(interp.Reset(Span<const PositionQ32_32>(start, n)).ok());
 }
 
-// Uniform in [-limit, limit].
+// Uniform in [-limit, limit]; the offset is taken in unsigned arithmetic, so that a limit near
+// INT64_MAX does not overflow.
 inline int64_t RandomRaw(std::mt19937_64& rng, int64_t limit) {
-  return static_cast<int64_t>(rng() % (2 * static_cast<uint64_t>(limit) + 1)) - limit;
+  const uint64_t span = 2 * static_cast<uint64_t>(limit) + 1;
+  return static_cast<int64_t>(rng() % span - static_cast<uint64_t>(limit));
 }
 
 // A segment of n ticks on every axis, starting where the producer's last segment ends and moving
