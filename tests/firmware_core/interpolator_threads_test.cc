@@ -9,6 +9,7 @@
 
 #include "glidepath/interpolator/interpolator.h"
 #include "interpolator_test_util.h"
+#include "test_scale.h"
 
 namespace glidepath {
 namespace {
@@ -17,6 +18,11 @@ using Interp = Interpolator<2, 16>;
 using Seg = Interp::SegmentType;
 
 constexpr uint32_t kPlanBTags = 1000000;
+// Plan A's segments, plan B's, and the moving ticks before the stop (plan A lasts ~4.5 ticks a
+// segment, so the stop comes first).
+constexpr size_t kPlanASegments = 60000 / testing::kThreadStressDivisor;
+constexpr size_t kPlanBSegments = 20000 / testing::kThreadStressDivisor;
+constexpr uint64_t kTicksBeforeStop = 200000 / testing::kThreadStressDivisor;
 
 // A chain of short segments from `start`, tags first_tag, first_tag + 1, ...
 void AppendChain(std::vector<Seg>& plan, const PositionQ32_32 (&start)[2], size_t count,
@@ -44,9 +50,9 @@ TEST(InterpolatorThreads, ProducerAndConsumerAgreeThroughAStop) {
   testing::ResetAt(interp, {0, 0});
   std::vector<Seg> plan_a;
   const PositionQ32_32 origin[2] = {PositionQ32_32::FromRaw(0), PositionQ32_32::FromRaw(0)};
-  AppendChain(plan_a, origin, 60000, 0, rng);  // ~270,000 ticks: the stop comes first
+  AppendChain(plan_a, origin, kPlanASegments, 0, rng);
   std::vector<Seg> plan_b;
-  plan_b.reserve(20000);  // the producer fills it while the consumer reads: no reallocation
+  plan_b.reserve(kPlanBSegments);  // the producer fills it while the consumer reads: no reallocation
   std::atomic<bool> producer_ok{true};
 
   std::thread producer([&] {
@@ -57,7 +63,7 @@ TEST(InterpolatorThreads, ProducerAndConsumerAgreeThroughAStop) {
       if (!acknowledged && interp.stop_requested()) {
         PositionQ32_32 rest[2];
         if (!interp.AcknowledgeStop(Span<PositionQ32_32>(rest, 2)).ok()) producer_ok = false;
-        AppendChain(plan_b, rest, 20000, kPlanBTags, producer_rng);
+        AppendChain(plan_b, rest, kPlanBSegments, kPlanBTags, producer_rng);
         plan_b.back().last = true;
         acknowledged = true;
         next = 0;
@@ -88,7 +94,7 @@ TEST(InterpolatorThreads, ProducerAndConsumerAgreeThroughAStop) {
   uint32_t expected_tag = 0;
   std::vector<AccelQ32_32> limits(2, AccelQ32_32::FromRaw(int64_t{1} << 30));
   for (;;) {
-    if (!stopped_once && moving_ticks == 200000) {
+    if (!stopped_once && moving_ticks == kTicksBeforeStop) {
       ASSERT_TRUE(interp.RequestStop(Span<const AccelQ32_32>(limits.data(), limits.size())).ok());
       stopped_once = true;
     }
@@ -129,7 +135,7 @@ TEST(InterpolatorThreads, ProducerAndConsumerAgreeThroughAStop) {
   producer.join();
   EXPECT_TRUE(producer_ok.load());
   EXPECT_TRUE(in_plan_b);
-  EXPECT_EQ(expected_tag, kPlanBTags + 20000);  // all of plan B ran, in order
+  EXPECT_EQ(expected_tag, kPlanBTags + kPlanBSegments);  // all of plan B ran, in order
   EXPECT_EQ(interp.state(), RunState::kFinished);
 }
 

@@ -9,6 +9,7 @@
 
 #include "glidepath/segment/segment.h"
 #include "glidepath/segment_queue/segment_queue.h"
+#include "test_scale.h"
 
 namespace glidepath {
 namespace {
@@ -84,7 +85,7 @@ bool SameAxes(const Segment<3>& a, const Segment<3>& b) {
 }
 
 TEST(SegmentQueue, TwoThreadStressLosesDuplicatesAndReordersNothing) {
-  constexpr uint32_t kItems = 2000000;
+  constexpr uint32_t kItems = 2000000 / testing::kThreadStressDivisor;
   const std::vector<Segment<3>> pool = MakePool();
   static SegmentQueue<Segment<3>, 256> q;  // ~40 KB: static keeps it off the test's stack
   std::atomic<bool> producer_done{false};
