@@ -16,10 +16,9 @@
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/host/planner/stream_tick_source.h"
 #include "glidepath/host/output/sim_outputs.h"
-#include "glidepath/host/sim/faults.h"
-#include "glidepath/host/sim/plant_config.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/host/support/input_error.h"
+#include "sim_setup.h"
 
 namespace glidepath::host::cli {
 
@@ -69,43 +68,36 @@ int RunSim(const PlanArgs& args) {
   const Scenario scenario = ReadScenarioFile(args.scenario);
   OutputDir out(args.out_dir);
   PlanOptions options = Options(args);
-  std::vector<std::string> names;
-  for (const AxisSpec& axis : scenario.axes) names.push_back(axis.name);
-  SetpointsCsvWriter csv(out.Open("setpoints.csv"), names, options.tick_hz.value_or(scenario.tick_hz));
+  SetpointsCsvWriter csv(out.Open("setpoints.csv"), AxisNames(scenario), options.tick_hz.value_or(scenario.tick_hz));
   options.observer = &csv;
   const Program program = PlanScenario(scenario, options);
   csv.Finish();
 
   // The plan through the fake machine: its "sim" settings and scripted "faults" are read (and
   // refused, with nothing written) before anything runs.
-  const SimProgram sim_program = MakeSimProgram(program);
-  const PlantConfig plants = ParsePlantConfig(scenario.sim ? &*scenario.sim : nullptr, scenario.file, sim_program);
-  const std::vector<Fault> faults =
-      ParseFaults(scenario.faults ? &*scenario.faults : nullptr, scenario.file, sim_program, plants);
+  const SimSetup sim = ReadSimSetup(scenario, program);
   Stream stream(program.blob, args.scenario);
   StreamTickSource source(stream);
   SimRunSettings settings;
   settings.title = "glidepath sim: " + std::filesystem::path(args.scenario).filename().string();
   settings.realtime = args.realtime;
-  const SimRunResult result = RunSimulationToDir(sim_program, plants, faults, source, settings, out);
+  const SimRunResult result = RunSimulationToDir(sim.program, sim.plants, sim.faults, source, settings, out);
 
   nlohmann::json summary = SimSummaryJson(program);
-  summary["sim"] = SimResultJson(sim_program, plants, result);
+  summary["sim"] = SimResultJson(sim.program, sim.plants, result);
+  summary["sim"]["streamed_fnv1a64"] = source.streamed_fnv1a64();
   out.WriteFile("summary.json", summary.dump(2) + "\n");
   out.WriteFile("plan.bin", std::string(program.blob.begin(), program.blob.end()));
   out.Commit();
   PrintSummary(program);
   std::printf("stream_fnv1a64 %s\n%s", program.certification.stream_fnv1a64.c_str(),
-              SimResultText(sim_program, plants, result).c_str());
+              SimResultText(sim.program, sim.plants, result).c_str());
   std::printf("wrote %s, %s, %s, %s\n", out.PathOf("setpoints.csv").c_str(), out.PathOf("summary.json").c_str(),
               out.PathOf("trace.csv").c_str(), out.PathOf("plot.svg").c_str());
-  // A stop that the scenario scripted is the run doing its job; a failed drive or a runtime
-  // error is not, and the exit status says so (the outputs show what happened).
-  if (result.report.outcome == SimOutcome::kDriveFailed || result.report.outcome == SimOutcome::kError) {
-    std::fprintf(stderr, "glidepath: sim: %s\n", result.report.message.c_str());
-    return 3;
-  }
-  return 0;
+  // The exit status is `run`'s: a scripted e-stop or limit is 3, a failed drive 4, and the
+  // cause and position go to stderr too; the outputs show what happened either way.
+  const int code = SimExitCode(result.report.outcome);
+  return code == 0 ? 0 : ReportRunEnd(code, result.report.message);
 }
 
 int RunStream(const std::string& plan_file, const std::string& out_dir) {

@@ -7,15 +7,15 @@
 
 #include "glidepath/drivers/rig/hardware_rig.h"
 #include "glidepath/host/fakes/realtime_clock.h"
+#include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/host/planner/stream_tick_source.h"
 #include "glidepath/host/run/hardware_run.h"
 #include "glidepath/host/scenario/scenario.h"
-#include "glidepath/host/sim/faults.h"
-#include "glidepath/host/sim/plant_config.h"
 #include "glidepath/host/sim/sim_rig.h"
 #include "glidepath/host/sim/simulation.h"
+#include "sim_setup.h"
 
 namespace glidepath::host::cli {
 
@@ -23,32 +23,6 @@ namespace {
 
 // How long a controlled stop may take beyond the program before the run counts as hung.
 constexpr uint64_t kStopAllowanceSeconds = 60;
-
-void PrintJitter(const JitterReport& j) {
-  std::printf("tick jitter: min %.1f us, median %.1f us, p99 %.1f us, max %.1f us; %llu of %llu ticks late\n",
-              j.min_ns / 1e3, j.median_ns / 1e3, j.p99_ns / 1e3, j.max_ns / 1e3,
-              static_cast<unsigned long long>(j.overruns), static_cast<unsigned long long>(j.ticks));
-}
-
-int SimExitCode(SimOutcome outcome) {
-  switch (outcome) {
-    case SimOutcome::kCompleted: return HardwareExitCode(HardwareOutcome::kCompleted);
-    case SimOutcome::kStopped: return HardwareExitCode(HardwareOutcome::kStopped);
-    case SimOutcome::kDriveFailed: return HardwareExitCode(HardwareOutcome::kDeviceFailed);
-    case SimOutcome::kError: return HardwareExitCode(HardwareOutcome::kError);
-  }
-  return HardwareExitCode(HardwareOutcome::kError);
-}
-
-// Prints the run's last line: stdout when it completed, stderr otherwise.
-int Finish(int code, const std::string& message) {
-  if (code == 0) {
-    std::printf("%s\n", message.c_str());
-  } else {
-    std::fprintf(stderr, "glidepath: %s: %s\n", code == 3 ? "stopped" : "error", message.c_str());
-  }
-  return code;
-}
 
 }  // namespace
 
@@ -58,19 +32,16 @@ int RunRun(const RunArgs& args) {
   PlanOptions options;
   options.tick_hz = args.tick_hz;
   const Program program = PlanScenario(scenario, options);
-  std::vector<std::string> names;
-  for (const AxisSpec& axis : program.axes) names.push_back(axis.name);
+  const std::vector<std::string> names = AxisNames(scenario);
 
   // Everything that can refuse (the fakes' settings, the driver's map and devices) comes
   // before the first tick.
-  const SimProgram sim_program = MakeSimProgram(program);
+  std::unique_ptr<SimSetup> sim;
   std::unique_ptr<SimRig> fakes;
-  std::vector<Fault> faults;
   std::unique_ptr<drivers::HardwareRig> rig;
   if (choice.kind == drivers::DriverChoice::Kind::kSim) {
-    const PlantConfig plants = ParsePlantConfig(scenario.sim ? &*scenario.sim : nullptr, scenario.file, sim_program);
-    faults = ParseFaults(scenario.faults ? &*scenario.faults : nullptr, scenario.file, sim_program, plants);
-    fakes = std::make_unique<SimRig>(sim_program, plants);
+    sim = std::make_unique<SimSetup>(ReadSimSetup(scenario, program));
+    fakes = std::make_unique<SimRig>(sim->program, sim->plants);
   } else {
     rig = drivers::HardwareRig::Create(choice, names, program.tick_hz);
     for (const std::string& warning : rig->warnings()) std::fprintf(stderr, "glidepath: warning: %s\n", warning.c_str());
@@ -87,7 +58,7 @@ int RunRun(const RunArgs& args) {
   int code = 0;
   std::string message;
   if (fakes) {
-    const SimReport report = RunSimulation(sim_program, faults, source, clock, *fakes, SimRunOptions{});
+    const SimReport report = RunSimulation(sim->program, sim->faults, source, clock, *fakes, SimRunOptions{});
     code = SimExitCode(report.outcome);
     message = report.message;
   } else {
@@ -96,8 +67,11 @@ int RunRun(const RunArgs& args) {
     code = HardwareExitCode(report.outcome);
     message = report.message;
   }
-  PrintJitter(clock.Report());
-  return Finish(code, message);
+  // The hash of what the devices were sent: the plan's stream_fnv1a64 when the program completed.
+  std::printf("%s\nstream_fnv1a64 %s (%llu ticks streamed; the plan's %s)\n", JitterText(clock.Report()).c_str(),
+              source.streamed_fnv1a64().c_str(), static_cast<unsigned long long>(source.streamed_ticks()),
+              program.certification.stream_fnv1a64.c_str());
+  return ReportRunEnd(code, message);
 }
 
 }  // namespace glidepath::host::cli

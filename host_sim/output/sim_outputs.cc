@@ -89,6 +89,15 @@ nlohmann::json SimResultJson(const SimProgram& program, const PlantConfig& plant
   return j;
 }
 
+std::string JitterText(const JitterReport& j) {
+  char line[192];
+  std::snprintf(line, sizeof line,
+                "tick jitter: min %.1f us, median %.1f us, p99 %.1f us, max %.1f us; %llu overruns in %llu ticks",
+                j.min_ns / 1e3, j.median_ns / 1e3, j.p99_ns / 1e3, j.max_ns / 1e3,
+                static_cast<unsigned long long>(j.overruns), static_cast<unsigned long long>(j.ticks));
+  return line;
+}
+
 std::string SimResultText(const SimProgram& program, const PlantConfig& plants,
                           const SimRunResult& result) {
   const SimReport& r = result.report;
@@ -121,15 +130,7 @@ std::string SimResultText(const SimProgram& program, const PlantConfig& plants,
       text += line;
     }
   }
-  if (result.jitter) {
-    const JitterReport& jt = *result.jitter;
-    std::snprintf(line, sizeof line,
-                  "  real time: %llu ticks, lateness min %.1f us, median %.1f us, p99 %.1f us, max %.1f us, "
-                  "%llu overruns\n",
-                  static_cast<unsigned long long>(jt.ticks), jt.min_ns / 1e3, jt.median_ns / 1e3,
-                  jt.p99_ns / 1e3, jt.max_ns / 1e3, static_cast<unsigned long long>(jt.overruns));
-    text += line;
-  }
+  if (result.jitter) text += "  " + JitterText(*result.jitter) + "\n";
   return text;
 }
 

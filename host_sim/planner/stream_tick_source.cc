@@ -30,6 +30,8 @@ Result<TickStatus> StreamTickSource::Next(Span<AxisSetpoint> out) {
     }
   }
   const TickInfo info = runner.Tick(out);
+  for (const AxisSetpoint& setpoint : out) streamed_.UpdateInt32(setpoint.position);
+  ++streamed_ticks_;
   TickStatus status;
   status.state = ToSourceState(info.state);
   status.move = info.move;

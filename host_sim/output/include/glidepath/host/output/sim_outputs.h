@@ -38,6 +38,10 @@ SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& pl
 nlohmann::json SimResultJson(const SimProgram& program, const PlantConfig& plants,
                              const SimRunResult& result);
 
+// The tick jitter in one line, as `sim --realtime` and `run` print it:
+// "tick jitter: min M us, median M us, p99 P us, max X us; O overruns in N ticks".
+std::string JitterText(const JitterReport& jitter);
+
 // The same in a few lines of text for the terminal.
 std::string SimResultText(const SimProgram& program, const PlantConfig& plants,
                           const SimRunResult& result);
