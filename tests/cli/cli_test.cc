@@ -1,18 +1,16 @@
 // The glidepath binary: good runs write their files; 20+ bad scenarios and 10+ corrupt plan blobs
 // each exit 2 with "glidepath: error: FILE: /pointer: message" and leave no output behind.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
 #include "glidepath/plan/crc32.h"
 #include "glidepath/plan/plan_format.h"
 
@@ -21,42 +19,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const fs::path kWorkRoot = fs::path(GLIDEPATH_BINARY_DIR) / "cli_test_work";
+using glidepath::cli_testing::CliRun;
 
-// A directory per test, since ctest runs the tests in parallel processes.
-fs::path Work() {
-  return kWorkRoot / ::testing::UnitTest::GetInstance()->current_test_info()->name();
-}
-
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-CliRun Glidepath(const std::string& args) {
-  const fs::path work = Work();
-  fs::create_directories(work);
-  const fs::path out = work / "stdout.txt", err = work / "stderr.txt";
-  const std::string command = std::string(GLIDEPATH_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int raw = std::system(command.c_str());
-  CliRun run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  run.out = Slurp(out);
-  run.err = Slurp(err);
-  return run;
-}
-
-fs::path Write(const std::string& name, const std::string& text) {
-  fs::create_directories(Work());
-  const fs::path path = Work() / name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
+fs::path Work() { return glidepath::cli_testing::TestWorkDir("cli_test_work"); }
+CliRun Glidepath(const std::string& args) { return glidepath::cli_testing::RunGlidepath(args, Work()); }
+fs::path Write(const std::string& name, const std::string& text) { return glidepath::cli_testing::WriteText(Work() / name, text); }
+using glidepath::cli_testing::Slurp;
 
 bool NoOutputs(const fs::path& dir) { return !fs::exists(dir) || fs::is_empty(dir); }
 

@@ -41,14 +41,8 @@ if(TARGET glidepath_modbus)
 endif()
 
 if(TARGET glidepath_modbus AND TARGET glidepath)
-  # The `glidepath run` binary against fake drives served from the test process.
-  glidepath_add_gtest(drivers_cli_tests SOURCES run_cli_test.cc LIBS glidepath_fake_modbus_drive)
-  add_dependencies(drivers_cli_tests glidepath)
-  set(run_cli_command "$<TARGET_FILE:glidepath>")
-  if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
-    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " run_cli_emulator)
-    set(run_cli_command "${run_cli_emulator} $<TARGET_FILE:glidepath>")
-  endif()
-  target_compile_definitions(drivers_cli_tests PRIVATE
-    GLIDEPATH_CLI="${run_cli_command}" GLIDEPATH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # The `glidepath run` binary against fake drives served from the test process (run through
+  # tests/cli's runner).
+  glidepath_add_gtest(drivers_cli_tests SOURCES run_cli_test.cc LIBS glidepath_fake_modbus_drive glidepath_cli_runner
+    TIMEOUT 300)
 endif()

@@ -1,15 +1,12 @@
 // `glidepath run --driver modbus:MAP`: the binary, in real time, against fake drives in this process.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
 #include "fake_modbus_drive.h"
 #include "modbus_test_maps.h"
 
@@ -17,34 +14,11 @@ namespace glidepath::drivers::testing {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kWork = fs::path(GLIDEPATH_BINARY_DIR) / "run_cli_test_work";
+using cli_testing::CliRun;
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// ctest runs the tests of this file in parallel processes: every file is named after its test.
-std::string TestName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
-
-fs::path Write(const std::string& name, const std::string& text) {
-  fs::create_directories(kWork);
-  const fs::path path = kWork / (TestName() + "." + name);
-  std::ofstream(path) << text;
-  return path;
-}
-
-CliRun Glidepath(const std::string& args) {
-  fs::create_directories(kWork);
-  const fs::path out = kWork / (TestName() + ".stdout"), err = kWork / (TestName() + ".stderr");
-  const int raw = std::system((std::string(GLIDEPATH_CLI) + " " + args + " >" + out.string() + " 2>" + err.string()).c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, Slurp(out), Slurp(err)};
-}
+fs::path Work() { return cli_testing::TestWorkDir("run_cli_test_work"); }
+fs::path Write(const std::string& name, const std::string& text) { return cli_testing::WriteText(Work() / name, text); }
+CliRun Glidepath(const std::string& args) { return cli_testing::RunGlidepath(args, Work()); }
 
 // One axis "x", 0 -> 10 mm (800 counts) in 0.3 s at 1 kHz: 301 ticks.
 fs::path Scenario() {
