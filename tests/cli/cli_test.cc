@@ -90,6 +90,25 @@ TEST(Cli, PlanAndSimWriteTheirFiles) {
   EXPECT_GT(json::parse(run.out)["total"].get<double>(), 180.0);
 }
 
+// `./toolchain/dev demo` is `glidepath demo`: the camera slider's summary, then where the plot is.
+TEST(Cli, DemoPrintsTheSummaryAndWhereThePlotIs) {
+  const fs::path dir = fs::absolute(Work() / "demo");
+  fs::remove_all(dir);
+  const CliRun run = Glidepath("demo -o " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.rfind("glidepath demo: simulating ", 0), 0u) << run.out;
+  EXPECT_NE(run.out.find("camera_slider.json"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("5 moves, 3 axes, 15001 ticks at 1000 Hz"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("sim: completed 15001 ticks"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("trigger pulses 5"), std::string::npos) << run.out;
+  const std::string plot_line = "the plot: " + (dir / "plot.svg").string() + "\n";
+  EXPECT_TRUE(run.out.size() >= plot_line.size() &&
+              run.out.compare(run.out.size() - plot_line.size(), plot_line.size(), plot_line) == 0)
+      << run.out;
+  EXPECT_TRUE(fs::is_regular_file(dir / "plot.svg"));
+  EXPECT_EQ(run.err, "");
+}
+
 TEST(Cli, RefusesBadScenarios) {
   struct Case {
     const char* where;  // JSON pointer to change in the base scenario
