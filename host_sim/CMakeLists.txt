@@ -13,9 +13,12 @@ foreach(include_dir IN LISTS stage_include_dirs)
 endforeach()
 target_link_libraries(glidepath_host PUBLIC glidepath::core)
 
-# geometry + arclength: nlohmann-json for ParsePath and the length/compare reports; GSL for the
-# QAGS arc-length oracle.
-find_package(nlohmann_json REQUIRED)
+# Every reader (scenario, plan blob, faults, plant settings) throws the drivers' InputError.
+target_link_libraries(glidepath_host PUBLIC glidepath::input_error)
+
+# nlohmann-json for the scenario reader, ParsePath, the sim's faults and plant settings, the
+# length/compare reports and the outputs; GSL for the QAGS arc-length oracle.
+find_package(nlohmann_json 3 REQUIRED)
 find_package(GSL REQUIRED)
 target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json GSL::gsl)
 
@@ -25,7 +28,3 @@ target_link_libraries(glidepath_host PUBLIC glidepath::driver_rig)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
-
-# JSON for the scenario reader (host_sim/scenario), the sim's faults and plant settings, the outputs.
-find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json)

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <utility>
 
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 
 namespace glidepath::drivers {
 
@@ -30,7 +30,7 @@ const char* TypeName(const nlohmann::json& v) { return v.type_name(); }
 
 nlohmann::json LoadMapFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw MapError(path, "", std::string("cannot read the file: ") + std::strerror(errno));
+  if (!in) throw InputError(path, "", std::string("cannot read the file: ") + std::strerror(errno));
   std::stringstream text;
   text << in.rdbuf();
   return ParseMapText(text.str(), path);
@@ -45,14 +45,14 @@ nlohmann::json ParseMapText(const std::string& text, const std::string& file) {
     std::string what = e.what();
     const size_t end_of_tag = what.find("] ");
     if (end_of_tag != std::string::npos) what = what.substr(end_of_tag + 2);
-    throw MapError(file, "", "not valid JSON: " + what);
+    throw InputError(file, "", "not valid JSON: " + what);
   }
 }
 
 MapNode::MapNode(const nlohmann::json& value, std::string file, std::string pointer)
     : value_(&value), file_(std::move(file)), pointer_(std::move(pointer)) {}
 
-void MapNode::Fail(const std::string& message) const { throw MapError(file_, pointer_, message); }
+void MapNode::Fail(const std::string& message) const { throw InputError(file_, pointer_, message); }
 
 void MapNode::RequireObject() const {
   if (!value_->is_object()) Fail(std::string("must be an object (is ") + TypeName(*value_) + ")");
@@ -62,7 +62,7 @@ MapNode MapNode::operator[](const char* key) const {
   RequireObject();
   const std::string child = pointer_ + "/" + EscapeKey(key);
   auto it = value_->find(key);
-  if (it == value_->end()) throw MapError(file_, child, "required field is missing");
+  if (it == value_->end()) throw InputError(file_, child, "required field is missing");
   return MapNode(*it, file_, child);
 }
 
@@ -82,7 +82,7 @@ void MapNode::AllowOnly(std::initializer_list<const char*> keys) const {
     if (known) continue;
     std::string list;
     for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-    throw MapError(file_, pointer_ + "/" + EscapeKey(it.key()),
+    throw InputError(file_, pointer_ + "/" + EscapeKey(it.key()),
                    "unknown field (the fields here are: " + list + ")");
   }
 }

@@ -6,7 +6,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "gpio_lines.h"
 
 namespace glidepath::drivers {
@@ -54,7 +54,7 @@ gpiod_chip* GpioDriver::Chip(const LineMap& line) {
   }
   gpiod_chip* chip = gpiod_chip_open_lookup(line.chip.c_str());
   if (chip == nullptr) {
-    throw MapError(file_, line.chip_pointer,
+    throw InputError(file_, line.chip_pointer,
                    "cannot open GPIO chip \"" + line.chip + "\": " + std::strerror(errno) +
                        " (give a name such as gpiochip0, a /dev path, a number or a label; `gpiodetect` lists them)");
   }
@@ -64,18 +64,18 @@ gpiod_chip* GpioDriver::Chip(const LineMap& line) {
 
 namespace {
 
-// Requests one line; throws MapError at the line's map entry when it cannot.
+// Requests one line; throws InputError at the line's map entry when it cannot.
 gpiod_line* Request(gpiod_chip* chip, const LineMap& line, const std::string& file, const std::string& consumer,
                     bool output) {
   const unsigned count = gpiod_chip_num_lines(chip);
   if (line.offset >= count) {
-    throw MapError(file, line.pointer + "/line",
+    throw InputError(file, line.pointer + "/line",
                    line.chip + " has " + std::to_string(count) + " lines (0.." + std::to_string(count - 1) +
                        "): there is no line " + std::to_string(line.offset));
   }
   gpiod_line* handle = gpiod_chip_get_line(chip, line.offset);
   if (handle == nullptr) {
-    throw MapError(file, line.pointer + "/line",
+    throw InputError(file, line.pointer + "/line",
                    "cannot get line " + std::to_string(line.offset) + " of " + line.chip + ": " + std::strerror(errno));
   }
   gpiod_line_request_config config{};
@@ -91,7 +91,7 @@ gpiod_line* Request(gpiod_chip* chip, const LineMap& line, const std::string& fi
       why = "line " + std::to_string(line.offset) + " of " + line.chip + " is busy" +
             (user != nullptr ? std::string(" (used by \"") + user + "\")" : std::string());
     }
-    throw MapError(file, line.pointer, why);
+    throw InputError(file, line.pointer, why);
   }
   return handle;
 }

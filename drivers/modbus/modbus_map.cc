@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "glidepath/drivers/map_node.h"
 
 namespace glidepath::drivers {

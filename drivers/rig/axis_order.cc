@@ -3,7 +3,7 @@
 
 #include <utility>
 
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 
 namespace glidepath::drivers {
 
@@ -15,7 +15,7 @@ std::vector<size_t> MatchAxes(const std::vector<std::string>& map_names, const s
     bool found = false;
     for (const std::string& n : scenario_names) found = found || n == map_names[m];
     if (!found) {
-      throw MapError(file, "/axes/" + std::to_string(m) + "/name",
+      throw InputError(file, "/axes/" + std::to_string(m) + "/name",
                      "\"" + map_names[m] + "\" is not an axis of the scenario (its axes: " + list + ")");
     }
   }
@@ -24,7 +24,7 @@ std::vector<size_t> MatchAxes(const std::vector<std::string>& map_names, const s
     size_t m = 0;
     while (m < map_names.size() && map_names[m] != n) ++m;
     if (m == map_names.size()) {
-      throw MapError(file, "/axes", "has no axis \"" + n + "\" (the scenario's axes: " + list + ")");
+      throw InputError(file, "/axes", "has no axis \"" + n + "\" (the scenario's axes: " + list + ")");
     }
     index.push_back(m);
   }

@@ -9,7 +9,7 @@
 
 namespace glidepath::drivers {
 
-// For each scenario axis, the index of the map axis of the same name. Throws MapError(file, ...)
+// For each scenario axis, the index of the map axis of the same name. Throws InputError(file, ...)
 // when the two sets of names differ: an extra map axis at its "/axes/N/name", a missing one at
 // "/axes".
 std::vector<size_t> MatchAxes(const std::vector<std::string>& map_names, const std::vector<std::string>& scenario_names,

@@ -1,7 +1,7 @@
 // HardwareRig: the --driver flag, and the choice of rig among the drivers this build has.
 #include "glidepath/drivers/rig/hardware_rig.h"
 
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "rigs.h"
 
 namespace glidepath::drivers {
@@ -13,13 +13,13 @@ DriverChoice ParseDriverFlag(const std::string& flag) {
     choice.kind = kind;
     choice.map_path = flag.substr(prefix.size());
     if (choice.map_path.empty()) {
-      throw MapError("--driver", "", "\"" + flag + "\" needs a map file: " + prefix + "MAPFILE");
+      throw InputError("--driver", "", "\"" + flag + "\" needs a map file: " + prefix + "MAPFILE");
     }
     return true;
   };
   if (flag == "sim") return choice;
   if (with_map("modbus:", DriverChoice::Kind::kModbus) || with_map("gpio:", DriverChoice::Kind::kGpio)) return choice;
-  throw MapError("--driver", "", "\"" + flag + "\" is not a driver: use sim, modbus:MAPFILE or gpio:MAPFILE");
+  throw InputError("--driver", "", "\"" + flag + "\" is not a driver: use sim, modbus:MAPFILE or gpio:MAPFILE");
 }
 
 std::unique_ptr<HardwareRig> HardwareRig::Create(const DriverChoice& choice,
@@ -30,18 +30,18 @@ std::unique_ptr<HardwareRig> HardwareRig::Create(const DriverChoice& choice,
 #if GLIDEPATH_HAVE_MODBUS
       return CreateModbusRig(choice.map_path, axis_names, tick_hz);
 #else
-      throw MapError("--driver", "", "this build has no Modbus driver (libmodbus-dev was missing when it was configured)");
+      throw InputError("--driver", "", "this build has no Modbus driver (libmodbus-dev was missing when it was configured)");
 #endif
     case DriverChoice::Kind::kGpio:
 #if GLIDEPATH_HAVE_GPIO
       return CreateGpioRig(choice.map_path, axis_names);
 #else
-      throw MapError("--driver", "", "this build has no GPIO driver (libgpiod-dev was missing when it was configured)");
+      throw InputError("--driver", "", "this build has no GPIO driver (libgpiod-dev was missing when it was configured)");
 #endif
     case DriverChoice::Kind::kSim:
       break;
   }
-  throw MapError("--driver", "", "sim runs on the fakes of host_sim, not on a hardware rig");
+  throw InputError("--driver", "", "sim runs on the fakes of host_sim, not on a hardware rig");
 }
 
 }  // namespace glidepath::drivers

@@ -17,7 +17,7 @@
 #include "glidepath/host/planner/stream_tick_source.h"
 #include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/scenario/scenario.h"
-#include "glidepath/host/support/input_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {

@@ -5,10 +5,9 @@
 #include <exception>
 
 #include "commands.h"
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "run_command.h"
-#include "glidepath/host/support/input_error.h"
 
 namespace {
 
@@ -76,10 +75,7 @@ int Main(int argc, char** argv) {
     if (*compare) return cli::RunCompare(compare_file, compare_json);
     if (*demo) return cli::RunDemo(demo_out);
     if (*run) return cli::RunRun(run_args);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "glidepath: error: %s\n", e.what());
-    return kBadInput;
-  } catch (const glidepath::drivers::MapError& e) {  // a driver map, a missing chip, --driver
+  } catch (const glidepath::InputError& e) {  // scenario, plan blob, flag, driver map, missing chip
     std::fprintf(stderr, "glidepath: error: %s\n", e.what());
     return kBadInput;
   }

@@ -15,8 +15,8 @@ struct RunArgs {
 
 // Plans the scenario, then runs its stream on the host clock (absolute deadlines) through the
 // fakes (`sim`, with the scenario's "sim" and "faults") or a HardwareRig (Modbus or GPIO).
-// Throws InputError or drivers::MapError for bad input (exit 2, nothing moved); returns 0 when
-// the program completed, 3 when an e-stop or limit stopped it, 4 when a device failed (the
+// Throws InputError for bad input: the scenario, the map, a missing device (exit 2, nothing
+// moved). Returns 0 when the program completed, 3 when an e-stop or limit stopped it, 4 when a device failed (the
 // message names the drive, the register and the error), 5 when the runtime or clock failed.
 int RunRun(const RunArgs& args);
 

@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "glidepath/host/support/input_error.h"
+#include "glidepath/drivers/input_error.h"
 
 namespace glidepath::host {
 

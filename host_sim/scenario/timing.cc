@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "glidepath/host/support/input_error.h"
+#include "glidepath/drivers/input_error.h"
 
 namespace glidepath::host {
 

@@ -10,7 +10,7 @@
 
 #include "fake_gpiod.h"
 #include "glidepath/drivers/gpio/gpio_driver.h"
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "setpoint_script.h"
 
 namespace glidepath::drivers::testing {
@@ -217,7 +217,7 @@ TEST_F(Gpio, AFailingLineStopsTheTickWithTheLineNamedAndTheCountExact) {
 std::string ErrorOf(const GpioMap& map, const MonotonicNs& clock) {
   try {
     GpioDriver driver(map, clock);
-  } catch (const MapError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "(no error)";

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glidepath/drivers/gpio/gpio_map.h"
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 
 namespace glidepath::drivers::testing {
 namespace {
@@ -19,7 +19,7 @@ nlohmann::json OneAxis() {
 std::string ErrorOf(const nlohmann::json& json) {
   try {
     ParseGpioMap(json, "g.json");
-  } catch (const MapError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "(no error)";

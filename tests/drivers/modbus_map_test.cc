@@ -4,7 +4,7 @@
 #include <fstream>
 #include <string>
 
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "glidepath/drivers/modbus/modbus_map.h"
 #include "modbus_test_maps.h"
 
@@ -14,7 +14,7 @@ namespace {
 std::string ErrorOf(const nlohmann::json& json) {
   try {
     ParseModbusMap(json, "test.json");
-  } catch (const MapError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "(no error)";
@@ -132,7 +132,7 @@ TEST(ModbusMap, UnreadableAndMalformedFilesAreNamed) {
   try {
     LoadModbusMap("/nonexistent/map.json");
     FAIL();
-  } catch (const MapError& e) {
+  } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/map.json: cannot read the file: No such file or directory");
   }
   const std::string path = ::testing::TempDir() + "/glidepath_bad_map.json";
@@ -140,7 +140,7 @@ TEST(ModbusMap, UnreadableAndMalformedFilesAreNamed) {
   try {
     LoadModbusMap(path);
     FAIL();
-  } catch (const MapError& e) {
+  } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
     EXPECT_EQ(e.pointer(), "");
     EXPECT_NE(e.message().find("not valid JSON: parse error at line 1, column 18"), std::string::npos) << e.message();

@@ -7,7 +7,7 @@
 
 #include "fake_gpiod.h"
 #include "fake_modbus_drive.h"
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "glidepath/drivers/rig/hardware_rig.h"
 #include "modbus_test_maps.h"
 #include "setpoint_script.h"
@@ -21,10 +21,10 @@ std::string WriteTemp(const std::string& name, const nlohmann::json& json) {
   return path;
 }
 
-std::string MapErrorOf(const std::function<void()>& f) {
+std::string InputErrorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const MapError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "(no error)";
@@ -36,8 +36,8 @@ TEST(DriverFlag, ParsesTheThreeDriversAndNamesMistakes) {
   EXPECT_EQ(modbus.kind, DriverChoice::Kind::kModbus);
   EXPECT_EQ(modbus.map_path, "maps/slider.json");
   EXPECT_EQ(ParseDriverFlag("gpio:/etc/pi.json").kind, DriverChoice::Kind::kGpio);
-  EXPECT_EQ(MapErrorOf([] { ParseDriverFlag("modbus:"); }), "--driver: \"modbus:\" needs a map file: modbus:MAPFILE");
-  EXPECT_EQ(MapErrorOf([] { ParseDriverFlag("canopen:x.json"); }),
+  EXPECT_EQ(InputErrorOf([] { ParseDriverFlag("modbus:"); }), "--driver: \"modbus:\" needs a map file: modbus:MAPFILE");
+  EXPECT_EQ(InputErrorOf([] { ParseDriverFlag("canopen:x.json"); }),
             "--driver: \"canopen:x.json\" is not a driver: use sim, modbus:MAPFILE or gpio:MAPFILE");
 }
 
@@ -75,9 +75,9 @@ TEST(ModbusRig, RefusesAPlanThatStartsWhereTheDriveIsNot) {
 
 TEST(ModbusRig, TheMapsAxesMustBeTheScenarios) {
   const std::string path = WriteTemp("rig_names.json", TcpMap(1, {AxisJson("pan", 1, 0), AxisJson("zoom", 2, 0)}));
-  EXPECT_EQ(MapErrorOf([&] { HardwareRig::Create(ParseDriverFlag("modbus:" + path), {"pan", "tilt"}, 1000); }),
+  EXPECT_EQ(InputErrorOf([&] { HardwareRig::Create(ParseDriverFlag("modbus:" + path), {"pan", "tilt"}, 1000); }),
             path + ": /axes/1/name: \"zoom\" is not an axis of the scenario (its axes: pan, tilt)");
-  EXPECT_EQ(MapErrorOf([&] { HardwareRig::Create(ParseDriverFlag("modbus:" + path), {"pan", "zoom", "tilt"}, 1000); }),
+  EXPECT_EQ(InputErrorOf([&] { HardwareRig::Create(ParseDriverFlag("modbus:" + path), {"pan", "zoom", "tilt"}, 1000); }),
             path + ": /axes: has no axis \"tilt\" (the scenario's axes: pan, zoom, tilt)");
 }
 

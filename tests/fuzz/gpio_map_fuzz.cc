@@ -1,4 +1,4 @@
-// Fuzz target: GPIO map text → ParseMapText → ParseGpioMap. A bad map must end in a MapError that
+// Fuzz target: GPIO map text → ParseMapText → ParseGpioMap. A bad map must end in a InputError that
 // keeps its contract; an accepted map must use no line twice and fit the core's axis count;
 // anything else, a crash or a sanitizer report is a finding.
 #include <cstddef>
@@ -11,9 +11,9 @@
 
 #include "glidepath/devices/setpoint.h"
 #include "glidepath/drivers/gpio/gpio_map.h"
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "glidepath/drivers/map_node.h"
-#include "map_error_contract.h"
+#include "input_error_contract.h"
 
 namespace {
 
@@ -51,10 +51,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     CheckMap(drivers::ParseGpioMap(drivers::ParseMapText(text, kFile), kFile));
-  } catch (const drivers::MapError& error) {
-    glidepath::fuzz::CheckMapError(error, kFile, nlohmann::json::parse(text, nullptr, false));
+  } catch (const glidepath::InputError& error) {
+    glidepath::fuzz::CheckInputError(error, kFile, nlohmann::json::parse(text, nullptr, false));
   } catch (const std::exception& other) {
-    Finding(std::string("exception other than MapError: ") + other.what());
+    Finding(std::string("exception other than InputError: ") + other.what());
   }
   return 0;
 }

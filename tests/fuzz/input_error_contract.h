@@ -6,16 +6,18 @@
 #include <nlohmann/json.hpp>
 
 #include "finding.h"
-#include "glidepath/host/support/input_error.h"
+#include "glidepath/drivers/input_error.h"
 
 namespace glidepath::fuzz {
 
-// The error names `file`, says something, and its pointer (if any) is a valid RFC 6901 pointer
-// that names a value of `document`, or a missing member of a value that exists.
-inline void CheckInputError(const host::InputError& error, const std::string& file,
+// The error names `file`, says something (and what() says it too, as the CLI prints what()), and
+// its pointer (if any) is a valid RFC 6901 pointer that names a value of `document`, or a
+// missing member of a value that exists. The scenario, plan and map targets all check it.
+inline void CheckInputError(const glidepath::InputError& error, const std::string& file,
                             const nlohmann::json& document) {
   if (error.file() != file) Finding("InputError names file \"" + error.file() + "\", not \"" + file + "\"");
   if (error.message().empty()) Finding("InputError with an empty message at \"" + error.pointer() + "\"");
+  if (std::string(error.what()).find(error.message()) == std::string::npos) Finding("InputError what() lacks its message");
   if (error.pointer().empty() || document.is_discarded()) return;
   nlohmann::json::json_pointer pointer;
   try {

@@ -1,5 +1,5 @@
 // Fuzz target: Modbus map text → ParseMapText → ParseModbusMap → the link budget at several tick
-// rates. A bad map must end in a MapError that keeps its contract; a map that is accepted must
+// rates. A bad map must end in a InputError that keeps its contract; a map that is accepted must
 // give a layout the driver can use as it is (requests within the protocol's limits, every polled
 // register inside a read block): anything else, a crash or a sanitizer report is a finding.
 #include <cstddef>
@@ -10,11 +10,11 @@
 
 #include <modbus.h>
 
-#include "glidepath/drivers/map_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "glidepath/drivers/map_node.h"
 #include "glidepath/drivers/modbus/link_budget.h"
 #include "glidepath/drivers/modbus/modbus_map.h"
-#include "map_error_contract.h"
+#include "input_error_contract.h"
 
 namespace {
 
@@ -81,10 +81,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     CheckLayout(drivers::ParseModbusMap(drivers::ParseMapText(text, kFile), kFile));
-  } catch (const drivers::MapError& error) {
-    glidepath::fuzz::CheckMapError(error, kFile, nlohmann::json::parse(text, nullptr, false));
+  } catch (const glidepath::InputError& error) {
+    glidepath::fuzz::CheckInputError(error, kFile, nlohmann::json::parse(text, nullptr, false));
   } catch (const std::exception& other) {
-    Finding(std::string("exception other than MapError: ") + other.what());
+    Finding(std::string("exception other than InputError: ") + other.what());
   }
   return 0;
 }

@@ -11,7 +11,7 @@
 #include "glidepath/host/scenario/timing.h"
 #include "glidepath/host/sim/faults.h"
 #include "glidepath/host/sim/plant_config.h"
-#include "glidepath/host/support/input_error.h"
+#include "glidepath/drivers/input_error.h"
 #include "input_error_contract.h"
 
 namespace {
@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     ReadEverything(text);
-  } catch (const host::InputError& error) {
+  } catch (const glidepath::InputError& error) {
     // Lenient parse (duplicates allowed, no exceptions) to check that the pointer names a value.
     glidepath::fuzz::CheckInputError(error, kFile, nlohmann::json::parse(text, nullptr, false));
   } catch (const std::exception& other) {

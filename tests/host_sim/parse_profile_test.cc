@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "glidepath/host/support/input_error.h"
+#include "glidepath/drivers/input_error.h"
 
 namespace glidepath::host {
 namespace {

@@ -11,12 +11,12 @@
 
 namespace glidepath::drivers {
 
-// Reads and parses a map file. Throws MapError(path, "", ...) when it cannot be read or is not JSON.
+// Reads and parses a map file. Throws InputError(path, "", ...) when it cannot be read or is not JSON.
 nlohmann::json LoadMapFile(const std::string& path);
-// Parses a map's text. Throws MapError(file, "", ...) when it is not JSON.
+// Parses a map's text. Throws InputError(file, "", ...) when it is not JSON.
 nlohmann::json ParseMapText(const std::string& text, const std::string& file);
 
-// Every accessor throws MapError(file, pointer, message) naming the exact field that is wrong, so
+// Every accessor throws InputError(file, pointer, message) naming the exact field that is wrong, so
 // that readers stay short: `int slave = node["slave"].Integer(1, 247);`.
 class MapNode {
  public:

@@ -33,7 +33,7 @@ class GpioInputLine;
 // Outputs start inactive. Not thread-safe.
 class GpioDriver {
  public:
-  // Throws MapError(map file, pointer, message) when a chip cannot be opened, a line offset does
+  // Throws InputError(map file, pointer, message) when a chip cannot be opened, a line offset does
   // not exist on its chip, or a line cannot be requested (busy, or refused by the kernel).
   explicit GpioDriver(const GpioMap& map, MonotonicNs clock = SystemMonotonicNs);
   ~GpioDriver();

@@ -44,7 +44,7 @@ struct GpioMap {
   std::optional<LineMap> camera_trigger;
 };
 
-// Reads a GPIO map (format: drivers/gpio/README.md). Throws MapError naming file and field.
+// Reads a GPIO map (format: drivers/gpio/README.md). Throws InputError naming file and field.
 GpioMap LoadGpioMap(const std::string& path);
 GpioMap ParseGpioMap(const nlohmann::json& json, const std::string& file);
 

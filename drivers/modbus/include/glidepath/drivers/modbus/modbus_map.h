@@ -109,7 +109,7 @@ struct ModbusMap {
   std::vector<DriveLayout> drives;
 };
 
-// Reads a map file (format: drivers/modbus/README.md). Throws MapError naming the file and the
+// Reads a map file (format: drivers/modbus/README.md). Throws InputError naming the file and the
 // JSON pointer of the wrong field.
 ModbusMap LoadModbusMap(const std::string& path);
 // The same from parsed JSON; `file` is only used in messages.

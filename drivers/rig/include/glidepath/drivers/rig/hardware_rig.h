@@ -21,7 +21,7 @@ struct DriverChoice {
 };
 
 // Parses the --driver flag: "sim", "modbus:MAPFILE" or "gpio:MAPFILE". Throws
-// MapError("--driver", "", message) for anything else.
+// InputError("--driver", "", message) for anything else.
 DriverChoice ParseDriverFlag(const std::string& flag);
 
 // The real machine of a run: every axis behind one SetpointSink, in the scenario's axis order
@@ -32,9 +32,9 @@ DriverChoice ParseDriverFlag(const std::string& flag);
 class HardwareRig {
  public:
   // Loads the map and builds the driver: a Modbus map is checked (no I/O yet); a GPIO map has
-  // its chips opened and its lines requested. Throws MapError naming the map file and field when
+  // its chips opened and its lines requested. Throws InputError naming the map file and field when
   // the map is wrong, when its axes are not the scenario's, or (GPIO) a chip or line is missing;
-  // MapError("--driver", ...) when this build has no such driver.
+  // InputError("--driver", ...) when this build has no such driver.
   static std::unique_ptr<HardwareRig> Create(const DriverChoice& choice, const std::vector<std::string>& axis_names,
                                              uint32_t tick_hz);
   virtual ~HardwareRig() = default;

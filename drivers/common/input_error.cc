@@ -1,9 +1,9 @@
-// MapError's message: "FILE: /pointer: message", the pointer left out when empty.
-#include "glidepath/drivers/map_error.h"
+// InputError's message: "FILE: /pointer: message", the pointer left out when empty.
+#include "glidepath/drivers/input_error.h"
 
 #include <utility>
 
-namespace glidepath::drivers {
+namespace glidepath {
 
 namespace {
 std::string Compose(const std::string& file, const std::string& pointer, const std::string& message) {
@@ -13,10 +13,10 @@ std::string Compose(const std::string& file, const std::string& pointer, const s
 }
 }  // namespace
 
-MapError::MapError(std::string file, std::string pointer, std::string message)
+InputError::InputError(std::string file, std::string pointer, std::string message)
     : std::runtime_error(Compose(file, pointer, message)),
       file_(std::move(file)),
       pointer_(std::move(pointer)),
       message_(std::move(message)) {}
 
-}  // namespace glidepath::drivers
+}  // namespace glidepath
