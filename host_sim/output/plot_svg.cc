@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
+#include "glidepath/host/output/sim_figures.h"
 #include "glidepath/host/output/svg_builder.h"
 
 namespace glidepath::host {
@@ -24,6 +26,15 @@ constexpr double kPanelOuterHeight = kPanelPadTop + kPanelInnerHeight + kPanelPa
 constexpr double kPathOuterHeight = 500.0;
 constexpr size_t kMaxColumns = 640;  // envelope columns per curve, about two per pixel
 constexpr double kLimitHeadroom = 1.5;  // velocity and acceleration panels end at 1.5 x the limit
+
+// "completed: 15001 ticks at 1000 Hz (15.000 s)": the first line of the run's figures.
+std::string RunHeadline(const SimProgram& program, const SimReport& report) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%s: %llu ticks at %u Hz (%.3f s)", SimOutcomeName(report.outcome),
+                static_cast<unsigned long long>(report.ticks), program.tick_hz,
+                report.ticks > 0 ? (report.ticks - 1.0) / program.tick_hz : 0.0);
+  return line;
+}
 
 const char* kSetpointColor = "#1f77b4";
 const char* kActualColor = "#ff7f0e";
@@ -149,7 +160,6 @@ void DrawEvents(SvgBuilder& svg, const Frame& f, const SimReport& report, double
   }
 }
 
-std::string AxisUnit(const SimAxis& axis) { return axis.unit.empty() ? "units" : axis.unit; }
 
 void DrawTimePanel(SvgBuilder& svg, double ox, double oy, int panel_id, const PlotRecorder& rec,
                    const SimProgram& program, const SimReport& report, size_t axis, int quantity) {
@@ -191,7 +201,7 @@ void DrawTimePanel(SvgBuilder& svg, double ox, double oy, int panel_id, const Pl
   f.y_lo = lo;
   f.y_hi = hi;
 
-  const std::string unit = AxisUnit(a) + kSuffix[quantity];
+  const std::string unit = AxisUnitName(a) + kSuffix[quantity];
   svg.Text(ox + kPanelPadLeft, oy + 18, a.name + ": " + kQuantity[quantity] + " (" + unit + ")", kTitleStyle);
   const std::string clip = "clip" + std::to_string(panel_id);
   svg.BeginClip(clip, f.x, f.y, f.w, f.h);
@@ -276,57 +286,9 @@ void DrawPath(SvgBuilder& svg, double ox, double oy, double ow, double oh, const
              report.stop ? "fill=\"#d62728\" stroke=\"#ffffff\"" : "fill=\"#333333\" stroke=\"#ffffff\"");
   }
   svg.EndClip();
-  DrawFrameAndTicks(svg, f, ax.name + " (" + AxisUnit(ax) + ")", ay.name + " (" + AxisUnit(ay) + ")");
+  DrawFrameAndTicks(svg, f, ax.name + " (" + AxisUnitName(ax) + ")", ay.name + " (" + AxisUnitName(ay) + ")");
   svg.Text(f.x + f.w - 6, f.y + 14, "\u25cf start   \u25a0 end" + std::string(report.stop ? " (stopped)" : ""),
            kTickStyle, "end");
-}
-
-std::vector<std::string> FigureLines(const SimProgram& program, const PlantConfig& plants,
-                                     const SimReport& report) {
-  std::vector<std::string> lines;
-  char line[256];
-  std::snprintf(line, sizeof line, "%s: %llu ticks at %u Hz (%.3f s)", SimOutcomeName(report.outcome),
-                static_cast<unsigned long long>(report.ticks), program.tick_hz,
-                report.ticks > 0 ? (report.ticks - 1.0) / program.tick_hz : 0.0);
-  lines.push_back(line);
-  for (size_t i = 0; i < program.axes.size(); ++i) {
-    const SimAxis& a = program.axes[i];
-    const AxisRunSummary& s = report.axes[i];
-    if (plants.axes[i].stepper) {
-      std::snprintf(line, sizeof line, "%s (stepper): %llu steps forward, %llu back, peak %.0f steps/s",
-                    a.name.c_str(), static_cast<unsigned long long>(s.forward_steps),
-                    static_cast<unsigned long long>(s.backward_steps), s.peak_step_hz);
-    } else {
-      const ServoSettings& servo = plants.axes[i].servo;
-      std::snprintf(line, sizeof line,
-                    "%s (servo %.3g Hz, \u03b6 %.3g): max following error %.2f counts (%.4g %s)%s",
-                    a.name.c_str(), servo.natural_hz, servo.damping, s.max_following_error,
-                    s.max_following_error / a.counts_per_unit, AxisUnit(a).c_str(),
-                    s.saturated_ticks > 0 ? ", drive limits reached" : "");
-    }
-    lines.push_back(line);
-  }
-  std::snprintf(line, sizeof line, "trigger pulses: %llu   underrun ticks: %llu",
-                static_cast<unsigned long long>(report.trigger_pulses),
-                static_cast<unsigned long long>(report.underrun_ticks));
-  lines.push_back(line);
-  if (report.stop) {
-    const StopReport& stop = *report.stop;
-    std::snprintf(line, sizeof line, "stop (%s): requested at %.3f s, at rest at %.3f s", stop.cause.c_str(),
-                  static_cast<double>(stop.request_tick) / program.tick_hz,
-                  static_cast<double>(stop.rest_tick) / program.tick_hz);
-    lines.push_back(line);
-    for (size_t i = 0; i < program.axes.size(); ++i) {
-      const SimAxis& a = program.axes[i];
-      const AxisStop& s = stop.axes[i];
-      std::snprintf(line, sizeof line, "  %s: from %.4g %s/s in %.4g %s (v\u00b2/2a = %.4g), rest at %.6g",
-                    a.name.c_str(), s.velocity_at_request, AxisUnit(a).c_str(), s.distance,
-                    AxisUnit(a).c_str(), s.bound_distance, s.rest_position);
-      lines.push_back(line);
-    }
-  }
-  if (report.outcome != SimOutcome::kCompleted) lines.push_back(report.message);
-  return lines;
 }
 
 void DrawLegend(SvgBuilder& svg, double x, double y) {
@@ -379,7 +341,10 @@ std::string RenderPlotSvg(const std::string& title, const SimProgram& program,
   }
   svg.Text(text_x, bottom + 18, "the run", kTitleStyle);
   double y = bottom + 42;
-  for (const std::string& line : FigureLines(program, plants, report)) {
+  std::vector<std::string> lines = {RunHeadline(program, report)};
+  for (std::string& line : SimFigureLines(program, plants, report)) lines.push_back(std::move(line));
+  if (report.outcome != SimOutcome::kCompleted) lines.push_back(report.message);
+  for (const std::string& line : lines) {
     svg.Text(text_x, y, line, "font-size=\"12\" fill=\"#222222\"");
     y += 18;
   }

@@ -6,6 +6,7 @@
 #include "glidepath/host/fakes/fake_clock.h"
 #include "glidepath/host/output/plot_recorder.h"
 #include "glidepath/host/output/plot_svg.h"
+#include "glidepath/host/output/sim_figures.h"
 #include "glidepath/host/output/trace_csv.h"
 
 namespace glidepath::host {
@@ -100,36 +101,8 @@ std::string JitterText(const JitterReport& j) {
 
 std::string SimResultText(const SimProgram& program, const PlantConfig& plants,
                           const SimRunResult& result) {
-  const SimReport& r = result.report;
-  std::string text = std::string("sim: ") + r.message + "\n";
-  char line[256];
-  for (size_t i = 0; i < program.axes.size(); ++i) {
-    const SimAxis& axis = program.axes[i];
-    const AxisRunSummary& s = r.axes[i];
-    if (plants.axes[i].stepper) {
-      std::snprintf(line, sizeof line, "  %s: stepper, %llu steps forward, %llu back, peak %.0f steps/s\n",
-                    axis.name.c_str(), static_cast<unsigned long long>(s.forward_steps),
-                    static_cast<unsigned long long>(s.backward_steps), s.peak_step_hz);
-    } else {
-      std::snprintf(line, sizeof line, "  %s: servo, max following error %.2f counts (%.4g %s)%s\n",
-                    axis.name.c_str(), s.max_following_error, s.max_following_error / axis.counts_per_unit,
-                    axis.unit.c_str(), s.saturated_ticks > 0 ? ", drive limits reached" : "");
-    }
-    text += line;
-  }
-  std::snprintf(line, sizeof line, "  trigger pulses %llu, underrun ticks %llu\n",
-                static_cast<unsigned long long>(r.trigger_pulses),
-                static_cast<unsigned long long>(r.underrun_ticks));
-  text += line;
-  if (r.stop) {
-    for (size_t i = 0; i < program.axes.size(); ++i) {
-      const AxisStop& a = r.stop->axes[i];
-      std::snprintf(line, sizeof line, "  stop %s: from %.4g %s/s over %.4g %s (v^2/2a %.4g), at rest at %.6g\n",
-                    program.axes[i].name.c_str(), a.velocity_at_request, program.axes[i].unit.c_str(),
-                    a.distance, program.axes[i].unit.c_str(), a.bound_distance, a.rest_position);
-      text += line;
-    }
-  }
+  std::string text = std::string("sim: ") + result.report.message + "\n";
+  for (const std::string& line : SimFigureLines(program, plants, result.report)) text += "  " + line + "\n";
   if (result.jitter) text += "  " + JitterText(*result.jitter) + "\n";
   return text;
 }

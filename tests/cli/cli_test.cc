@@ -100,7 +100,7 @@ TEST(Cli, DemoPrintsTheSummaryAndWhereThePlotIs) {
   EXPECT_NE(run.out.find("camera_slider.json"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("5 moves, 3 axes, 15001 ticks at 1000 Hz"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("sim: completed 15001 ticks"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("trigger pulses 5"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("trigger pulses: 5 "), std::string::npos) << run.out;
   const std::string plot_line = "the plot: " + (dir / "plot.svg").string() + "\n";
   EXPECT_TRUE(run.out.size() >= plot_line.size() &&
               run.out.compare(run.out.size() - plot_line.size(), plot_line.size(), plot_line) == 0)

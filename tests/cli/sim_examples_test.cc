@@ -91,7 +91,7 @@ TEST(CameraSlider, TriggerPulsesAtTheStartOfEachDwell) {
     EXPECT_EQ(pulses[i].second, 3000 * i + 2050) << "pulse " << i;
   }
   EXPECT_EQ(example.files.trace.rows.size(), 15001u);
-  EXPECT_NE(example.run.out.find("trigger pulses 5"), std::string::npos) << example.run.out;
+  EXPECT_NE(example.run.out.find("trigger pulses: 5 "), std::string::npos) << example.run.out;
 }
 
 }  // namespace
