@@ -200,8 +200,10 @@ TEST(SimOutputs, WritesTraceAndPlotAndSummaries) {
   EXPECT_FALSE(j.contains("jitter_us"));
   const std::string text = SimResultText(s.program, plants, result);
   EXPECT_EQ(text.rfind("sim: e-stop at 4.000 s: every axis at rest at", 0), 0u) << text;
-  EXPECT_NE(text.find("  slide: stepper, "), std::string::npos);
-  EXPECT_NE(text.find("  stop pan: from "), std::string::npos);
+  // The same figures as plot.svg's (SimFigureLines), indented under the message.
+  EXPECT_NE(text.find("\n  slide (stepper): "), std::string::npos) << text;
+  EXPECT_NE(text.find("\n  stop (e-stop): requested at 4.000 s"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n    pan: from "), std::string::npos) << text;
   std::filesystem::remove_all(pattern);
 }
 
