@@ -116,3 +116,70 @@ if(BUILD_TESTING)
     COMMAND ${check_link} --nm ${GLIDEPATH_ARM_NM} --elf $<TARGET_FILE:rule_breaker>
             --expect-reject heap,new-delete,float)
 endif()
+
+# The firmware example: a plan made by the host's `glidepath plan` at build time (plan.h),
+# streamed through PlanRunner (planner stage in the main loop, interpolator in SysTick), one image
+# per scenario. Each ctest runs its image under -icount and compares the tick count and
+# stream_fnv1a64 it prints with the summary.json of `glidepath sim` on the same scenario.
+set(GLIDEPATH_HOST_GLIDEPATH "" CACHE FILEPATH
+    "The host's glidepath executable (build/release/host_sim/cli/glidepath), which makes the plan firmware's plan.h; empty: no plan firmware")
+set(plan_scenarios
+  ${PROJECT_SOURCE_DIR}/host_sim/examples/camera_slider.json
+  ${PROJECT_SOURCE_DIR}/host_sim/examples/gantry_catmull_rom.json
+  ${PROJECT_SOURCE_DIR}/host_sim/examples/scurve_single_axis.json
+  ${PROJECT_SOURCE_DIR}/host_sim/examples/arc_constant_speed.json
+  # The negative test's plan: scurve_single_axis with its far end moved by one count.
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/scurve_single_axis_plus_one_count.json)
+if(NOT GLIDEPATH_HOST_GLIDEPATH)
+  message(STATUS "plan_firmware skipped: GLIDEPATH_HOST_GLIDEPATH is not set (pass the release build's "
+                 "host_sim/cli/glidepath, as ./toolchain/dev does, to build and test the plan firmware images)")
+elseif(NOT EXISTS "${GLIDEPATH_HOST_GLIDEPATH}")
+  message(FATAL_ERROR "GLIDEPATH_HOST_GLIDEPATH=${GLIDEPATH_HOST_GLIDEPATH} does not exist: build the release "
+                      "preset first (cmake --build --preset release --target glidepath), or leave it empty")
+else()
+  message(STATUS "plan_firmware: plans made by ${GLIDEPATH_HOST_GLIDEPATH}")
+  set(check_plan_stream ${CMAKE_CURRENT_SOURCE_DIR}/check_plan_stream.sh)
+  foreach(scenario IN LISTS plan_scenarios)
+    get_filename_component(plan_name ${scenario} NAME_WE)
+    set(plan_dir ${CMAKE_CURRENT_BINARY_DIR}/plans/${plan_name})
+    # plan.h for the image, and the expected stream from the simulator (both rebuilt when the
+    # scenario or the host binary changes).
+    add_custom_command(OUTPUT ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan.bin ${plan_dir}/plan/plan_capacity.h
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${plan_dir}
+      COMMAND ${GLIDEPATH_HOST_GLIDEPATH} plan ${scenario} -o ${plan_dir}/plan > ${plan_dir}/plan.log
+      COMMAND ${CMAKE_COMMAND} -DPLAN=${plan_dir}/plan/plan.bin -DOUT=${plan_dir}/plan/plan_capacity.h
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/plan_capacity.cmake
+      DEPENDS ${scenario} ${GLIDEPATH_HOST_GLIDEPATH} ${CMAKE_CURRENT_SOURCE_DIR}/plan_capacity.cmake
+      COMMENT "glidepath plan ${plan_name}")
+    add_custom_command(OUTPUT ${plan_dir}/sim/summary.json
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${plan_dir}
+      COMMAND ${GLIDEPATH_HOST_GLIDEPATH} sim ${scenario} -o ${plan_dir}/sim > ${plan_dir}/sim.log
+      DEPENDS ${scenario} ${GLIDEPATH_HOST_GLIDEPATH}
+      COMMENT "glidepath sim ${plan_name}")
+    set(image plan_firmware_${plan_name})
+    glidepath_add_firmware(${image} SOURCES plan_firmware.cc periodic_tick.cc
+      ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan_capacity.h ${plan_dir}/sim/summary.json)
+    target_include_directories(${image} PRIVATE ${plan_dir}/plan)
+    target_compile_definitions(${image} PRIVATE GLIDEPATH_PLAN_NAME="${plan_name}")
+    if(NOT BUILD_TESTING OR NOT GLIDEPATH_QEMU_SYSTEM_ARM)
+      continue()
+    endif()
+    # Against the original scenario's stream: the one-count change must be caught.
+    set(expect)
+    set(summary ${plan_dir}/sim/summary.json)
+    if(plan_name STREQUAL "scurve_single_axis_plus_one_count")
+      set(expect --expect-mismatch)
+      set(summary ${CMAKE_CURRENT_BINARY_DIR}/plans/scurve_single_axis/sim/summary.json)
+    endif()
+    foreach(machine IN LISTS qemu_machines)
+      set(test ${cpu}.qemu.${machine}.${image}.sim_hash)
+      if(expect)
+        set(test ${cpu}.qemu.${machine}.plan_firmware_rejects_one_count_change.sim_hash)
+      endif()
+      add_test(NAME ${test}
+        COMMAND ${check_plan_stream} ${expect} ${GLIDEPATH_QEMU_SYSTEM_ARM} ${machine} $<TARGET_FILE:${image}>
+                ${summary} ${GLIDEPATH_QEMU_ICOUNT})
+      set_tests_properties(${test} PROPERTIES TIMEOUT 90)
+    endforeach()
+  endforeach()
+endif()

@@ -28,4 +28,10 @@ void StopPeriodicTick() { SysTick().csr = 0; }
 
 void WaitForInterrupt() { __asm volatile("wfi" ::: "memory"); }
 
+void WaitForInterruptUnless(const volatile bool& done) {
+  __asm volatile("cpsid i" ::: "memory");
+  if (!done) __asm volatile("wfi" ::: "memory");
+  __asm volatile("cpsie i" ::: "memory");  // the pending interrupt runs here
+}
+
 }  // namespace glidepath::baremetal

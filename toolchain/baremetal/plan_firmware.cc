@@ -1,0 +1,142 @@
+// plan_firmware: a plan made by `glidepath plan` (plan.h, generated at build time) streamed the
+// way a firmware streams it: PlanRunner's planner stage refills the segment queue in the main
+// loop, its interpolator ticks in the SysTick interrupt at the plan's rate. Prints the tick count
+// and stream_fnv1a64 (FNV-1a 64 over each tick's positions, as `glidepath sim` reports them).
+#include <stddef.h>
+#include <stdint.h>
+
+#include "glidepath/base/span.h"
+#include "glidepath/base/status.h"
+#include "glidepath/devices/setpoint.h"
+#include "glidepath/plan/plan_error.h"
+#include "glidepath/plan/plan_format.h"
+#include "glidepath/planner/plan_runner.h"
+#include "periodic_tick.h"
+#include "plan.h"           // glidepath_plan[], glidepath_plan_size: the build's plan for this image
+#include "plan_capacity.h"  // kPlanAxes, kPlanMaxPieces, ...: its header's sizes
+#include "semihosting.h"
+
+#ifndef GLIDEPATH_PLAN_NAME
+#define GLIDEPATH_PLAN_NAME "plan"
+#endif
+
+namespace {
+
+using namespace glidepath;
+using namespace glidepath::baremetal;
+
+constexpr uint32_t AtLeast(uint32_t value, uint32_t floor) { return value < floor ? floor : value; }
+
+// The runner's capacities: exactly what this plan needs (plan_capacity.h, made from its header),
+// so that the RAM figure is this plan's. A firmware meant to load many plans would size for the
+// largest; Load() refuses any plan beyond them, and validates the header itself.
+constexpr int kAxes = kPlanAxes;
+static_assert(kAxes >= 1 && kAxes <= static_cast<int>(kMaxPlanAxes), "plan_capacity.h: axis count must be 1..8");
+constexpr uint32_t kQueueSegments = 8;
+constexpr uint32_t kMaxPieces = AtLeast(kPlanMaxPieces, 1);
+constexpr uint32_t kMaxSpans = AtLeast(kPlanMaxSpans, 1);
+constexpr uint32_t kMaxEntries = AtLeast(kPlanMaxEntries, 2);
+
+using Runner = PlanRunner<kAxes, kQueueSegments, kMaxPieces, kMaxSpans, kMaxEntries>;
+Runner g_runner;
+
+// FNV-1a 64 over little-endian int32 values (host_sim's Fnv1a64).
+class PositionHash {
+ public:
+  void Add(int32_t v) {
+    const uint32_t u = static_cast<uint32_t>(v);
+    for (int shift = 0; shift < 32; shift += 8) {
+      state_ ^= (u >> shift) & 0xFFu;
+      state_ *= 0x100000001b3ull;
+    }
+  }
+  uint64_t value() const { return state_; }
+
+ private:
+  uint64_t state_ = 0xcbf29ce484222325ull;
+};
+
+// Consumer state, touched only by SysTick_Handler until g_finished is set.
+PositionHash g_hash;
+uint64_t g_ticks = 0;
+AxisSetpoint g_out[static_cast<size_t>(kAxes)];
+volatile bool g_finished = false;
+
+void WriteField(const char* label, uint64_t value) {
+  Write("plan_firmware: ");
+  Write(label);
+  WriteUint(value);
+  Write("\n");
+}
+
+int Fail(const char* what, Status status) {
+  StopPeriodicTick();
+  Write("plan_firmware: FAILED: ");
+  Write(what);
+  Write(": ");
+  Write(status.name());
+  Write("\n");
+  return 1;
+}
+
+}  // namespace
+
+extern "C" void SysTick_Handler() {
+  if (g_finished) return;
+  const TickInfo info = g_runner.Tick(Span<AxisSetpoint>(g_out, static_cast<size_t>(kAxes)));
+  for (const AxisSetpoint& axis : g_out) g_hash.Add(axis.position);
+  ++g_ticks;
+  if (info.tick >= g_runner.last_tick()) {
+    StopPeriodicTick();
+    g_finished = true;
+  }
+}
+
+int main() {
+  PlanError error;
+  const Status loaded = g_runner.Load(Span<const uint8_t>(glidepath_plan, glidepath_plan_size), &error);
+  if (!loaded.ok()) {
+    Write("plan_firmware: FAILED: Load: ");
+    Write(loaded.name());
+    Write(" in ");
+    Write(PlanFieldName(error.field));
+    Write(" at byte ");
+    WriteUint(error.byte_offset);
+    Write("\n");
+    return 1;
+  }
+  const uint32_t tick_hz = g_runner.header().tick_hz;
+  const uint32_t cycles = kMps2ClockHz / tick_hz;
+  if (cycles < 2 || cycles > (1u << 24)) {
+    Write("plan_firmware: FAILED: the plan's tick rate does not fit SysTick\n");
+    return 1;
+  }
+  const Status primed = g_runner.Fill();
+  if (!primed.ok()) return Fail("the planner stage", primed);
+  StartPeriodicTick(cycles);
+  // The producer: one segment per step while there is room, sleeping when the queue is full or
+  // the whole plan is queued; the interrupt keeps ticking meanwhile.
+  while (!g_finished) {
+    const Status step = g_runner.PlanStep();
+    if (step.ok()) continue;
+    if (step != Status::Full() && step != Status::Empty()) return Fail("the planner stage", step);
+    WaitForInterruptUnless(g_finished);
+  }
+  __asm volatile("" ::: "memory");  // the handler's results are complete once g_finished is set
+
+  const uint32_t underruns = g_runner.interpolator().underrun_events();
+  Write("plan_firmware: plan " GLIDEPATH_PLAN_NAME "\n");
+  WriteField("axes ", static_cast<uint64_t>(kAxes));
+  WriteField("tick_hz ", tick_hz);
+  WriteField("ticks ", g_ticks);
+  WriteField("underruns ", underruns);
+  Write("plan_firmware: stream_fnv1a64 ");
+  WriteHex64(g_hash.value());
+  Write("\n");
+  if (underruns != 0 || g_ticks != g_runner.header().total_ticks) {
+    Write("plan_firmware: FAILED: the queue ran dry or the tick count differs from the plan's\n");
+    return 1;
+  }
+  Write("plan_firmware: done\n");
+  return 0;
+}
