@@ -2,7 +2,8 @@
 # size_report.sh: flash and RAM of firmware_core and of the bare-metal images for Cortex-M4 and
 # Cortex-M0+, and the interpolator's instructions per axis-tick, counted deterministically
 # under QEMU (-icount), with the share of a 168 MHz Cortex-M4 that six axes at 10 kHz take.
-#   ./toolchain/size_report.sh      builds the cortex-m4 and cortex-m0plus presets as needed
+#   ./toolchain/size_report.sh      builds the release glidepath (which plans the plan_firmware
+#                                   images), then the cortex-m4 and cortex-m0plus presets as needed
 # GLIDEPATH_JOBS=N sets the parallel build jobs. Needs the packages `./toolchain/dev` installs.
 set -euo pipefail
 
@@ -12,11 +13,17 @@ baremetal="$root/toolchain/baremetal"
 jobs="${GLIDEPATH_JOBS:-$(nproc)}"
 presets=(cortex-m4 cortex-m0plus)
 declare -A cost_machine=([cortex-m4]=mps2-an386 [cortex-m0plus]=mps2-an385)
-# Images worth reporting, the firmware example first; those not built are skipped.
-images=(glidepath_firmware stream_check tick_cost core_selftest)
+# Images worth reporting, the firmware examples first (one per example plan; the negative
+# test's plan is left out); those not built are skipped.
+images=(plan_firmware_camera_slider plan_firmware_gantry_catmull_rom plan_firmware_scurve_single_axis
+        plan_firmware_arc_constant_speed stream_check tick_cost core_selftest)
 
+# The plan firmware embeds plans that the release build's glidepath makes.
+host_glidepath="$root/build/release/host_sim/cli/glidepath"
+[ -f build/release/build.ninja ] || cmake --preset release >/dev/null
+cmake --build --preset release -j "$jobs" --target glidepath >/dev/null
 for preset in "${presets[@]}"; do
-  [ -f "build/$preset/build.ninja" ] || cmake --preset "$preset" >/dev/null
+  cmake --preset "$preset" -DGLIDEPATH_HOST_GLIDEPATH="$host_glidepath" >/dev/null
   cmake --build --preset "$preset" -j "$jobs" >/dev/null
 done
 
@@ -32,22 +39,23 @@ sizes() {
 
 echo "## Flash and RAM (bytes; flash = .text + .rodata, RAM = .data + .bss; the stack is not counted)"
 echo
-echo "| build | what | flash | RAM |"
-echo "|---|---|---:|---:|"
+echo "\"firmware_core linked\" counts only what the linker took from libglidepath_core.a; the core's"
+echo "templates (PlanRunner, the interpolator) are compiled into the image's own objects."
+echo
+echo "| build | what | firmware_core linked: flash | RAM | whole image: flash | RAM |"
+echo "|---|---|---:|---:|---:|---:|"
 for preset in "${presets[@]}"; do
   dir="build/$preset"
   read -r flash ram < <(sizes file "$dir/firmware_core/libglidepath_core.a")
-  echo "| $preset | firmware_core archive, every object | $flash | $ram |"
+  echo "| $preset | libglidepath_core.a, every object (before --gc-sections) | $flash | $ram | | |"
   for image in "${images[@]}"; do
     elf="$dir/toolchain/baremetal/$image.elf"
     [ -f "$elf" ] || continue
-    read -r flash ram < <(sizes core-in-map "${elf%.elf}.map")
-    echo "| $preset | $image.elf: firmware_core objects linked | $flash | $ram |"
+    read -r core_flash core_ram < <(sizes core-in-map "${elf%.elf}.map")
     read -r flash ram < <(sizes file "$elf")
-    echo "| $preset | $image.elf: whole image | $flash | $ram |"
+    echo "| $preset | $image.elf | $core_flash | $core_ram | $flash | $ram |"
   done
 done
-
 echo
 echo "## Interpolator cost (tick_cost.elf under qemu-system-arm -icount shift=3: exact instruction counts, +-5 per tick)"
 echo
