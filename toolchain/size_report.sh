@@ -79,6 +79,33 @@ for preset in "${presets[@]}"; do
 done
 
 echo
+echo "## The whole runtime on real plans (plan_cost_*.elf under -icount: PlanRunner::Tick in SysTick, PlanStep in the main loop)"
+echo
+echo "| build | machine | plan | axes | ticks | Tick: avg / max | segments | PlanStep per segment: avg / max | both per tick | per axis-tick |"
+echo "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"
+for preset in "${presets[@]}"; do
+  machine="${cost_machine[$preset]}"
+  for elf in "build/$preset/toolchain/baremetal"/plan_cost_*.elf; do
+    [ -f "$elf" ] || continue
+    out="$("$baremetal/run_qemu.sh" qemu-system-arm "$machine" "$elf" '^plan_firmware: done$' 120 \
+           -icount shift=3,align=off,sleep=off)" || {
+      printf '%s\n' "$out" >&2
+      echo "size_report: $(basename "$elf") failed on $machine" >&2
+      exit 1
+    }
+    plan="$(sed -nE 's/^plan_firmware: plan (.*)$/\1/p' <<<"$out")"
+    axes="$(sed -nE 's/^plan_firmware: axes ([0-9]+)$/\1/p' <<<"$out")"
+    ticks="$(sed -nE 's/^plan_firmware: ticks ([0-9]+)$/\1/p' <<<"$out")"
+    tick="$(sed -nE 's/^plan_cost: tick .*: [0-9]+ calls, ([0-9.]+) instructions on average, ([0-9]+) at most$/\1 \/ \2/p' <<<"$out")"
+    segments="$(sed -nE 's/^plan_cost: planner step .*: ([0-9]+) calls, .*$/\1/p' <<<"$out")"
+    step="$(sed -nE 's/^plan_cost: planner step .*: [0-9]+ calls, ([0-9.]+) instructions on average, ([0-9]+) at most$/\1 \/ \2/p' <<<"$out")"
+    both="$(sed -nE 's/^plan_cost: runtime per tick .*: ([0-9.]+) instructions on average$/\1/p' <<<"$out")"
+    per_axis="$(awk -v b="$both" -v a="$axes" 'BEGIN { printf "%.1f", b / a }')"
+    echo "| $preset | $machine | $plan | $axes | $ticks | $tick | $segments | $step | $both | $per_axis |"
+  done
+done
+
+echo
 awk -v avg="${six_avg[cortex-m4]}" -v max="${six_max[cortex-m4]}" 'BEGIN {
   rate = 10000; clock = 168e6
   printf "Six axes at 10 kHz on a 168 MHz Cortex-M4: %.0f instructions per tick on average (%d at most),\n", avg, max

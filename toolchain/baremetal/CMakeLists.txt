@@ -161,6 +161,21 @@ else()
       ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan_capacity.h ${plan_dir}/sim/summary.json)
     target_include_directories(${image} PRIVATE ${plan_dir}/plan)
     target_compile_definitions(${image} PRIVATE GLIDEPATH_PLAN_NAME="${plan_name}")
+    # The cost images of two examples: the same program, counting each context's instructions
+    # (MPS2 timer 0, so not on the micro:bit); toolchain/size_report.sh prints their figures.
+    if(plan_name MATCHES "^(camera_slider|gantry_catmull_rom)$")
+      set(cost_image plan_cost_${plan_name})
+      glidepath_add_firmware(${cost_image} SOURCES plan_firmware.cc periodic_tick.cc instruction_counter.cc
+        ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan_capacity.h ${plan_dir}/sim/summary.json)
+      target_include_directories(${cost_image} PRIVATE ${plan_dir}/plan)
+      target_compile_definitions(${cost_image} PRIVATE GLIDEPATH_PLAN_NAME="${plan_name}" GLIDEPATH_PLAN_COST)
+      if(BUILD_TESTING AND GLIDEPATH_QEMU_SYSTEM_ARM)
+        add_test(NAME ${cpu}.qemu.${mps2_machine}.${cost_image}.sim_hash
+          COMMAND ${check_plan_stream} ${GLIDEPATH_QEMU_SYSTEM_ARM} ${mps2_machine} $<TARGET_FILE:${cost_image}>
+                  ${plan_dir}/sim/summary.json ${GLIDEPATH_QEMU_ICOUNT})
+        set_tests_properties(${cpu}.qemu.${mps2_machine}.${cost_image}.sim_hash PROPERTIES TIMEOUT 90)
+      endif()
+    endif()
     if(NOT BUILD_TESTING OR NOT GLIDEPATH_QEMU_SYSTEM_ARM)
       continue()
     endif()

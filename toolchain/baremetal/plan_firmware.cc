@@ -2,6 +2,8 @@
 // way a firmware streams it: PlanRunner's planner stage refills the segment queue in the main
 // loop, its interpolator ticks in the SysTick interrupt at the plan's rate. Prints the tick count
 // and stream_fnv1a64 (FNV-1a 64 over each tick's positions, as `glidepath sim` reports them).
+// Built with GLIDEPATH_PLAN_COST (the plan_cost images, MPS2 boards under -icount only), it also
+// counts the instructions of each context: every tick handler, every planner step.
 #include <stddef.h>
 #include <stdint.h>
 
@@ -15,6 +17,9 @@
 #include "plan.h"           // glidepath_plan[], glidepath_plan_size: the build's plan for this image
 #include "plan_capacity.h"  // kPlanAxes, kPlanMaxPieces, ...: its header's sizes
 #include "semihosting.h"
+#if defined(GLIDEPATH_PLAN_COST)
+#include "instruction_counter.h"
+#endif
 
 #ifndef GLIDEPATH_PLAN_NAME
 #define GLIDEPATH_PLAN_NAME "plan"
@@ -56,6 +61,23 @@ class PositionHash {
   uint64_t state_ = 0xcbf29ce484222325ull;
 };
 
+#if defined(GLIDEPATH_PLAN_COST)
+// Instruction counts (timer counts of five instructions) of one kind of work.
+struct CostTally {
+  uint64_t counts = 0;
+  uint32_t max = 0;
+  uint32_t calls = 0;
+  void Add(uint32_t c) {
+    counts += c;
+    if (c > max) max = c;
+    ++calls;
+  }
+};
+CostTally g_tick_cost;     // PlanRunner::Tick() in SysTick_Handler (the hash is the test's, not counted)
+CostTally g_segment_cost;  // PlanStep() calls that queued a segment
+uint32_t g_counter_overhead = 0;
+#endif
+
 // Consumer state, touched only by SysTick_Handler until g_finished is set.
 PositionHash g_hash;
 uint64_t g_ticks = 0;
@@ -83,7 +105,13 @@ int Fail(const char* what, Status status) {
 
 extern "C" void SysTick_Handler() {
   if (g_finished) return;
+#if defined(GLIDEPATH_PLAN_COST)
+  const uint32_t begin = CountsNow();
+#endif
   const TickInfo info = g_runner.Tick(Span<AxisSetpoint>(g_out, static_cast<size_t>(kAxes)));
+#if defined(GLIDEPATH_PLAN_COST)
+  g_tick_cost.Add(CountsNow() - begin - g_counter_overhead);
+#endif
   for (const AxisSetpoint& axis : g_out) g_hash.Add(axis.position);
   ++g_ticks;
   if (info.tick >= g_runner.last_tick()) {
@@ -91,6 +119,40 @@ extern "C" void SysTick_Handler() {
     g_finished = true;
   }
 }
+
+// One producer step. The cost images count it with interrupts masked, so that no tick handler
+// lands inside the count (a pending tick runs right after; the stream does not change).
+Status PlanStep() {
+#if defined(GLIDEPATH_PLAN_COST)
+  __asm volatile("cpsid i" ::: "memory");
+  const uint32_t begin = CountsNow();
+  const Status step = g_runner.PlanStep();
+  const uint32_t counts = CountsNow() - begin - g_counter_overhead;
+  __asm volatile("cpsie i" ::: "memory");
+  if (step.ok()) g_segment_cost.Add(counts);
+  return step;
+#else
+  return g_runner.PlanStep();
+#endif
+}
+
+#if defined(GLIDEPATH_PLAN_COST)
+// "LABEL: N calls, A.B instructions on average, M at most"
+void WriteCost(const char* label, const CostTally& tally) {
+  Write("plan_cost: ");
+  Write(label);
+  Write(": ");
+  WriteUint(tally.calls);
+  Write(" calls, ");
+  const uint64_t tenths = tally.calls == 0 ? 0 : (tally.counts * kInstructionsPerCount * 10u + tally.calls / 2u) / tally.calls;
+  WriteUint(tenths / 10u);
+  Write(".");
+  WriteUint(tenths % 10u);
+  Write(" instructions on average, ");
+  WriteUint(uint64_t{tally.max} * kInstructionsPerCount);
+  Write(" at most\n");
+}
+#endif
 
 int main() {
   PlanError error;
@@ -111,13 +173,18 @@ int main() {
     Write("plan_firmware: FAILED: the plan's tick rate does not fit SysTick\n");
     return 1;
   }
-  const Status primed = g_runner.Fill();
-  if (!primed.ok()) return Fail("the planner stage", primed);
+#if defined(GLIDEPATH_PLAN_COST)
+  StartInstructionCounter();
+  g_counter_overhead = MeasureOverhead();
+#endif
+  Status primed = Status::Ok();
+  while (primed.ok()) primed = PlanStep();  // fill the queue before the first tick
+  if (primed != Status::Full() && primed != Status::Empty()) return Fail("the planner stage", primed);
   StartPeriodicTick(cycles);
   // The producer: one segment per step while there is room, sleeping when the queue is full or
   // the whole plan is queued; the interrupt keeps ticking meanwhile.
   while (!g_finished) {
-    const Status step = g_runner.PlanStep();
+    const Status step = PlanStep();
     if (step.ok()) continue;
     if (step != Status::Full() && step != Status::Empty()) return Fail("the planner stage", step);
     WaitForInterruptUnless(g_finished);
@@ -137,6 +204,17 @@ int main() {
     Write("plan_firmware: FAILED: the queue ran dry or the tick count differs from the plan's\n");
     return 1;
   }
+#if defined(GLIDEPATH_PLAN_COST)
+  WriteCost("tick (PlanRunner::Tick)", g_tick_cost);
+  WriteCost("planner step queuing a segment", g_segment_cost);
+  const uint64_t per_tick_tenths =
+      ((g_tick_cost.counts + g_segment_cost.counts) * kInstructionsPerCount * 10u + g_ticks / 2u) / g_ticks;
+  Write("plan_cost: runtime per tick (ticks and planner steps): ");
+  WriteUint(per_tick_tenths / 10u);
+  Write(".");
+  WriteUint(per_tick_tenths % 10u);
+  Write(" instructions on average\n");
+#endif
   Write("plan_firmware: done\n");
   return 0;
 }
