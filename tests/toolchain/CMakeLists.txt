@@ -5,7 +5,7 @@ target_include_directories(toolchain_tests PRIVATE ${PROJECT_SOURCE_DIR}/toolcha
 target_compile_options(toolchain_tests PRIVATE -Wconversion -Wsign-conversion)
 
 # A cross build's `glidepath plan` (under its emulator) must write the same plan.bin, byte for
-# byte, as the x86-64 host's: GLIDEPATH_HOST_GLIDEPATH names the host binary (./toolchain/dev
+# byte, as the x86-64 host's, and stream it to the same hash (glidepath stream): GLIDEPATH_HOST_GLIDEPATH names the host binary (./toolchain/dev
 # passes the release build's).
 if(CMAKE_CROSSCOMPILING)
   set(GLIDEPATH_HOST_GLIDEPATH "" CACHE FILEPATH
@@ -17,7 +17,8 @@ if(CMAKE_CROSSCOMPILING)
     message(FATAL_ERROR "GLIDEPATH_HOST_GLIDEPATH=${GLIDEPATH_HOST_GLIDEPATH} does not exist: build the release "
                         "preset first (cmake --build --preset release --target glidepath), or leave it empty")
   else()
-    file(GLOB example_scenarios ${PROJECT_SOURCE_DIR}/host_sim/examples/*.json)
+    file(GLOB example_scenarios ${PROJECT_SOURCE_DIR}/host_sim/examples/*.json
+                                ${PROJECT_SOURCE_DIR}/toolchain/baremetal/scenarios/*.json)
     foreach(scenario IN LISTS example_scenarios)
       get_filename_component(example ${scenario} NAME_WE)
       add_test(NAME toolchain.plan_bin_identical.${example}
