@@ -120,6 +120,8 @@ extern "C" void SysTick_Handler() {
   }
 }
 
+namespace {
+
 // One producer step. The cost images count it with interrupts masked, so that no tick handler
 // lands inside the count (a pending tick runs right after; the stream does not change).
 Status PlanStep() {
@@ -153,6 +155,8 @@ void WriteCost(const char* label, const CostTally& tally) {
   Write(" at most\n");
 }
 #endif
+
+}  // namespace
 
 int main() {
   PlanError error;
