@@ -102,13 +102,24 @@ for preset in "${presets[@]}"; do
     both="$(sed -nE 's/^plan_cost: runtime per tick .*: ([0-9.]+) instructions on average$/\1/p' <<<"$out")"
     per_axis="$(awk -v b="$both" -v a="$axes" 'BEGIN { printf "%.1f", b / a }')"
     echo "| $preset | $machine | $plan | $axes | $ticks | $tick | $segments | $step | $both | $per_axis |"
+    if [ "$preset" = cortex-m4 ] && [ "$plan" = six_axis_10khz ]; then
+      plan_both="$both" plan_tick_max="${tick##* }"
+    fi
   done
 done
 
 echo
 awk -v avg="${six_avg[cortex-m4]}" -v max="${six_max[cortex-m4]}" 'BEGIN {
   rate = 10000; clock = 168e6
-  printf "Six axes at 10 kHz on a 168 MHz Cortex-M4: %.0f instructions per tick on average (%d at most),\n", avg, max
+  printf "The interpolator alone (tick_cost), six axes at 10 kHz on a 168 MHz Cortex-M4: %.0f instructions per tick on average (%d at most),\n", avg, max
   printf "%.2f M instructions/s: %.1f %% of the CPU at one cycle per instruction, %.1f %% at two\n", avg * rate / 1e6, 100 * avg * rate / clock, 200 * avg * rate / clock
   printf "(loads, taken branches and flash wait states cost extra cycles); the worst tick takes %.1f us at one cycle per instruction.\n", max / clock * 1e6
 }'
+if [ -n "${plan_both:-}" ]; then
+  awk -v both="$plan_both" -v max="$plan_tick_max" 'BEGIN {
+    rate = 10000; clock = 168e6
+    printf "\nThe whole runtime on a real six-axis plan at 10 kHz (six_axis_10khz: PlanRunner::Tick plus the planner stage):\n"
+    printf "%.0f instructions per tick on average, %.2f M instructions/s: %.1f %% of a 168 MHz Cortex-M4 at one cycle per\n", both, both * rate / 1e6, 100 * both * rate / clock
+    printf "instruction, %.1f %% at two; its longest tick (the interrupt) is %d instructions, %.1f us.\n", 200 * both * rate / clock, max, max / clock * 1e6
+  }'
+fi

@@ -128,6 +128,8 @@ set(plan_scenarios
   ${PROJECT_SOURCE_DIR}/host_sim/examples/gantry_catmull_rom.json
   ${PROJECT_SOURCE_DIR}/host_sim/examples/scurve_single_axis.json
   ${PROJECT_SOURCE_DIR}/host_sim/examples/arc_constant_speed.json
+  # Six axes at 10 kHz: the load the cost report quotes, on a real plan.
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/six_axis_10khz.json
   # The negative test's plan: scurve_single_axis with its far end moved by one count.
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/scurve_single_axis_plus_one_count.json)
 if(NOT GLIDEPATH_HOST_GLIDEPATH)
@@ -161,9 +163,9 @@ else()
       ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan_capacity.h ${plan_dir}/sim/summary.json)
     target_include_directories(${image} PRIVATE ${plan_dir}/plan)
     target_compile_definitions(${image} PRIVATE GLIDEPATH_PLAN_NAME="${plan_name}")
-    # The cost images of two examples: the same program, counting each context's instructions
+    # The cost images of three plans: the same program, counting each context's instructions
     # (MPS2 timer 0, so not on the micro:bit); toolchain/size_report.sh prints their figures.
-    if(plan_name MATCHES "^(camera_slider|gantry_catmull_rom)$")
+    if(plan_name MATCHES "^(camera_slider|gantry_catmull_rom|six_axis_10khz)$")
       set(cost_image plan_cost_${plan_name})
       glidepath_add_firmware(${cost_image} SOURCES plan_firmware.cc periodic_tick.cc instruction_counter.cc
         ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan_capacity.h ${plan_dir}/sim/summary.json)
