@@ -16,7 +16,7 @@ declare -A cost_machine=([cortex-m4]=mps2-an386 [cortex-m0plus]=mps2-an385)
 # Images worth reporting, the firmware examples first (one per example plan; the negative
 # test's plan is left out); those not built are skipped.
 images=(plan_firmware_camera_slider plan_firmware_gantry_catmull_rom plan_firmware_scurve_single_axis
-        plan_firmware_arc_constant_speed stream_check tick_cost core_selftest)
+        plan_firmware_arc_constant_speed plan_firmware_six_axis_10khz stream_check tick_cost core_selftest)
 
 # The plan firmware embeds plans that the release build's glidepath makes.
 host_glidepath="$root/build/release/host_sim/cli/glidepath"
