@@ -141,6 +141,13 @@ elseif(NOT EXISTS "${GLIDEPATH_HOST_GLIDEPATH}")
 else()
   message(STATUS "plan_firmware: plans made by ${GLIDEPATH_HOST_GLIDEPATH}")
   set(check_plan_stream ${CMAKE_CURRENT_SOURCE_DIR}/check_plan_stream.sh)
+  # plan_image(IMAGE PLAN_DIR PLAN_NAME [SOURCES...]): plan_firmware.cc built on PLAN_DIR's plan.h.
+  function(plan_image image plan_dir plan_name)
+    glidepath_add_firmware(${image} SOURCES plan_firmware.cc periodic_tick.cc ${ARGN}
+      ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan_capacity.h ${plan_dir}/sim/summary.json)
+    target_include_directories(${image} PRIVATE ${plan_dir}/plan)
+    target_compile_definitions(${image} PRIVATE GLIDEPATH_PLAN_NAME="${plan_name}")
+  endfunction()
   foreach(scenario IN LISTS plan_scenarios)
     get_filename_component(plan_name ${scenario} NAME_WE)
     set(plan_dir ${CMAKE_CURRENT_BINARY_DIR}/plans/${plan_name})
@@ -159,18 +166,13 @@ else()
       DEPENDS ${scenario} ${GLIDEPATH_HOST_GLIDEPATH}
       COMMENT "glidepath sim ${plan_name}")
     set(image plan_firmware_${plan_name})
-    glidepath_add_firmware(${image} SOURCES plan_firmware.cc periodic_tick.cc
-      ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan_capacity.h ${plan_dir}/sim/summary.json)
-    target_include_directories(${image} PRIVATE ${plan_dir}/plan)
-    target_compile_definitions(${image} PRIVATE GLIDEPATH_PLAN_NAME="${plan_name}")
+    plan_image(${image} ${plan_dir} ${plan_name})
     # The cost images of three plans: the same program, counting each context's instructions
     # (MPS2 timer 0, so not on the micro:bit); toolchain/size_report.sh prints their figures.
     if(plan_name MATCHES "^(camera_slider|gantry_catmull_rom|six_axis_10khz)$")
       set(cost_image plan_cost_${plan_name})
-      glidepath_add_firmware(${cost_image} SOURCES plan_firmware.cc periodic_tick.cc instruction_counter.cc
-        ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan_capacity.h ${plan_dir}/sim/summary.json)
-      target_include_directories(${cost_image} PRIVATE ${plan_dir}/plan)
-      target_compile_definitions(${cost_image} PRIVATE GLIDEPATH_PLAN_NAME="${plan_name}" GLIDEPATH_PLAN_COST)
+      plan_image(${cost_image} ${plan_dir} ${plan_name} instruction_counter.cc)
+      target_compile_definitions(${cost_image} PRIVATE GLIDEPATH_PLAN_COST)
       if(BUILD_TESTING AND GLIDEPATH_QEMU_SYSTEM_ARM)
         add_test(NAME ${cpu}.qemu.${mps2_machine}.${cost_image}.sim_hash
           COMMAND ${check_plan_stream} ${GLIDEPATH_QEMU_SYSTEM_ARM} ${mps2_machine} $<TARGET_FILE:${cost_image}>
