@@ -26,8 +26,6 @@ void StartPeriodicTick(uint32_t clock_cycles) {
 
 void StopPeriodicTick() { SysTick().csr = 0; }
 
-void WaitForInterrupt() { __asm volatile("wfi" ::: "memory"); }
-
 void WaitForInterruptUnless(const volatile bool& done) {
   __asm volatile("cpsid i" ::: "memory");
   if (!done) __asm volatile("wfi" ::: "memory");

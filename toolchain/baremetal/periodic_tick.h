@@ -13,9 +13,6 @@ inline constexpr uint32_t kMps2ClockHz = 25000000u;
 void StartPeriodicTick(uint32_t clock_cycles);
 void StopPeriodicTick();
 
-// Sleeps until the next interrupt (WFI).
-void WaitForInterrupt();
-
 // Sleeps until the next interrupt unless `done` is already set, with no gap between the test and
 // the WFI: interrupts are masked across both (a pending one still wakes WFI), so a handler that
 // sets `done` and stops the tick just before the WFI cannot leave the program asleep for ever.

@@ -62,7 +62,7 @@ int main() {
         return 1;
       }
     } else {
-      WaitForInterrupt();
+      WaitForInterruptUnless(g_finished);
     }
   }
   __asm volatile("" ::: "memory");  // the handler's results are complete once g_finished is set
