@@ -3,8 +3,8 @@
 // for form only (the machine is shared); what they stream is bit for bit the virtual-time run's.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
-#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -29,18 +29,22 @@ constexpr const char* kTwoSeconds = R"({
 })";
 
 // "tick jitter: min M us, median M us, p99 P us, max X us; O overruns in N ticks", each figure a
-// number, in order, with N the ticks run.
+// number, in order, with N the ticks run. (sscanf, not std::regex: GCC 12's <regex> trips
+// -Wmaybe-uninitialized under the sanitizers.)
 void ExpectJitterLine(const std::string& out, uint64_t ticks) {
-  static const std::regex line(
-      R"(tick jitter: min (-?[0-9]+\.[0-9]) us, median (-?[0-9]+\.[0-9]) us, p99 (-?[0-9]+\.[0-9]) us, max )"
-      R"((-?[0-9]+\.[0-9]) us; ([0-9]+) overruns in ([0-9]+) ticks)");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(out, m, line)) << out;
-  EXPECT_LE(std::stod(m[1]), std::stod(m[2]));
-  EXPECT_LE(std::stod(m[2]), std::stod(m[3]));
-  EXPECT_LE(std::stod(m[3]), std::stod(m[4]));
-  EXPECT_LE(std::stoull(m[5]), ticks);
-  EXPECT_EQ(std::stoull(m[6]), ticks);
+  const size_t at = out.find("tick jitter: ");
+  ASSERT_NE(at, std::string::npos) << out;
+  double min = 0, median = 0, p99 = 0, max = 0;
+  unsigned long long overruns = 0, ran = 0;
+  const int fields = std::sscanf(out.c_str() + at,
+                                 "tick jitter: min %lf us, median %lf us, p99 %lf us, max %lf us; %llu overruns in %llu ticks",
+                                 &min, &median, &p99, &max, &overruns, &ran);
+  ASSERT_EQ(fields, 6) << out.substr(at);
+  EXPECT_LE(min, median);
+  EXPECT_LE(median, p99);
+  EXPECT_LE(p99, max);
+  EXPECT_LE(overruns, ticks);
+  EXPECT_EQ(ran, ticks);
 }
 
 TEST(Realtime, SimRealtimeReportsJitterAndStreamsWhatVirtualTimeDoes) {
