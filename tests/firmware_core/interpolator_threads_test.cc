@@ -9,7 +9,7 @@
 
 #include "glidepath/interpolator/interpolator.h"
 #include "interpolator_test_util.h"
-#include "test_scale.h"
+#include "under_emulation.h"
 
 namespace glidepath {
 namespace {
@@ -20,9 +20,9 @@ using Seg = Interp::SegmentType;
 constexpr uint32_t kPlanBTags = 1000000;
 // Plan A's segments, plan B's, and the moving ticks before the stop (plan A lasts ~4.5 ticks a
 // segment, so the stop comes first).
-constexpr size_t kPlanASegments = 60000 / testing::kThreadStressDivisor;
-constexpr size_t kPlanBSegments = 20000 / testing::kThreadStressDivisor;
-constexpr uint64_t kTicksBeforeStop = 200000 / testing::kThreadStressDivisor;
+constexpr size_t kPlanASegments = 60000;
+constexpr size_t kPlanBSegments = 20000;
+constexpr uint64_t kTicksBeforeStop = 200000;
 
 // A chain of short segments from `start`, tags first_tag, first_tag + 1, ...
 void AppendChain(std::vector<Seg>& plan, const PositionQ32_32 (&start)[2], size_t count,
@@ -45,6 +45,7 @@ void AppendChain(std::vector<Seg>& plan, const PositionQ32_32 (&start)[2], size_
 }
 
 TEST(InterpolatorThreads, ProducerAndConsumerAgreeThroughAStop) {
+  if (testing::kUnderEmulation) GTEST_SKIP() << "two spinning threads stall under qemu-user; run natively";
   std::mt19937_64 rng(71001);
   static Interp interp;
   testing::ResetAt(interp, {0, 0});

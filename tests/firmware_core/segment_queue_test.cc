@@ -9,7 +9,7 @@
 
 #include "glidepath/segment/segment.h"
 #include "glidepath/segment_queue/segment_queue.h"
-#include "test_scale.h"
+#include "under_emulation.h"
 
 namespace glidepath {
 namespace {
@@ -85,7 +85,8 @@ bool SameAxes(const Segment<3>& a, const Segment<3>& b) {
 }
 
 TEST(SegmentQueue, TwoThreadStressLosesDuplicatesAndReordersNothing) {
-  constexpr uint32_t kItems = 2000000 / testing::kThreadStressDivisor;
+  if (testing::kUnderEmulation) GTEST_SKIP() << "two spinning threads stall under qemu-user; run natively";
+  constexpr uint32_t kItems = 2000000;
   const std::vector<Segment<3>> pool = MakePool();
   static SegmentQueue<Segment<3>, 256> q;  // ~40 KB: static keeps it off the test's stack
   std::atomic<bool> producer_done{false};
