@@ -1,7 +1,9 @@
 # tests/bench: Google Benchmark programs named *_bench; `./toolchain/dev bench` runs them all.
-# Benchmarks measure the host they run on; a cross build (run under an emulator) has none.
-if(CMAKE_CROSSCOMPILING)
-  message(STATUS "tests/bench: benchmarks are host-only; skipped in this cross build")
+# Benchmarks measure the host they run on; a cross build (run under an emulator) has none, and
+# the asan preset turns them off (GLIDEPATH_BENCHMARKS=OFF): sanitized timings measure nothing.
+option(GLIDEPATH_BENCHMARKS "build the benchmarks under tests/bench" ON)
+if(CMAKE_CROSSCOMPILING OR NOT GLIDEPATH_BENCHMARKS)
+  message(STATUS "tests/bench: benchmarks skipped in this build (host builds only, GLIDEPATH_BENCHMARKS=ON)")
   return()
 endif()
 find_package(benchmark REQUIRED)
