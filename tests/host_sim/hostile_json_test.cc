@@ -34,6 +34,22 @@ TEST(HostileJson, NumberBeyondDoubleRangeIsASyntaxError) {
   }
 }
 
+TEST(HostileJson, ControlCharactersInKeysAreEscapedInTheOneErrorLine) {
+  // Found by the scenario fuzzer: a NUL in a key cut what() (a C string) short of the message.
+  for (const char* key : {"poin\\u0000ts", "poin\\nts", "poin\\u001bts"}) {
+    const InputError e = ErrorOf(std::string(R"({"tick_hz": 1000, "axes": [{"name": "x", "counts_per_unit": 10}],
+      "moves": [{"path": {"type": "polyline", ")") + key + R"(": [[0], [3]]},
+                 "profile": {"type": "constant", "duration_s": 1}}]})");
+    const std::string what = e.what();
+    EXPECT_NE(what.find(e.message()), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    for (const char c : what) EXPECT_GE(static_cast<unsigned char>(c), 0x20) << what;
+    EXPECT_TRUE(what.find("\\x00") != std::string::npos || what.find("\\n") != std::string::npos ||
+                what.find("\\x1b") != std::string::npos)
+        << what;
+  }
+}
+
 TEST(HostileJson, DeepNestingIsRefusedAtTheFirstTooDeepValue) {
   // 200 000 levels used to cost gigabytes (each level kept its pointer); now it stops at level 64.
   // The root object is level 1 and /sim level 2, so the refused level 65 is /sim plus 63 "/0".

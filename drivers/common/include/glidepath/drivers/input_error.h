@@ -12,8 +12,10 @@
 namespace glidepath {
 
 // Thrown by the scenario, plan and map readers, and by opening a device a map names (a missing
-// GPIO chip). what() is "FILE: /json/pointer: message" (the pointer left out when empty); the CLI
-// prints `glidepath: error: ` and what(), and exits with status 2.
+// GPIO chip). what() is "FILE: /json/pointer: message" (the pointer left out when empty), one
+// line: control characters in any part are written as escapes (\n, \t, \xHH); message() is the
+// escaped message, pointer() the exact pointer. The CLI prints `glidepath: error: ` and what(),
+// and exits with status 2.
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, std::string pointer, std::string message);
