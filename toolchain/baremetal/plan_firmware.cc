@@ -13,6 +13,7 @@
 #include "glidepath/plan/plan_error.h"
 #include "glidepath/plan/plan_format.h"
 #include "glidepath/planner/plan_runner.h"
+#include "fnv1a64.h"
 #include "periodic_tick.h"
 #include "plan.h"           // glidepath_plan[], glidepath_plan_size: the build's plan for this image
 #include "plan_capacity.h"  // kPlanAxes, kPlanMaxPieces, ...: its header's sizes
@@ -45,22 +46,6 @@ constexpr uint32_t kMaxEntries = AtLeast(kPlanMaxEntries, 2);
 using Runner = PlanRunner<kAxes, kQueueSegments, kMaxPieces, kMaxSpans, kMaxEntries>;
 Runner g_runner;
 
-// FNV-1a 64 over little-endian int32 values (host_sim's Fnv1a64).
-class PositionHash {
- public:
-  void Add(int32_t v) {
-    const uint32_t u = static_cast<uint32_t>(v);
-    for (int shift = 0; shift < 32; shift += 8) {
-      state_ ^= (u >> shift) & 0xFFu;
-      state_ *= 0x100000001b3ull;
-    }
-  }
-  uint64_t value() const { return state_; }
-
- private:
-  uint64_t state_ = 0xcbf29ce484222325ull;
-};
-
 #if defined(GLIDEPATH_PLAN_COST)
 // Instruction counts (timer counts of five instructions) of one kind of work.
 struct CostTally {
@@ -79,7 +64,7 @@ uint32_t g_counter_overhead = 0;
 #endif
 
 // Consumer state, touched only by SysTick_Handler until g_finished is set.
-PositionHash g_hash;
+Fnv1a64 g_hash;  // over each tick's positions
 uint64_t g_ticks = 0;
 AxisSetpoint g_out[static_cast<size_t>(kAxes)];
 volatile bool g_finished = false;
@@ -112,7 +97,7 @@ extern "C" void SysTick_Handler() {
 #if defined(GLIDEPATH_PLAN_COST)
   g_tick_cost.Add(CountsNow() - begin - g_counter_overhead);
 #endif
-  for (const AxisSetpoint& axis : g_out) g_hash.Add(axis.position);
+  for (const AxisSetpoint& axis : g_out) g_hash.AddInt32(axis.position);
   ++g_ticks;
   if (info.tick >= g_runner.last_tick()) {
     StopPeriodicTick();

@@ -16,6 +16,8 @@
 #include "glidepath/segment/axis_cubic.h"
 #include "glidepath/segment/segment.h"
 
+#include "fnv1a64.h"
+
 namespace glidepath::baremetal {
 
 // FNV-1a, 64 bits, over the little-endian bytes of each setpoint: position, then velocity raw,
@@ -24,21 +26,14 @@ class StreamHash {
  public:
   void Add(Span<const AxisSetpoint> axes) {
     for (const AxisSetpoint& axis : axes) {
-      AddInt32(axis.position);
-      AddInt32(axis.velocity.raw());
+      hash_.AddInt32(axis.position);
+      hash_.AddInt32(axis.velocity.raw());
     }
   }
-  uint64_t value() const { return state_; }
+  uint64_t value() const { return hash_.value(); }
 
  private:
-  void AddInt32(int32_t v) {
-    const uint32_t u = static_cast<uint32_t>(v);
-    for (int shift = 0; shift < 32; shift += 8) {
-      state_ ^= (u >> shift) & 0xFFu;
-      state_ *= 0x100000001b3ull;
-    }
-  }
-  uint64_t state_ = 0xcbf29ce484222325ull;
+  Fnv1a64 hash_;
 };
 
 // The program: kStreamAxes axes, kStreamSegments Hermite segments of varying length, each axis
