@@ -26,7 +26,9 @@ timeout_s="${GLIDEPATH_FUZZ_TIMEOUT:-10}"
 jobs="${GLIDEPATH_JOBS:-$(nproc)}"
 
 if [ ! -f build/fuzz/build.ninja ]; then
-  cmake --preset fuzz >/dev/null
+  launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  cmake --preset fuzz "${launcher[@]}" >/dev/null
 fi
 cmake --build --preset fuzz -j "$jobs" --target "${targets[@]/%/_fuzz}"
 
