@@ -1,7 +1,8 @@
 # drivers/common: what the drivers share. InputError, the one error type for bad outside input,
-# is its own dependency-free library, so that host_sim's readers throw it too; MapNode, the
+# and ReadInputFile, the one bounded reader of outside files, are their own dependency-free
+# library, so that host_sim's readers use them too; MapNode, the
 # checked JSON map reader, needs nlohmann-json.
-add_library(glidepath_input_error STATIC input_error.cc)
+add_library(glidepath_input_error STATIC input_error.cc input_file.cc)
 add_library(glidepath::input_error ALIAS glidepath_input_error)
 target_include_directories(glidepath_input_error PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(glidepath_input_error PRIVATE -Wall -Wextra -Werror)

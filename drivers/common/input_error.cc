@@ -1,15 +1,14 @@
-// InputError's message: "FILE: /pointer: message", the pointer left out when empty.
+// InputError's message: "FILE: /pointer: message", the pointer left out when empty; and the
+// control-character escaping it applies to every part (EscapeControlCharacters).
 #include "glidepath/drivers/input_error.h"
 
 #include <utility>
 
+#include "glidepath/drivers/input_file.h"
+
 namespace glidepath {
 
-namespace {
-
-// Control characters (a NUL or a newline inside a JSON key, say) written as escapes, so that the
-// error stays one printable line and what(), a C string, holds all of it.
-std::string OneLine(const std::string& text) {
+std::string EscapeControlCharacters(const std::string& text) {
   static const char kHex[] = "0123456789abcdef";
   std::string out;
   out.reserve(text.size());
@@ -30,18 +29,20 @@ std::string OneLine(const std::string& text) {
   return out;
 }
 
+namespace {
+
 std::string Compose(const std::string& file, const std::string& pointer, const std::string& message) {
-  std::string out = OneLine(file);
-  if (!pointer.empty()) out += ": " + OneLine(pointer);
+  std::string out = EscapeControlCharacters(file);
+  if (!pointer.empty()) out += ": " + EscapeControlCharacters(pointer);
   return out + ": " + message;
 }
 
 }  // namespace
 
 InputError::InputError(std::string file, std::string pointer, std::string message)
-    : std::runtime_error(Compose(file, pointer, OneLine(message))),
+    : std::runtime_error(Compose(file, pointer, EscapeControlCharacters(message))),
       file_(std::move(file)),
       pointer_(std::move(pointer)),
-      message_(OneLine(message)) {}
+      message_(EscapeControlCharacters(message)) {}
 
 }  // namespace glidepath

@@ -1,13 +1,10 @@
 // MapNode: field lookup and type/range checks that name the field on failure.
 #include "glidepath/drivers/map_node.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/input_file.h"
 
 namespace glidepath::drivers {
 
@@ -29,14 +26,11 @@ const char* TypeName(const nlohmann::json& v) { return v.type_name(); }
 }  // namespace
 
 nlohmann::json LoadMapFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", std::string("cannot read the file: ") + std::strerror(errno));
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseMapText(text.str(), path);
+  return ParseMapText(ReadInputFile(path), path);
 }
 
 nlohmann::json ParseMapText(const std::string& text, const std::string& file) {
+  RefuseNulBytes(text, file);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {

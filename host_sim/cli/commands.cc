@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 #include "glidepath/host/arclength/reports.h"
 #include "glidepath/host/certifier/certifier.h"
@@ -18,6 +19,7 @@
 #include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/input_file.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
@@ -50,7 +52,46 @@ std::vector<Path> Paths(const Scenario& scenario) {
   return paths;
 }
 
+// "wrote A, B, C" for the files of `names` that `out` holds.
+void PrintWrote(const OutputDir& out, const OutputChoice& choice, std::initializer_list<const char*> files) {
+  std::string line;
+  for (const char* file : files) {
+    const std::string name = file;
+    if (!choice.Wants(name.substr(0, name.find('.')))) continue;
+    line += (line.empty() ? "wrote " : ", ") + out.PathOf(name);
+  }
+  std::printf("%s\n", line.c_str());
+}
+
 }  // namespace
+
+OutputChoice::OutputChoice(const std::string& list, std::initializer_list<const char*> known) {
+  std::string names;
+  for (const char* name : known) names += std::string(names.empty() ? "" : ", ") + name;
+  if (list.empty()) {
+    chosen_.assign(known.begin(), known.end());
+    return;
+  }
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = list.find(',', begin);
+    const std::string item = list.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    bool valid = false;
+    for (const char* name : known) valid = valid || item == name;
+    if (!valid) throw InputError("--outputs", "", "\"" + item + "\" is not an output of this command (the outputs: " + names + ")");
+    if (Wants(item)) throw InputError("--outputs", "", "\"" + item + "\" is listed twice");
+    chosen_.push_back(item);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+}
+
+bool OutputChoice::Wants(const std::string& name) const {
+  for (const std::string& chosen : chosen_) {
+    if (chosen == name) return true;
+  }
+  return false;
+}
 
 int RunPlan(const PlanArgs& args) {
   const Scenario scenario = ReadScenarioFile(args.scenario);
@@ -65,13 +106,17 @@ int RunPlan(const PlanArgs& args) {
 }
 
 int RunSim(const PlanArgs& args) {
+  const OutputChoice choice(args.outputs, {"setpoints", "summary", "trace", "plot", "plan"});
   const Scenario scenario = ReadScenarioFile(args.scenario);
   OutputDir out(args.out_dir);
   PlanOptions options = Options(args);
-  SetpointsCsvWriter csv(out.Open("setpoints.csv"), AxisNames(scenario), options.tick_hz.value_or(scenario.tick_hz));
-  options.observer = &csv;
+  std::optional<SetpointsCsvWriter> csv;
+  if (choice.Wants("setpoints")) {
+    csv.emplace(out.Open("setpoints.csv"), AxisNames(scenario), options.tick_hz.value_or(scenario.tick_hz));
+    options.observer = &*csv;
+  }
   const Program program = PlanScenario(scenario, options);
-  csv.Finish();
+  if (csv) csv->Finish();
 
   // The plan through the fake machine: its "sim" settings and scripted "faults" are read (and
   // refused, with nothing written) before anything runs.
@@ -81,34 +126,42 @@ int RunSim(const PlanArgs& args) {
   SimRunSettings settings;
   settings.title = "glidepath sim: " + std::filesystem::path(args.scenario).filename().string();
   settings.realtime = args.realtime;
+  settings.trace = choice.Wants("trace");
+  settings.trace_every = args.trace_every;
+  settings.plot = choice.Wants("plot");
   const SimRunResult result = RunSimulationToDir(sim.program, sim.plants, sim.faults, source, settings, out);
 
-  nlohmann::json summary = SimSummaryJson(program);
-  summary["sim"] = SimResultJson(sim.program, sim.plants, result);
-  summary["sim"]["streamed_fnv1a64"] = source.streamed_fnv1a64();
-  out.WriteFile("summary.json", summary.dump(2) + "\n");
-  out.WriteFile("plan.bin", std::string(program.blob.begin(), program.blob.end()));
+  if (choice.Wants("summary")) {
+    nlohmann::json summary = SimSummaryJson(program);
+    summary["sim"] = SimResultJson(sim.program, sim.plants, result);
+    summary["sim"]["streamed_fnv1a64"] = source.streamed_fnv1a64();
+    out.WriteFile("summary.json", summary.dump(2) + "\n");
+  }
+  if (choice.Wants("plan")) out.WriteFile("plan.bin", std::string(program.blob.begin(), program.blob.end()));
   out.Commit();
   PrintSummary(program);
   std::printf("stream_fnv1a64 %s\n%s", program.certification.stream_fnv1a64.c_str(),
               SimResultText(sim.program, sim.plants, result).c_str());
-  std::printf("wrote %s, %s, %s, %s\n", out.PathOf("setpoints.csv").c_str(), out.PathOf("summary.json").c_str(),
-              out.PathOf("trace.csv").c_str(), out.PathOf("plot.svg").c_str());
+  PrintWrote(out, choice, {"setpoints.csv", "summary.json", "trace.csv", "plot.svg", "plan.bin"});
   // The exit status is `run`'s: a scripted e-stop or limit is 3, a failed drive 4, and the
   // cause and position go to stderr too; the outputs show what happened either way.
   const int code = SimExitCode(result.report.outcome);
   return code == 0 ? 0 : ReportRunEnd(code, result.report.message);
 }
 
-int RunStream(const std::string& plan_file, const std::string& out_dir) {
-  std::ifstream in(plan_file, std::ios::binary);
-  if (!in) throw InputError(plan_file, "", "cannot open");
-  std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+int RunStream(const std::string& plan_file, const std::string& out_dir, const std::string& outputs) {
+  const OutputChoice choice(outputs, {"setpoints", "summary"});
+  InputFileRules rules;
+  rules.max_bytes = kMaxPlanInputBytes;
+  rules.stdin_dash = true;
+  const std::string bytes = ReadInputFile(plan_file, rules);
+  std::vector<uint8_t> blob(bytes.begin(), bytes.end());
   Stream stream(std::move(blob), plan_file);
   OutputDir out(out_dir);
   std::vector<std::string> names;
   for (uint32_t a = 0; a < stream.axis_count(); ++a) names.push_back("axis" + std::to_string(a));
-  SetpointsCsvWriter csv(out.Open("setpoints.csv"), names, stream.tick_hz());
+  std::optional<SetpointsCsvWriter> csv;
+  if (choice.Wants("setpoints")) csv.emplace(out.Open("setpoints.csv"), names, stream.tick_hz());
   Fnv1a64 hash;
   std::vector<AxisSetpoint> setpoints;
   int32_t row[kMaxPlanAxes];
@@ -118,17 +171,17 @@ int RunStream(const std::string& plan_file, const std::string& out_dir) {
       row[a] = setpoints[a].position;
       hash.UpdateInt32(row[a]);
     }
-    csv.Row(info.tick, row);
+    if (csv) csv->Row(info.tick, row);
   }
-  csv.Finish();
+  if (csv) csv->Finish();
   const nlohmann::json summary = {{"ticks", stream.last_tick() + 1},
                                   {"duration_s", static_cast<double>(stream.last_tick()) / stream.tick_hz()},
                                   {"tick_hz", stream.tick_hz()},
                                   {"stream_fnv1a64", hash.Hex()}};
-  out.WriteFile("summary.json", summary.dump(2) + "\n");
+  if (choice.Wants("summary")) out.WriteFile("summary.json", summary.dump(2) + "\n");
   out.Commit();
-  std::printf("%llu ticks; stream_fnv1a64 %s\nwrote %s, %s\n", static_cast<unsigned long long>(stream.last_tick() + 1),
-              hash.Hex().c_str(), out.PathOf("setpoints.csv").c_str(), out.PathOf("summary.json").c_str());
+  std::printf("%llu ticks; stream_fnv1a64 %s\n", static_cast<unsigned long long>(stream.last_tick() + 1), hash.Hex().c_str());
+  PrintWrote(out, choice, {"setpoints.csv", "summary.json"});
   return 0;
 }
 
@@ -143,11 +196,27 @@ int RunCompare(const std::string& scenario_file, bool json) {
   CompareOptions options;
   for (const AxisSpec& axis : scenario.axes) options.counts_per_unit.push_back(axis.counts_per_unit);
   options.tolerance_counts = scenario.tolerance_counts;
-  const CompareReport report = RunCompare(Paths(scenario), options);
+  const std::vector<Path> paths = Paths(scenario);
+  std::optional<CompareReport> report;
+  try {
+    report = RunCompare(paths, options);
+  } catch (const std::runtime_error& e) {
+    // A path some method cannot measure (QAGS's roundoff, a curve beyond the core's range, a
+    // table that cannot meet the tolerance) is the input's problem: name the first such move.
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      try {
+        RunCompare({paths[i]}, options);
+      } catch (const std::runtime_error& move_error) {
+        throw InputError(scenario_file, scenario.moves[i].pointer + "/path",
+                         std::string("cannot compare the arc-length methods on this path: ") + move_error.what());
+      }
+    }
+    throw InputError(scenario_file, "/moves", std::string("cannot compare the arc-length methods: ") + e.what());
+  }
   if (json) {
-    std::printf("%s\n", CompareReportJson(report).dump(2).c_str());
+    std::printf("%s\n", CompareReportJson(*report).dump(2).c_str());
   } else {
-    std::printf("%s", CompareReportText(report).c_str());
+    std::printf("%s", CompareReportText(*report).c_str());
   }
   return 0;
 }

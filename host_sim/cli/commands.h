@@ -3,7 +3,9 @@
 
 #include <cstdint>
 #include <optional>
+#include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace glidepath::host::cli {
 
@@ -12,12 +14,26 @@ struct PlanArgs {
   std::string out_dir;
   std::optional<uint32_t> tick_hz;
   bool realtime = false;  // sim: pace the ticks on the host clock and report the jitter
+  std::string outputs;    // sim: --outputs, the files to write ("" = all of them)
+  uint32_t trace_every = 1;  // sim: --trace-every, trace.csv's decimation
+};
+
+// The files a command writes, chosen by --outputs: comma-separated names from `known` (the
+// file names without their extension); an empty list means all of them. Throws InputError
+// ("--outputs", "", ...) for an unknown or repeated name or an empty item.
+class OutputChoice {
+ public:
+  OutputChoice(const std::string& list, std::initializer_list<const char*> known);
+  bool Wants(const std::string& name) const;
+
+ private:
+  std::vector<std::string> chosen_;
 };
 
 // Each throws InputError for bad input (main prints it and exits 2); returns 0 on success.
 int RunPlan(const PlanArgs& args);      // plan.bin, plan.h, report.json
 int RunSim(const PlanArgs& args);       // setpoints.csv, summary.json, trace.csv, plot.svg (+ plan.bin)
-int RunStream(const std::string& plan_file, const std::string& out_dir);  // a plan blob's stream
+int RunStream(const std::string& plan_file, const std::string& out_dir, const std::string& outputs);  // a plan blob's stream
 int RunLength(const std::string& scenario);
 int RunCompare(const std::string& scenario, bool json);
 int RunDemo(const std::string& out_dir);

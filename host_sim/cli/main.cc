@@ -1,11 +1,18 @@
 // glidepath: the command line. Bad input prints "glidepath: error: FILE: /pointer: message", exit 2.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <string>
+
+#include <unistd.h>
 
 #include "commands.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/input_file.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "run_command.h"
 
@@ -13,13 +20,57 @@ namespace {
 
 constexpr int kBadInput = 2;
 
+void PrintError(const std::string& where, const std::string& message) {
+  std::fprintf(stderr, "glidepath: error: %s: %s\n", glidepath::EscapeControlCharacters(where).c_str(),
+               glidepath::EscapeControlCharacters(message).c_str());
+}
+
+// A whole-number flag: decimal digits only (CLI11 would read "0x3e8" or "1e3" as 1000).
+uint32_t WholeNumberFlag(const std::string& text, const char* flag, uint32_t min, uint32_t max) {
+  const bool digits = !text.empty() && text.size() <= 10 && text.find_first_not_of("0123456789") == std::string::npos;
+  const unsigned long long value = digits ? std::stoull(text) : 0;
+  if (!digits || value < min || value > max) {
+    throw glidepath::InputError(flag, "", "\"" + text + "\" is not a whole number from " + std::to_string(min) +
+                                              " to " + std::to_string(max) + " (decimal digits only)");
+  }
+  return static_cast<uint32_t>(value);
+}
+
+// A tick rate flag: the scenario's own range, in decimal digits.
+uint32_t TickHzFlag(const std::string& text) {
+  using glidepath::host::kMaxTickHz;
+  using glidepath::host::kMinTickHz;
+  return WholeNumberFlag(text, "--tick-hz", kMinTickHz, kMaxTickHz);
+}
+
+// The subcommand a parse error belongs to, for the error line: "glidepath sim" says "sim".
+std::string ParsedCommand(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands()) return sub->get_name();
+  return "glidepath";
+}
+
+// An unknown first word, named with the commands there are (CLI11 would only say that a
+// subcommand is required). Returns true when it printed the error.
+bool RefuseUnknownCommand(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  std::string known;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == argv[1]) return false;
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+  }
+  PrintError(argv[1], "unknown command (the commands: " + known + "; see glidepath --help)");
+  return true;
+}
+
 int Main(int argc, char** argv) {
   using namespace glidepath::host;
+  // Everything a command prints reaches stdout at the end, where CheckStdout sees any failure.
+  if (!isatty(STDOUT_FILENO)) std::setvbuf(stdout, nullptr, _IOFBF, 1 << 20);
   CLI::App app{"glidepath: fixed-point trajectories, planned, certified and streamed"};
   app.require_subcommand(1);
   cli::PlanArgs plan_args, sim_args;
-  double plan_hz = 0, sim_hz = 0;
-  std::string stream_plan, stream_out, length_file, compare_file, demo_out = "glidepath-demo";
+  std::string plan_hz, sim_hz;
+  std::string stream_plan, stream_out, stream_outputs, length_file, compare_file, demo_out = "glidepath-demo";
   bool compare_json = false;
 
   CLI::App* plan = app.add_subcommand("plan", "plan and certify SCENARIO: DIR/plan.bin, plan.h, report.json");
@@ -32,10 +83,14 @@ int Main(int argc, char** argv) {
   sim->add_option("-o,--output", sim_args.out_dir, "output directory")->required();
   CLI::Option* sim_hz_option = sim->add_option("--tick-hz", sim_hz, "override the scenario's tick_hz");
   sim->add_flag("--realtime", sim_args.realtime, "pace the ticks on the host clock and report the tick jitter");
+  sim->add_option("--outputs", sim_args.outputs, "the files to write, e.g. summary,plot (default: setpoints,summary,trace,plot,plan)");
+  std::string trace_every;
+  CLI::Option* trace_every_option = sim->add_option("--trace-every", trace_every, "write every N-th tick to trace.csv (and every change of state)");
 
   CLI::App* stream = app.add_subcommand("stream", "stream a plan.bin through the core: DIR/setpoints.csv, summary.json");
   stream->add_option("plan", stream_plan, "plan.bin written by `glidepath plan`")->required();
   stream->add_option("-o,--output", stream_out, "output directory")->required();
+  stream->add_option("--outputs", stream_outputs, "the files to write (default: setpoints,summary)");
 
   CLI::App* length = app.add_subcommand("length", "print each move's arc length (JSON)");
   length->add_option("scenario", length_file, "scenario JSON file")->required();
@@ -45,7 +100,7 @@ int Main(int argc, char** argv) {
   compare->add_flag("--json", compare_json, "print JSON instead of a table");
 
   cli::RunArgs run_args;
-  double run_hz = 0;
+  std::string run_hz;
   CLI::App* run = app.add_subcommand("run", "plan SCENARIO and run it in real time on the fakes or real drives");
   run->add_option("scenario", run_args.scenario, "scenario JSON file")->required();
   run->add_option("--driver", run_args.driver, "sim (the fakes, the default), modbus:MAPFILE or gpio:MAPFILE");
@@ -54,6 +109,11 @@ int Main(int argc, char** argv) {
   CLI::App* demo = app.add_subcommand("demo", "simulate the camera-slider example and say where the outputs are");
   demo->add_option("-o,--output", demo_out, "output directory (default: ./glidepath-demo)");
 
+  // A flag takes no value ("--realtime=2" is refused, not read as true).
+  for (CLI::App* sub : app.get_subcommands({})) {
+    for (CLI::Option* option : sub->get_options()) option->disable_flag_override();
+  }
+  if (RefuseUnknownCommand(app, argc, argv)) return kBadInput;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -61,16 +121,18 @@ int Main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "glidepath: error: %s\n", e.what());
+    PrintError(ParsedCommand(app), std::string(e.what()) + " (see glidepath " +
+                                       (ParsedCommand(app) == "glidepath" ? "" : ParsedCommand(app) + " ") + "--help)");
     return kBadInput;
   }
   try {
-    if (*plan_hz_option) plan_args.tick_hz = CheckTickHz(plan_hz, "--tick-hz", "");
-    if (*sim_hz_option) sim_args.tick_hz = CheckTickHz(sim_hz, "--tick-hz", "");
-    if (*run_hz_option) run_args.tick_hz = CheckTickHz(run_hz, "--tick-hz", "");
+    if (*plan_hz_option) plan_args.tick_hz = TickHzFlag(plan_hz);
+    if (*sim_hz_option) sim_args.tick_hz = TickHzFlag(sim_hz);
+    if (*run_hz_option) run_args.tick_hz = TickHzFlag(run_hz);
+    if (*trace_every_option) sim_args.trace_every = WholeNumberFlag(trace_every, "--trace-every", 1, 1000000000);
     if (*plan) return cli::RunPlan(plan_args);
     if (*sim) return cli::RunSim(sim_args);
-    if (*stream) return cli::RunStream(stream_plan, stream_out);
+    if (*stream) return cli::RunStream(stream_plan, stream_out, stream_outputs);
     if (*length) return cli::RunLength(length_file);
     if (*compare) return cli::RunCompare(compare_file, compare_json);
     if (*demo) return cli::RunDemo(demo_out);
@@ -82,11 +144,24 @@ int Main(int argc, char** argv) {
   return kBadInput;
 }
 
+// Whatever a command printed must have reached stdout: a full disk or a closed pipe behind it
+// ("glidepath length > /dev/full") is an error, not a silent success.
+int CheckStdout(int status) {
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  const int error = errno;
+  if (flushed && !std::ferror(stdout)) return status;
+  PrintError("<stdout>", std::string("cannot write: ") + std::strerror(error != 0 ? error : EIO));
+  return status == 0 ? kBadInput : status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file past the size limit (ulimit -f) is a write error with a message (EFBIG), not a kill.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
-    return Main(argc, argv);
+    return CheckStdout(Main(argc, argv));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "glidepath: internal error: %s\n", e.what());
     return 1;

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "glidepath/drivers/input_file.h"
 #include "glidepath/host/planner/stream_tick_source.h"
 #include "glidepath/host/run/hardware_run.h"
 
@@ -34,10 +35,11 @@ int SimExitCode(SimOutcome outcome) {
 
 int ReportRunEnd(int code, const std::string& message) {
   if (code == 0) {
-    std::printf("%s\n", message.c_str());
+    std::printf("%s\n", EscapeControlCharacters(message).c_str());
   } else {
+    // A drive's own message may hold any bytes: one escaped line, as InputError's are.
     std::fprintf(stderr, "glidepath: %s: %s\n", code == HardwareExitCode(HardwareOutcome::kStopped) ? "stopped" : "error",
-                 message.c_str());
+                 EscapeControlCharacters(message).c_str());
   }
   return code;
 }

@@ -1,7 +1,7 @@
-// SetpointsCsvWriter: rows formatted with std::to_chars into a large buffer.
+// SetpointsCsvWriter: rows formatted by csv_format.h (integers only) into a large buffer.
 #include "glidepath/host/output/setpoints_csv.h"
 
-#include <charconv>
+#include "glidepath/host/output/csv_format.h"
 
 namespace glidepath::host {
 
@@ -12,7 +12,7 @@ constexpr std::size_t kFlushBytes = 1 << 20;
 SetpointsCsvWriter::SetpointsCsvWriter(std::ostream& out, const std::vector<std::string>& axis_names, uint32_t tick_hz)
     : out_(out), axes_(axis_names.size()), tick_hz_(tick_hz) {
   buffer_ = "tick,time_s";
-  for (const std::string& name : axis_names) buffer_ += "," + name;
+  for (const std::string& name : axis_names) buffer_ += "," + CsvHeaderCell(name);
   buffer_ += "\n";
   buffer_.reserve(kFlushBytes + 4096);
 }
@@ -24,17 +24,12 @@ void SetpointsCsvWriter::OnTick(const TickView& tick) {
 }
 
 void SetpointsCsvWriter::Row(uint64_t tick, const int32_t* setpoints) {
-  char text[32];
-  auto put = [&](auto value) {
-    const std::to_chars_result r = std::to_chars(text, text + sizeof text, value);
-    buffer_.append(text, r.ptr);
-  };
-  put(tick);
+  AppendUnsigned(buffer_, tick);
   buffer_ += ',';
-  put(static_cast<double>(tick) / tick_hz_);
+  AppendTickTime(buffer_, tick, tick_hz_);
   for (std::size_t a = 0; a < axes_; ++a) {
     buffer_ += ',';
-    put(setpoints[a]);
+    AppendSigned(buffer_, setpoints[a]);
   }
   buffer_ += '\n';
   if (buffer_.size() >= kFlushBytes) Flush();

@@ -2,7 +2,9 @@
 #include "glidepath/host/output/sim_outputs.h"
 
 #include <cstdio>
+#include <optional>
 
+#include "glidepath/drivers/input_file.h"
 #include "glidepath/host/fakes/fake_clock.h"
 #include "glidepath/host/output/plot_recorder.h"
 #include "glidepath/host/output/plot_svg.h"
@@ -15,12 +17,14 @@ SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& pl
                                 const std::vector<Fault>& faults, TickSource& source,
                                 const SimRunSettings& settings, OutputDir& out) {
   SimRig rig(program, plants);
-  TraceCsvWriter trace(out.Open("trace.csv"), program);
+  std::optional<TraceCsvWriter> trace;
+  if (settings.trace) trace.emplace(out.Open("trace.csv"), program, settings.trace_every);
   PlotRecorder recorder(program);
   ProgressLine progress = settings.progress ? ProgressLine::ForStderr(source.program_ticks())
                                             : ProgressLine(stderr, false, 0);
   SimRunOptions options;
-  options.sinks = {&trace, &recorder};
+  if (trace) options.sinks.push_back(&*trace);
+  if (settings.plot) options.sinks.push_back(&recorder);
   options.progress = &progress;
 
   SimRunResult result;
@@ -32,8 +36,8 @@ SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& pl
     FakeClock clock(program.tick_hz);
     result.report = RunSimulation(program, faults, source, clock, rig, options);
   }
-  trace.Flush();
-  out.WriteFile("plot.svg", RenderPlotSvg(settings.title, program, plants, result.report, recorder));
+  if (trace) trace->Flush();
+  if (settings.plot) out.WriteFile("plot.svg", RenderPlotSvg(settings.title, program, plants, result.report, recorder));
   return result;
 }
 
@@ -101,8 +105,10 @@ std::string JitterText(const JitterReport& j) {
 
 std::string SimResultText(const SimProgram& program, const PlantConfig& plants,
                           const SimRunResult& result) {
-  std::string text = std::string("sim: ") + result.report.message + "\n";
-  for (const std::string& line : SimFigureLines(program, plants, result.report)) text += "  " + line + "\n";
+  std::string text = "sim: " + EscapeControlCharacters(result.report.message) + "\n";
+  for (const std::string& line : SimFigureLines(program, plants, result.report)) {
+    text += "  " + EscapeControlCharacters(line) + "\n";
+  }
   if (result.jitter) text += "  " + JitterText(*result.jitter) + "\n";
   return text;
 }

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "glidepath/drivers/input_file.h"
+
 namespace glidepath::host {
 
 std::string SvgEscape(const std::string& text) {
   std::string out;
-  for (const char c : text) {
+  // XML 1.0 allows no control characters but tab and newlines: write them as visible escapes.
+  for (const char c : EscapeControlCharacters(text)) {
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;

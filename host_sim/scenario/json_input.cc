@@ -1,27 +1,21 @@
 // Strict JSON input: file reading, parsing with duplicate keys refused, closed-key objects.
 #include "glidepath/host/scenario/json_input.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/input_file.h"
 
 namespace glidepath::host {
 
 using nlohmann::json;
 
 std::string ReadTextFile(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(file, "", "cannot read");
-  return text.str();
+  InputFileRules rules;
+  rules.stdin_dash = true;
+  return ReadInputFile(file, rules);
 }
 
 std::string PointerAppend(const std::string& pointer, const std::string& key) {
@@ -58,30 +52,32 @@ std::string ChildPointer(const Frame& parent) {
                          : PointerAppend(parent.pointer, parent.last_key);
 }
 
-void ChildDone(std::vector<Frame>& stack) {
-  if (!stack.empty() && stack.back().is_array) ++stack.back().next_index;
-}
-
-// Line and column (both from 1) of a byte offset, for syntax errors.
-std::string Position(const std::string& text, std::size_t byte) {
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
+// Counts an array's element when it is complete, refusing one past kMaxJsonArrayElements.
+void ChildDone(std::vector<Frame>& stack, const std::string& file) {
+  if (stack.empty() || !stack.back().is_array) return;
+  if (++stack.back().next_index > kMaxJsonArrayElements) {
+    throw InputError(file, stack.back().pointer,
+                     "an array of more than " + std::to_string(kMaxJsonArrayElements) +
+                         " elements (the most any list in a scenario may hold: the points of a path of " +
+                         std::to_string(kMaxMovePieces) + " Bezier pieces)");
   }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
 }  // namespace
 
 json ParseJsonText(const std::string& text, const std::string& file) {
+  RefuseNulBytes(text, file);  // nlohmann's lexer takes a NUL for the end of the input
   std::vector<Frame> stack;
   std::string duplicate_pointer;
+  std::size_t values = 0;
   auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
+    // Memory follows the values parsed, so the count is bounded as they come, not after.
+    const bool new_value = event == json::parse_event_t::value || event == json::parse_event_t::object_start ||
+                           event == json::parse_event_t::array_start;
+    if (new_value && ++values > kMaxJsonValues) {
+      throw InputError(file, stack.empty() ? std::string() : ChildPointer(stack.back()),
+                       "more than " + std::to_string(kMaxJsonValues) + " JSON values in one file");
+    }
     switch (event) {
       case json::parse_event_t::object_start:
       case json::parse_event_t::array_start: {
@@ -100,7 +96,7 @@ json ParseJsonText(const std::string& text, const std::string& file) {
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end:
         stack.pop_back();
-        ChildDone(stack);
+        ChildDone(stack, file);
         break;
       case json::parse_event_t::key: {
         Frame& object = stack.back();
@@ -111,7 +107,7 @@ json ParseJsonText(const std::string& text, const std::string& file) {
         break;
       }
       case json::parse_event_t::value:
-        ChildDone(stack);
+        ChildDone(stack, file);
         break;
     }
     return true;
@@ -124,7 +120,7 @@ json ParseJsonText(const std::string& text, const std::string& file) {
     // nlohmann's message is "[json.exception.parse_error.101] parse error at ...: detail".
     const std::size_t colon = what.find(": ");
     const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
-    throw InputError(file, "", "invalid JSON at " + Position(text, e.byte == 0 ? 0 : e.byte - 1) +
+    throw InputError(file, "", "invalid JSON at " + LineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
                                    ": " + detail);
   } catch (const json::out_of_range& e) {
     // A number beyond a double's range ("1e400"): nlohmann gives no position, only the number.

@@ -53,6 +53,10 @@ MoveSpec ReadMove(const json& value, const std::string& file, const std::string&
   MoveSpec move;
   move.pointer = pointer;
   move.path = ParsePath(fields.Get("path"), file, fields.PointerOf("path"), axes);
+  if (move.path->piece_count() > kMaxMovePieces) {  // the same limit for plan, sim, length, compare
+    fields.Fail("path", "has " + std::to_string(move.path->piece_count()) + " pieces; a move holds at most " +
+                            std::to_string(kMaxMovePieces));
+  }
   move.profile = ParseProfile(fields.Get("profile"), file, fields.PointerOf("profile"));
   move.dwell_s = fields.OptionalNonNegativeNumber("dwell_s").value_or(0.0);
   move.trigger_pulse_s = fields.OptionalNonNegativeNumber("trigger_pulse_s");

@@ -25,3 +25,9 @@ target_compile_options(interpolator_bench PRIVATE -Wall -Wextra -Werror)
 add_executable(pipeline_bench pipeline_bench.cc)
 target_link_libraries(pipeline_bench PRIVATE glidepath::host benchmark::benchmark)
 target_compile_options(pipeline_bench PRIVATE -Wall -Wextra -Werror)
+
+# csv_bench: setpoints.csv and trace.csv rows per second (integer formatting) beside the
+# per-row to_chars(double) baseline; trace.csv with --trace-every 1 and 10.
+add_executable(csv_bench csv_bench.cc)
+target_link_libraries(csv_bench PRIVATE glidepath::host benchmark::benchmark)
+target_compile_options(csv_bench PRIVATE -Wall -Wextra -Werror)

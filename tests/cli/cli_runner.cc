@@ -2,7 +2,13 @@
 #include "cli_runner.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <cstdlib>
 #include <fstream>
@@ -41,6 +47,57 @@ CliRun RunGlidepath(const std::string& args, const fs::path& work) {
   run.out = Slurp(out);
   run.err = Slurp(err);
   return run;
+}
+
+namespace {
+
+double NowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+StartedRun StartGlidepath(const std::string& args, const fs::path& work, const std::string& shell_prefix) {
+  fs::create_directories(work);
+  // The files first, so that a redirection in `args` (">/dev/full") wins over them.
+  const std::string command = shell_prefix + "exec " + GLIDEPATH_CLI + " >" + (work / "stdout.txt").string() + " 2>" +
+                              (work / "stderr.txt").string() + " " + args;
+  StartedRun run;
+  run.work = work;
+  run.started_s = NowSeconds();
+  run.pid = ::fork();
+  if (run.pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return run;
+}
+
+MeasuredRun WaitGlidepath(const StartedRun& started, double timeout_s) {
+  MeasuredRun run;
+  int raw = 0;
+  struct rusage usage {};
+  bool killed = false;
+  for (;;) {
+    const pid_t done = ::wait4(started.pid, &raw, killed ? 0 : WNOHANG, &usage);
+    if (done == started.pid) break;
+    if (!killed && NowSeconds() - started.started_s > timeout_s) {
+      ::kill(started.pid, SIGKILL);
+      killed = true;
+      continue;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  run.wall_s = NowSeconds() - started.started_s;
+  run.peak_rss_kib = usage.ru_maxrss;  // Linux: KiB
+  run.status = killed ? kCliTimedOut : WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  run.out = Slurp(started.work / "stdout.txt");
+  run.err = Slurp(started.work / "stderr.txt");
+  return run;
+}
+
+MeasuredRun RunGlidepathMeasured(const std::string& args, const fs::path& work, double timeout_s) {
+  return WaitGlidepath(StartGlidepath(args, work), timeout_s);
 }
 
 }  // namespace glidepath::cli_testing

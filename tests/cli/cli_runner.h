@@ -1,4 +1,5 @@
-// Running the `glidepath` binary from a test: a work directory per test, stdout and stderr kept.
+// Running the `glidepath` binary from a test: a work directory per test, stdout and stderr kept;
+// optionally measured (peak RSS, wall time) and started in the background.
 #pragma once
 
 #include <filesystem>
@@ -26,5 +27,26 @@ std::filesystem::path WriteText(const std::filesystem::path& path, const std::st
 // Runs `glidepath ARGS` through the shell, its stdout and stderr captured in files under `work`,
 // killed after kCliTimeoutSeconds so that a hung run fails its test instead of the whole suite.
 CliRun RunGlidepath(const std::string& args, const std::filesystem::path& work);
+
+// A run with its cost: the child's peak resident set (getrusage through wait4, so it is the
+// binary's own: the shell execs it) and its wall time.
+struct MeasuredRun : CliRun {
+  double wall_s = 0;
+  long peak_rss_kib = 0;
+};
+
+// A started run: StartGlidepath returns at once (the binary runs `exec`ed by sh, its output in
+// files under `work`), so that a test can act while it runs (start a second run, send a
+// signal); WaitGlidepath waits for it, killing it (status kCliTimedOut) after timeout_s.
+struct StartedRun {
+  int pid = -1;
+  std::filesystem::path work;
+  double started_s = 0;
+};
+// `shell_prefix` runs in the shell first ("ulimit -f 2048; "), and the binary inherits it.
+StartedRun StartGlidepath(const std::string& args, const std::filesystem::path& work, const std::string& shell_prefix = "");
+MeasuredRun WaitGlidepath(const StartedRun& run, double timeout_s);
+// Both in one.
+MeasuredRun RunGlidepathMeasured(const std::string& args, const std::filesystem::path& work, double timeout_s);
 
 }  // namespace glidepath::cli_testing

@@ -133,7 +133,7 @@ TEST(ModbusMap, UnreadableAndMalformedFilesAreNamed) {
     LoadModbusMap("/nonexistent/map.json");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/map.json: cannot read the file: No such file or directory");
+    EXPECT_STREQ(e.what(), "/nonexistent/map.json: cannot open: No such file or directory");
   }
   const std::string path = ::testing::TempDir() + "/glidepath_bad_map.json";
   std::ofstream(path) << "{\"link\": {\"tcp\": }";

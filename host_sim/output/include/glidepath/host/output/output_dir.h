@@ -1,18 +1,29 @@
-// OutputDir: files written under temporary names and renamed at the end, so that a failed run
-// leaves no partial file behind.
+// OutputDir: files written under unique temporary names in a locked directory and renamed into
+// place together at the end, so that a failed run leaves no partial file and no half-new set.
 #pragma once
 
-#include <fstream>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
 namespace glidepath::host {
 
-// Collects the outputs of one command in DIR. Each file is written to "DIR/.NAME.partial" and
-// renamed to "DIR/NAME" by Commit(). If Commit() is never reached (an exception, an error),
-// the destructor deletes the partial files, and DIR itself if this object created it and it is
-// empty. Throws InputError(DIR, "", ...) when DIR cannot be created or a file cannot be written.
+// Collects the outputs of one command in DIR.
+//
+// - DIR is locked for the object's lifetime (flock on "DIR/.glidepath.lock"): a second run
+//   into a busy DIR is refused with InputError. Holding the lock also proves that temporaries
+//   left in DIR (".NAME.partial.XXXXXX", ".NAME.backup.XXXXXX") belong to a run that died (a
+//   kernel drops the lock of a dead process), so the constructor removes them.
+// - Each file is written to a temporary made by mkstemp in DIR (unique per process), through a
+//   stream that records the first write error (errno) of its file.
+// - Commit() checks every file's writes and every target (none may be a directory) before it
+//   renames any; if a rename still fails part-way, the targets already replaced are rolled back
+//   to what they were (kept as hard-linked backups until the commit is through).
+// - If Commit() is never reached (an exception, an error, a signal that ends the run), the
+//   destructor deletes the temporaries, and DIR itself if this object created it.
+// Throws InputError(PATH, "", "...: strerror") for a DIR that cannot be created or locked, a
+// busy DIR, and a file that cannot be written or renamed, naming the file that failed.
 class OutputDir {
  public:
   explicit OutputDir(std::string dir);
@@ -21,27 +32,33 @@ class OutputDir {
   OutputDir& operator=(const OutputDir&) = delete;
 
   // A stream for NAME (a plain file name). Stays valid until Commit() or destruction.
-  std::ofstream& Open(const std::string& name);
+  std::ostream& Open(const std::string& name);
   // Writes NAME in one go.
   void WriteFile(const std::string& name, const std::string& content);
-  // Flushes and closes every file, then renames each into place.
+  // Flushes and closes every file, checks them and their targets, then renames each into place.
   void Commit();
 
   const std::string& dir() const { return dir_; }
   // The final path of NAME, for messages.
   std::string PathOf(const std::string& name) const;
 
+  // The lock file's name inside DIR.
+  static constexpr const char* kLockName = ".glidepath.lock";
+
  private:
-  struct File {
-    std::string name;
-    std::string partial_path;
-    std::unique_ptr<std::ofstream> stream;
-  };
+  class File;
+
+  void Lock();
+  void RemoveStaleTemporaries() const;
+  void ThrowIfAnyFailed() const;
+  void CheckTargets() const;
+  void RenameAll();
 
   std::string dir_;
   bool created_dir_ = false;
   bool committed_ = false;
-  std::vector<File> files_;
+  int lock_fd_ = -1;
+  std::vector<std::unique_ptr<File>> files_;
 };
 
 }  // namespace glidepath::host

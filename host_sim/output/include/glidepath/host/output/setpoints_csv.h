@@ -10,8 +10,8 @@
 
 namespace glidepath::host {
 
-// Writes "tick,time_s,NAME,..." then one row per tick: the tick, its time (tick / tick_hz in
-// the shortest decimal that reads back exactly) and every axis's setpoint. Buffered; Finish()
+// Writes "tick,time_s,NAME,..." then one row per tick: the tick, its time (tick / tick_hz with
+// six decimals, AppendTickTime) and every axis's setpoint, all formatted by integer arithmetic. Buffered; Finish()
 // flushes what is left (the destructor does not).
 class SetpointsCsvWriter : public TickObserver {
  public:
@@ -26,7 +26,7 @@ class SetpointsCsvWriter : public TickObserver {
 
   std::ostream& out_;
   std::size_t axes_;
-  double tick_hz_;
+  uint32_t tick_hz_;
   std::string buffer_;
 };
 

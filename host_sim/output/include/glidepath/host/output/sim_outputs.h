@@ -19,6 +19,9 @@ struct SimRunSettings {
   std::string title;      // plot.svg's heading
   bool realtime = false;  // pace the ticks on the host clock (RealtimeClock) and report jitter
   bool progress = true;   // the progress line on stderr (shown only on a terminal, after 1 s)
+  bool trace = true;      // write trace.csv
+  uint32_t trace_every = 1;  // trace.csv's decimation (TraceCsvWriter's `every`)
+  bool plot = true;       // write plot.svg
 };
 
 struct SimRunResult {
@@ -27,7 +30,8 @@ struct SimRunResult {
 };
 
 // Builds the fake machine, runs `source` through it (FakeClock or RealtimeClock), and adds
-// trace.csv and plot.svg to `out` (the caller commits `out` with its own files).
+// trace.csv and plot.svg (those the settings ask for) to `out` (the caller commits `out` with
+// its own files).
 SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& plants,
                                 const std::vector<Fault>& faults, TickSource& source,
                                 const SimRunSettings& settings, OutputDir& out);

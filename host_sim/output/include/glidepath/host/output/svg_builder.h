@@ -6,7 +6,8 @@
 
 namespace glidepath::host {
 
-// Escapes &, <, >, " for text and attribute values.
+// Escapes &, <, >, " for text and attribute values, and control characters as visible
+// escapes (EscapeControlCharacters), so that any outside text keeps plot.svg well-formed XML.
 std::string SvgEscape(const std::string& text);
 
 // A number with one decimal, without "-0.0" (coordinates).

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <stdint.h>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "glidepath/host/output/csv_format.h"
 #include "glidepath/host/sim/sim_program.h"
 #include "glidepath/host/sim/trace.h"
 
@@ -14,10 +16,12 @@ namespace glidepath::host {
 // Header `tick,time_s,` then per axis `NAME_setpoint,NAME_actual,NAME_error`, then
 // `trigger,state`. Setpoints are integer counts; actual position and following error are
 // counts with three decimals; time_s has six. Rows are formatted by integer arithmetic (not
-// printf), so that an hour's trace costs little and reads the same everywhere.
+// printf), so that an hour's trace costs little and reads the same everywhere. With `every`
+// N > 1 only every N-th tick is written (tick % N == 0), and every tick whose state differs
+// from the tick before it (so that an underrun or a stop is never lost to the decimation).
 class TraceCsvWriter final : public TraceSink {
  public:
-  TraceCsvWriter(std::ostream& out, const SimProgram& program);
+  TraceCsvWriter(std::ostream& out, const SimProgram& program, uint32_t every = 1);
   ~TraceCsvWriter() override;
 
   void Row(const TraceRow& row) override;
@@ -27,10 +31,9 @@ class TraceCsvWriter final : public TraceSink {
  private:
   std::ostream& out_;
   uint32_t tick_hz_;
+  uint32_t every_;
+  std::optional<SourceState> last_state_;
   std::string buffer_;
 };
-
-// Appends round(value * 1000) / 1000 with exactly three decimals ("-0.250", "12.000").
-void AppendMilli(std::string& out, double value);
 
 }  // namespace glidepath::host

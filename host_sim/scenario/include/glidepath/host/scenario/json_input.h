@@ -10,16 +10,29 @@
 
 namespace glidepath::host {
 
-// The whole file as text. Throws InputError(file, "", ...) when it cannot be read.
+// A text input (a scenario): ReadInputFile with the text limit, "-" for standard input.
+// Throws InputError(file, "", ...) when it cannot be read or is not a regular file.
 std::string ReadTextFile(const std::string& file);
 
 // The deepest nesting of arrays and objects ParseJsonText accepts (a scenario needs about 6).
 inline constexpr std::size_t kMaxJsonDepth = 64;
 
-// Parses JSON text. Throws InputError naming the line and column of a syntax error, the pointer
+// The most pieces one move's path may have, for every command (the host runtime's capacity).
+inline constexpr std::size_t kMaxMovePieces = 8192;
+// The longest array ParseJsonText accepts: a path of kMaxMovePieces Bezier pieces has 3n + 1
+// points, and nothing else in a scenario is longer. Refused as it is parsed, so that a list of
+// a million points costs no more memory than one of this length.
+inline constexpr std::size_t kMaxJsonArrayElements = 3 * kMaxMovePieces + 1;
+// The most values (numbers, strings, arrays, objects ...) in one text: about 200 000 moves of
+// an eight-axis polyline; it bounds the parsed tree's memory (a few hundred MB at worst) however
+// the 64 MiB of text are spent.
+inline constexpr std::size_t kMaxJsonValues = std::size_t{1} << 22;
+
+// Parses JSON text. Throws InputError naming a NUL byte's line and column, the line and column of a syntax error, the pointer
 // of a key that appears twice in one object (nlohmann would silently keep the last), and the
-// pointer of the first array or object nested deeper than kMaxJsonDepth; a number too large for
-// a double is a syntax error too.
+// pointer of the first array or object nested deeper than kMaxJsonDepth, of an array longer than
+// kMaxJsonArrayElements, and of the value past kMaxJsonValues; a number too large for a double
+// is a syntax error too.
 nlohmann::json ParseJsonText(const std::string& text, const std::string& file);
 
 // RFC 6901 pointers: the pointer of a member or element under `pointer`.
