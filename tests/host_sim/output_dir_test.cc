@@ -161,6 +161,33 @@ TEST(OutputDir, ReplacesExistingFilesAndLeavesNoBackups) {
   EXPECT_EQ(Entries(dir), 1u);
 }
 
+// A rename that fails after another went through: "sub/x.txt" has its temporary in DIR/.sub
+// (made here) but no DIR/sub to be renamed into, so its rename fails after a.txt's, and a.txt
+// must be put back as it was.
+TEST(OutputDir, RollsBackWhenARenameFailsPartWay) {
+  const fs::path dir = FreshDir("rollback");
+  fs::create_directories(dir / ".sub");
+  std::ofstream(dir / "a.txt") << "old";
+  try {
+    OutputDir out(dir.string());
+    out.WriteFile("a.txt", "new");
+    out.WriteFile("b.txt", "new");
+    out.WriteFile("sub/x.txt", "new");
+    out.Commit();
+    ADD_FAILURE() << "committed into a missing directory";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir / "sub/x.txt").string());
+    EXPECT_NE(e.message().find("cannot rename into place: No such file or directory"), std::string::npos) << e.what();
+  }
+  std::ifstream a(dir / "a.txt");
+  std::string text;
+  a >> text;
+  EXPECT_EQ(text, "old");
+  EXPECT_FALSE(fs::exists(dir / "b.txt"));
+  EXPECT_EQ(Entries(dir), 2u);  // a.txt and .sub/
+  EXPECT_TRUE(fs::is_empty(dir / ".sub"));
+}
+
 // RLIMIT_FSIZE stands in for a full disk: the file that failed is named, with strerror.
 TEST(OutputDir, AWriteErrorNamesTheFileAndTheReason) {
   const fs::path dir = FreshDir("full");
