@@ -121,8 +121,16 @@ int Main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    PrintError(ParsedCommand(app), std::string(e.what()) + " (see glidepath " +
-                                       (ParsedCommand(app) == "glidepath" ? "" : ParsedCommand(app) + " ") + "--help)");
+    const std::string command = ParsedCommand(app);
+    const std::string help = " (see glidepath " + (command == "glidepath" ? "" : command + " ") + "--help)";
+    // CLI11 says "realtime was given a disallowed flag override": name the flag as typed.
+    const std::string what = e.what(), override_suffix = " was given a disallowed flag override";
+    if (what.size() > override_suffix.size() &&
+        what.compare(what.size() - override_suffix.size(), override_suffix.size(), override_suffix) == 0) {
+      PrintError("--" + what.substr(0, what.size() - override_suffix.size()), "a flag takes no value" + help);
+    } else {
+      PrintError(command, what + help);
+    }
     return kBadInput;
   }
   try {

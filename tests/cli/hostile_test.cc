@@ -224,8 +224,8 @@ TEST(HostileRuns, CommandLineMistakesFollowTheErrorForm) {
                      "\"0x3e8\" is not a whole number", "hex tick rate");
   ExpectQuickRefusal(Measured("plan " + scenario.string() + " -o " + out.string() + " --tick-hz abc"), "--tick-hz: ",
                      "\"abc\" is not a whole number", "tick rate abc");
-  ExpectQuickRefusal(Measured("sim " + scenario.string() + " -o " + out.string() + " --realtime=2"), "sim: ", "realtime",
-                     "a flag given a value");
+  ExpectQuickRefusal(Measured("sim " + scenario.string() + " -o " + out.string() + " --realtime=2"), "--realtime: ",
+                     "a flag takes no value", "a flag given a value");
   ExpectQuickRefusal(Measured("plan " + scenario.string()), "plan: ", "--output is required", "no -o");
   ExpectQuickRefusal(Measured("sim " + scenario.string() + " -o " + out.string() + " --trace-every 0"), "--trace-every: ",
                      "\"0\" is not a whole number from 1", "--trace-every 0");
