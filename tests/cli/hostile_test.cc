@@ -24,10 +24,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace glidepath::cli_testing;
 
-// Generous bounds: a refusal takes milliseconds and a few MiB; these catch a read of /dev/zero,
-// a hang on a FIFO or a parse of a million points, not a slow machine.
+// Generous bounds: a refusal takes milliseconds and about 20 MiB (a sanitizer build more); these
+// catch a read of /dev/zero (2 GB and growing), a hang on a FIFO or a parse of a million points
+// (610 MiB and 8 s before), not a slow machine.
 constexpr double kRefusalSeconds = 20;
-constexpr long kRefusalRssKib = 160 * 1024;
+constexpr long kRefusalRssKib = 256 * 1024;
 
 fs::path Work() { return TestWorkDir("hostile_cli_work"); }
 fs::path Write(const std::string& name, const std::string& text) { return WriteText(Work() / name, text); }
