@@ -13,8 +13,9 @@ foreach(include_dir IN LISTS stage_include_dirs)
 endforeach()
 target_link_libraries(glidepath_host PUBLIC glidepath::core)
 
-# Every reader (scenario, plan blob, faults, plant settings) throws the drivers' InputError.
-target_link_libraries(glidepath_host PUBLIC glidepath::input_error)
+# Every reader (scenario, plan blob, faults, plant settings) throws the drivers' InputError, and
+# the scenario is parsed by the strict parser the driver maps use.
+target_link_libraries(glidepath_host PUBLIC glidepath::input_error glidepath::strict_json)
 
 # nlohmann-json for the scenario reader, ParsePath, the sim's faults and plant settings, the
 # length/compare reports and the outputs; GSL for the QAGS arc-length oracle.

@@ -8,21 +8,12 @@
 #include <utility>
 
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/message_text.h"
+#include "glidepath/drivers/strict_json.h"
 
 namespace glidepath::drivers {
 
 namespace {
-
-// RFC 6901: '~' and '/' inside a key are escaped.
-std::string EscapeKey(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
-  }
-  return out;
-}
 
 const char* TypeName(const nlohmann::json& v) { return v.type_name(); }
 
@@ -36,18 +27,7 @@ nlohmann::json LoadMapFile(const std::string& path) {
   return ParseMapText(text.str(), path);
 }
 
-nlohmann::json ParseMapText(const std::string& text, const std::string& file) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    // A syntax error (parse_error) or a number beyond a double (out_of_range 406, found by the
-    // fuzzer). e.what() starts with "[json.exception.parse_error.101] "; the rest says why.
-    std::string what = e.what();
-    const size_t end_of_tag = what.find("] ");
-    if (end_of_tag != std::string::npos) what = what.substr(end_of_tag + 2);
-    throw InputError(file, "", "not valid JSON: " + what);
-  }
-}
+nlohmann::json ParseMapText(const std::string& text, const std::string& file) { return ParseJsonText(text, file); }
 
 MapNode::MapNode(const nlohmann::json& value, std::string file, std::string pointer)
     : value_(&value), file_(std::move(file)), pointer_(std::move(pointer)) {}
@@ -60,7 +40,7 @@ void MapNode::RequireObject() const {
 
 MapNode MapNode::operator[](const char* key) const {
   RequireObject();
-  const std::string child = pointer_ + "/" + EscapeKey(key);
+  const std::string child = JsonPointerAppend(pointer_, key);
   auto it = value_->find(key);
   if (it == value_->end()) throw InputError(file_, child, "required field is missing");
   return MapNode(*it, file_, child);
@@ -70,7 +50,7 @@ std::optional<MapNode> MapNode::Find(const char* key) const {
   RequireObject();
   auto it = value_->find(key);
   if (it == value_->end()) return std::nullopt;
-  return MapNode(*it, file_, pointer_ + "/" + EscapeKey(key));
+  return MapNode(*it, file_, JsonPointerAppend(pointer_, key));
 }
 
 void MapNode::AllowOnly(std::initializer_list<const char*> keys) const {
@@ -82,7 +62,7 @@ void MapNode::AllowOnly(std::initializer_list<const char*> keys) const {
     if (known) continue;
     std::string list;
     for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-    throw InputError(file_, pointer_ + "/" + EscapeKey(it.key()),
+    throw InputError(file_, JsonPointerAppend(pointer_, it.key()),
                    "unknown field (the fields here are: " + list + ")");
   }
 }
@@ -94,7 +74,7 @@ size_t MapNode::size() const {
 
 MapNode MapNode::operator[](size_t index) const {
   if (index >= size()) Fail("has no element " + std::to_string(index));
-  return MapNode((*value_)[index], file_, pointer_ + "/" + std::to_string(index));
+  return MapNode((*value_)[index], file_, JsonPointerAppend(pointer_, index));
 }
 
 int64_t MapNode::Integer(int64_t min, int64_t max) const {

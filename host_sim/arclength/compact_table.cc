@@ -10,6 +10,7 @@
 
 #include "glidepath/arclength/arc_table.h"
 #include "glidepath/curve/curve.h"
+#include "glidepath/drivers/message_text.h"
 #include "glidepath/host/geometry/speed_minima.h"
 
 namespace glidepath::host {
@@ -17,7 +18,6 @@ namespace glidepath::host {
 namespace {
 
 constexpr double kOneQ30 = 1073741824.0;
-constexpr double kOneQ32 = 4294967296.0;
 using U128 = unsigned __int128;  // host only: the core itself never uses it
 constexpr double kSampleTarget = 0.95;
 // Samples per interval while searching for the entry count; the one kept is checked densely.
@@ -73,7 +73,7 @@ class Builder {
     double worst = 0.0;
     for (std::uint32_t i = 0; i < axes; ++i) {
       const PositionQ32_32 at = EvaluatePosition(curve_.coeffs[point->piece * axes + i], point->u);
-      worst = std::max(worst, std::fabs(static_cast<double>(at.raw()) / kOneQ32 - exact[i] * counts_per_unit_[i]));
+      worst = std::max(worst, std::fabs(static_cast<double>(at.raw()) / kQ32Scale - exact[i] * counts_per_unit_[i]));
     }
     return worst;
   }
@@ -110,7 +110,7 @@ class Builder {
     constexpr int kExtra = kArcHermiteFracBits - UnitQ2_30::kFracBits;
     for (std::uint32_t k = 0; k <= n; ++k) {
       const double speed = path_.Speed({piece, u[k]});
-      const double slope = speed > 0.0 ? length_ / speed * kOneQ32 : std::numeric_limits<double>::infinity();
+      const double slope = speed > 0.0 ? length_ / speed * kQ32Scale : std::numeric_limits<double>::infinity();
       std::int64_t m = slope >= static_cast<double>(ArcTableEntry::kMaxDuDsRaw) ? ArcTableEntry::kMaxDuDsRaw
                                                                                  : std::llround(slope);
       // Fritsch-Carlson: at most 3 times the rise of each neighbouring interval.

@@ -2,9 +2,9 @@
 #include "glidepath/host/fakes/fake_servo_drive.h"
 
 #include <cmath>
-#include <cstdio>
 #include <utility>
 
+#include "glidepath/drivers/message_text.h"
 namespace glidepath::host {
 
 FakeServoDrive::FakeServoDrive(std::string axis_name, const ServoSettings& settings,
@@ -22,10 +22,8 @@ Status FakeServoDrive::Write(uint64_t /*tick*/, Span<const AxisSetpoint> axes) {
   const double error = std::fabs(following_error());
   if (error > max_following_error_) max_following_error_ = error;
   if (error > settings_.following_error_limit) {
-    char why[160];
-    std::snprintf(why, sizeof why, "following error %.1f counts exceeds the drive's limit %.1f",
-                  error, settings_.following_error_limit);
-    fault_ = why;
+    fault_ = "following error " + MessageNumber(error) + " counts exceeds the drive's limit " +
+             MessageNumber(settings_.following_error_limit) + " counts";
     return Status::Unavailable();
   }
   return Status::Ok();

@@ -3,31 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <initializer_list>
 #include <stdexcept>
 #include <vector>
 
 #include "glidepath/host/geometry/builders.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
 using nlohmann::json;
-
-std::string JsonPointerAppend(const std::string& pointer, const std::string& token) {
-  std::string out = pointer + "/";
-  for (char ch : token) {
-    if (ch == '~') {
-      out += "~0";
-    } else if (ch == '/') {
-      out += "~1";
-    } else {
-      out += ch;
-    }
-  }
-  return out;
-}
 
 namespace {
 
@@ -40,15 +26,9 @@ constexpr double kJoinFraction = 1e-9;
 
 std::string Index(std::size_t i) { return std::to_string(i); }
 
-std::string Number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", v);
-  return buffer;
-}
-
 std::string Coordinates(const Point& p, int axes) {
   std::string out = "(";
-  for (int i = 0; i < axes; ++i) out += (i ? ", " : "") + Number(p[i]);
+  for (int i = 0; i < axes; ++i) out += (i ? ", " : "") + MessageNumber(p[i]);
   return out + ")";
 }
 
@@ -105,7 +85,7 @@ class PathReader {
     if (!v.is_number()) Fail(pointer, std::string("must be a number, not ") + KindOf(v));
     const double x = v.get<double>();
     if (!std::isfinite(x)) Fail(pointer, "must be a finite number");
-    if (std::fabs(x) > kMaxMagnitude) Fail(pointer, "magnitude " + Number(x) + " exceeds 1e12");
+    if (std::fabs(x) > kMaxMagnitude) Fail(pointer, "magnitude " + MessageNumber(x) + " exceeds 1e12");
     return x;
   }
 
@@ -259,7 +239,7 @@ Path ParsePath(const json& j, const std::string& file, const std::string& pointe
       if (const auto it = j.find("alpha"); it != j.end()) {
         const std::string alpha_at = JsonPointerAppend(pointer, "alpha");
         alpha = reader.ReadNumber(*it, alpha_at);
-        if (alpha < 0.0 || alpha > 1.0) reader.Fail(alpha_at, "alpha must be in [0, 1], got " + Number(alpha));
+        if (alpha < 0.0 || alpha > 1.0) reader.Fail(alpha_at, "alpha must be in [0, 1], got " + MessageNumber(alpha));
       }
       const std::vector<Point> points = reader.ReadPoints(j, pointer, type, 2, false);
       CheckLengths(reader, points, 1, pointer, points_at);

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "glidepath/profile/profile_desc.h"
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
@@ -12,7 +13,6 @@ using nlohmann::json;
 namespace {
 
 constexpr double kQ30 = 1073741824.0;
-constexpr double kQ32 = 4294967296.0;
 
 json CertificationJson(const Program& program) {
   const Certification& c = program.certification;
@@ -32,7 +32,7 @@ json TableJson(const PlannedMove& move) {
     for (uint32_t i = 0; i <= span.interval_count; ++i) {
       const ArcTableEntry& e = move.compact.entries[span.first_entry + i];
       const double s = (span.s_begin + (span.s_end - span.s_begin) * (static_cast<double>(i) / span.interval_count)) / kQ30;
-      entries.push_back(json::array({s, span.piece, e.u / kQ30, e.du_ds / kQ32}));
+      entries.push_back(json::array({s, span.piece, e.u / kQ30, e.du_ds / kQ32Scale}));
     }
   }
   return json{{"spans", move.compact.spans.size()},

@@ -7,12 +7,12 @@
 
 #include "glidepath/planner/move_sampler.h"
 #include "glidepath/segment/axis_cubic.h"
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
 namespace {
 
-constexpr double kRawPerCount = 4294967296.0;  // Q32.32
 constexpr uint32_t kRing = 1024;               // > kMaxPlannerSegmentTicks + 1
 constexpr double kSlack = 1e-9;                // relative slack on limits (the profiles' own)
 // Below this change of direction (radians) a join is smooth; above it the velocity steps.
@@ -199,7 +199,7 @@ MovePassResult RunMovePass(const MovePassInput& in) {
         ForwardDifferenceState state = cubic->StartState();
         for (uint32_t step = 1; step <= n; ++step) {
           state.Step();
-          const double error = std::fabs(static_cast<double>(state.position) / kRawPerCount - window.Position(j + step, static_cast<int>(a)));
+          const double error = std::fabs(static_cast<double>(state.position) / kQ32Scale - window.Position(j + step, static_cast<int>(a)));
           if (error > worst) {
             worst = error;
             worst_axis = a;

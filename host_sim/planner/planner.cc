@@ -1,7 +1,6 @@
 // PlanScenario: scenario -> reference, limits and fit, core records, segment runs, blob, certificate.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "glidepath/host/arclength/compact_table.h"
@@ -14,6 +13,7 @@
 #include "glidepath/host/profiles/encode_profile.h"
 #include "glidepath/host/scenario/timing.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/message_text.h"
 #include "glidepath/plan/plan_reader.h"
 
 namespace glidepath::host {
@@ -24,18 +24,14 @@ double PlannedMove::duration_s() const {
 
 namespace {
 
-constexpr double kRawPerCount = 4294967296.0;
 // The table's share of the tolerance at first, and how often it may be tightened (x 1/4 each).
 constexpr double kTableShare = 0.3;
 constexpr int kTableRefinements = 5;
 // How often a "fit" move may be lengthened after the estimate, by 1% or more each time.
 constexpr int kFitRetries = 100;
 
-std::string Number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
+// The messages' one number format, under this file's short name.
+std::string Number(double v) { return MessageNumber(v); }
 
 int32_t ToCountsLimit(const std::optional<double>& units, double counts_per_unit, int32_t unlimited) {
   if (!units) return unlimited;
@@ -52,9 +48,9 @@ std::vector<PlanAxis> PlanAxes(const Program& program) {
     PlanAxis axis;
     axis.min_counts = ToCountsLimit(spec.min, k, INT32_MIN);
     axis.max_counts = ToCountsLimit(spec.max, k, INT32_MAX);
-    if (spec.v_max) axis.v_max = VelocityQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.v_max * k / hz * kRawPerCount)));
+    if (spec.v_max) axis.v_max = VelocityQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.v_max * k / hz * kQ32Scale)));
     if (spec.a_max) {
-      axis.a_max = AccelQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.a_max * k / (hz * hz) * kRawPerCount)));
+      axis.a_max = AccelQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.a_max * k / (hz * hz) * kQ32Scale)));
     }
     axes.push_back(axis);
   }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
@@ -82,7 +83,7 @@ TickInfo Stream::Tick(std::vector<AxisSetpoint>& out) {
 }
 
 double Stream::ExactPosition(uint32_t axis) const {
-  return static_cast<double>(runner_->interpolator().position(static_cast<int>(axis)).raw()) / 4294967296.0;
+  return static_cast<double>(runner_->interpolator().position(static_cast<int>(axis)).raw()) / kQ32Scale;
 }
 
 }  // namespace glidepath::host

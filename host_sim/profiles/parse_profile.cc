@@ -3,38 +3,17 @@
 
 #include <cmath>
 #include <initializer_list>
-#include <sstream>
 
 #include "glidepath/host/profiles/table_check.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
 namespace {
 
-// JSON pointer escaping of one reference token (RFC 6901): '~' -> "~0", '/' -> "~1".
-std::string Token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-std::string Key(const std::string& key) { return "/" + Token(key); }
-
-std::string Number(double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
-}
+// The pointer of a key, relative to the profile object.
+std::string Key(const std::string& key) { return JsonPointerAppend("", key); }
 
 // Reads one profile object; every error names the file and the offending value's pointer.
 class Reader {
@@ -80,13 +59,13 @@ class Reader {
 
   double Positive(const char* key) const {
     const double v = Num(key);
-    if (!(v > 0)) Fail(Key(key), std::string(key) + " must be greater than 0, not " + Number(v));
+    if (!(v > 0)) Fail(Key(key), std::string(key) + " must be greater than 0, not " + MessageNumber(v));
     return v;
   }
 
   double Fraction(const char* key) const {
     const double v = Num(key);
-    if (v < 0 || v > 1) Fail(Key(key), std::string(key) + " must lie in [0, 1], not " + Number(v));
+    if (v < 0 || v > 1) Fail(Key(key), std::string(key) + " must lie in [0, 1], not " + MessageNumber(v));
     return v;
   }
 
@@ -141,7 +120,7 @@ ProfileSpec ParseProfile(const nlohmann::json& j, const std::string& file,
     spec.k1 = r.Fraction("k1");
     spec.k2 = r.Fraction("k2");
     if (spec.k1 > spec.k2) {
-      r.Fail("/k1", "k1 (" + Number(spec.k1) + ") must not exceed k2 (" + Number(spec.k2) + ")");
+      r.Fail("/k1", "k1 (" + MessageNumber(spec.k1) + ") must not exceed k2 (" + MessageNumber(spec.k2) + ")");
     }
   } else if (type == "accel") {
     r.CheckKeys(type, {"type", "t1", "t2", "duration_s", "fit"}, {"t1", "t2", "duration_s"});
@@ -149,7 +128,7 @@ ProfileSpec ParseProfile(const nlohmann::json& j, const std::string& file,
     spec.t1 = r.Fraction("t1");
     spec.t2 = r.Fraction("t2");
     if (spec.t1 > spec.t2) {
-      r.Fail("/t1", "t1 (" + Number(spec.t1) + ") must not exceed t2 (" + Number(spec.t2) + ")");
+      r.Fail("/t1", "t1 (" + MessageNumber(spec.t1) + ") must not exceed t2 (" + MessageNumber(spec.t2) + ")");
     }
   } else if (type == "table") {
     r.CheckKeys(type, {"type", "points", "duration_s", "fit"}, {"points", "duration_s"});

@@ -2,16 +2,15 @@
 #include "glidepath/host/profiles/table_check.h"
 
 #include <cmath>
-#include <sstream>
+#include <string>
+
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
 namespace {
 std::string Describe(size_t i, const TablePoint& p) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "point " << i << " (tau " << p.tau << ", s " << p.s << ")";
-  return out.str();
+  return "point " + std::to_string(i) + " (tau " + MessageNumber(p.tau) + ", s " + MessageNumber(p.s) + ")";
 }
 }  // namespace
 

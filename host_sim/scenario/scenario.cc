@@ -3,13 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <set>
 
 #include "glidepath/host/geometry/parse_path.h"
 #include "glidepath/host/profiles/parse_profile.h"
 #include "glidepath/host/scenario/json_input.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
@@ -62,9 +62,7 @@ MoveSpec ReadMove(const json& value, const std::string& file, const std::string&
 std::string FormatPoint(const Point& p, int axes) {
   std::string out = "(";
   for (int i = 0; i < axes; ++i) {
-    char number[32];
-    std::snprintf(number, sizeof number, "%.12g", p[i]);
-    out += std::string(i ? ", " : "") + number;
+    out += std::string(i ? ", " : "") + MessageNumber(p[i]);
   }
   return out + ")";
 }
@@ -77,7 +75,7 @@ void CheckJoin(const Scenario& scenario, std::size_t i) {
   for (int a = 0; a < axes; ++a) {
     const double scale = std::max({1.0, std::fabs(end[a]), std::fabs(start[a])});
     if (std::fabs(end[a] - start[a]) > 1e-9 * scale) {
-      throw InputError(scenario.file, PointerAppend(scenario.moves[i].pointer, "path"),
+      throw InputError(scenario.file, JsonPointerAppend(scenario.moves[i].pointer, "path"),
                        "the path starts at " + FormatPoint(start, axes) + " but move " + std::to_string(i - 1) +
                            " ends at " + FormatPoint(end, axes));
     }
@@ -112,10 +110,10 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
   }
   std::set<std::string> names;
   for (std::size_t i = 0; i < axes.size(); ++i) {
-    const std::string pointer = PointerAppend("/axes", i);
+    const std::string pointer = JsonPointerAppend("/axes", i);
     scenario.axes.push_back(ReadAxis(axes[i], file, pointer));
     if (!names.insert(scenario.axes.back().name).second) {
-      throw InputError(file, PointerAppend(pointer, "name"), "duplicate axis name \"" + scenario.axes.back().name + "\"");
+      throw InputError(file, JsonPointerAppend(pointer, "name"), "duplicate axis name \"" + scenario.axes.back().name + "\"");
     }
   }
 
@@ -123,7 +121,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
   if (moves.empty()) fields.Fail("moves", "must list at least one move");
   const int axis_count = static_cast<int>(scenario.axes.size());
   for (std::size_t i = 0; i < moves.size(); ++i) {
-    scenario.moves.push_back(ReadMove(moves[i], file, PointerAppend("/moves", i), axis_count));
+    scenario.moves.push_back(ReadMove(moves[i], file, JsonPointerAppend("/moves", i), axis_count));
     if (i > 0) CheckJoin(scenario, i);
   }
 

@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "glidepath/host/scenario/json_input.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
@@ -61,16 +61,14 @@ Fault ParseOne(const nlohmann::json& entry, const std::string& file, const std::
   if (!entry.is_object()) throw InputError(file, pointer, "expected an object");
   if (!entry.contains("type")) throw InputError(file, pointer, "missing required key \"type\"");
   Fault fault;
-  fault.type = ParseType(entry["type"], file, PointerAppend(pointer, "type"));
+  fault.type = ParseType(entry["type"], file, JsonPointerAppend(pointer, "type"));
   const JsonFields fields(entry, file, pointer, AllowedKeys(fault.type));
 
   fault.at_s = fields.Number("at_s");
   if (fault.at_s < 0) fields.Fail("at_s", "must not be negative");
   if (fault.at_s > program.duration_s()) {
-    char why[160];
-    std::snprintf(why, sizeof why, "%g s is after the program's end (%g s)", fault.at_s,
-                  program.duration_s());
-    fields.Fail("at_s", why);
+    fields.Fail("at_s", MessageNumber(fault.at_s) + " s is after the program's end (" +
+                            MessageNumber(program.duration_s()) + " s)");
   }
   fault.at_tick = static_cast<uint64_t>(std::llround(fault.at_s * program.tick_hz));
 
@@ -107,7 +105,7 @@ std::vector<Fault> ParseFaults(const nlohmann::json* faults, const std::string& 
   if (faults == nullptr) return out;
   if (!faults->is_array()) throw InputError(file, "/faults", "expected an array of faults");
   for (size_t i = 0; i < faults->size(); ++i) {
-    out.push_back(ParseOne((*faults)[i], file, PointerAppend("/faults", i), program, plants));
+    out.push_back(ParseOne((*faults)[i], file, JsonPointerAppend("/faults", i), program, plants));
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const Fault& a, const Fault& b) { return a.at_tick < b.at_tick; });

@@ -38,7 +38,7 @@ PlantConfig ParsePlantConfig(const nlohmann::json* sim, const std::string& file,
   if (fields.Has("stepper_axes")) {
     const nlohmann::json& names = fields.Array("stepper_axes");
     for (size_t k = 0; k < names.size(); ++k) {
-      const std::string pointer = PointerAppend(fields.PointerOf("stepper_axes"), k);
+      const std::string pointer = JsonPointerAppend(fields.PointerOf("stepper_axes"), k);
       if (!names[k].is_string()) throw InputError(file, pointer, "expected an axis name");
       const std::string name = names[k].get<std::string>();
       const int axis = program.AxisIndex(name);
@@ -61,7 +61,7 @@ PlantConfig ParsePlantConfig(const nlohmann::json* sim, const std::string& file,
     const nlohmann::json& axes = fields.Get("axes");
     if (!axes.is_object()) fields.Fail("axes", "expected an object keyed by axis name");
     for (const auto& item : axes.items()) {
-      const std::string pointer = PointerAppend(fields.PointerOf("axes"), item.key());
+      const std::string pointer = JsonPointerAppend(fields.PointerOf("axes"), item.key());
       const int axis = program.AxisIndex(item.key());
       if (axis < 0) throw InputError(file, pointer, "no axis is named \"" + item.key() + "\"");
       AxisPlant& plant = config.axes[axis];

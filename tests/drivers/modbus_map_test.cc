@@ -142,8 +142,8 @@ TEST(ModbusMap, UnreadableAndMalformedFilesAreNamed) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.pointer(), "");
-    EXPECT_NE(e.message().find("not valid JSON: parse error at line 1, column 18"), std::string::npos) << e.message();
+    EXPECT_EQ(e.pointer(), "/link");  // the object being read when the text went wrong
+    EXPECT_NE(e.message().find("invalid JSON at line 1, column 18"), std::string::npos) << e.message();
   }
 }
 

@@ -240,7 +240,15 @@ TEST(FakeServoDrive, RefusesWrongAxisCountAndReportsFaults) {
   AxisSetpoint far;
   far.position = 51;
   EXPECT_EQ(drive.Write(0, Span<const AxisSetpoint>(&far, 1)).code(), StatusCode::kUnavailable);
-  EXPECT_NE(drive.fault().find("following error 51.0 counts exceeds"), std::string::npos);
+  EXPECT_EQ(drive.fault(), "following error 51 counts exceeds the drive's limit 50 counts");
+  // A tiny limit is said as it is (it used to read "exceeds the drive's limit 0.0").
+  settings.following_error_limit = 0.004;
+  FakeServoDrive stiff("pan", settings, 1000);
+  stiff.PowerUp(0.0);
+  AxisSetpoint one;
+  one.position = 1;
+  EXPECT_EQ(stiff.Write(0, Span<const AxisSetpoint>(&one, 1)).code(), StatusCode::kUnavailable);
+  EXPECT_EQ(stiff.fault(), "following error 1 counts exceeds the drive's limit 0.004 counts");
 
   FakeServoDrive dead("tilt", ServoSettings{}, 1000);
   AxisSetpoint zero;

@@ -114,15 +114,15 @@ TEST(Scenario, RefusesDuplicateKeysAndBadSyntax) {
     ParseJsonText("{\n  \"a\": [1, 2,]\n}", "f.json");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.pointer(), "");
+    EXPECT_EQ(e.pointer(), "/a");  // the array being read when the text went wrong
     EXPECT_NE(e.message().find("line 2"), std::string::npos) << e.message();
   }
   EXPECT_THROW(ReadScenarioFile("/nonexistent/s.json"), InputError);
 }
 
 TEST(Scenario, PointersEscapeKeys) {
-  EXPECT_EQ(PointerAppend("/a", "b/c~d"), "/a/b~1c~0d");
-  EXPECT_EQ(PointerAppend("/a", std::size_t{3}), "/a/3");
+  EXPECT_EQ(JsonPointerAppend("/a", "b/c~d"), "/a/b~1c~0d");
+  EXPECT_EQ(JsonPointerAppend("/a", std::size_t{3}), "/a/3");
 }
 
 TEST(Timing, FollowsTheRule) {

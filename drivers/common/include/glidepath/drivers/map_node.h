@@ -13,7 +13,8 @@ namespace glidepath::drivers {
 
 // Reads and parses a map file. Throws InputError(path, "", ...) when it cannot be read or is not JSON.
 nlohmann::json LoadMapFile(const std::string& path);
-// Parses a map's text. Throws InputError(file, "", ...) when it is not JSON.
+// Parses a map's text strictly (ParseJsonText): InputError for a syntax error, a key given twice
+// (at its pointer) or nesting deeper than kMaxJsonDepth.
 nlohmann::json ParseMapText(const std::string& text, const std::string& file);
 
 // Every accessor throws InputError(file, pointer, message) naming the exact field that is wrong, so

@@ -33,7 +33,4 @@ namespace glidepath::host {
 // (std::invalid_argument).
 Path ParsePath(const nlohmann::json& j, const std::string& file, const std::string& pointer, int axis_count);
 
-// `pointer` extended by one reference token, escaped as RFC 6901 requires ("~" -> "~0", "/" -> "~1").
-std::string JsonPointerAppend(const std::string& pointer, const std::string& token);
-
 }  // namespace glidepath::host

@@ -1,4 +1,5 @@
-// Strict JSON input: parsing with duplicate-key detection, JSON pointers, closed-key objects.
+// Strict JSON input: file reading, closed-key objects, and (from drivers/common) the strict
+// parser ParseJsonText and JsonPointerAppend.
 #pragma once
 
 #include <cstddef>
@@ -8,23 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glidepath/drivers/message_text.h"  // JsonPointerAppend
+#include "glidepath/drivers/strict_json.h"   // ParseJsonText, kMaxJsonDepth
+
 namespace glidepath::host {
 
 // The whole file as text. Throws InputError(file, "", ...) when it cannot be read.
 std::string ReadTextFile(const std::string& file);
-
-// The deepest nesting of arrays and objects ParseJsonText accepts (a scenario needs about 6).
-inline constexpr std::size_t kMaxJsonDepth = 64;
-
-// Parses JSON text. Throws InputError naming the line and column of a syntax error, the pointer
-// of a key that appears twice in one object (nlohmann would silently keep the last), and the
-// pointer of the first array or object nested deeper than kMaxJsonDepth; a number too large for
-// a double is a syntax error too.
-nlohmann::json ParseJsonText(const std::string& text, const std::string& file);
-
-// RFC 6901 pointers: the pointer of a member or element under `pointer`.
-std::string PointerAppend(const std::string& pointer, const std::string& key);
-std::string PointerAppend(const std::string& pointer, std::size_t index);
 
 // Reads one JSON object whose keys form a closed set: constructing it throws InputError for a
 // value that is not an object and for the first key not in `allowed`. The getters throw
@@ -36,7 +27,7 @@ class JsonFields {
 
   bool Has(const char* key) const;
   const nlohmann::json& Get(const char* key) const;  // required, any type
-  std::string PointerOf(const char* key) const { return PointerAppend(pointer_, key); }
+  std::string PointerOf(const char* key) const { return JsonPointerAppend(pointer_, key); }
   const std::string& pointer() const { return pointer_; }
   const std::string& file() const { return file_; }
 
