@@ -2,6 +2,7 @@
 #include "glidepath/drivers/map_node.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -78,17 +79,20 @@ MapNode MapNode::operator[](size_t index) const {
 }
 
 int64_t MapNode::Integer(int64_t min, int64_t max) const {
-  if (!value_->is_number_integer()) {
-    Fail(std::string("must be an integer (is ") + (value_->is_number() ? "a fraction" : TypeName(*value_)) + ")");
+  const std::string range = "must be in " + std::to_string(min) + ".." + std::to_string(max);
+  if (value_->is_number_float()) {
+    // A whole number past 64 bits (nlohmann keeps it as a double) is out of range, not a fraction.
+    const double v = value_->get<double>();
+    if (std::isfinite(v) && std::floor(v) == v) Fail(range + " (is " + MessageNumber(v) + ")");
+    Fail("must be an integer (is a fraction)");
   }
+  if (!value_->is_number_integer()) Fail(std::string("must be an integer (is ") + TypeName(*value_) + ")");
   // Unsigned JSON integers above INT64_MAX are out of every range we accept.
   if (value_->is_number_unsigned() && value_->get<uint64_t>() > static_cast<uint64_t>(INT64_MAX)) {
-    Fail("must be in " + std::to_string(min) + ".." + std::to_string(max));
+    Fail(range + " (is " + std::to_string(value_->get<uint64_t>()) + ")");
   }
   const int64_t v = value_->get<int64_t>();
-  if (v < min || v > max) {
-    Fail("must be in " + std::to_string(min) + ".." + std::to_string(max) + " (is " + std::to_string(v) + ")");
-  }
+  if (v < min || v > max) Fail(range + " (is " + std::to_string(v) + ")");
   return v;
 }
 

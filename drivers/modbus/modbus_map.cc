@@ -149,6 +149,18 @@ std::string Registers(int start, int count) {
   return std::to_string(start) + "-" + std::to_string(start + count - 1);
 }
 
+// An enable register inside the slave's target block would be overwritten by every setpoint
+// (and the drive would see each enable write as a jump of the position).
+void CheckEnableBesideTargets(const MapNode& at, const AxisMap& axis, const DriveLayout& drive, const ModbusMap& map) {
+  for (size_t t : drive.axes) {
+    const AxisMap& target = map.axes[t];
+    if (axis.enable.address < target.target_register || axis.enable.address > target.target_register + 1) continue;
+    at.Fail("enable register " + std::to_string(axis.enable.address) + " is one of the target position registers of \"" +
+            target.name + "\" (" + Registers(target.target_register, 2) + ") on slave " + std::to_string(drive.slave) +
+            ": every setpoint would overwrite it");
+  }
+}
+
 // Groups the axes by slave and checks that each slave's targets make one contiguous block.
 void BuildLayout(const MapNode& axes_node, ModbusMap& map) {
   std::map<std::pair<size_t, int>, size_t> drive_of;  // (link, slave) -> index into map.drives
@@ -212,6 +224,7 @@ void BuildLayout(const MapNode& axes_node, ModbusMap& map) {
     for (size_t a : drive.axes) {
       const AxisMap& axis = map.axes[a];
       if (!axis.has_enable) continue;
+      CheckEnableBesideTargets(axes_node[a]["enable"]["register"], axis, drive, map);
       bool seen = false;
       for (const EnableRegister& e : drive.enables) {
         if (e.address != axis.enable.address) continue;

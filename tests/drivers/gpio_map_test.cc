@@ -7,6 +7,7 @@
 
 #include "glidepath/drivers/gpio/gpio_map.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/map_node.h"
 
 namespace glidepath::drivers::testing {
 namespace {
@@ -23,6 +24,25 @@ std::string ErrorOf(const nlohmann::json& json) {
     return e.what();
   }
   return "(no error)";
+}
+
+TEST(GpioMap, RefusesDuplicateKeysAndSaysHugeIntegersAreOutOfRange) {
+  const auto error_of_text = [](const std::string& text) -> std::string {
+    try {
+      ParseGpioMap(ParseMapText(text, "g.json"), "g.json");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  EXPECT_EQ(error_of_text(R"({"chip": "gpiochip0", "axes": [{"name": "x", "step": {"line": 2, "line": 9},)"
+                          R"( "direction": {"line": 3}}]})"),
+            "g.json: /axes/0/step/line: duplicate key");
+  EXPECT_EQ(error_of_text(R"({"chip": "gpiochip0", "axes": [{"name": "x", "step": {"line": 1e20},)"
+                          R"( "direction": {"line": 3}}]})"),
+            "g.json: /axes/0/step/line: must be in 0..65535 (is 1e+20)");
+  EXPECT_EQ(error_of_text(R"({"chip": "gpiochip0", "axes": [{"name": "x", "step": {"line": 2.5}}]})"),
+            "g.json: /axes/0/step/line: must be an integer (is a fraction)");
 }
 
 TEST(GpioMap, DefaultsAndPerLineChips) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/map_node.h"
 #include "glidepath/drivers/modbus/modbus_map.h"
 #include "modbus_test_maps.h"
 
@@ -126,6 +127,49 @@ TEST(ModbusMap, ErrorsNameTheFileAndTheField) {
   j = TwoAxisTcp();
   j["axes"][0]["actual_position"]["register"] = 65535;  // its second register would not exist
   EXPECT_EQ(ErrorOf(j), "test.json: /axes/0/actual_position/register: must be in 0..65534 (is 65535)");
+}
+
+std::string TextErrorOf(const std::string& text) {
+  try {
+    ParseModbusMap(ParseMapText(text, "test.json"), "test.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ModbusMap, RefusesDuplicateKeysEnablesInTheTargetBlockAndHugeIntegers) {
+  // A key given twice: the last used to win silently, as nlohmann does.
+  std::string text = TwoAxisTcp().dump();
+  text.replace(text.find("\"slave\":1"), 9, "\"slave\":1,\"slave\":2");
+  EXPECT_EQ(TextErrorOf(text), "test.json: /axes/0/slave: duplicate key");
+  EXPECT_EQ(TextErrorOf("{\"link\": {\"tcp\": {\"host\": \"a\", \"port\": 1,}}}"),
+            "test.json: /link/tcp: invalid JSON at line 1, column 42: syntax error while parsing object key - "
+            "unexpected '}'; expected string literal");
+
+  // An enable register on a target position's low (or high) word.
+  nlohmann::json j = TwoAxisTcp();
+  for (size_t a : {0, 1}) j["axes"][a]["enable"]["register"] = 3;
+  EXPECT_EQ(ErrorOf(j), "test.json: /axes/0/enable/register: enable register 3 is one of the target position "
+                        "registers of \"tilt\" (2-3) on slave 1: every setpoint would overwrite it");
+  j = TwoAxisTcp();
+  j["axes"][0]["enable"]["register"] = 0;
+  EXPECT_NE(ErrorOf(j).find("enable register 0 is one of the target position registers of \"pan\" (0-1)"),
+            std::string::npos);
+  j = TwoAxisTcp();
+  j["axes"][0]["enable"]["register"] = 4;  // just past the block: allowed
+  EXPECT_EQ(ErrorOf(j), "(no error)");
+
+  // Integers past 64 bits are out of range, not fractions.
+  text = TwoAxisTcp().dump();
+  text.replace(text.find("\"fault_bit\":3"), 13, "\"fault_bit\":100000000000000000000");
+  EXPECT_EQ(TextErrorOf(text), "test.json: /axes/0/status/fault_bit: must be in 0..15 (is 1e+20)");
+  text = TwoAxisTcp().dump();
+  text.replace(text.find("\"fault_bit\":3"), 13, "\"fault_bit\":18446744073709551615");
+  EXPECT_EQ(TextErrorOf(text), "test.json: /axes/0/status/fault_bit: must be in 0..15 (is 18446744073709551615)");
+  text = TwoAxisTcp().dump();
+  text.replace(text.find("\"fault_bit\":3"), 13, "\"fault_bit\":-1e30");
+  EXPECT_EQ(TextErrorOf(text), "test.json: /axes/0/status/fault_bit: must be in 0..15 (is -1e+30)");
 }
 
 TEST(ModbusMap, UnreadableAndMalformedFilesAreNamed) {
