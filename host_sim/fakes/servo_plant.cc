@@ -17,10 +17,24 @@ ServoPlant::ServoPlant(const ServoSettings& settings, uint32_t tick_hz) : settin
   GLIDEPATH_ASSERT(tick_hz > 0);
   GLIDEPATH_ASSERT(settings.natural_hz > 0 && settings.damping > 0);
   GLIDEPATH_ASSERT(settings.velocity_limit > 0 && settings.acceleration_limit > 0);
+  GLIDEPATH_ASSERT(ServoIntegrable(settings, tick_hz));
   tick_s_ = 1.0 / static_cast<double>(tick_hz);
   wn_ = 2.0 * kPi * settings.natural_hz;
-  substeps_ = std::max(1, static_cast<int>(std::ceil(wn_ * tick_s_ / kMaxWnH)));
+  substeps_ = std::max(1, static_cast<int>(std::ceil(ServoFastestRate(settings) * tick_s_ / kMaxWnH)));
   h_ = tick_s_ / substeps_;
+}
+
+double ServoFastestRate(const ServoSettings& settings) {
+  const double wn = 2.0 * kPi * settings.natural_hz;
+  const double zeta = settings.damping;
+  return zeta <= 1.0 ? wn : wn * (zeta + std::sqrt(zeta * zeta - 1.0));
+}
+
+bool ServoIntegrable(const ServoSettings& settings, uint32_t tick_hz, double* max_natural_hz) {
+  const double max_rate = kMaxServoSubsteps * kMaxWnH * static_cast<double>(tick_hz);
+  const double rate = ServoFastestRate(settings);
+  if (max_natural_hz != nullptr) *max_natural_hz = settings.natural_hz * (max_rate / rate);
+  return std::isfinite(rate) && rate <= max_rate;
 }
 
 void ServoPlant::Reset(double position) {

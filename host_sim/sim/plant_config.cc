@@ -3,15 +3,29 @@
 
 #include "glidepath/host/scenario/json_input.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
 namespace {
 
+// A loop too stiff for the fake's integrator would diverge to NaN (natural_hz 1e12): refused at
+// the key that made it so.
+void CheckIntegrable(const JsonFields& fields, const ServoSettings& servo, uint32_t tick_hz) {
+  double max_hz = 0.0;
+  if (ServoIntegrable(servo, tick_hz, &max_hz)) return;
+  fields.Fail(fields.Has("natural_hz") ? "natural_hz" : "damping",
+              "natural_hz " + MessageNumber(servo.natural_hz) + " with damping " + MessageNumber(servo.damping) +
+                  " is too stiff for the simulated drive at " + std::to_string(tick_hz) +
+                  " Hz: at this damping natural_hz may be at most " + MessageNumber(max_hz) + " (" +
+                  std::to_string(kMaxServoSubsteps) + " integration steps per tick)");
+}
+
 // Applies the servo keys present in `fields` (units converted to counts by `scale`).
-void ApplyServo(const JsonFields& fields, double scale, ServoSettings* servo) {
+void ApplyServo(const JsonFields& fields, double scale, uint32_t tick_hz, ServoSettings* servo) {
   if (auto v = fields.OptionalPositiveNumber("natural_hz")) servo->natural_hz = *v;
   if (auto v = fields.OptionalPositiveNumber("damping")) servo->damping = *v;
+  CheckIntegrable(fields, *servo, tick_hz);
   if (auto v = fields.OptionalPositiveNumber("v_limit")) servo->velocity_limit = scale * *v;
   if (auto v = fields.OptionalPositiveNumber("a_limit")) servo->acceleration_limit = scale * *v;
   if (auto v = fields.OptionalPositiveNumber("following_error_limit")) {
@@ -50,7 +64,7 @@ PlantConfig ParsePlantConfig(const nlohmann::json* sim, const std::string& file,
   if (fields.Has("servo")) {
     const JsonFields servo(fields.Get("servo"), file, fields.PointerOf("servo"), kServoKeys);
     for (size_t i = 0; i < program.axes.size(); ++i) {
-      ApplyServo(servo, program.axes[i].counts_per_unit, &config.axes[i].servo);
+      ApplyServo(servo, program.axes[i].counts_per_unit, program.tick_hz, &config.axes[i].servo);
     }
   }
   if (fields.Has("stepper")) {
@@ -69,7 +83,7 @@ PlantConfig ParsePlantConfig(const nlohmann::json* sim, const std::string& file,
         ApplyStepper(JsonFields(item.value(), file, pointer, {"max_step_hz"}), &plant.stepper_settings);
       } else {
         ApplyServo(JsonFields(item.value(), file, pointer, kServoKeys),
-                   program.axes[axis].counts_per_unit, &plant.servo);
+                   program.axes[axis].counts_per_unit, program.tick_hz, &plant.servo);
       }
     }
   }

@@ -172,6 +172,19 @@ TEST(Cli, RefusesBadScenarios) {
                 "--tick-hz 0");
 }
 
+TEST(Cli, TooStiffASimulatedServoIsRefusedNotRunToNaN) {
+  // natural_hz 1e12 used to run to the end: trace.csv "nan", plot.svg "-nan", exit 0.
+  json scenario = BaseScenario();
+  scenario["sim"] = {{"servo", {{"natural_hz", 1e12}}}};
+  const fs::path file = Write("stiff_servo.json", scenario.dump());
+  const fs::path dir = Work() / "stiff_servo_out";
+  fs::remove_all(dir);
+  const CliRun run = Glidepath("sim " + file.string() + " -o " + dir.string());
+  ExpectRefused(run, file.string(), "/sim/servo/natural_hz", dir, "natural_hz 1e12");
+  EXPECT_NE(run.err.find("natural_hz 1e+12 with damping 0.7 is too stiff for the simulated drive at 1000 Hz"),
+            std::string::npos) << run.err;
+}
+
 void Reseal(std::string& blob) {
   const std::size_t n = blob.size() - 4;
   const uint32_t crc = glidepath::Crc32::Of(

@@ -1,6 +1,7 @@
 // Tests of the scenario's "faults" and "sim" readers: the examples, the defaults, every bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "glidepath/host/scenario/json_input.h"
@@ -83,6 +84,37 @@ TEST(PlantConfig, BadSettingsNameTheirPointer) {
   std::string message;
   EXPECT_EQ(ErrorPointer(R"({"stepper_axes": ["slide"], "axes": {"slide": {"natural_hz": 3}}})", "", &message),
             "/sim/axes/slide/natural_hz");
+}
+
+TEST(PlantConfig, ALoopTooStiffToIntegrateIsRefusedAndTheStiffestAllowedStaysFinite) {
+  std::string message;
+  EXPECT_EQ(ErrorPointer(R"({"servo": {"natural_hz": 1e12}})", "", &message), "/sim/servo/natural_hz");
+  EXPECT_NE(message.find("natural_hz 1e+12 with damping 0.7 is too stiff for the simulated drive at 1000 Hz: at "
+                         "this damping natural_hz may be at most 4074.366543152521"),
+            std::string::npos) << message;
+  // Heavy damping makes a fast real pole: as stiff as a high natural frequency.
+  EXPECT_EQ(ErrorPointer(R"({"servo": {"damping": 1e9}})", ""), "/sim/servo/damping");
+  EXPECT_EQ(ErrorPointer(R"({"axes": {"pan": {"natural_hz": 5000}}})", ""), "/sim/axes/pan/natural_hz");
+  EXPECT_EQ(ErrorPointer(R"({"servo": {"natural_hz": 4000}})", ""), "no error");
+
+  // At the bound, under- and overdamped, a step of a million counts settles without inf or NaN.
+  for (const double damping : {0.05, 0.7, 1.0, 5.0}) {
+    ServoSettings settings;
+    settings.damping = damping;
+    settings.natural_hz = 1.0;
+    double max_hz = 0.0;
+    ServoIntegrable(settings, 1000, &max_hz);
+    settings.natural_hz = max_hz * (1 - 1e-12);
+    ASSERT_TRUE(ServoIntegrable(settings, 1000)) << damping;
+    ServoPlant plant(settings, 1000);
+    EXPECT_LE(plant.substeps(), kMaxServoSubsteps);
+    plant.Reset(0.0);
+    for (int tick = 0; tick < 3000; ++tick) {
+      plant.AdvanceTick(1e6, 0.0);
+      ASSERT_TRUE(std::isfinite(plant.position()) && std::isfinite(plant.velocity())) << damping << " " << tick;
+    }
+    EXPECT_NEAR(plant.position(), 1e6, 1.0) << damping;
+  }
 }
 
 TEST(Faults, ReadsEveryTypeSortedByTime) {

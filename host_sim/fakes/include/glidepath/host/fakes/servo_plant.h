@@ -17,10 +17,23 @@ struct ServoSettings {
   double following_error_limit = std::numeric_limits<double>::infinity();  // counts; the drive trips beyond it
 };
 
+// The most RK4 substeps one tick may take: the bound on the simulator's cost per axis and tick.
+inline constexpr int kMaxServoSubsteps = 256;
+
+// The loop's fastest rate (rad/s): the larger magnitude of the roots of s^2 + 2 zeta wn s + wn^2,
+// wn for zeta <= 1 and wn (zeta + sqrt(zeta^2 - 1)) above. The integrator's step is set by it.
+double ServoFastestRate(const ServoSettings& settings);
+// Whether the settings can be integrated at `tick_hz` within kMaxServoSubsteps; if not,
+// `*max_natural_hz` (when given) is the largest natural_hz that can at the same damping.
+bool ServoIntegrable(const ServoSettings& settings, uint32_t tick_hz, double* max_natural_hz = nullptr);
+
 // The motor follows a reference r(t) with velocity feed-forward:
 //   x'' = clamp(wn^2 (r - x) + 2 zeta wn (r' - x'), +-acceleration_limit),
 // and x' is held within +-velocity_limit. Integrated with classical Runge-Kutta (only +, -, *, /,
-// so the result is the same on every IEEE machine), in enough substeps per tick that wn h <= 0.1.
+// so the result is the same on every IEEE machine), in enough substeps per tick that the fastest
+// rate times h is <= 0.1 (well inside RK4's stable region, so no state ever grows to inf or NaN):
+// settings that would need more than kMaxServoSubsteps are refused by their reader
+// (ServoIntegrable), and asserted here.
 class ServoPlant {
  public:
   ServoPlant(const ServoSettings& settings, uint32_t tick_hz);
