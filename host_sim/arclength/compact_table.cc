@@ -184,8 +184,8 @@ class Builder {
     }
     if (rb - ra < 2) {
       throw std::runtime_error("compact arc table: piece " + std::to_string(piece) + " cannot meet " +
-                               std::to_string(tolerance) + " counts even with one entry per step of s (error " +
-                               std::to_string(fail_error) + " counts); split the piece");
+                               MessageNumber(tolerance) + " counts even with one entry per step of s (error " +
+                               MessageNumber(fail_error) + " counts); split the piece");
     }
     const std::int32_t mid = ra + (rb - ra) / 2;
     const double um = std::clamp(table_.PieceParamAt(piece, LengthOfRaw(mid)), ua, ub);

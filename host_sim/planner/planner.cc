@@ -258,10 +258,12 @@ class Planner {
       }
       MovePassResult result = RunMovePass(input);
       if (result.violation) {
-        if (!move.fit || result.violation->quantity == "position" || ++fit_round > kFitRetries) {
+        if (!move.fit || result.violation->quantity == "position" || move.ticks >= kMaxTicksPerPart ||
+            ++fit_round > kFitRetries) {
           Violation(move, *result.violation);
         }
-        const uint32_t longer = std::max<uint32_t>(move.ticks + 1, static_cast<uint32_t>(std::ceil(move.ticks * 1.01)));
+        const uint32_t longer = static_cast<uint32_t>(std::min<double>(
+            kMaxTicksPerPart, std::max<double>(move.ticks + 1.0, std::ceil(move.ticks * 1.01))));
         SetTicks(move, longer);
         continue;
       }
@@ -316,7 +318,14 @@ class Planner {
     if (v.quantity == "position") {
       Fail(move.pointer + "/path", message);
     }
-    message += move.fit ? " even after stretching" : "; lengthen the move or set \"fit\": true in its profile";
+    if (move.fit && move.ticks >= kMaxTicksPerPart) {
+      // Not the limit's fault alone: "fit" reached the longest move there is.
+      message += " even at the longest duration a move may have (" + std::to_string(kMaxTicksPerPart) + " ticks, " +
+                 Number(static_cast<double>(kMaxTicksPerPart) / program_.tick_hz) + " s at " +
+                 std::to_string(program_.tick_hz) + " Hz): raise the limit or shorten the path";
+    } else {
+      message += move.fit ? " even after stretching" : "; lengthen the move or set \"fit\": true in its profile";
+    }
     Fail(move.pointer + "/profile", message);
   }
 

@@ -103,6 +103,12 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
   scenario.tick_hz = CheckTickHz(fields.Number("tick_hz"), file, "/tick_hz");
   scenario.tolerance_counts = fields.OptionalPositiveNumber("tolerance_counts").value_or(0.25);
   if (scenario.tolerance_counts > 1e6) fields.Fail("tolerance_counts", "must be at most 1e6 counts");
+  // Below this the planner's tables (u to 2^-30 of a piece) could not meet it on a long piece, and
+  // the failure would be reported at a move's path instead of here.
+  if (scenario.tolerance_counts < 1e-3) {
+    fields.Fail("tolerance_counts",
+                "must be at least 0.001 counts (is " + MessageNumber(scenario.tolerance_counts) + ")");
+  }
 
   const json& axes = fields.Array("axes");
   if (axes.empty() || axes.size() > kMaxScenarioAxes) {

@@ -57,6 +57,23 @@ TEST(PlanLimits, VelocityViolationIsNamedAndFitStretchesToTheShortest) {
   EXPECT_LE(move.duration_s(), shortest + 2e-3);
 }
 
+TEST(PlanLimits, MessagesSayTheirNumbersAndTheRealCause) {
+  const json line = json::array({{0, 0}, {100, 0}});
+  json profile = {{"type", "constant"}, {"duration_s", 1.0}, {"fit", true}};
+  std::string pointer;
+  // No stretch can meet 1e-9 mm/s: the cause is the longest move there is, and the numbers differ.
+  std::string message = ErrorOf(OneMove(line, profile, {{"v_max", 1e-9}}), &pointer);
+  EXPECT_EQ(pointer, "/moves/0/profile");
+  EXPECT_NE(message.find("exceeds v_max 1e-09 mm/s even at the longest duration a move may have (2147483647 "
+                         "ticks, 2147483.647 s at 1000 Hz)"),
+            std::string::npos) << message;
+  EXPECT_EQ(message.find("even after stretching"), std::string::npos) << message;
+  // Without "fit" the limit is said as given, not rounded onto the value.
+  profile = {{"type", "constant"}, {"duration_s", 1.0}};
+  message = ErrorOf(OneMove(line, profile, {{"v_max", 99.999999}}), &pointer);
+  EXPECT_NE(message.find("exceeds v_max 99.999999 mm/s"), std::string::npos) << message;  // %.6g: "100"
+}
+
 TEST(PlanLimits, AccelerationAndCornerSteps) {
   // accel profile on a line: a = v0 L / (t1 T^2) with v0 = 2 / (1 + t2 - t1).
   const double t1 = 0.2, t2 = 0.8, length = 100, a_max = 500;

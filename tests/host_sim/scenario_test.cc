@@ -72,6 +72,7 @@ TEST(Scenario, NamesTheOffendingValue) {
       {"/tick_hz", 999.5, "/tick_hz"},
       {"/tick_hz", "fast", "/tick_hz"},
       {"/tolerance_counts", -1, "/tolerance_counts"},
+      {"/tolerance_counts", 1e-320, "/tolerance_counts"},  // was refused at /moves/0/path
       {"/colour", "red", "/colour"},
       {"/axes", json::array(), "/axes"},
       {"/axes/1/name", "x", "/axes/1/name"},
