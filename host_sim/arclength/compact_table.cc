@@ -39,8 +39,9 @@ class Builder {
         length_(table.length()) {}
 
   CompactArcTable Build() {
+    std::vector<std::vector<std::pair<double, std::int32_t>>> pieces_cuts;
+    std::size_t starting_spans = 0;
     for (std::size_t p = 0; p < path_.piece_count(); ++p) {
-      const std::uint32_t piece = static_cast<std::uint32_t>(p);
       const std::int32_t start = RawOf(table_.PieceStart(p)), end = RawOf(table_.PieceStart(p + 1));
       if (end <= start) continue;  // shorter than one step of s: the table steps over it
       std::vector<std::pair<double, std::int32_t>> cuts = {{0.0, start}};
@@ -49,8 +50,15 @@ class Builder {
         if (r > cuts.back().second && r < end) cuts.push_back({u, r});
       }
       cuts.push_back({1.0, end});
+      starting_spans += cuts.size() - 1;
+      pieces_cuts.resize(p + 1);
+      pieces_cuts[p] = std::move(cuts);
+    }
+    sample_budget_ = options_.sample_budget_per_span * std::max<std::size_t>(1, starting_spans);
+    for (std::size_t p = 0; p < pieces_cuts.size(); ++p) {
+      const std::vector<std::pair<double, std::int32_t>>& cuts = pieces_cuts[p];
       for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-        FitSpan(piece, cuts[k].first, cuts[k + 1].first, cuts[k].second, cuts[k + 1].second);
+        FitSpan(static_cast<std::uint32_t>(p), cuts[k].first, cuts[k + 1].first, cuts[k].second, cuts[k + 1].second);
       }
     }
     return std::move(out_);
@@ -63,8 +71,16 @@ class Builder {
   }
   double LengthOfRaw(double raw) const { return raw / kOneQ30 * length_; }
 
-  // The worst axis error, in counts, of the candidate at raw s.
-  double ErrorAt(const Candidate& c, std::int32_t s_raw) const {
+  // The worst axis error, in counts, of the candidate at raw s; counted against the budget.
+  double ErrorAt(const Candidate& c, std::int32_t s_raw) {
+    if (++samples_evaluated_ > sample_budget_) {
+      throw std::runtime_error("piece " + std::to_string(c.span.piece) + " needs more than " +
+                               std::to_string(sample_budget_) + " samples to tabulate (working on u = " +
+                               MessageNumber(c.entries.front().u / kOneQ30) + " .. " +
+                               MessageNumber(c.entries.back().u / kOneQ30) + ")" +
+                               ": a cusp or a turn too sharp for the core's resolution there; refused "
+                               "rather than searched for minutes: lower counts_per_unit or smooth the curve");
+    }
     const Result<ArcPoint> point =
         InterpolateArcSpan(c.span, Span<const ArcTableEntry>(c.entries.data(), c.entries.size()), s_raw);
     if (!point.ok()) return std::numeric_limits<double>::infinity();
@@ -89,7 +105,7 @@ class Builder {
 
   // The span [ra, rb] with n intervals, checked at every entry and `per` points inside each interval.
   Candidate Fit(std::uint32_t piece, double ua, double ub, std::int32_t ra, std::int32_t rb, std::uint32_t n,
-                std::int64_t per) const {
+                std::int64_t per) {
     const std::int64_t w = rb - ra;
     Candidate c;
     c.span.piece = piece;
@@ -200,6 +216,8 @@ class Builder {
   const CompactTableOptions& options_;
   double length_;
   CompactArcTable out_;
+  std::size_t sample_budget_ = 0;
+  std::size_t samples_evaluated_ = 0;
 };
 
 }  // namespace

@@ -33,6 +33,10 @@ struct CompactTableOptions {
   int samples_per_interval = 16;
   // A span that needs more intervals than this is halved instead.
   std::uint32_t max_intervals_per_span = 64;
+  // The work bound: samples evaluated (searches included) per span that the pieces and speed
+  // minima start with. A curve that needs more (a cusp too sharp for the core's resolution,
+  // which would halve its spans for minutes) is refused with std::runtime_error.
+  std::size_t sample_budget_per_span = std::size_t{1} << 18;
 };
 
 // The compact table of one move, with the figures its builder verified.
@@ -55,7 +59,9 @@ struct CompactArcTable {
 // Entry slopes are du/ds = L / |C'(u)|, limited to 3 times the secant of each neighbouring
 // interval (the Fritsch-Carlson bound, which keeps every interval monotone, and the only value
 // possible where |C'| = 0). Throws std::runtime_error when a span of one raw step of s still
-// misses the tolerance (u's 2^-30 resolution on an extremely fast piece).
+// misses the tolerance (u's 2^-30 resolution on an extremely fast piece), or when the samples
+// exceed options.sample_budget_per_span times the starting spans (so a hopeless curve is refused
+// in seconds, the same way on every machine).
 CompactArcTable BuildCompactArcTable(const ArcLengthTable& table, const CoreCurve& curve,
                                      const std::vector<double>& counts_per_unit,
                                      const CompactTableOptions& options = {});
