@@ -166,8 +166,8 @@ MovePassResult RunMovePass(const MovePassInput& in) {
   PositionQ32_32 end[kMaxPlanAxes];
   for (uint32_t a = 0; a < axes; ++a) end[a] = in.start[a];
   if (!window.Ensure(0)) return out;
-  if (!committed.Sample(0, &boundary).ok()) {
-    out.miss = CoreMiss{0, 0, INFINITY};
+  if (const Status first = committed.Sample(0, &boundary); !first.ok()) {
+    out.miss = CoreMiss{0, 0, INFINITY, first.name()};
     return out;
   }
 
@@ -185,7 +185,8 @@ MovePassResult RunMovePass(const MovePassInput& in) {
     for (;;) {
       MoveSampler attempt = committed;
       MovePoint next;
-      bool ok = attempt.Sample(j + n, &next).ok();
+      const Status sampled = attempt.Sample(j + n, &next);
+      bool ok = sampled.ok();
       double worst = 0;
       uint32_t worst_axis = 0, worst_tick = j + 1;
       for (uint32_t a = 0; ok && a < axes; ++a) {
@@ -223,7 +224,7 @@ MovePassResult RunMovePass(const MovePassInput& in) {
         break;
       }
       if (n == 1) {
-        out.miss = CoreMiss{worst_tick, worst_axis, worst};
+        out.miss = CoreMiss{worst_tick, worst_axis, worst, sampled.ok() ? nullptr : sampled.name()};
         return out;
       }
       n = std::max<uint32_t>(1, n / 2);

@@ -268,7 +268,8 @@ class Planner {
         continue;
       }
       if (result.miss) {
-        if (++refinement > kTableRefinements) Uncertifiable(move, *result.miss);
+        // A finer table cannot help where the core cannot sample at all.
+        if (result.miss->core_refusal != nullptr || ++refinement > kTableRefinements) Uncertifiable(move, *result.miss);
         move.table_tolerance_counts /= 4;
         BuildTable(move);
         continue;
@@ -330,6 +331,12 @@ class Planner {
   }
 
   [[noreturn]] void Uncertifiable(const PlannedMove& move, const CoreMiss& miss) const {
+    if (miss.core_refusal != nullptr) {
+      Fail(move.pointer + "/path", "the core cannot sample the move at its tick " + std::to_string(miss.tick) + " (" +
+                                       miss.core_refusal +
+                                       "): a piece of the path is crossed in less than half a tick, or a speed is "
+                                       "beyond the core's velocity format; lengthen the move or join its shortest pieces");
+    }
     Fail(move.pointer, "cannot certify: at the move's tick " + std::to_string(miss.tick) + " the core's fixed point puts axis \"" +
                            program_.axes[miss.axis].name + "\" " + Number(miss.error_counts) +
                            " counts from the reference, beyond tolerance_counts " +

@@ -34,6 +34,7 @@ struct CoreMiss {
   uint32_t tick = 0;
   uint32_t axis = 0;
   double error_counts = 0;
+  const char* core_refusal = nullptr;  // the core's status when it could not sample the tick at all
 };
 
 struct MovePassInput {
