@@ -38,6 +38,27 @@ TEST(HardCurves, ACuspTooSharpForTheCoreIsRefusedByABoundedSearch) {
   }
 }
 
+// A planar Bezier with a cusp at u = 1/2, broken by lifting its third control point by `lift`.
+json BezierCusp(double counts_per_unit, double lift) {
+  json axes = json::array();
+  for (const char* name : {"x", "y"}) axes.push_back({{"name", name}, {"counts_per_unit", counts_per_unit}});
+  return {{"tick_hz", 1000},
+          {"axes", axes},
+          {"moves", {{{"path", {{"type", "bezier"}, {"points", {{0, 0}, {1, 1}, {0, 1 + lift}, {1, 0}}}}},
+                      {"profile", {{"type", "ease"}, {"k1", 0.2}, {"k2", 0.8}, {"duration_s", 5}}}}}}};
+}
+
+TEST(HardCurves, NearCuspsPlanLikeTheExactCusp) {
+  // Speed 1e-6 of the mean (lift 2e-6) and a cusp broken by 1e-9: certified wherever the exact one is.
+  for (const double counts_per_unit : {1e5, 1e6}) {
+    for (const double lift : {0.0, 2e-6, 1e-9}) {
+      const Program program = PlanScenario(ParseScenario(BezierCusp(counts_per_unit, lift).dump(), "cusp.json"));
+      EXPECT_LE(program.certification.max_deviation_counts, program.certification.bound_counts)
+          << counts_per_unit << " " << lift;
+    }
+  }
+}
+
 // A straight chain of pieces 1e-3, 3e-3, 1e-2 .. 1e3 units long (1444.444 in all), in `duration_s`.
 json GeometricChain(double counts_per_unit, double duration_s) {
   json points = json::array({{0, 0}});
