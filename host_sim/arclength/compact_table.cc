@@ -10,6 +10,7 @@
 
 #include "glidepath/arclength/arc_table.h"
 #include "glidepath/curve/curve.h"
+#include "glidepath/drivers/message_text.h"
 #include "glidepath/host/geometry/speed_minima.h"
 
 namespace glidepath::host {
@@ -17,7 +18,6 @@ namespace glidepath::host {
 namespace {
 
 constexpr double kOneQ30 = 1073741824.0;
-constexpr double kOneQ32 = 4294967296.0;
 using U128 = unsigned __int128;  // host only: the core itself never uses it
 constexpr double kSampleTarget = 0.95;
 // Samples per interval while searching for the entry count; the one kept is checked densely.
@@ -39,8 +39,9 @@ class Builder {
         length_(table.length()) {}
 
   CompactArcTable Build() {
+    std::vector<std::vector<std::pair<double, std::int32_t>>> pieces_cuts;
+    std::size_t starting_spans = 0;
     for (std::size_t p = 0; p < path_.piece_count(); ++p) {
-      const std::uint32_t piece = static_cast<std::uint32_t>(p);
       const std::int32_t start = RawOf(table_.PieceStart(p)), end = RawOf(table_.PieceStart(p + 1));
       if (end <= start) continue;  // shorter than one step of s: the table steps over it
       std::vector<std::pair<double, std::int32_t>> cuts = {{0.0, start}};
@@ -49,8 +50,15 @@ class Builder {
         if (r > cuts.back().second && r < end) cuts.push_back({u, r});
       }
       cuts.push_back({1.0, end});
+      starting_spans += cuts.size() - 1;
+      pieces_cuts.resize(p + 1);
+      pieces_cuts[p] = std::move(cuts);
+    }
+    sample_budget_ = options_.sample_budget_per_span * std::max<std::size_t>(1, starting_spans);
+    for (std::size_t p = 0; p < pieces_cuts.size(); ++p) {
+      const std::vector<std::pair<double, std::int32_t>>& cuts = pieces_cuts[p];
       for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-        FitSpan(piece, cuts[k].first, cuts[k + 1].first, cuts[k].second, cuts[k + 1].second);
+        FitSpan(static_cast<std::uint32_t>(p), cuts[k].first, cuts[k + 1].first, cuts[k].second, cuts[k + 1].second);
       }
     }
     return std::move(out_);
@@ -63,8 +71,16 @@ class Builder {
   }
   double LengthOfRaw(double raw) const { return raw / kOneQ30 * length_; }
 
-  // The worst axis error, in counts, of the candidate at raw s.
-  double ErrorAt(const Candidate& c, std::int32_t s_raw) const {
+  // The worst axis error, in counts, of the candidate at raw s; counted against the budget.
+  double ErrorAt(const Candidate& c, std::int32_t s_raw) {
+    if (++samples_evaluated_ > sample_budget_) {
+      throw std::runtime_error("piece " + std::to_string(c.span.piece) + " needs more than " +
+                               std::to_string(sample_budget_) + " samples to tabulate (working on u = " +
+                               MessageNumber(c.entries.front().u / kOneQ30) + " .. " +
+                               MessageNumber(c.entries.back().u / kOneQ30) + ")" +
+                               ": a cusp or a turn too sharp for the core's resolution there; refused "
+                               "rather than searched for minutes: lower counts_per_unit or smooth the curve");
+    }
     const Result<ArcPoint> point =
         InterpolateArcSpan(c.span, Span<const ArcTableEntry>(c.entries.data(), c.entries.size()), s_raw);
     if (!point.ok()) return std::numeric_limits<double>::infinity();
@@ -73,7 +89,7 @@ class Builder {
     double worst = 0.0;
     for (std::uint32_t i = 0; i < axes; ++i) {
       const PositionQ32_32 at = EvaluatePosition(curve_.coeffs[point->piece * axes + i], point->u);
-      worst = std::max(worst, std::fabs(static_cast<double>(at.raw()) / kOneQ32 - exact[i] * counts_per_unit_[i]));
+      worst = std::max(worst, std::fabs(static_cast<double>(at.raw()) / kQ32Scale - exact[i] * counts_per_unit_[i]));
     }
     return worst;
   }
@@ -89,7 +105,7 @@ class Builder {
 
   // The span [ra, rb] with n intervals, checked at every entry and `per` points inside each interval.
   Candidate Fit(std::uint32_t piece, double ua, double ub, std::int32_t ra, std::int32_t rb, std::uint32_t n,
-                std::int64_t per) const {
+                std::int64_t per) {
     const std::int64_t w = rb - ra;
     Candidate c;
     c.span.piece = piece;
@@ -110,7 +126,7 @@ class Builder {
     constexpr int kExtra = kArcHermiteFracBits - UnitQ2_30::kFracBits;
     for (std::uint32_t k = 0; k <= n; ++k) {
       const double speed = path_.Speed({piece, u[k]});
-      const double slope = speed > 0.0 ? length_ / speed * kOneQ32 : std::numeric_limits<double>::infinity();
+      const double slope = speed > 0.0 ? length_ / speed * kQ32Scale : std::numeric_limits<double>::infinity();
       std::int64_t m = slope >= static_cast<double>(ArcTableEntry::kMaxDuDsRaw) ? ArcTableEntry::kMaxDuDsRaw
                                                                                  : std::llround(slope);
       // Fritsch-Carlson: at most 3 times the rise of each neighbouring interval.
@@ -184,8 +200,8 @@ class Builder {
     }
     if (rb - ra < 2) {
       throw std::runtime_error("compact arc table: piece " + std::to_string(piece) + " cannot meet " +
-                               std::to_string(tolerance) + " counts even with one entry per step of s (error " +
-                               std::to_string(fail_error) + " counts); split the piece");
+                               MessageNumber(tolerance) + " counts even with one entry per step of s (error " +
+                               MessageNumber(fail_error) + " counts); split the piece");
     }
     const std::int32_t mid = ra + (rb - ra) / 2;
     const double um = std::clamp(table_.PieceParamAt(piece, LengthOfRaw(mid)), ua, ub);
@@ -200,6 +216,8 @@ class Builder {
   const CompactTableOptions& options_;
   double length_;
   CompactArcTable out_;
+  std::size_t sample_budget_ = 0;
+  std::size_t samples_evaluated_ = 0;
 };
 
 }  // namespace

@@ -7,12 +7,12 @@
 
 #include "glidepath/planner/move_sampler.h"
 #include "glidepath/segment/axis_cubic.h"
+#include "glidepath/drivers/message_text.h"
 
 namespace glidepath::host {
 
 namespace {
 
-constexpr double kRawPerCount = 4294967296.0;  // Q32.32
 constexpr uint32_t kRing = 1024;               // > kMaxPlannerSegmentTicks + 1
 constexpr double kSlack = 1e-9;                // relative slack on limits (the profiles' own)
 // Below this change of direction (radians) a join is smooth; above it the velocity steps.
@@ -166,8 +166,8 @@ MovePassResult RunMovePass(const MovePassInput& in) {
   PositionQ32_32 end[kMaxPlanAxes];
   for (uint32_t a = 0; a < axes; ++a) end[a] = in.start[a];
   if (!window.Ensure(0)) return out;
-  if (!committed.Sample(0, &boundary).ok()) {
-    out.miss = CoreMiss{0, 0, INFINITY};
+  if (const Status first = committed.Sample(0, &boundary); !first.ok()) {
+    out.miss = CoreMiss{0, 0, INFINITY, first.name()};
     return out;
   }
 
@@ -185,7 +185,8 @@ MovePassResult RunMovePass(const MovePassInput& in) {
     for (;;) {
       MoveSampler attempt = committed;
       MovePoint next;
-      bool ok = attempt.Sample(j + n, &next).ok();
+      const Status sampled = attempt.Sample(j + n, &next);
+      bool ok = sampled.ok();
       double worst = 0;
       uint32_t worst_axis = 0, worst_tick = j + 1;
       for (uint32_t a = 0; ok && a < axes; ++a) {
@@ -199,7 +200,7 @@ MovePassResult RunMovePass(const MovePassInput& in) {
         ForwardDifferenceState state = cubic->StartState();
         for (uint32_t step = 1; step <= n; ++step) {
           state.Step();
-          const double error = std::fabs(static_cast<double>(state.position) / kRawPerCount - window.Position(j + step, static_cast<int>(a)));
+          const double error = std::fabs(static_cast<double>(state.position) / kQ32Scale - window.Position(j + step, static_cast<int>(a)));
           if (error > worst) {
             worst = error;
             worst_axis = a;
@@ -223,7 +224,7 @@ MovePassResult RunMovePass(const MovePassInput& in) {
         break;
       }
       if (n == 1) {
-        out.miss = CoreMiss{worst_tick, worst_axis, worst};
+        out.miss = CoreMiss{worst_tick, worst_axis, worst, sampled.ok() ? nullptr : sampled.name()};
         return out;
       }
       n = std::max<uint32_t>(1, n / 2);

@@ -1,7 +1,6 @@
 // PlanScenario: scenario -> reference, limits and fit, core records, segment runs, blob, certificate.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "glidepath/host/arclength/compact_table.h"
@@ -14,6 +13,7 @@
 #include "glidepath/host/profiles/encode_profile.h"
 #include "glidepath/host/scenario/timing.h"
 #include "glidepath/drivers/input_error.h"
+#include "glidepath/drivers/message_text.h"
 #include "glidepath/plan/plan_reader.h"
 
 namespace glidepath::host {
@@ -24,18 +24,14 @@ double PlannedMove::duration_s() const {
 
 namespace {
 
-constexpr double kRawPerCount = 4294967296.0;
 // The table's share of the tolerance at first, and how often it may be tightened (x 1/4 each).
 constexpr double kTableShare = 0.3;
 constexpr int kTableRefinements = 5;
 // How often a "fit" move may be lengthened after the estimate, by 1% or more each time.
 constexpr int kFitRetries = 100;
 
-std::string Number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
+// The messages' one number format, under this file's short name.
+std::string Number(double v) { return MessageNumber(v); }
 
 int32_t ToCountsLimit(const std::optional<double>& units, double counts_per_unit, int32_t unlimited) {
   if (!units) return unlimited;
@@ -52,9 +48,9 @@ std::vector<PlanAxis> PlanAxes(const Program& program) {
     PlanAxis axis;
     axis.min_counts = ToCountsLimit(spec.min, k, INT32_MIN);
     axis.max_counts = ToCountsLimit(spec.max, k, INT32_MAX);
-    if (spec.v_max) axis.v_max = VelocityQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.v_max * k / hz * kRawPerCount)));
+    if (spec.v_max) axis.v_max = VelocityQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.v_max * k / hz * kQ32Scale)));
     if (spec.a_max) {
-      axis.a_max = AccelQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.a_max * k / (hz * hz) * kRawPerCount)));
+      axis.a_max = AccelQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.a_max * k / (hz * hz) * kQ32Scale)));
     }
     axes.push_back(axis);
   }
@@ -262,15 +258,18 @@ class Planner {
       }
       MovePassResult result = RunMovePass(input);
       if (result.violation) {
-        if (!move.fit || result.violation->quantity == "position" || ++fit_round > kFitRetries) {
+        if (!move.fit || result.violation->quantity == "position" || move.ticks >= kMaxTicksPerPart ||
+            ++fit_round > kFitRetries) {
           Violation(move, *result.violation);
         }
-        const uint32_t longer = std::max<uint32_t>(move.ticks + 1, static_cast<uint32_t>(std::ceil(move.ticks * 1.01)));
+        const uint32_t longer = static_cast<uint32_t>(std::min<double>(
+            kMaxTicksPerPart, std::max<double>(move.ticks + 1.0, std::ceil(move.ticks * 1.01))));
         SetTicks(move, longer);
         continue;
       }
       if (result.miss) {
-        if (++refinement > kTableRefinements) Uncertifiable(move, *result.miss);
+        // A finer table cannot help where the core cannot sample at all.
+        if (result.miss->core_refusal != nullptr || ++refinement > kTableRefinements) Uncertifiable(move, *result.miss);
         move.table_tolerance_counts /= 4;
         BuildTable(move);
         continue;
@@ -320,11 +319,24 @@ class Planner {
     if (v.quantity == "position") {
       Fail(move.pointer + "/path", message);
     }
-    message += move.fit ? " even after stretching" : "; lengthen the move or set \"fit\": true in its profile";
+    if (move.fit && move.ticks >= kMaxTicksPerPart) {
+      // Not the limit's fault alone: "fit" reached the longest move there is.
+      message += " even at the longest duration a move may have (" + std::to_string(kMaxTicksPerPart) + " ticks, " +
+                 Number(static_cast<double>(kMaxTicksPerPart) / program_.tick_hz) + " s at " +
+                 std::to_string(program_.tick_hz) + " Hz): raise the limit or shorten the path";
+    } else {
+      message += move.fit ? " even after stretching" : "; lengthen the move or set \"fit\": true in its profile";
+    }
     Fail(move.pointer + "/profile", message);
   }
 
   [[noreturn]] void Uncertifiable(const PlannedMove& move, const CoreMiss& miss) const {
+    if (miss.core_refusal != nullptr) {
+      Fail(move.pointer + "/path", "the core cannot sample the move at its tick " + std::to_string(miss.tick) + " (" +
+                                       miss.core_refusal +
+                                       "): a piece of the path is crossed in less than half a tick, or a speed is "
+                                       "beyond the core's velocity format; lengthen the move or join its shortest pieces");
+    }
     Fail(move.pointer, "cannot certify: at the move's tick " + std::to_string(miss.tick) + " the core's fixed point puts axis \"" +
                            program_.axes[miss.axis].name + "\" " + Number(miss.error_counts) +
                            " counts from the reference, beyond tolerance_counts " +

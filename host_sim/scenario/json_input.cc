@@ -1,8 +1,7 @@
-// Strict JSON input: file reading, parsing with duplicate keys refused, closed-key objects.
+// Strict JSON input: file reading and closed-key objects (the strict parser is ParseJsonText).
 #include "glidepath/host/scenario/json_input.h"
 
 #include <cmath>
-#include <set>
 #include <vector>
 
 #include "glidepath/drivers/input_error.h"
@@ -16,122 +15,6 @@ std::string ReadTextFile(const std::string& file) {
   InputFileRules rules;
   rules.stdin_dash = true;
   return ReadInputFile(file, rules);
-}
-
-std::string PointerAppend(const std::string& pointer, const std::string& key) {
-  std::string out = pointer + "/";
-  for (const char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-std::string PointerAppend(const std::string& pointer, std::size_t index) {
-  return pointer + "/" + std::to_string(index);
-}
-
-namespace {
-
-// Tracks where the SAX-style callback is, so that a duplicate key can be named by its pointer.
-struct Frame {
-  bool is_array = false;
-  std::size_t next_index = 0;   // arrays: the index of the next element
-  std::string pointer;          // this container's pointer
-  std::string last_key;         // objects: the key whose value comes next
-  std::set<std::string> keys;   // objects: keys seen so far
-};
-
-std::string ChildPointer(const Frame& parent) {
-  return parent.is_array ? PointerAppend(parent.pointer, parent.next_index)
-                         : PointerAppend(parent.pointer, parent.last_key);
-}
-
-// Counts an array's element when it is complete, refusing one past kMaxJsonArrayElements.
-void ChildDone(std::vector<Frame>& stack, const std::string& file) {
-  if (stack.empty() || !stack.back().is_array) return;
-  if (++stack.back().next_index > kMaxJsonArrayElements) {
-    throw InputError(file, stack.back().pointer,
-                     "an array of more than " + std::to_string(kMaxJsonArrayElements) +
-                         " elements (the most any list in a scenario may hold: the points of a path of " +
-                         std::to_string(kMaxMovePieces) + " Bezier pieces)");
-  }
-}
-
-}  // namespace
-
-json ParseJsonText(const std::string& text, const std::string& file) {
-  RefuseNulBytes(text, file);  // nlohmann's lexer takes a NUL for the end of the input
-  std::vector<Frame> stack;
-  std::string duplicate_pointer;
-  std::size_t values = 0;
-  auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
-    // Memory follows the values parsed, so the count is bounded as they come, not after.
-    const bool new_value = event == json::parse_event_t::value || event == json::parse_event_t::object_start ||
-                           event == json::parse_event_t::array_start;
-    if (new_value && ++values > kMaxJsonValues) {
-      throw InputError(file, stack.empty() ? std::string() : ChildPointer(stack.back()),
-                       "more than " + std::to_string(kMaxJsonValues) + " JSON values in one file");
-    }
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start: {
-        // Each frame holds its pointer, so unbounded nesting would cost memory quadratic in the
-        // depth (and nlohmann copies recurse): refuse it before it grows.
-        if (stack.size() >= kMaxJsonDepth) {
-          throw InputError(file, ChildPointer(stack.back()),
-                           "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        }
-        Frame frame;
-        frame.is_array = event == json::parse_event_t::array_start;
-        frame.pointer = stack.empty() ? std::string() : ChildPointer(stack.back());
-        stack.push_back(std::move(frame));
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        stack.pop_back();
-        ChildDone(stack, file);
-        break;
-      case json::parse_event_t::key: {
-        Frame& object = stack.back();
-        object.last_key = parsed.get<std::string>();
-        if (!object.keys.insert(object.last_key).second && duplicate_pointer.empty()) {
-          duplicate_pointer = PointerAppend(object.pointer, object.last_key);
-        }
-        break;
-      }
-      case json::parse_event_t::value:
-        ChildDone(stack, file);
-        break;
-    }
-    return true;
-  };
-  json result;
-  try {
-    result = json::parse(text, callback);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    // nlohmann's message is "[json.exception.parse_error.101] parse error at ...: detail".
-    const std::size_t colon = what.find(": ");
-    const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
-    throw InputError(file, "", "invalid JSON at " + LineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
-                                   ": " + detail);
-  } catch (const json::out_of_range& e) {
-    // A number beyond a double's range ("1e400"): nlohmann gives no position, only the number.
-    const std::string what = e.what();
-    const std::size_t colon = what.find("] ");
-    throw InputError(file, "", "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
-  }
-  if (!duplicate_pointer.empty()) {
-    throw InputError(file, duplicate_pointer, "duplicate key");
-  }
-  return result;
 }
 
 double NumberAt(const json& value, const std::string& file, const std::string& pointer) {
@@ -151,7 +34,7 @@ JsonFields::JsonFields(const json& object, std::string file, std::string pointer
     if (!known) {
       std::string expected;
       for (const char* key : allowed) expected += std::string(expected.empty() ? "" : ", ") + key;
-      throw InputError(file_, PointerAppend(pointer_, it.key()),
+      throw InputError(file_, JsonPointerAppend(pointer_, it.key()),
                        "unknown key \"" + it.key() + "\" (expected one of: " + expected + ")");
     }
   }

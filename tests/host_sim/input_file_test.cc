@@ -59,7 +59,7 @@ TEST(InputFile, RefusesFilesPastTheLimit) {
 
 TEST(InputFile, NulBytesInJsonAreNamed) {
   try {
-    host::ParseJsonText(std::string("{\"a\": 1}\n\0garbage", 17), "f.json");
+    ParseJsonText(std::string("{\"a\": 1}\n\0garbage", 17), "f.json");
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "f.json: a NUL byte at line 2, column 1 (byte 9): a text file has none");
@@ -68,10 +68,10 @@ TEST(InputFile, NulBytesInJsonAreNamed) {
 
 TEST(InputFile, LongArraysAreRefusedWhileParsing) {
   std::string text = "{\"points\": [0";
-  for (std::size_t i = 0; i < host::kMaxJsonArrayElements; ++i) text += ",0";
+  for (std::size_t i = 0; i < kMaxJsonArrayElements; ++i) text += ",0";
   text += "]}";
   try {
-    host::ParseJsonText(text, "f.json");
+    ParseJsonText(text, "f.json");
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.pointer(), "/points");
@@ -85,7 +85,7 @@ TEST(InputFile, LongArraysAreRefusedWhileParsing) {
   for (int i = 1; i < 200; ++i) text += "," + list;
   text += "]";
   try {
-    host::ParseJsonText(text, "f.json");
+    ParseJsonText(text, "f.json");
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_NE(e.message().find("more than 4194304 JSON values"), std::string::npos) << e.what();

@@ -1,4 +1,5 @@
-// Strict JSON input: parsing with duplicate-key detection, JSON pointers, closed-key objects.
+// Strict JSON input: file reading, closed-key objects, and (from drivers/common) the strict
+// parser ParseJsonText and JsonPointerAppend.
 #pragma once
 
 #include <cstddef>
@@ -8,36 +9,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glidepath/drivers/message_text.h"  // JsonPointerAppend
+#include "glidepath/drivers/strict_json.h"   // ParseJsonText, kMaxJsonDepth
+
 namespace glidepath::host {
 
 // A text input (a scenario): ReadInputFile with the text limit, "-" for standard input.
 // Throws InputError(file, "", ...) when it cannot be read or is not a regular file.
 std::string ReadTextFile(const std::string& file);
 
-// The deepest nesting of arrays and objects ParseJsonText accepts (a scenario needs about 6).
-inline constexpr std::size_t kMaxJsonDepth = 64;
-
 // The most pieces one move's path may have, for every command (the host runtime's capacity).
 inline constexpr std::size_t kMaxMovePieces = 8192;
-// The longest array ParseJsonText accepts: a path of kMaxMovePieces Bezier pieces has 3n + 1
-// points, and nothing else in a scenario is longer. Refused as it is parsed, so that a list of
-// a million points costs no more memory than one of this length.
-inline constexpr std::size_t kMaxJsonArrayElements = 3 * kMaxMovePieces + 1;
-// The most values (numbers, strings, arrays, objects ...) in one text: about 200 000 moves of
-// an eight-axis polyline; it bounds the parsed tree's memory (a few hundred MB at worst) however
-// the 64 MiB of text are spent.
-inline constexpr std::size_t kMaxJsonValues = std::size_t{1} << 22;
-
-// Parses JSON text. Throws InputError naming a NUL byte's line and column, the line and column of a syntax error, the pointer
-// of a key that appears twice in one object (nlohmann would silently keep the last), and the
-// pointer of the first array or object nested deeper than kMaxJsonDepth, of an array longer than
-// kMaxJsonArrayElements, and of the value past kMaxJsonValues; a number too large for a double
-// is a syntax error too.
-nlohmann::json ParseJsonText(const std::string& text, const std::string& file);
-
-// RFC 6901 pointers: the pointer of a member or element under `pointer`.
-std::string PointerAppend(const std::string& pointer, const std::string& key);
-std::string PointerAppend(const std::string& pointer, std::size_t index);
+// ParseJsonText refuses longer lists as it parses: the points of a path of kMaxMovePieces Bezier
+// pieces (3n + 1) must still fit.
+static_assert(kMaxJsonArrayElements >= 3 * kMaxMovePieces + 1);
 
 // Reads one JSON object whose keys form a closed set: constructing it throws InputError for a
 // value that is not an object and for the first key not in `allowed`. The getters throw
@@ -49,7 +34,7 @@ class JsonFields {
 
   bool Has(const char* key) const;
   const nlohmann::json& Get(const char* key) const;  // required, any type
-  std::string PointerOf(const char* key) const { return PointerAppend(pointer_, key); }
+  std::string PointerOf(const char* key) const { return JsonPointerAppend(pointer_, key); }
   const std::string& pointer() const { return pointer_; }
   const std::string& file() const { return file_; }
 
