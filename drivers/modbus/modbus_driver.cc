@@ -106,7 +106,12 @@ Status ModbusDriver::Fail(const DriveLayout& drive, int address, const std::stri
 }
 
 Status ModbusDriver::Open() {
-  GLIDEPATH_ASSERT(!open_);
+  GLIDEPATH_TRY(Connect());
+  return Enable();
+}
+
+Status ModbusDriver::Connect() {
+  GLIDEPATH_ASSERT(!open_ && !connected_);
   if (fault_) return Status::Unavailable();
   for (const DriveLayout& drive : map_.drives) {
     std::string error;
@@ -117,6 +122,13 @@ Status ModbusDriver::Open() {
   initial_positions_ = actual;
   last_sent_ = actual;
   pending_ = actual;
+  connected_ = true;
+  return Status::Ok();
+}
+
+Status ModbusDriver::Enable() {
+  GLIDEPATH_ASSERT(connected_ && !open_);
+  if (fault_) return Status::Unavailable();
   for (const DriveLayout& drive : map_.drives) {
     for (const EnableRegister& enable : drive.enables) {
       for (uint16_t value : enable.on) {
@@ -133,8 +145,16 @@ Status ModbusDriver::Open() {
 }
 
 Status ModbusDriver::Write(uint64_t tick, Span<const AxisSetpoint> axes) {
+  const Status status = WriteTick(tick, axes);
+  if (!status.ok() && status != Status::InvalidArgument()) reported_ = true;
+  return status;
+}
+
+Status ModbusDriver::WriteTick(uint64_t tick, Span<const AxisSetpoint> axes) {
   if (axes.size() != map_.axes.size()) return Status::InvalidArgument();
-  if (failed_.load(std::memory_order_acquire)) return Status::Unavailable();
+  // Pipelined, the sender's failure is reported at the next send tick's WaitForSender, never
+  // on whichever tick the sender thread happened to fail during: the same tick every run.
+  if (reported_ || (!sender_.joinable() && failed_.load(std::memory_order_acquire))) return Status::Unavailable();
   GLIDEPATH_ASSERT(open_);
   for (size_t i = 0; i < axes.size(); ++i) {
     if (!CountsToDrive(axes[i].position, map_.axes[i].scale)) {

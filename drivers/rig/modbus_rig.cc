@@ -20,7 +20,9 @@ class ModbusRig final : public HardwareRig {
 
   Status Start(Span<const int32_t> start_counts) override {
     if (start_counts.size() != order_.size()) return Status::InvalidArgument();
-    if (!driver_.Open().ok()) return Status::Unavailable();
+    // The positions are checked before anything is enabled: a drive standing elsewhere never
+    // gets power.
+    if (!driver_.Connect().ok()) return Status::Unavailable();
     for (size_t s = 0; s < order_.size(); ++s) {
       const AxisMap& axis = driver_.map().axes[order_[s]];
       const int64_t tolerance = axis.max_following_error > 0 ? axis.max_following_error
@@ -34,7 +36,7 @@ class ModbusRig final : public HardwareRig {
         return Status::Unavailable();
       }
     }
-    return Status::Ok();
+    return driver_.Enable();
   }
 
   SetpointSink& sink() override { return sink_; }

@@ -1,7 +1,13 @@
 # The `glidepath` command line: plan, sim, stream, length, compare, demo, run.
 find_package(CLI11 CONFIG REQUIRED)
-add_executable(glidepath main.cc commands.cc run_command.cc sim_setup.cc)
-target_link_libraries(glidepath PRIVATE glidepath::host CLI11::CLI11)
+# The commands as a library (tests reach RigMachine through it); only the CLI links the host
+# stages and the driver rigs together.
+add_library(glidepath_cli_commands STATIC commands.cc run_command.cc sim_setup.cc rig_machine.cc)
+target_include_directories(glidepath_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glidepath_cli_commands PUBLIC glidepath::host glidepath::driver_rig)
+target_compile_options(glidepath_cli_commands PRIVATE -Wall -Wextra -Werror)
+target_compile_definitions(glidepath_cli_commands PRIVATE GLIDEPATH_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/host_sim/examples")
+add_executable(glidepath main.cc)
+target_link_libraries(glidepath PRIVATE glidepath_cli_commands CLI11::CLI11)
 target_compile_options(glidepath PRIVATE -Wall -Wextra -Werror)
-# `glidepath demo` finds the examples in the source tree it was built from.
-target_compile_definitions(glidepath PRIVATE GLIDEPATH_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/host_sim/examples")
+# `glidepath demo` finds the examples in the source tree it was built from (GLIDEPATH_EXAMPLES_DIR above).

@@ -15,6 +15,7 @@
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/host/planner/stream_tick_source.h"
+#include "glidepath/host/run/stop_signals.h"
 #include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/drivers/input_error.h"
@@ -65,6 +66,9 @@ int RunPlan(const PlanArgs& args) {
 }
 
 int RunSim(const PlanArgs& args) {
+  // A signal: under --realtime the loop stops the fakes under control; in virtual time it ends
+  // the run, and the uncommitted temporaries go with `out` (exit 130, 143).
+  const SignalCounter& signals = InstallStopSignals();
   const Scenario scenario = ReadScenarioFile(args.scenario);
   OutputDir out(args.out_dir);
   PlanOptions options = Options(args);
@@ -81,11 +85,15 @@ int RunSim(const PlanArgs& args) {
   SimRunSettings settings;
   settings.title = "glidepath sim: " + std::filesystem::path(args.scenario).filename().string();
   settings.realtime = args.realtime;
+  settings.signals = &signals;
+  settings.max_late_ns = static_cast<int64_t>(args.max_late_ms) * 1000000;
   const SimRunResult result = RunSimulationToDir(sim.program, sim.plants, sim.faults, source, settings, out);
+  if (result.report.outcome == SimOutcome::kInterrupted) return ReportRunEnd(result.report);
 
   nlohmann::json summary = SimSummaryJson(program);
   summary["sim"] = SimResultJson(sim.program, sim.plants, result);
-  summary["sim"]["streamed_fnv1a64"] = source.streamed_fnv1a64();
+  summary["sim"]["streamed_fnv1a64"] = result.report.streamed_fnv1a64;
+  summary["sim"]["streamed_ticks"] = result.report.streamed_ticks;
   out.WriteFile("summary.json", summary.dump(2) + "\n");
   out.WriteFile("plan.bin", std::string(program.blob.begin(), program.blob.end()));
   out.Commit();
@@ -96,8 +104,7 @@ int RunSim(const PlanArgs& args) {
               out.PathOf("trace.csv").c_str(), out.PathOf("plot.svg").c_str());
   // The exit status is `run`'s: a scripted e-stop or limit is 3, a failed drive 4, and the
   // cause and position go to stderr too; the outputs show what happened either way.
-  const int code = SimExitCode(result.report.outcome);
-  return code == 0 ? 0 : ReportRunEnd(code, result.report.message);
+  return result.report.outcome == SimOutcome::kCompleted ? 0 : ReportRunEnd(result.report);
 }
 
 int RunStream(const std::string& plan_file, const std::string& out_dir) {

@@ -12,6 +12,7 @@ struct PlanArgs {
   std::string out_dir;
   std::optional<uint32_t> tick_hz;
   bool realtime = false;  // sim: pace the ticks on the host clock and report the jitter
+  uint32_t max_late_ms = 20;  // sim --realtime: a tick later than this stops the run; 0: off
 };
 
 // Each throws InputError for bad input (main prints it and exits 2); returns 0 on success.

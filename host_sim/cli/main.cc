@@ -32,6 +32,8 @@ int Main(int argc, char** argv) {
   sim->add_option("-o,--output", sim_args.out_dir, "output directory")->required();
   CLI::Option* sim_hz_option = sim->add_option("--tick-hz", sim_hz, "override the scenario's tick_hz");
   sim->add_flag("--realtime", sim_args.realtime, "pace the ticks on the host clock and report the tick jitter");
+  sim->add_option("--max-late-ms", sim_args.max_late_ms,
+                  "with --realtime: a tick this late stops the run under control, exit 5 (default 20; 0: off)");
 
   CLI::App* stream = app.add_subcommand("stream", "stream a plan.bin through the core: DIR/setpoints.csv, summary.json");
   stream->add_option("plan", stream_plan, "plan.bin written by `glidepath plan`")->required();
@@ -50,6 +52,8 @@ int Main(int argc, char** argv) {
   run->add_option("scenario", run_args.scenario, "scenario JSON file")->required();
   run->add_option("--driver", run_args.driver, "sim (the fakes, the default), modbus:MAPFILE or gpio:MAPFILE");
   CLI::Option* run_hz_option = run->add_option("--tick-hz", run_hz, "override the scenario's tick_hz");
+  run->add_option("--max-late-ms", run_args.max_late_ms,
+                  "a tick this late stops the run under control, exit 5 (default 20; 0: off)");
 
   CLI::App* demo = app.add_subcommand("demo", "simulate the camera-slider example and say where the outputs are");
   demo->add_option("-o,--output", demo_out, "output directory (default: ./glidepath-demo)");

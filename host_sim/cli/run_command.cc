@@ -1,4 +1,4 @@
-// `glidepath run`: plan, then stream on the real-time clock into the fakes or a hardware rig.
+// `glidepath run`: plan, then the runtime loop on the real-time clock, into the fakes or a rig.
 #include "run_command.h"
 
 #include <cstdio>
@@ -11,22 +11,18 @@
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/host/planner/stream_tick_source.h"
-#include "glidepath/host/run/hardware_run.h"
+#include "glidepath/host/run/stop_signals.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/host/sim/sim_rig.h"
 #include "glidepath/host/sim/simulation.h"
+#include "rig_machine.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
 
-namespace {
-
-// How long a controlled stop may take beyond the program before the run counts as hung.
-constexpr uint64_t kStopAllowanceSeconds = 60;
-
-}  // namespace
-
 int RunRun(const RunArgs& args) {
+  // From here on a signal is answered by the loop (before the first tick: nothing moves).
+  const SignalCounter& signals = InstallStopSignals();
   const drivers::DriverChoice choice = drivers::ParseDriverFlag(args.driver);
   const Scenario scenario = ReadScenarioFile(args.scenario);
   PlanOptions options;
@@ -35,15 +31,18 @@ int RunRun(const RunArgs& args) {
   const std::vector<std::string> names = AxisNames(scenario);
 
   // Everything that can refuse (the fakes' settings, the driver's map and devices) comes
-  // before the first tick.
+  // before the first tick. The scenario's faults play into the fakes only: a real machine
+  // answers its real inputs.
   std::unique_ptr<SimSetup> sim;
   std::unique_ptr<SimRig> fakes;
   std::unique_ptr<drivers::HardwareRig> rig;
+  std::unique_ptr<RigMachine> machine;
   if (choice.kind == drivers::DriverChoice::Kind::kSim) {
     sim = std::make_unique<SimSetup>(ReadSimSetup(scenario, program));
     fakes = std::make_unique<SimRig>(sim->program, sim->plants);
   } else {
     rig = drivers::HardwareRig::Create(choice, names, program.tick_hz);
+    machine = std::make_unique<RigMachine>(*rig, names.size());
     for (const std::string& warning : rig->warnings()) std::fprintf(stderr, "glidepath: warning: %s\n", warning.c_str());
   }
 
@@ -55,23 +54,17 @@ int RunRun(const RunArgs& args) {
               args.driver.c_str());
   std::fflush(stdout);
 
-  int code = 0;
-  std::string message;
-  if (fakes) {
-    const SimReport report = RunSimulation(sim->program, sim->faults, source, clock, *fakes, SimRunOptions{});
-    code = SimExitCode(report.outcome);
-    message = report.message;
-  } else {
-    const HardwareRunReport report =
-        RunOnHardware(source, clock, *rig, names, uint64_t{program.tick_hz} * kStopAllowanceSeconds);
-    code = HardwareExitCode(report.outcome);
-    message = report.message;
-  }
-  // The hash of what the devices were sent: the plan's stream_fnv1a64 when the program completed.
+  SimRunOptions run;
+  run.signals = &signals;
+  run.realtime = &clock;
+  run.max_late_ns = static_cast<int64_t>(args.max_late_ms) * 1000000;
+  const SimReport report = fakes ? RunSimulation(sim->program, sim->faults, source, clock, *fakes, run)
+                                 : RunLoop(MakeSimProgram(program), source, clock, *machine, run);
+  // The hash of what every drive accepted: the plan's stream_fnv1a64 when the program completed.
   std::printf("%s\nstream_fnv1a64 %s (%llu ticks streamed; the plan's %s)\n", JitterText(clock.Report()).c_str(),
-              source.streamed_fnv1a64().c_str(), static_cast<unsigned long long>(source.streamed_ticks()),
+              report.streamed_fnv1a64.c_str(), static_cast<unsigned long long>(report.streamed_ticks),
               program.certification.stream_fnv1a64.c_str());
-  return ReportRunEnd(code, message);
+  return ReportRunEnd(report);
 }
 
 }  // namespace glidepath::host::cli

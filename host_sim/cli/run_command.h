@@ -11,13 +11,16 @@ struct RunArgs {
   std::string scenario;
   std::string driver = "sim";  // sim | modbus:MAPFILE | gpio:MAPFILE
   std::optional<uint32_t> tick_hz;
+  uint32_t max_late_ms = 20;  // a tick later than this after its deadline stops the run; 0: off
 };
 
 // Plans the scenario, then runs its stream on the host clock (absolute deadlines) through the
 // fakes (`sim`, with the scenario's "sim" and "faults") or a HardwareRig (Modbus or GPIO).
+// SIGINT, SIGTERM and SIGHUP request the controlled stop (a second one holds at once).
 // Throws InputError for bad input: the scenario, the map, a missing device (exit 2, nothing
-// moved). Returns 0 when the program completed, 3 when an e-stop or limit stopped it, 4 when a device failed (the
-// message names the drive, the register and the error), 5 when the runtime or clock failed.
+// moved). Returns RunExitStatus: 0 completed, 3 stopped (an e-stop, a limit, a signal), 4 a
+// device failed (the message names the drive, the register and the error), 5 the runtime or
+// the clock failed (a tick later than max_late_ms).
 int RunRun(const RunArgs& args);
 
 }  // namespace glidepath::host::cli

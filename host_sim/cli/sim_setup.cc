@@ -4,7 +4,6 @@
 #include <cstdio>
 
 #include "glidepath/host/planner/stream_tick_source.h"
-#include "glidepath/host/run/hardware_run.h"
 
 namespace glidepath::host::cli {
 
@@ -22,22 +21,23 @@ std::vector<std::string> AxisNames(const Scenario& scenario) {
   return names;
 }
 
-int SimExitCode(SimOutcome outcome) {
+const char* RunEndWord(SimOutcome outcome) {
   switch (outcome) {
-    case SimOutcome::kCompleted: return HardwareExitCode(HardwareOutcome::kCompleted);
-    case SimOutcome::kStopped: return HardwareExitCode(HardwareOutcome::kStopped);
-    case SimOutcome::kDriveFailed: return HardwareExitCode(HardwareOutcome::kDeviceFailed);
-    case SimOutcome::kError: return HardwareExitCode(HardwareOutcome::kError);
+    case SimOutcome::kCompleted: return "completed";
+    case SimOutcome::kStopped: return "stopped";
+    case SimOutcome::kDriveFailed:
+    case SimOutcome::kError: return "failed";
+    case SimOutcome::kInterrupted: return "interrupted";
   }
-  return HardwareExitCode(HardwareOutcome::kError);
+  return "failed";
 }
 
-int ReportRunEnd(int code, const std::string& message) {
+int ReportRunEnd(const SimReport& report) {
+  const int code = RunExitStatus(report.outcome, report.signal);
   if (code == 0) {
-    std::printf("%s\n", message.c_str());
+    std::printf("%s\n", report.message.c_str());
   } else {
-    std::fprintf(stderr, "glidepath: %s: %s\n", code == HardwareExitCode(HardwareOutcome::kStopped) ? "stopped" : "error",
-                 message.c_str());
+    std::fprintf(stderr, "glidepath: %s: %s\n", RunEndWord(report.outcome), report.message.c_str());
   }
   return code;
 }

@@ -25,12 +25,9 @@ SimSetup ReadSimSetup(const Scenario& scenario, const Program& program);
 // The axis names of a scenario, in axis order (the CSV columns, the driver maps' keys).
 std::vector<std::string> AxisNames(const Scenario& scenario);
 
-// One exit status for a run's end, `sim` and `run` alike: 0 completed, 3 stopped by an e-stop or
-// a limit switch, 4 a device (drive) failed, 5 the runtime or the clock failed.
-int SimExitCode(SimOutcome outcome);
-
-// Prints the run's last line, `message`: on stdout when `code` is 0, otherwise on stderr as
-// "glidepath: stopped: ..." (3) or "glidepath: error: ..."; returns `code`.
-int ReportRunEnd(int code, const std::string& message);
+// The run's last line: on stdout when it completed, otherwise on stderr as "glidepath:
+// stopped: ..." (exit 3), "glidepath: failed: ..." (4, 5) or "glidepath: interrupted: ..."
+// (a signal in virtual time: 130, 143). Returns RunExitStatus.
+int ReportRunEnd(const SimReport& report);
 
 }  // namespace glidepath::host::cli

@@ -22,10 +22,13 @@ SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& pl
   SimRunOptions options;
   options.sinks = {&trace, &recorder};
   options.progress = &progress;
+  options.signals = settings.signals;
 
   SimRunResult result;
   if (settings.realtime) {
     RealtimeClock clock(program.tick_hz, source.program_ticks());
+    options.realtime = &clock;
+    options.max_late_ns = settings.max_late_ns;
     result.report = RunSimulation(program, faults, source, clock, rig, options);
     result.jitter = clock.Report();
   } else {

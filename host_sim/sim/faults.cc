@@ -44,11 +44,12 @@ FaultType ParseType(const nlohmann::json& value, const std::string& file, const 
 std::initializer_list<const char*> AllowedKeys(FaultType type) {
   static const std::initializer_list<const char*> kEstop = {"at_s", "type"};
   static const std::initializer_list<const char*> kAxis = {"at_s", "type", "axis"};
+  static const std::initializer_list<const char*> kLimit = {"at_s", "type", "axis", "end"};
   static const std::initializer_list<const char*> kDriveError = {"at_s", "type", "axis", "message"};
   static const std::initializer_list<const char*> kStarve = {"at_s", "type", "duration_s"};
   switch (type) {
     case FaultType::kEstop: return kEstop;
-    case FaultType::kLimit:
+    case FaultType::kLimit: return kLimit;
     case FaultType::kDriveTimeout: return kAxis;
     case FaultType::kDriveError: return kDriveError;
     case FaultType::kStarve: return kStarve;
@@ -81,6 +82,11 @@ Fault ParseOne(const nlohmann::json& entry, const std::string& file, const std::
     if (fault.type != FaultType::kLimit && plants.axes[fault.axis].stepper) {
       fields.Fail("axis", "axis \"" + name + "\" is a stepper axis; drive faults apply to servo drives");
     }
+  }
+  if (fault.type == FaultType::kLimit) {
+    const std::optional<std::string> end = fields.OptionalString("end");
+    if (end && *end != "min" && *end != "max") fields.Fail("end", "expected \"min\" or \"max\"");
+    if (end) fault.end = *end == "min" ? FaultEnd::kMin : FaultEnd::kMax;
   }
   if (fault.type == FaultType::kDriveError) fault.message = fields.OptionalString("message").value_or("alarm");
   if (fault.type == FaultType::kStarve) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "glidepath/base/assert.h"
+#include "glidepath/host/fakes/tick_time.h"
 
 namespace glidepath::host {
 
@@ -13,10 +14,12 @@ SimRig::SimRig(const SimProgram& program, const PlantConfig& plants)
   estop_ = &gpio_.AddInput("estop");
   trigger_ = &gpio_.AddOutput("trigger");
   axes_.resize(program.axes.size());
+  for (const SimAxis& axis : program.axes) names_.push_back(axis.name);
   for (size_t i = 0; i < axes_.size(); ++i) {
     const std::string& name = program.axes[i].name;
     Axis& axis = axes_[i];
-    axis.limit = &gpio_.AddInput("limit." + name);
+    axis.limit_min = &gpio_.AddInput("limit_min." + name);
+    axis.limit_max = &gpio_.AddInput("limit_max." + name);
     axis.enable = &gpio_.AddOutput("enable." + name);
     if (plants.axes[i].stepper) {
       FakeOutputLine& step = gpio_.AddOutput("step." + name);
@@ -35,6 +38,44 @@ SimRig::SimRig(const SimProgram& program, const PlantConfig& plants)
 SetpointSink& SimRig::sink(size_t axis) {
   if (axes_[axis].servo) return *axes_[axis].servo;
   return *axes_[axis].step_output;
+}
+
+void SimRig::BeginTick(uint64_t tick, std::vector<std::string>* /*fault_labels*/) {
+  gpio_.set_time_ns(TickInstantNs(tick, tick_hz_));
+}
+
+Status SimRig::Start(Span<const AxisSetpoint> start) {
+  if (start.size() != axes_.size()) return Status::InvalidArgument();
+  for (size_t i = 0; i < axes_.size(); ++i) PowerUp(i, start[i].position);
+  for (size_t i = 0; i < axes_.size(); ++i) {
+    if (!axes_[i].enable->Set(true).ok()) {
+      error_ = "the enable output of axis \"" + names_[i] + "\" could not be driven";
+      return Status::Unavailable();
+    }
+  }
+  return Status::Ok();
+}
+
+Result<bool> SimRig::ReadLimit(size_t axis, LimitEnd end) {
+  return (end == LimitEnd::kMin ? axes_[axis].limit_min : axes_[axis].limit_max)->Read();
+}
+
+Status SimRig::Write(uint64_t tick, Span<const AxisSetpoint> setpoints, const std::vector<bool>& live) {
+  if (setpoints.size() != axes_.size() || live.size() != axes_.size()) return Status::InvalidArgument();
+  bool ok = true;
+  for (size_t i = 0; i < axes_.size(); ++i) {
+    if (!live[i]) continue;
+    if (!sink(i).Write(tick, Span<const AxisSetpoint>(setpoints.data() + i, 1)).ok()) {
+      if (Failure(i).empty()) axes_[i].refused = "did not accept the setpoint";
+      ok = false;
+    }
+  }
+  return ok ? Status::Ok() : Status::Unavailable();
+}
+
+void SimRig::Disable() {
+  // Best effort on the way out: a line that cannot be driven changes nothing now.
+  for (Axis& a : axes_) a.enable->Set(false).IgnoreError();
 }
 
 void SimRig::PowerUp(size_t axis, int32_t position) {
@@ -86,8 +127,9 @@ double SimRig::acceleration(size_t axis) const {
 
 std::string SimRig::Failure(size_t axis) const {
   const Axis& a = axes_[axis];
-  if (a.servo) return a.servo->fault();
-  return a.stepper->violated() ? "stepper fault: " + a.stepper->violation() : std::string();
+  if (a.servo && !a.servo->fault().empty()) return "drive " + a.servo->fault();
+  if (a.stepper && a.stepper->violated()) return "stepper fault: " + a.stepper->violation();
+  return a.refused;
 }
 
 }  // namespace glidepath::host

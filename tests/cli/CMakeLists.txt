@@ -22,5 +22,5 @@ glidepath_add_gtest(cli_tests SOURCES cli_test.cc LIBS glidepath::host glidepath
 glidepath_add_gtest(sim_cli_tests SOURCES sim_examples_test.cc sim_faults_test.cc sim_checks.cc
   LIBS glidepath::host glidepath_cli_runner TIMEOUT 300)
 target_compile_definitions(sim_cli_tests PRIVATE GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-glidepath_add_gtest(realtime_cli_tests SOURCES realtime_test.cc
+glidepath_add_gtest(realtime_cli_tests SOURCES realtime_test.cc one_loop_test.cc
   LIBS glidepath::host glidepath_cli_runner TIMEOUT 300)

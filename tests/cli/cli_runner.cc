@@ -2,7 +2,12 @@
 #include "cli_runner.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <cstdlib>
 #include <fstream>
@@ -40,6 +45,65 @@ CliRun RunGlidepath(const std::string& args, const fs::path& work) {
   run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   run.out = Slurp(out);
   run.err = Slurp(err);
+  return run;
+}
+
+BackgroundGlidepath::BackgroundGlidepath(const std::string& args, const fs::path& work)
+    : out_(work / "stdout.txt"), err_(work / "stderr.txt") {
+  fs::create_directories(work);
+  const std::string command = std::string("exec ") + GLIDEPATH_CLI + " " + args + " >" + out_.string() + " 2>" + err_.string();
+  pid_ = fork();
+  if (pid_ == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+}
+
+BackgroundGlidepath::~BackgroundGlidepath() {
+  if (pid_ <= 0) return;
+  kill(pid_, SIGKILL);
+  waitpid(pid_, nullptr, 0);
+}
+
+bool BackgroundGlidepath::WaitForOutput(const std::string& text, int timeout_ms) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (Slurp(out_).find(text) != std::string::npos) return true;
+    siginfo_t ended{};  // WNOWAIT: the status stays for Wait()
+    if (pid_ <= 0 || (waitid(P_PID, static_cast<id_t>(pid_), &ended, WEXITED | WNOHANG | WNOWAIT) == 0 && ended.si_pid != 0)) {
+      return Slurp(out_).find(text) != std::string::npos;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
+void BackgroundGlidepath::Signal(int signal) {
+  if (pid_ > 0) kill(pid_, signal);
+}
+
+CliRun BackgroundGlidepath::Wait() {
+  CliRun run;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kCliTimeoutSeconds);
+  int raw = 0;
+  while (pid_ > 0) {
+    const int done = waitpid(pid_, &raw, WNOHANG);
+    if (done == pid_) {
+      run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+      pid_ = -1;
+      break;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+      pid_ = -1;
+      run.status = kCliTimedOut;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  run.out = Slurp(out_);
+  run.err = Slurp(err_);
   return run;
 }
 

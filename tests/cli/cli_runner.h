@@ -27,4 +27,24 @@ std::filesystem::path WriteText(const std::filesystem::path& path, const std::st
 // killed after kCliTimeoutSeconds so that a hung run fails its test instead of the whole suite.
 CliRun RunGlidepath(const std::string& args, const std::filesystem::path& work);
 
+// `glidepath ARGS` started in the background as a child of the test (the shell execs it, so
+// signals reach the binary), its stdout and stderr in files under `work`; for the signal tests.
+class BackgroundGlidepath {
+ public:
+  BackgroundGlidepath(const std::string& args, const std::filesystem::path& work);
+  ~BackgroundGlidepath();  // kills the child if it still runs
+  BackgroundGlidepath(const BackgroundGlidepath&) = delete;
+  BackgroundGlidepath& operator=(const BackgroundGlidepath&) = delete;
+
+  // Waits until stdout holds `text`; false after `timeout_ms` or when the child ended first.
+  bool WaitForOutput(const std::string& text, int timeout_ms);
+  void Signal(int signal);
+  // Waits for the end (killed after kCliTimeoutSeconds: kCliTimedOut).
+  CliRun Wait();
+
+ private:
+  int pid_ = -1;
+  std::filesystem::path out_, err_;
+};
+
 }  // namespace glidepath::cli_testing

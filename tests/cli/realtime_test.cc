@@ -1,6 +1,7 @@
 // Real time through the binary: `sim --realtime` and `run` (the fakes, its default driver) on a
 // two-second scenario at 1 kHz finish and report their tick jitter, whose figures are checked
-// for form only (the machine is shared); what they stream is bit for bit the virtual-time run's.
+// for form only (the machine is shared, so the lateness limit is off: --max-late-ms 0); what they
+// stream is bit for bit the virtual-time run's.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -56,7 +57,7 @@ TEST(Realtime, SimRealtimeReportsJitterAndStreamsWhatVirtualTimeDoes) {
   const CliRun virtual_run = RunGlidepath("sim " + scenario.string() + " -o " + virtual_dir.string(), work);
   ASSERT_EQ(virtual_run.status, 0) << virtual_run.err;
   EXPECT_EQ(virtual_run.out.find("tick jitter"), std::string::npos) << "virtual time has no jitter to report";
-  const CliRun realtime = RunGlidepath("sim " + scenario.string() + " -o " + realtime_dir.string() + " --realtime", work);
+  const CliRun realtime = RunGlidepath("sim " + scenario.string() + " -o " + realtime_dir.string() + " --realtime --max-late-ms 0", work);
   ASSERT_EQ(realtime.status, 0) << realtime.err;
   ExpectJitterLine(realtime.out, 2001);
 
@@ -88,7 +89,7 @@ TEST(Realtime, RunOnTheFakesIsRealTimeAndStreamsThePlan) {
   ASSERT_EQ(RunGlidepath("sim " + scenario.string() + " -o " + sim_dir.string(), work).status, 0);
   const std::string hash = json::parse(Slurp(sim_dir / "summary.json"))["stream_fnv1a64"];
 
-  const CliRun run = RunGlidepath("run " + scenario.string(), work);  // --driver sim, the default
+  const CliRun run = RunGlidepath("run " + scenario.string() + " --max-late-ms 0", work);  // --driver sim, the default
   ASSERT_EQ(run.status, 0) << run.out << run.err;
   EXPECT_EQ(run.err, "");
   EXPECT_NE(run.out.find("2001 ticks at 1000 Hz (2.000 s) on sim"), std::string::npos) << run.out;
@@ -98,7 +99,7 @@ TEST(Realtime, RunOnTheFakesIsRealTimeAndStreamsThePlan) {
       << run.out;
   EXPECT_NE(run.out.find("completed 2001 ticks"), std::string::npos) << run.out;
 
-  const CliRun explicit_sim = RunGlidepath("run " + scenario.string() + " --driver sim", work);
+  const CliRun explicit_sim = RunGlidepath("run " + scenario.string() + " --driver sim --max-late-ms 0", work);
   ASSERT_EQ(explicit_sim.status, 0) << explicit_sim.err;
   EXPECT_NE(explicit_sim.out.find("stream_fnv1a64 " + hash + " "), std::string::npos) << explicit_sim.out;
 }
@@ -112,7 +113,7 @@ TEST(Realtime, RunStopsOnAScriptedEstopLikeSim) {
   const fs::path sim_dir = work / "sim";
   fs::remove_all(sim_dir);
   const CliRun sim = RunGlidepath("sim " + file.string() + " -o " + sim_dir.string(), work);
-  const CliRun run = RunGlidepath("run " + file.string(), work);
+  const CliRun run = RunGlidepath("run " + file.string() + " --max-late-ms 0", work);
   EXPECT_EQ(sim.status, 3) << sim.err;
   EXPECT_EQ(run.status, 3) << run.err;
   EXPECT_EQ(run.err.rfind("glidepath: stopped: e-stop at 0.500 s: every axis at rest at ", 0), 0u) << run.err;

@@ -147,7 +147,7 @@ TEST(SimFaults, EstopInADwellIsAtRestAtOnce) {
 TEST(SimFaults, LimitSwitchNamesTheAxisAndStops) {
   const FaultRun fault = SimulateWith(CameraSlider(), {{"at_s", 4.0}, {"type", "limit"}, {"axis", "slide"}});
   ASSERT_EQ(fault.run.status, 3) << fault.run.err;
-  ExpectStderrLine(fault, "glidepath: stopped: limit switch on axis \"slide\" at 4.000 s: every axis at rest at ");
+  ExpectStderrLine(fault, "glidepath: stopped: max limit switch on axis \"slide\" at 4.000 s: every axis at rest at ");
   ExpectControlledStop(fault);
   ExpectConsistentUpTo(fault);
 }
@@ -156,7 +156,7 @@ TEST(SimFaults, DeadDriveEndsTheRunNamingTheAxisAndExitsFour) {
   const FaultRun fault = SimulateWith(CameraSlider(), {{"at_s", 1.0}, {"type", "drive_timeout"}, {"axis", "pan"}});
   ASSERT_EQ(fault.run.status, 4) << fault.run.err;
   EXPECT_EQ(fault.files.summary["sim"]["outcome"], "drive_failed");
-  ExpectStderrLine(fault, "glidepath: error: axis \"pan\": drive stopped answering (timeout) at 1.000 s; the other "
+  ExpectStderrLine(fault, "glidepath: failed: axis \"pan\": drive stopped answering (timeout) at 1.000 s; the other "
                           "axes came to a controlled stop at ");
   ExpectConsistentUpTo(fault);
 }
@@ -165,7 +165,7 @@ TEST(SimFaults, DriveErrorCarriesTheDrivesMessageAndExitsFour) {
   const FaultRun fault = SimulateWith(
       CameraSlider(), {{"at_s", 5.5}, {"type", "drive_error"}, {"axis", "tilt"}, {"message", "E.21 overcurrent"}});
   ASSERT_EQ(fault.run.status, 4) << fault.run.err;
-  ExpectStderrLine(fault, "glidepath: error: axis \"tilt\": drive reports a fault: E.21 overcurrent at 5.500 s; the "
+  ExpectStderrLine(fault, "glidepath: failed: axis \"tilt\": drive reports a fault: E.21 overcurrent at 5.500 s; the "
                           "other axes came to a controlled stop at ");
   ExpectConsistentUpTo(fault);
 }

@@ -35,9 +35,9 @@ if(TARGET glidepath_modbus AND TARGET glidepath_gpio_objects)
   target_compile_definitions(drivers_rig_tests PRIVATE GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-if(TARGET glidepath_modbus)
-  # `glidepath run`'s loop (host_sim/run) over test rigs and the fake Modbus drive.
-  glidepath_add_gtest(drivers_run_tests SOURCES hardware_run_test.cc LIBS glidepath::host glidepath_fake_modbus_drive)
+if(TARGET glidepath_modbus AND TARGET glidepath_cli_commands)
+  # The runtime loop over test rigs and the fake Modbus drive, through the CLI's RigMachine.
+  glidepath_add_gtest(drivers_run_tests SOURCES hardware_run_test.cc LIBS glidepath_cli_commands glidepath_fake_modbus_drive)
 endif()
 
 if(TARGET glidepath_modbus AND TARGET glidepath)

@@ -166,6 +166,7 @@ bool FakeModbusDrive::Handle(const uint8_t* request, int length) {
   SlaveState* slave = Find(unit);
   if (slave == nullptr) return true;  // nobody at that address: no answer
   ++requests_;
+  slave->functions.push_back(function);
 
   // The fault starts with a target write, and then affects every request.
   if (script_.fault != FakeFault::kNone && function == MODBUS_FC_WRITE_MULTIPLE_REGISTERS &&
@@ -272,6 +273,11 @@ void FakeModbusDrive::SetStatus(int slave, size_t axis, uint16_t value) {
   SlaveState* s = Find(slave);
   s->registers->tab_registers[s->config.axes.at(axis).status] = value;
   std::memcpy(s->registers->tab_input_registers, s->registers->tab_registers, sizeof(uint16_t) * kRegisters);
+}
+
+std::vector<int> FakeModbusDrive::Functions(int slave) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return Get(slave).functions;
 }
 
 int FakeModbusDrive::requests_served() const {

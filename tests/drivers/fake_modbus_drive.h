@@ -62,6 +62,8 @@ class FakeModbusDrive {
   std::vector<int> WriteRequestSizes(int slave) const;
   // Every single-register write (address, value) to the slave, in order.
   std::vector<std::pair<int, uint16_t>> SingleWrites(int slave) const;
+  // The function code of every request to the slave, in order (the last says what came last).
+  std::vector<int> Functions(int slave) const;
   int32_t Actual(int slave, size_t axis) const;
   int32_t Target(int slave, size_t axis) const;
   void SetStatus(int slave, size_t axis, uint16_t value);
@@ -74,6 +76,7 @@ class FakeModbusDrive {
     std::vector<std::vector<int32_t>> received;
     std::vector<int> write_sizes;
     std::vector<std::pair<int, uint16_t>> single_writes;
+    std::vector<int> functions;
   };
 
   FakeModbusDrive(std::vector<FakeSlave> slaves, FakeScript script);

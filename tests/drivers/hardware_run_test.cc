@@ -1,4 +1,4 @@
-// RunOnHardware: the `glidepath run` loop over a rig: completion, e-stop, trigger, device failure.
+// The runtime loop over a HardwareRig (RigMachine): completion, e-stop, trigger, limits, failure.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,9 +9,10 @@
 
 #include "fake_modbus_drive.h"
 #include "glidepath/host/fakes/fake_clock.h"
-#include "glidepath/host/run/hardware_run.h"
 #include "glidepath/host/sim/sampled_source.h"
+#include "glidepath/host/sim/simulation.h"
 #include "modbus_test_maps.h"
+#include "rig_machine.h"
 
 namespace glidepath::host {
 namespace {
@@ -38,6 +39,22 @@ SampledSource Move(double distance, uint64_t ticks, uint64_t dwell_ticks) {
   return SampledSource(1, std::move(samples), kTickHz, {2.0e6}, 8, moves);
 }
 
+// The program as the loop sees it: one axis "slide" in counts.
+SimProgram OneAxis(uint64_t ticks) {
+  SimProgram program;
+  program.tick_hz = kTickHz;
+  program.axes.push_back(SimAxis{"slide", "counts", 1.0, 2.0e6, 2.0e6});
+  program.program_ticks = ticks;
+  return program;
+}
+
+// RunLoop over the rig, on the virtual clock.
+SimReport RunOnRig(SampledSource& source, drivers::HardwareRig& rig) {
+  FakeClock clock(kTickHz);
+  cli::RigMachine machine(rig, 1);
+  return RunLoop(OneAxis(source.program_ticks()), source, clock, machine, SimRunOptions{});
+}
+
 // A rig of test doubles: records every write, an e-stop that presses at a tick, a trigger line.
 class TestRig final : public drivers::HardwareRig, public SetpointSink {
  public:
@@ -59,6 +76,7 @@ class TestRig final : public drivers::HardwareRig, public SetpointSink {
   SetpointSink& sink() override { return *this; }
   Status Write(uint64_t tick, Span<const AxisSetpoint> axes) override {
     if (tick == press_estop_at) estop_line.level = true;
+    if (tick == press_min_at) min_line.level = true;
     if (tick == fail_at) return Status::Unavailable();
     written.push_back(axes[0].position);
     return Status::Ok();
@@ -75,6 +93,7 @@ class TestRig final : public drivers::HardwareRig, public SetpointSink {
   DigitalOutput* trigger() override { return &trigger_line; }
 
   uint64_t press_estop_at = UINT64_MAX;
+  uint64_t press_min_at = UINT64_MAX;
   uint64_t fail_at = UINT64_MAX;
   std::vector<int32_t> started_at;
   std::vector<int32_t> written;
@@ -87,14 +106,14 @@ class TestRig final : public drivers::HardwareRig, public SetpointSink {
   TestRig() { trigger_line.log = &trigger_log; }
 };
 
-TEST(HardwareRun, CompletesWritesEveryTickPulsesTheTriggerAndStopsTheRig) {
+TEST(RigLoop, CompletesWritesEveryTickPulsesTheTriggerAndStopsTheRig) {
   SampledSource source = Move(5000, 200, 20);
-  FakeClock clock(kTickHz);
   TestRig rig;
-  const HardwareRunReport report = RunOnHardware(source, clock, rig, {"slide"}, 5000);
-  EXPECT_EQ(report.outcome, HardwareOutcome::kCompleted) << report.message;
-  EXPECT_EQ(HardwareExitCode(report.outcome), 0);
+  const SimReport report = RunOnRig(source, rig);
+  EXPECT_EQ(report.outcome, SimOutcome::kCompleted) << report.message;
+  EXPECT_EQ(RunExitStatus(report.outcome), 0);
   EXPECT_EQ(report.ticks, 221u);
+  EXPECT_EQ(report.streamed_ticks, 221u);
   ASSERT_EQ(rig.written.size(), 221u);
   EXPECT_EQ(rig.started_at, std::vector<int32_t>{0});
   EXPECT_EQ(rig.written.back(), 5000);
@@ -104,51 +123,66 @@ TEST(HardwareRun, CompletesWritesEveryTickPulsesTheTriggerAndStopsTheRig) {
   EXPECT_TRUE(rig.stopped);
 }
 
-TEST(HardwareRun, AnEstopBringsTheAxesToAControlledStop) {
+TEST(RigLoop, AnEstopBringsTheAxesToAControlledStop) {
   SampledSource source = Move(50000, 400, 0);
-  FakeClock clock(kTickHz);
   TestRig rig;
-  rig.press_estop_at = 150;
-  const HardwareRunReport report = RunOnHardware(source, clock, rig, {"slide"}, 5000);
-  EXPECT_EQ(report.outcome, HardwareOutcome::kStopped) << report.message;
-  EXPECT_EQ(HardwareExitCode(report.outcome), 3);
-  EXPECT_EQ(report.stop_request_tick, 150u);
-  EXPECT_EQ(report.message.rfind("e-stop at tick 150: the axes came to rest at tick ", 0), 0u) << report.message;
+  rig.press_estop_at = 150;  // pressed while tick 150 is written: read at the start of tick 151
+  const SimReport report = RunOnRig(source, rig);
+  EXPECT_EQ(report.outcome, SimOutcome::kStopped) << report.message;
+  EXPECT_EQ(RunExitStatus(report.outcome), 3);
+  ASSERT_TRUE(report.stop);
+  EXPECT_EQ(report.stop->request_tick, 151u);
+  EXPECT_EQ(report.message.rfind("e-stop at 0.151 s: every axis at rest at ", 0), 0u) << report.message;
   // Continuous: the last setpoints creep to rest, short of the target.
   ASSERT_GE(rig.written.size(), 3u);
   EXPECT_LT(rig.written.back(), 50000);
   EXPECT_EQ(rig.written[rig.written.size() - 1], rig.written[rig.written.size() - 2]);
   EXPECT_TRUE(rig.stopped);
+  EXPECT_FALSE(rig.finished);
 }
 
-TEST(HardwareRun, ALimitSwitchCountsOnlyWhileTheAxisMovesTowardIt) {
-  SampledSource source = Move(5000, 200, 0);
-  FakeClock clock(kTickHz);
-  TestRig rig;
-  rig.min_line.level = true;  // homed onto its min switch: moving away is allowed
-  const HardwareRunReport away = RunOnHardware(source, clock, rig, {"slide"}, 5000);
-  EXPECT_EQ(away.outcome, HardwareOutcome::kCompleted) << away.message;
-
-  SampledSource again = Move(5000, 200, 0);
-  FakeClock clock2(kTickHz);
-  TestRig toward;
-  toward.max_line.level = true;  // the max switch is pressed: moving up runs into it
-  const HardwareRunReport report = RunOnHardware(again, clock2, toward, {"slide"}, 5000);
-  EXPECT_EQ(report.outcome, HardwareOutcome::kStopped);
-  EXPECT_EQ(report.message.rfind("max limit switch of axis \"slide\" at tick ", 0), 0u) << report.message;
-  EXPECT_LE(report.stop_request_tick, 2u) << report.message;  // the first tick that moves up
+TEST(RigLoop, ALimitSwitchStopsWhileTheAxisMovesTowardItOrStandsOnIt) {
+  {
+    SampledSource source = Move(5000, 200, 0);
+    TestRig rig;
+    rig.min_line.level = true;  // homed onto its min switch: moving away is allowed
+    const SimReport away = RunOnRig(source, rig);
+    EXPECT_EQ(away.outcome, SimOutcome::kCompleted) << away.message;
+  }
+  {
+    SampledSource source = Move(5000, 200, 0);
+    TestRig rig;
+    rig.max_line.level = true;  // the max switch is pressed: moving up runs into it
+    const SimReport report = RunOnRig(source, rig);
+    EXPECT_EQ(report.outcome, SimOutcome::kStopped);
+    EXPECT_EQ(report.message.rfind("max limit switch on axis \"slide\" at ", 0), 0u) << report.message;
+    ASSERT_TRUE(report.stop);
+    EXPECT_LE(report.stop->request_tick, 2u) << report.message;  // the first tick after one that moves up
+  }
+  {
+    // The program ends standing still; the min switch pressed then (not homed on it) stops it.
+    SampledSource source = Move(5000, 100, 100);
+    TestRig rig;
+    rig.press_min_at = 150;
+    const SimReport report = RunOnRig(source, rig);
+    EXPECT_EQ(report.outcome, SimOutcome::kStopped) << report.message;
+    EXPECT_EQ(report.message.rfind("min limit switch on axis \"slide\" at 0.151 s", 0), 0u) << report.message;
+  }
 }
 
-TEST(HardwareRun, ADeviceFailureEndsTheRunWithTheRigsMessage) {
+TEST(RigLoop, ADeviceFailureEndsTheRunWithTheRigsMessageTimeAndPosition) {
   SampledSource source = Move(5000, 200, 0);
-  FakeClock clock(kTickHz);
   TestRig rig;
   rig.fail_at = 77;
-  const HardwareRunReport report = RunOnHardware(source, clock, rig, {"slide"}, 5000);
-  EXPECT_EQ(report.outcome, HardwareOutcome::kDeviceFailed);
-  EXPECT_EQ(HardwareExitCode(report.outcome), 4);
-  EXPECT_EQ(report.message, "test drive: register 0 (target position): no answer");
-  EXPECT_EQ(report.ticks, 77u);
+  const SimReport report = RunOnRig(source, rig);
+  EXPECT_EQ(report.outcome, SimOutcome::kDriveFailed);
+  EXPECT_EQ(RunExitStatus(report.outcome), 4);
+  const std::string held = std::to_string(rig.written.back());
+  EXPECT_EQ(report.message, "test drive: register 0 (target position): no answer at 0.077 s; every axis holds (slide " +
+                                held + ".000 counts)");
+  EXPECT_EQ(report.ticks, 78u);  // tick 77 was tried
+  EXPECT_EQ(report.streamed_ticks, 77u);  // and not accepted
+  EXPECT_EQ(rig.written.size(), 77u);
   EXPECT_TRUE(rig.stopped);
   EXPECT_FALSE(rig.finished);
 }
@@ -159,34 +193,56 @@ std::string WriteMap(const nlohmann::json& json) {
   return path;
 }
 
-TEST(HardwareRun, OverModbusTheDriveGetsTheStreamAndAKilledDriveStopsTheRun) {
+std::unique_ptr<drivers::HardwareRig> ModbusRig(int port) {
   using drivers::testing::AxisJson;
-  using drivers::testing::FakeAxisAt;
   using drivers::testing::TcpMap;
+  return drivers::HardwareRig::Create(
+      drivers::ParseDriverFlag("modbus:" + WriteMap(TcpMap(port, {AxisJson("slide", 1, 0)}))), {"slide"}, kTickHz);
+}
+
+TEST(RigLoop, OverModbusTheDriveGetsTheStreamAndAKilledDriveStopsTheRun) {
+  using drivers::testing::FakeAxisAt;
   {
     auto fake = FakeModbusDrive::StartTcp({FakeSlave{1, {FakeAxisAt(0)}}});
-    auto rig = drivers::HardwareRig::Create(
-        drivers::ParseDriverFlag("modbus:" + WriteMap(TcpMap(fake->port(), {AxisJson("slide", 1, 0)}))), {"slide"}, kTickHz);
+    auto rig = ModbusRig(fake->port());
     SampledSource source = Move(-7000, 150, 10);
-    FakeClock clock(kTickHz);
-    const HardwareRunReport report = RunOnHardware(source, clock, *rig, {"slide"}, 5000);
-    EXPECT_EQ(report.outcome, HardwareOutcome::kCompleted) << report.message;
+    const SimReport report = RunOnRig(source, *rig);
+    EXPECT_EQ(report.outcome, SimOutcome::kCompleted) << report.message;
     EXPECT_EQ(fake->ReceivedTargets(1, 0).size(), 161u);
     EXPECT_EQ(fake->Actual(1, 0), -7000);
     EXPECT_EQ(fake->SingleWrites(1).back(), (std::pair<int, uint16_t>{40, 0}));  // disabled at the end
   }
   {
     auto fake = FakeModbusDrive::StartTcp({FakeSlave{1, {FakeAxisAt(0)}}}, FakeScript{FakeFault::kDie, 60});
-    auto rig = drivers::HardwareRig::Create(
-        drivers::ParseDriverFlag("modbus:" + WriteMap(TcpMap(fake->port(), {AxisJson("slide", 1, 0)}))), {"slide"}, kTickHz);
+    auto rig = ModbusRig(fake->port());
     SampledSource source = Move(-7000, 150, 10);
-    FakeClock clock(kTickHz);
-    const HardwareRunReport report = RunOnHardware(source, clock, *rig, {"slide"}, 5000);
-    EXPECT_EQ(report.outcome, HardwareOutcome::kDeviceFailed);
-    EXPECT_EQ(report.ticks, 60u);
+    const SimReport report = RunOnRig(source, *rig);
+    EXPECT_EQ(report.outcome, SimOutcome::kDriveFailed);
+    EXPECT_EQ(report.streamed_ticks, 60u);
     EXPECT_EQ(report.message.rfind("modbus drive \"slide\" (slave 1 on tcp 127.0.0.1:", 0), 0u) << report.message;
     EXPECT_NE(report.message.find("register 0 (target position): failed after 2 tries"), std::string::npos)
         << report.message;
+    EXPECT_NE(report.message.find(" at 0.060 s; every axis holds (slide "), std::string::npos) << report.message;
+  }
+}
+
+// A drive that is not where the plan starts is refused before it is enabled: no enable write.
+TEST(RigLoop, ADriveAwayFromTheStartIsRefusedBeforeItIsEnabled) {
+  using drivers::testing::FakeAxisAt;
+  drivers::testing::FakeAxis away = FakeAxisAt(0);
+  away.start = 500;
+  auto fake = FakeModbusDrive::StartTcp({FakeSlave{1, {away}}});
+  auto rig = ModbusRig(fake->port());
+  SampledSource source = Move(-7000, 150, 10);
+  const SimReport report = RunOnRig(source, *rig);
+  EXPECT_EQ(report.outcome, SimOutcome::kDriveFailed);
+  EXPECT_EQ(report.streamed_ticks, 0u);
+  EXPECT_EQ(report.message.rfind("modbus axis \"slide\" stands at 500 counts but the plan starts at 0", 0), 0u)
+      << report.message;
+  EXPECT_NE(report.message.find("(nothing moved)"), std::string::npos) << report.message;
+  EXPECT_TRUE(fake->ReceivedTargets(1, 0).empty());
+  for (const auto& [address, value] : fake->SingleWrites(1)) {
+    EXPECT_FALSE(address == 40 && value != 0) << "enable register written with " << value;
   }
 }
 

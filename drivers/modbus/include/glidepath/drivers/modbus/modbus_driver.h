@@ -59,10 +59,18 @@ class ModbusDriver final : public SetpointSink {
   // Link-budget warnings, for the CLI to print before the run.
   const std::vector<std::string>& warnings() const { return budget_.warnings; }
 
-  // Connects every link, reads every drive's status and actual position (a drive already in
-  // fault does not start), then writes the enable sequences.
+  // Connect(), then Enable().
   // Returns: kOk; kUnavailable (fault() names the drive, the register and the error).
   Status Open();
+
+  // Connects every link and reads every drive's status and actual position (a drive already in
+  // fault does not start); initial_positions() is then known, and nothing is enabled yet.
+  // Returns: kOk; kUnavailable (fault()).
+  Status Connect();
+
+  // After Connect: writes the enable sequences and starts the sender (pipelined).
+  // Returns: kOk; kUnavailable (fault()).
+  Status Enable();
 
   // Takes the setpoints of `tick`; on ticks that are multiples of send_every_ticks() writes every
   // slave's targets (one write-multiple-registers request per slave) and, on every
@@ -99,6 +107,7 @@ class ModbusDriver final : public SetpointSink {
   uint64_t sends() const { return sends_; }
 
  private:
+  Status WriteTick(uint64_t tick, Span<const AxisSetpoint> axes);  // Write, before the fault is made sticky
   Status Fail(const DriveLayout& drive, int address, const std::string& role, const std::string& error);
   // Writes `targets` to every slave, then polls when due. Runs on the sender thread when pipelined.
   Status Send(const std::vector<int32_t>& targets);
@@ -112,7 +121,9 @@ class ModbusDriver final : public SetpointSink {
   ModbusMap map_;
   LinkBudget budget_;
   std::vector<std::unique_ptr<ModbusLink>> links_;  // one per map link (unused ones stay closed)
+  bool connected_ = false;
   bool open_ = false;
+  bool reported_ = false;            // Write returned the sender's failure: every later call fails
   std::vector<int32_t> pending_;     // the latest setpoints, in counts
   std::vector<uint16_t> scratch_;
   bool held_ = false;                // pending_ differs from what was last sent

@@ -35,6 +35,9 @@ class RealtimeClock final : public TickClock {
 
   JitterReport Report() const;
 
+  // How late the last WaitForTick returned after its deadline, in ns (0 before the first).
+  int64_t last_lateness_ns() const { return lateness_ns_.empty() ? 0 : lateness_ns_.back(); }
+
  private:
   uint32_t tick_hz_;
   bool started_ = false;

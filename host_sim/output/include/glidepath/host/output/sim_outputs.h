@@ -19,6 +19,8 @@ struct SimRunSettings {
   std::string title;      // plot.svg's heading
   bool realtime = false;  // pace the ticks on the host clock (RealtimeClock) and report jitter
   bool progress = true;   // the progress line on stderr (shown only on a terminal, after 1 s)
+  const SignalCounter* signals = nullptr;  // answered by the loop (SimRunOptions::signals)
+  int64_t max_late_ns = 0;                 // realtime: a tick later than this stops the run (0: off)
 };
 
 struct SimRunResult {

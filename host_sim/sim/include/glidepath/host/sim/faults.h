@@ -23,11 +23,16 @@ enum class FaultType {
 
 const char* FaultTypeName(FaultType type);
 
+// Which switch a limit fault presses: the one ahead of the axis (its setpoints' direction at the
+// fault, max when standing), or the one the scenario names.
+enum class FaultEnd : uint8_t { kAhead, kMin, kMax };
+
 struct Fault {
   FaultType type = FaultType::kEstop;
   double at_s = 0.0;      // time since tick 0, on the run's clock
   uint64_t at_tick = 0;   // round(at_s * tick_hz)
   int axis = -1;          // for kLimit, kDriveTimeout, kDriveError
+  FaultEnd end = FaultEnd::kAhead;  // for kLimit
   double duration_s = 0.0;      // for kStarve
   uint64_t duration_ticks = 0;  // max(1, round(duration_s * tick_hz))
   std::string message;          // for kDriveError: what the drive reports
@@ -35,7 +40,7 @@ struct Fault {
 
 // Reads the scenario's optional "faults" array (nullptr when absent: none). Each entry:
 //   {"at_s": T, "type": "estop"}
-//   {"at_s": T, "type": "limit", "axis": "NAME"}
+//   {"at_s": T, "type": "limit", "axis": "NAME", "end": "min"|"max"}  (end optional: the switch ahead)
 //   {"at_s": T, "type": "drive_timeout", "axis": "NAME"}            (a servo axis)
 //   {"at_s": T, "type": "drive_error", "axis": "NAME", "message": "..."}  (message optional)
 //   {"at_s": T, "type": "starve", "duration_s": D}

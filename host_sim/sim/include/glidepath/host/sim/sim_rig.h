@@ -12,29 +12,41 @@
 #include "glidepath/host/fakes/fake_gpio.h"
 #include "glidepath/host/fakes/fake_servo_drive.h"
 #include "glidepath/host/fakes/fake_stepper.h"
+#include "glidepath/host/sim/machine.h"
 #include "glidepath/host/sim/plant_config.h"
 #include "glidepath/host/sim/sim_program.h"
 
 namespace glidepath::host {
 
-// Lines, by name: inputs "estop" and "limit.AXIS"; outputs "trigger", "enable.AXIS", and for a
-// stepper axis "step.AXIS" and "dir.AXIS". The runtime side sees only the device interfaces
-// (SetpointSink per axis, DigitalInput, DigitalOutput); the test side reaches the fakes. A
-// stepper axis is the core's own step generator (StepDirSink) on the fake lines, with a
-// FakeStepper listening to them.
-class SimRig {
+// Lines, by name: inputs "estop", "limit_min.AXIS" and "limit_max.AXIS"; outputs "trigger",
+// "enable.AXIS", and for a stepper axis "step.AXIS" and "dir.AXIS". The runtime loop sees the
+// Machine (per axis a SetpointSink, the lines as DigitalInput / DigitalOutput); the test side
+// reaches the fakes. A stepper axis is the core's own step generator (StepDirSink) on the fake
+// lines, with a FakeStepper listening to them.
+class SimRig final : public Machine {
  public:
   SimRig(const SimProgram& program, const PlantConfig& plants);
 
-  size_t axis_count() const { return axes_.size(); }
   bool is_stepper(size_t axis) const { return axes_[axis].stepper != nullptr; }
 
-  // Runtime side.
+  // The Machine: Start powers every motor up at rest at its start setpoint and drives the
+  // enable lines; Write writes each live axis's sink; EndTick lets the motors follow one tick.
+  size_t axis_count() const override { return axes_.size(); }
+  void BeginTick(uint64_t tick, std::vector<std::string>* fault_labels) override;
+  Status Start(Span<const AxisSetpoint> start) override;
+  Result<bool> ReadEstop() override { return estop_->Read(); }
+  Result<bool> ReadLimit(size_t axis, LimitEnd end) override;
+  Status Write(uint64_t tick, Span<const AxisSetpoint> setpoints, const std::vector<bool>& live) override;
+  Status SetTrigger(bool on) override { return trigger_->Set(on); }
+  void EndTick(uint64_t tick) override { AdvanceTick(tick); }
+  std::string AxisFailure(size_t axis) const override { return Failure(axis); }
+  MotorState Motor(size_t axis) const override { return {position(axis), velocity(axis), acceleration(axis)}; }
+  Status Finish() override { return Status::Ok(); }  // the motors follow on their own
+  void Disable() override;
+  std::string error() const override { return error_; }
+
+  // The runtime side of one axis: its drive, or the core's step generator.
   SetpointSink& sink(size_t axis);
-  DigitalInput& estop_input() { return *estop_; }
-  DigitalInput& limit_input(size_t axis) { return *axes_[axis].limit; }
-  DigitalOutput& trigger_output() { return *trigger_; }
-  DigitalOutput& enable_output(size_t axis) { return *axes_[axis].enable; }
 
   // Test side: the world.
   void PowerUp(size_t axis, int32_t position);  // motor at rest at `position` counts
@@ -45,7 +57,7 @@ class SimRig {
   // about 10 ms and 20 ms.
   double velocity(size_t axis) const;
   double acceleration(size_t axis) const;
-  // The axis's device failure (a faulted drive, a stalled stepper), or "".
+  // The axis's device failure (a faulted drive, a stalled stepper, a sink that refused), or "".
   std::string Failure(size_t axis) const;
 
   FakeGpioBank& gpio() { return gpio_; }
@@ -58,7 +70,8 @@ class SimRig {
     std::unique_ptr<FakeServoDrive> servo;
     std::unique_ptr<StepDirSink<1>> step_output;
     std::unique_ptr<FakeStepper> stepper;
-    FakeInputLine* limit = nullptr;
+    FakeInputLine* limit_min = nullptr;
+    FakeInputLine* limit_max = nullptr;
     FakeOutputLine* enable = nullptr;
     // Stepper: positions at the ends of the last 2 * window ticks, for a rate that is not just
     // the whole steps of one tick (which would make the acceleration pure quantization noise).
@@ -66,6 +79,7 @@ class SimRig {
     size_t history_at = 0;
     double velocity = 0.0;
     double acceleration = 0.0;
+    std::string refused;  // the sink refused a setpoint without a fault of its own
   };
 
   FakeGpioBank gpio_;
@@ -74,6 +88,8 @@ class SimRig {
   std::vector<Axis> axes_;
   uint32_t tick_hz_;
   size_t window_;  // ticks in the stepper rate window (10 ms)
+  std::vector<std::string> names_;
+  std::string error_;
 };
 
 }  // namespace glidepath::host

@@ -1,14 +1,18 @@
-// Simulation: the tick loop that runs a TickSource against the fake machine, with scripted faults.
+// The runtime loop: one function that runs every tick of `sim`, `sim --realtime` and `run`, over a
+// Machine (the fakes, a hardware rig, either under scripted faults) on a virtual or a real clock.
 #pragma once
 
 #include <stdint.h>
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "glidepath/devices/tick_clock.h"
+#include "glidepath/host/fakes/realtime_clock.h"
 #include "glidepath/host/sim/faults.h"
+#include "glidepath/host/sim/machine.h"
 #include "glidepath/host/sim/progress_line.h"
 #include "glidepath/host/sim/sim_program.h"
 #include "glidepath/host/sim/sim_rig.h"
@@ -17,14 +21,30 @@
 
 namespace glidepath::host {
 
+// How a run ended, for every command that runs ticks (the one outcome type).
 enum class SimOutcome {
-  kCompleted,    // the program ran to its last tick
-  kStopped,      // an e-stop or a limit switch brought the axes to a controlled stop
-  kDriveFailed,  // a drive stopped answering or faulted; the others were stopped, the run ended
-  kError,        // the runtime, the clock or an output line failed, or the run did not finish
+  kCompleted,    // the program ran to its last tick (and the drives settled)
+  kStopped,      // an e-stop, a limit switch or a signal brought the axes to a controlled stop
+  kDriveFailed,  // a drive stopped answering or faulted; it holds, the others were stopped
+  kError,        // the runtime, the clock (a tick too late) or an output line failed, or the run did not finish
+  kInterrupted,  // virtual time only: a signal ended the run at once (nothing moves to stop)
 };
 
 const char* SimOutcomeName(SimOutcome outcome);
+
+// The one map to exit statuses: 0 completed, 3 stopped, 4 a device failed, 5 the runtime
+// failed; interrupted 128 + the signal (130 for SIGINT, 143 for SIGTERM). 2 stays bad input.
+int RunExitStatus(SimOutcome outcome, int signal = 0);
+
+// Signals received so far. The handler (run/stop_signals.h) only counts them: lock-free atomics.
+struct SignalCounter {
+  std::atomic<int> count{0};
+  std::atomic<int> first{0};  // the signal number of the first
+  std::atomic<int> last{0};
+};
+
+// "SIGINT", "SIGTERM", "SIGHUP", else "signal N".
+std::string SignalName(int signal);
 
 // One axis in a controlled stop, in the axis's units.
 struct AxisStop {
@@ -77,19 +97,40 @@ struct SimReport {
   std::vector<AxisRunSummary> axes;
   std::vector<SimEvent> events;
   std::vector<TickRange> dwells;  // ticks on which the program held in a dwell
+  // The ticks every drive accepted, from tick 0 up to the first failure, and their FNV-1a (the
+  // plan's stream_fnv1a64 when the program completed).
+  uint64_t streamed_ticks = 0;
+  std::string streamed_fnv1a64;
+  int signal = 0;               // the signal that ended the run (0: none)
+  uint64_t overruns_kept = 0;   // real clock: ticks late but within max_late_ns
 };
 
 struct SimRunOptions {
   std::vector<TraceSink*> sinks;
   ProgressLine* progress = nullptr;
+  // Signals to answer (nullptr: none). On a real clock the first requests the controlled stop
+  // and a second one, or one during any stop, holds at once; in virtual time one ends the run
+  // (kInterrupted).
+  const SignalCounter* signals = nullptr;
+  // The real clock when there is one: its lateness is checked against max_late_ns (0: off).
+  const RealtimeClock* realtime = nullptr;
+  int64_t max_late_ns = 0;
+  uint64_t extra_ticks = 0;  // added to the run's bound (the scripted starves)
 };
 
-// Runs until the source finishes or stops, a failure ends the run, or the run exceeds its bound
-// (the program's ticks + every starve + the longest stop + one second: no fault hangs it).
-// Per tick: wait for the clock; apply the faults due; read e-stop and limits (a read failure
-// counts as an e-stop); take the source's setpoints; write each live axis's sink; drive the
-// trigger output as the source says (never once a stop is requested); record the row; let the
-// motors follow for one tick.
+// THE loop. Runs until the source finishes or stops at rest, every axis failed, a signal holds,
+// or the run exceeds its bound (the program's ticks + extra_ticks + twice the longest stop +
+// one second: nothing hangs it). Per tick: BeginTick (scripted faults due); the signals; read
+// e-stop and limits (a read failure counts as an e-stop; a limit switch counts while its axis
+// moves toward it or stands still on it) and request the controlled stop once; take the
+// source's setpoints; on tick 0 start the machine there; wait for the clock (too late: a
+// controlled stop, kError); write every live axis (a failed axis holds and the others stop
+// under control); the trigger as the source says (never once a stop is requested); the trace
+// row; EndTick. At the end: Finish (completed) and Disable (always).
+SimReport RunLoop(const SimProgram& program, TickSource& source, TickClock& clock, Machine& machine,
+                  const SimRunOptions& options);
+
+// RunLoop over the fakes with the scenario's faults played into them (ScriptedFaults).
 SimReport RunSimulation(const SimProgram& program, const std::vector<Fault>& faults,
                         TickSource& source, TickClock& clock, SimRig& rig,
                         const SimRunOptions& options);
