@@ -5,6 +5,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "fake_modbus_drive.h"
@@ -163,6 +164,39 @@ INSTANTIATE_TEST_SUITE_P(Links, ModbusFault,
                            return std::string(info.param.link == Link::kTcp ? "Tcp" : "Rtu") +
                                   (info.param.pipelined ? "Pipelined" : "Synchronous");
                          });
+
+}  // namespace
+}  // namespace glidepath::drivers::testing
+
+namespace glidepath::drivers::testing {
+namespace {
+
+// Pipelined RTU, a send every 4th tick, ticks paced at 1 ms: the drive answers its 41st target
+// write (tick 160) with an exception, which the sender thread learns within a tick or two; the
+// failure is reported at the next send tick's Write (164), not at whichever tick came after the
+// sender found out: the same tick on every run (the drivers README's promise).
+TEST(ModbusPipelined, AFailureIsReportedAtTheSameTickEveryRun) {
+  const SetpointStream stream = SmoothMove({0}, {50000}, 600, 0);
+  for (int run = 0; run < 3; ++run) {
+    auto fake = FakeModbusDrive::StartRtu(FakeSlave{1, {FakeAxisAt(0)}}, FakeScript{FakeFault::kException, 40});
+    nlohmann::json json = RtuMap(fake->device(), {AxisJson("slide", 1, 0)});
+    json["link"]["send_every_ticks"] = 4;
+    json["link"]["status_every_sends"] = 1000;
+    json["link"]["pipelined"] = true;
+    ModbusDriver driver(ParseModbusMap(json, "test-map.json"), kTickHz);
+    ASSERT_TRUE(driver.Open().ok()) << driver.fault()->Message();
+    uint64_t failed_at = 0;
+    for (uint64_t tick = 0; tick < stream.size(); ++tick) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (!driver.Write(tick, Span<const AxisSetpoint>(stream[tick].data(), stream[tick].size())).ok()) {
+        failed_at = tick;
+        break;
+      }
+    }
+    EXPECT_EQ(failed_at, 164u) << "run " << run;
+    driver.Disable().IgnoreError();
+  }
+}
 
 }  // namespace
 }  // namespace glidepath::drivers::testing
