@@ -1,29 +1,77 @@
-# host_sim: the host side, one library from every stage folder plus the `glidepath` CLI.
-add_library(glidepath_host STATIC)
-add_library(glidepath::host ALIAS glidepath_host)
-target_compile_options(glidepath_host PRIVATE -Wall -Wextra -Werror)
+# host_sim: one static library per stage folder (glidepath_host_<stage>, from <stage>/include
+# and <stage>/*.cc, globbed, so that a new file in a folder is picked up), each linking only the
+# stages the table below names: a stage that includes another's header without being allowed
+# to fails to compile (the include path is not there). glidepath_host is all of them; the CLI
+# (cli/) alone links them with the drivers' rigs.
+#
+# THE dependency list of the host stages (host_sim/README.md shows the same table). Every stage
+# may also use firmware_core, common/ (InputError) and the system libraries (nlohmann-json,
+# GSL); none may use drivers/.
+set(glidepath_host_stage_deps
+  "fakes:"
+  "geometry:"
+  "profiles:"
+  "scenario:geometry profiles"
+  "arclength:geometry"
+  "reference:arclength geometry profiles"
+  "certifier:planner"
+  "planner:arclength certifier geometry profiles reference scenario sim"
+  "sim:fakes planner scenario"
+  "run:sim"
+  "output:certifier fakes planner scenario sim"
+)
 
-file(GLOB stage_include_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/*/include)
-foreach(include_dir IN LISTS stage_include_dirs)
-  get_filename_component(stage_dir ${include_dir} DIRECTORY)
-  target_include_directories(glidepath_host PUBLIC ${include_dir})
-  file(GLOB stage_sources CONFIGURE_DEPENDS ${stage_dir}/*.cc)
-  target_sources(glidepath_host PRIVATE ${stage_sources})
-endforeach()
-target_link_libraries(glidepath_host PUBLIC glidepath::core)
-
-# Every reader (scenario, plan blob, faults, plant settings) throws the drivers' InputError.
-target_link_libraries(glidepath_host PUBLIC glidepath::input_error)
-
-# nlohmann-json for the scenario reader, ParsePath, the sim's faults and plant settings, the
-# length/compare reports and the outputs; GSL for the QAGS arc-length oracle.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GSL REQUIRED)
-target_link_libraries(glidepath_host PUBLIC nlohmann_json::nlohmann_json GSL::gsl)
 
-# run: `glidepath run` drives the real machine through the drivers' HardwareRig.
-target_link_libraries(glidepath_host PUBLIC glidepath::driver_rig)
+file(GLOB stage_include_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/include)
+set(glidepath_host_stages "")
+foreach(include_dir IN LISTS stage_include_dirs)
+  get_filename_component(stage_dir ${include_dir} DIRECTORY)
+  get_filename_component(stage ${stage_dir} NAME)
+  file(GLOB stage_sources CONFIGURE_DEPENDS ${stage_dir}/*.cc)
+  add_library(glidepath_host_${stage} STATIC ${stage_sources})
+  target_include_directories(glidepath_host_${stage} PUBLIC ${include_dir})
+  target_compile_options(glidepath_host_${stage} PRIVATE -Wall -Wextra -Werror)
+  target_link_libraries(glidepath_host_${stage} PUBLIC glidepath::core glidepath::input_error
+                        nlohmann_json::nlohmann_json GSL::gsl)
+  list(APPEND glidepath_host_stages ${stage})
+endforeach()
+
+foreach(stage IN LISTS glidepath_host_stages)
+  set(found OFF)
+  foreach(entry IN LISTS glidepath_host_stage_deps)
+    string(REPLACE ":" ";" parts "${entry}")
+    list(GET parts 0 name)
+    if(name STREQUAL stage)
+      set(found ON)
+      list(LENGTH parts n)
+      if(n GREATER 1)
+        list(GET parts 1 deps)
+        string(REPLACE " " ";" deps "${deps}")
+        foreach(dep IN LISTS deps)
+          target_link_libraries(glidepath_host_${stage} PUBLIC glidepath_host_${dep})
+        endforeach()
+      endif()
+    endif()
+  endforeach()
+  if(NOT found)
+    # A new stage folder not yet in the table: it may use every stage until it is entered.
+    message(WARNING "host_sim/${stage}: not in glidepath_host_stage_deps (host_sim/CMakeLists.txt); "
+                    "it links every stage until its dependencies are written there")
+    foreach(dep IN LISTS glidepath_host_stages)
+      if(NOT dep STREQUAL stage)
+        target_link_libraries(glidepath_host_${stage} PUBLIC glidepath_host_${dep})
+      endif()
+    endforeach()
+  endif()
+endforeach()
+
+add_library(glidepath_host INTERFACE)
+add_library(glidepath::host ALIAS glidepath_host)
+foreach(stage IN LISTS glidepath_host_stages)
+  target_link_libraries(glidepath_host INTERFACE glidepath_host_${stage})
+endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)

@@ -1,10 +1,6 @@
-# drivers/common: what the drivers share. InputError, the one error type for bad outside input,
-# is its own dependency-free library, so that host_sim's readers throw it too; MapNode, the
-# checked JSON map reader, needs nlohmann-json.
-add_library(glidepath_input_error STATIC input_error.cc)
-add_library(glidepath::input_error ALIAS glidepath_input_error)
-target_include_directories(glidepath_input_error PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(glidepath_input_error PRIVATE -Wall -Wextra -Werror)
+# drivers/common: what the drivers share. MapNode, the checked JSON map reader, needs
+# nlohmann-json; InputError is common/'s (below host_sim and drivers), forwarded by
+# glidepath/drivers/input_error.h for the drivers' code.
 
 if(nlohmann_json_FOUND)
   add_library(glidepath_driver_common STATIC map_node.cc)

@@ -18,7 +18,7 @@
 #include "glidepath/host/run/stop_signals.h"
 #include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/scenario/scenario.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {

@@ -5,7 +5,7 @@
 #include <exception>
 
 #include "commands.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "run_command.h"
 

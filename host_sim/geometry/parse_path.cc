@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "glidepath/host/geometry/builders.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 

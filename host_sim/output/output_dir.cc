@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 

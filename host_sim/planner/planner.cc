@@ -13,7 +13,7 @@
 #include "glidepath/host/profiles/build_profile.h"
 #include "glidepath/host/profiles/encode_profile.h"
 #include "glidepath/host/scenario/timing.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "glidepath/plan/plan_reader.h"
 
 namespace glidepath::host {

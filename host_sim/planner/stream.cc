@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "glidepath/host/profiles/table_check.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <vector>
 
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 

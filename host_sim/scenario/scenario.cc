@@ -9,7 +9,7 @@
 #include "glidepath/host/geometry/parse_path.h"
 #include "glidepath/host/profiles/parse_profile.h"
 #include "glidepath/host/scenario/json_input.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 

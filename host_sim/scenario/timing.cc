@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 

@@ -2,7 +2,7 @@
 #include "glidepath/host/sim/plant_config.h"
 
 #include "glidepath/host/scenario/json_input.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "finding.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::fuzz {
 

@@ -11,7 +11,7 @@
 #include "glidepath/host/scenario/timing.h"
 #include "glidepath/host/sim/faults.h"
 #include "glidepath/host/sim/plant_config.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "input_error_contract.h"
 
 namespace {

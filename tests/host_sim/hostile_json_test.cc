@@ -6,7 +6,7 @@
 
 #include "glidepath/host/scenario/json_input.h"
 #include "glidepath/host/scenario/scenario.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 namespace {

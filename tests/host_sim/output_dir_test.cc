@@ -7,7 +7,7 @@
 #include <string>
 
 #include "glidepath/host/output/output_dir.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 namespace {

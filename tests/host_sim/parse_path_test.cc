@@ -7,7 +7,7 @@
 
 #include "glidepath/host/geometry/builders.h"
 #include "glidepath/host/geometry/parse_path.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 namespace {

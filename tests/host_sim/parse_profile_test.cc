@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 namespace {

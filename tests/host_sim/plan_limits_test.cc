@@ -9,7 +9,7 @@
 
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/scenario/scenario.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 namespace {

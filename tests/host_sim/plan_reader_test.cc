@@ -8,7 +8,7 @@
 
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/stream.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "glidepath/plan/plan_reader.h"
 #include "glidepath/planner/plan_runner.h"
 #include "plan_blob_helpers.h"

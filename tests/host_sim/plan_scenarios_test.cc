@@ -14,7 +14,7 @@
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/host/scenario/json_input.h"
 #include "glidepath/host/scenario/scenario.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "plan_program_checks.h"
 #include "random_scenarios.h"
 

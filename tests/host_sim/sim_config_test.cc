@@ -7,7 +7,7 @@
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/host/sim/faults.h"
 #include "glidepath/host/sim/plant_config.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath::host {
 namespace {

@@ -1,33 +1,4 @@
-// InputError: bad input from outside (a scenario, a plan blob, a driver map, a flag), named by
-// file and JSON pointer; the one error type of every reader, host and drivers alike.
+// InputError for the drivers' code: the one error type lives below host_sim and drivers, in common/.
 #pragma once
 
-#include <stdexcept>
-#include <string>
-
-// It lives here, in drivers/common, because both layers that read outside input may depend on
-// it there: drivers/ (firmware_core and system libraries only) and host_sim/ (which may use
-// drivers/). It is in namespace glidepath, so that glidepath::host and glidepath::drivers code
-// both name it InputError.
-namespace glidepath {
-
-// Thrown by the scenario, plan and map readers, and by opening a device a map names (a missing
-// GPIO chip). what() is "FILE: /json/pointer: message" (the pointer left out when empty), one
-// line: control characters in any part are written as escapes (\n, \t, \xHH); message() is the
-// escaped message, pointer() the exact pointer. The CLI prints `glidepath: error: ` and what(),
-// and exits with status 2.
-class InputError : public std::runtime_error {
- public:
-  InputError(std::string file, std::string pointer, std::string message);
-
-  const std::string& file() const { return file_; }
-  const std::string& pointer() const { return pointer_; }
-  const std::string& message() const { return message_; }
-
- private:
-  std::string file_;
-  std::string pointer_;
-  std::string message_;
-};
-
-}  // namespace glidepath
+#include "glidepath/common/input_error.h"

@@ -1,5 +1,5 @@
 // InputError's message: "FILE: /pointer: message", the pointer left out when empty.
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 #include <utility>
 
