@@ -21,8 +21,6 @@
 namespace glidepath::host::cli {
 
 int RunRun(const RunArgs& args) {
-  // From here on a signal is answered by the loop (before the first tick: nothing moves).
-  const SignalCounter& signals = InstallStopSignals();
   const drivers::DriverChoice choice = drivers::ParseDriverFlag(args.driver);
   const Scenario scenario = ReadScenarioFile(args.scenario);
   PlanOptions options;
@@ -49,6 +47,9 @@ int RunRun(const RunArgs& args) {
   Stream stream(program.blob, scenario.file);
   StreamTickSource source(stream);
   RealtimeClock clock(program.tick_hz, program.last_tick + 1);
+  // Until here a signal ends the process as usual: nothing is enabled and nothing has moved.
+  // From here on the loop answers it with the controlled stop.
+  const SignalCounter& signals = InstallStopSignals();
   std::printf("glidepath run: %s, %llu ticks at %u Hz (%.3f s) on %s\n", scenario.file.c_str(),
               static_cast<unsigned long long>(program.last_tick + 1), program.tick_hz, program.duration_s(),
               args.driver.c_str());
