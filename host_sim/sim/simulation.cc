@@ -308,12 +308,8 @@ void Runner::CheckStopInputs(uint64_t tick) {
 void Runner::CheckLateness(uint64_t tick) {
   if (options_.realtime == nullptr) return;
   const int64_t late = options_.realtime->last_lateness_ns();
-  if (late <= 0) return;
-  if (options_.max_late_ns <= 0 || late <= options_.max_late_ns) {
-    ++report_.overruns_kept;
-    return;
-  }
-  if (!late_.empty()) return;
+  // Within the limit (or with none) a late tick is only an overrun, counted by the clock.
+  if (options_.max_late_ns <= 0 || late <= options_.max_late_ns || !late_.empty()) return;
   char text[160];
   std::snprintf(text, sizeof text, "tick %llu was %.3f ms late (the limit is %.3f ms, --max-late-ms)",
                 static_cast<unsigned long long>(tick), static_cast<double>(late) / 1e6,

@@ -102,7 +102,6 @@ struct SimReport {
   uint64_t streamed_ticks = 0;
   std::string streamed_fnv1a64;
   int signal = 0;               // the signal that ended the run (0: none)
-  uint64_t overruns_kept = 0;   // real clock: ticks late but within max_late_ns
 };
 
 struct SimRunOptions {
