@@ -4,9 +4,9 @@
 #include <utility>
 
 #include "glidepath/drivers/input_error.h"
-#include "glidepath/drivers/input_file.h"
-#include "glidepath/drivers/message_text.h"
-#include "glidepath/drivers/strict_json.h"
+#include "glidepath/common/input_file.h"
+#include "glidepath/common/message_text.h"
+#include "glidepath/common/strict_json.h"
 
 namespace glidepath::drivers {
 

@@ -10,7 +10,7 @@
 
 #include "glidepath/arclength/arc_table.h"
 #include "glidepath/curve/curve.h"
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/message_text.h"
 #include "glidepath/host/geometry/speed_minima.h"
 
 namespace glidepath::host {

@@ -16,10 +16,11 @@
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/host/planner/stream_tick_source.h"
+#include "glidepath/host/run/stop_signals.h"
 #include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/scenario/scenario.h"
-#include "glidepath/drivers/input_error.h"
-#include "glidepath/drivers/input_file.h"
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/input_file.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
@@ -107,6 +108,9 @@ int RunPlan(const PlanArgs& args) {
 
 int RunSim(const PlanArgs& args) {
   const OutputChoice choice(args.outputs, {"setpoints", "summary", "trace", "plot", "plan"});
+  // A signal: under --realtime the loop stops the fakes under control; in virtual time it ends
+  // the run, and the uncommitted temporaries go with `out` (exit 130, 143).
+  const SignalCounter& signals = InstallStopSignals();
   const Scenario scenario = ReadScenarioFile(args.scenario);
   OutputDir out(args.out_dir);
   PlanOptions options = Options(args);
@@ -129,12 +133,16 @@ int RunSim(const PlanArgs& args) {
   settings.trace = choice.Wants("trace");
   settings.trace_every = args.trace_every;
   settings.plot = choice.Wants("plot");
+  settings.signals = &signals;
+  settings.max_late_ns = static_cast<int64_t>(args.max_late_ms) * 1000000;
   const SimRunResult result = RunSimulationToDir(sim.program, sim.plants, sim.faults, source, settings, out);
+  if (result.report.outcome == SimOutcome::kInterrupted) return ReportRunEnd(result.report);
 
   if (choice.Wants("summary")) {
     nlohmann::json summary = SimSummaryJson(program);
     summary["sim"] = SimResultJson(sim.program, sim.plants, result);
-    summary["sim"]["streamed_fnv1a64"] = source.streamed_fnv1a64();
+    summary["sim"]["streamed_fnv1a64"] = result.report.streamed_fnv1a64;
+    summary["sim"]["streamed_ticks"] = result.report.streamed_ticks;
     out.WriteFile("summary.json", summary.dump(2) + "\n");
   }
   if (choice.Wants("plan")) out.WriteFile("plan.bin", std::string(program.blob.begin(), program.blob.end()));
@@ -145,8 +153,7 @@ int RunSim(const PlanArgs& args) {
   PrintWrote(out, choice, {"setpoints.csv", "summary.json", "trace.csv", "plot.svg", "plan.bin"});
   // The exit status is `run`'s: a scripted e-stop or limit is 3, a failed drive 4, and the
   // cause and position go to stderr too; the outputs show what happened either way.
-  const int code = SimExitCode(result.report.outcome);
-  return code == 0 ? 0 : ReportRunEnd(code, result.report.message);
+  return result.report.outcome == SimOutcome::kCompleted ? 0 : ReportRunEnd(result.report);
 }
 
 int RunStream(const std::string& plan_file, const std::string& out_dir, const std::string& outputs) {

@@ -16,6 +16,7 @@ struct PlanArgs {
   bool realtime = false;  // sim: pace the ticks on the host clock and report the jitter
   std::string outputs;    // sim: --outputs, the files to write ("" = all of them)
   uint32_t trace_every = 1;  // sim: --trace-every, trace.csv's decimation
+  uint32_t max_late_ms = 20;  // sim --realtime: a tick later than this stops the run; 0: off
 };
 
 // The files a command writes, chosen by --outputs: comma-separated names from `known` (the

@@ -3,9 +3,8 @@
 
 #include <cstdio>
 
-#include "glidepath/drivers/input_file.h"
+#include "glidepath/common/input_file.h"
 #include "glidepath/host/planner/stream_tick_source.h"
-#include "glidepath/host/run/hardware_run.h"
 
 namespace glidepath::host::cli {
 
@@ -23,23 +22,23 @@ std::vector<std::string> AxisNames(const Scenario& scenario) {
   return names;
 }
 
-int SimExitCode(SimOutcome outcome) {
+const char* RunEndWord(SimOutcome outcome) {
   switch (outcome) {
-    case SimOutcome::kCompleted: return HardwareExitCode(HardwareOutcome::kCompleted);
-    case SimOutcome::kStopped: return HardwareExitCode(HardwareOutcome::kStopped);
-    case SimOutcome::kDriveFailed: return HardwareExitCode(HardwareOutcome::kDeviceFailed);
-    case SimOutcome::kError: return HardwareExitCode(HardwareOutcome::kError);
+    case SimOutcome::kCompleted: return "completed";
+    case SimOutcome::kStopped: return "stopped";
+    case SimOutcome::kDriveFailed:
+    case SimOutcome::kError: return "failed";
+    case SimOutcome::kInterrupted: return "interrupted";
   }
-  return HardwareExitCode(HardwareOutcome::kError);
+  return "failed";
 }
 
-int ReportRunEnd(int code, const std::string& message) {
+int ReportRunEnd(const SimReport& report) {
+  const int code = RunExitStatus(report.outcome, report.signal);
   if (code == 0) {
-    std::printf("%s\n", EscapeControlCharacters(message).c_str());
+    std::printf("%s\n", EscapeControlCharacters(report.message).c_str());
   } else {
-    // A drive's own message may hold any bytes: one escaped line, as InputError's are.
-    std::fprintf(stderr, "glidepath: %s: %s\n", code == HardwareExitCode(HardwareOutcome::kStopped) ? "stopped" : "error",
-                 EscapeControlCharacters(message).c_str());
+    std::fprintf(stderr, "glidepath: %s: %s\n", RunEndWord(report.outcome), EscapeControlCharacters(report.message).c_str());
   }
   return code;
 }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/message_text.h"
 namespace glidepath::host {
 
 FakeServoDrive::FakeServoDrive(std::string axis_name, const ServoSettings& settings,

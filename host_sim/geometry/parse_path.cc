@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "glidepath/host/geometry/builders.h"
-#include "glidepath/drivers/input_error.h"
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/message_text.h"
 
 namespace glidepath::host {
 

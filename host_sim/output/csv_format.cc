@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "glidepath/drivers/input_file.h"
+#include "glidepath/common/input_file.h"
 
 namespace glidepath::host {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "glidepath/profile/profile_desc.h"
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/message_text.h"
 
 namespace glidepath::host {
 

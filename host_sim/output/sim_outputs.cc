@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "glidepath/drivers/input_file.h"
+#include "glidepath/common/input_file.h"
 #include "glidepath/host/fakes/fake_clock.h"
 #include "glidepath/host/output/plot_recorder.h"
 #include "glidepath/host/output/plot_svg.h"
@@ -26,10 +26,13 @@ SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& pl
   if (trace) options.sinks.push_back(&*trace);
   if (settings.plot) options.sinks.push_back(&recorder);
   options.progress = &progress;
+  options.signals = settings.signals;
 
   SimRunResult result;
   if (settings.realtime) {
     RealtimeClock clock(program.tick_hz, source.program_ticks());
+    options.realtime = &clock;
+    options.max_late_ns = settings.max_late_ns;
     result.report = RunSimulation(program, faults, source, clock, rig, options);
     result.jitter = clock.Report();
   } else {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "glidepath/drivers/input_file.h"
+#include "glidepath/common/input_file.h"
 
 namespace glidepath::host {
 

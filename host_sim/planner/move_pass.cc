@@ -7,7 +7,7 @@
 
 #include "glidepath/planner/move_sampler.h"
 #include "glidepath/segment/axis_cubic.h"
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/message_text.h"
 
 namespace glidepath::host {
 

@@ -3,8 +3,8 @@
 
 #include <stdexcept>
 
-#include "glidepath/drivers/input_error.h"
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/message_text.h"
 
 namespace glidepath::host {
 

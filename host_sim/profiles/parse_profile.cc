@@ -5,8 +5,8 @@
 #include <initializer_list>
 
 #include "glidepath/host/profiles/table_check.h"
-#include "glidepath/drivers/input_error.h"
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/message_text.h"
 
 namespace glidepath::host {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/message_text.h"
 
 namespace glidepath::host {
 

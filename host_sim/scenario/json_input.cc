@@ -4,8 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include "glidepath/drivers/input_error.h"
-#include "glidepath/drivers/input_file.h"
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/input_file.h"
 
 namespace glidepath::host {
 

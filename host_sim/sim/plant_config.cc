@@ -2,8 +2,8 @@
 #include "glidepath/host/sim/plant_config.h"
 
 #include "glidepath/host/scenario/json_input.h"
-#include "glidepath/drivers/input_error.h"
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/message_text.h"
 
 namespace glidepath::host {
 

@@ -10,7 +10,7 @@
 
 #include "fake_gpiod.h"
 #include "glidepath/drivers/gpio/gpio_driver.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "setpoint_script.h"
 
 namespace glidepath::drivers::testing {

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glidepath/drivers/gpio/gpio_map.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "glidepath/drivers/map_node.h"
 
 namespace glidepath::drivers::testing {

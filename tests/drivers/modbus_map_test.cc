@@ -4,7 +4,7 @@
 #include <fstream>
 #include <string>
 
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "glidepath/drivers/map_node.h"
 #include "glidepath/drivers/modbus/modbus_map.h"
 #include "modbus_test_maps.h"

@@ -7,7 +7,7 @@
 
 #include "fake_gpiod.h"
 #include "fake_modbus_drive.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "glidepath/drivers/rig/hardware_rig.h"
 #include "modbus_test_maps.h"
 #include "setpoint_script.h"

@@ -11,7 +11,7 @@
 
 #include "glidepath/devices/setpoint.h"
 #include "glidepath/drivers/gpio/gpio_map.h"
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "glidepath/drivers/map_node.h"
 #include "input_error_contract.h"
 

@@ -10,7 +10,7 @@
 
 #include <modbus.h>
 
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 #include "glidepath/drivers/map_node.h"
 #include "glidepath/drivers/modbus/link_budget.h"
 #include "glidepath/drivers/modbus/modbus_map.h"

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "glidepath/drivers/input_error.h"
-#include "glidepath/drivers/input_file.h"
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/input_file.h"
 #include "glidepath/host/scenario/json_input.h"
 
 namespace glidepath {

@@ -1,5 +1,5 @@
 // The helpers every message shares: JsonPointerAppend, MessageNumber, kQ32Scale.
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/message_text.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -22,6 +22,8 @@ struct SimRunSettings {
   bool trace = true;      // write trace.csv
   uint32_t trace_every = 1;  // trace.csv's decimation (TraceCsvWriter's `every`)
   bool plot = true;       // write plot.svg
+  const SignalCounter* signals = nullptr;  // answered by the loop (SimRunOptions::signals)
+  int64_t max_late_ns = 0;                 // realtime: a tick later than this stops the run (0: off)
 };
 
 struct SimRunResult {

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glidepath/drivers/message_text.h"  // JsonPointerAppend
-#include "glidepath/drivers/strict_json.h"   // ParseJsonText, kMaxJsonDepth
+#include "glidepath/common/message_text.h"  // JsonPointerAppend
+#include "glidepath/common/strict_json.h"   // ParseJsonText, kMaxJsonDepth
 
 namespace glidepath::host {
 

@@ -1,13 +1,13 @@
 // ParseJsonText: nlohmann's parser with a callback that tracks the pointer of every value.
-#include "glidepath/drivers/strict_json.h"
+#include "glidepath/common/strict_json.h"
 
 #include <set>
 #include <utility>
 #include <vector>
 
-#include "glidepath/drivers/input_error.h"
-#include "glidepath/drivers/input_file.h"
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/input_file.h"
+#include "glidepath/common/message_text.h"
 
 namespace glidepath {
 

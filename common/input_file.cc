@@ -1,5 +1,5 @@
 // ReadInputFile: open without blocking, fstat, refuse what is not a regular file, read bounded.
-#include "glidepath/drivers/input_file.h"
+#include "glidepath/common/input_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 namespace glidepath {
 

@@ -1,10 +1,10 @@
 // InputError's message: "FILE: /pointer: message", the pointer left out when empty; and the
 // control-character escaping it applies to every part (EscapeControlCharacters).
-#include "glidepath/drivers/input_error.h"
+#include "glidepath/common/input_error.h"
 
 #include <utility>
 
-#include "glidepath/drivers/input_file.h"
+#include "glidepath/common/input_file.h"
 
 namespace glidepath {
 

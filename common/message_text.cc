@@ -1,5 +1,5 @@
 // JsonPointerAppend and MessageNumber: one escaping and one number format for every message.
-#include "glidepath/drivers/message_text.h"
+#include "glidepath/common/message_text.h"
 
 #include <charconv>
 #include <cmath>
