@@ -1,7 +1,7 @@
 // PlanReader: the checks of Open(), the per-move decoder, and random access to segment runs.
 #include "glidepath/plan/plan_reader.h"
 
-#include "glidepath/plan/byte_reader.h"
+#include "glidepath/base/byte_reader.h"
 #include "glidepath/plan/crc32.h"
 #include "glidepath/segment/axis_cubic.h"
 
@@ -43,15 +43,6 @@ Status ReadEntryRecord(ByteReader& r, ArcTableEntry* out) {
   GLIDEPATH_TRY(r.ReadI32(&out->u));
   GLIDEPATH_TRY(r.ReadU32(&out->reserved));
   return r.ReadI64(&out->du_ds);
-}
-
-Status ReadProfilePiece(ByteReader& r, ProfilePiece* out) {
-  GLIDEPATH_TRY(r.ReadI32(&out->tau_start));
-  GLIDEPATH_TRY(r.ReadU8(&out->shape));
-  for (uint8_t& byte : out->reserved) GLIDEPATH_TRY(r.ReadU8(&byte));
-  GLIDEPATH_TRY(r.ReadI64(&out->inv_width));
-  for (int64_t& c : out->coeff) GLIDEPATH_TRY(r.ReadI64(&c));
-  return Status::Ok();
 }
 
 Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
@@ -241,7 +232,7 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
     return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
   }
   if (pieces > out.piece_capacity() || uint64_t{pieces} * axes > out.coeff_storage_.size() ||
-      spans > out.span_capacity() || entries > out.entry_capacity() || profile_pieces > kMaxProfilePieces) {
+      spans > out.span_capacity() || entries > out.entry_capacity()) {
     return Fail(error, Status::Full(), PlanField::kCapacity, index, 0, offset);
   }
 
@@ -273,17 +264,13 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
                        Span<const ArcTableEntry>(out.entry_storage_.data(), entries), pieces);
   if (!table.ok()) return Fail(error, corrupt, PlanField::kTable, index, 0, table_at);
 
+  // The profile stays in the blob: a view over its records, checked where they lie.
   const size_t profile_at = r.position();
-  out.profile_.type = profile_type;
-  out.profile_.reserved = 0;
-  out.profile_.piece_count = profile_pieces;
-  out.profile_.reserved2 = 0;
-  for (uint32_t i = 0; i < profile_pieces; ++i) {
-    if (!ReadProfilePiece(r, &out.profile_.pieces[i]).ok()) {
-      return Fail(error, corrupt, PlanField::kProfile, index, i, profile_at);
-    }
-  }
-  if (!out.profile_.Validate().ok()) return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
+  const size_t profile_bytes = size_t{profile_pieces} * kPlanProfilePieceBytes;
+  if (!r.Skip(profile_bytes).ok()) return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
+  const ProfileView profile = ProfileView::OverRecords(static_cast<ProfileType>(profile_type),
+                                                       blob_.subspan(profile_at, profile_bytes));
+  if (!ValidateProfile(profile).ok()) return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
 
   // Runs stay in the blob; here they are only checked to add up to the move's ticks.
   const size_t runs_at = r.position();
@@ -305,6 +292,7 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   out.run_count_ = runs;
   out.runs_offset_ = runs_at;
   out.curve_ = *curve;
+  out.profile_ = profile;
   out.table_ = *table;
   for (uint32_t a = 0; a < axes; ++a) {
     out.start_[a] = EvaluatePosition(curve->coeffs(0, a), UnitQ2_30::FromRaw(0));

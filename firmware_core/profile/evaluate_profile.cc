@@ -21,11 +21,11 @@ int64_t MulShift(int64_t a, int64_t b, int shift) {
 }
 
 // The last piece starting at or before tau.
-size_t FindPiece(Span<const ProfilePiece> pieces, int32_t tau) {
-  size_t lo = 0, hi = pieces.size();  // pieces[lo].tau_start <= tau < pieces[hi].tau_start
+uint32_t FindPiece(ProfileView profile, int32_t tau) {
+  uint32_t lo = 0, hi = profile.piece_count();  // tau_start(lo) <= tau < tau_start(hi)
   while (hi - lo > 1) {
-    const size_t mid = lo + (hi - lo) / 2;
-    if (pieces[mid].tau_start <= tau) {
+    const uint32_t mid = lo + (hi - lo) / 2;
+    if (profile.tau_start(mid) <= tau) {
       lo = mid;
     } else {
       hi = mid;
@@ -35,31 +35,31 @@ size_t FindPiece(Span<const ProfilePiece> pieces, int32_t tau) {
 }
 
 struct Located {
-  const ProfilePiece* piece;
-  int64_t x;  // local coordinate in [0, 1], Q32
+  ProfilePiece piece;  // decoded (the view's pieces may be records in flash)
+  int64_t x;           // local coordinate in [0, 1], Q32
 };
 
 Located Locate(ProfileView profile, UnitQ2_30 tau) {
-  GLIDEPATH_ASSERT(!profile.pieces.empty());
+  GLIDEPATH_ASSERT(profile.piece_count() > 0);
   GLIDEPATH_ASSERT(tau.raw() >= 0 && tau.raw() <= kTauOne);
-  const ProfilePiece& piece = profile.pieces[FindPiece(profile.pieces, tau.raw())];
-  const uint64_t offset = static_cast<uint64_t>(tau.raw() - piece.tau_start);
+  Located at;
+  at.piece = profile.piece(FindPiece(profile, tau.raw()));
+  const uint64_t offset = static_cast<uint64_t>(tau.raw() - at.piece.tau_start);
   // offset * (2^62 / width) / 2^30 = offset / width in Q32.
-  int64_t x = ShiftRightRound(MulU64(offset, static_cast<uint64_t>(piece.inv_width)), 30)
-                  .ToInt64Unchecked();
-  if (x > kOneQ32) x = kOneQ32;
-  return Located{&piece, x};
+  at.x = ShiftRightRound(MulU64(offset, static_cast<uint64_t>(at.piece.inv_width)), 30).ToInt64Unchecked();
+  if (at.x > kOneQ32) at.x = kOneQ32;
+  return at;
 }
 
 }  // namespace
 
 ProfileSample EvaluateProfile(ProfileView profile, UnitQ2_30 tau) {
   const Located at = Locate(profile, tau);
-  const int64_t* c = at.piece->coeff;
+  const int64_t* c = at.piece.coeff;
   const int64_t x = at.x;
   int64_t s = 0;      // Q24.40
   int64_t slope = 0;  // ds/dx, Q24.40
-  switch (static_cast<PieceShape>(at.piece->shape)) {
+  switch (static_cast<PieceShape>(at.piece.shape)) {
     case PieceShape::kCubic: {
       s = MulShift(MulShift(MulShift(c[3], x, 32) + c[2], x, 32) + c[1], x, 32) + c[0];
       slope = MulShift(MulShift(3 * c[3], x, 32) + 2 * c[2], x, 32) + c[1];
@@ -84,7 +84,7 @@ ProfileSample EvaluateProfile(ProfileView profile, UnitQ2_30 tau) {
   if (s30 < 0) s30 = 0;
   if (s30 > kTauOne) s30 = kTauOne;
   // ds/dtau = slope / width; in raw units slope * inv_width / 2^40 (Q32).
-  const int64_t rate = slope <= 0 ? 0 : MulShift(slope, at.piece->inv_width, 40);
+  const int64_t rate = slope <= 0 ? 0 : MulShift(slope, at.piece.inv_width, 40);
   ProfileSample out;
   out.s = UnitQ2_30::FromRaw(static_cast<int32_t>(s30));
   out.ds_dtau = RateQ32_32::FromRaw(rate);
@@ -93,15 +93,15 @@ ProfileSample EvaluateProfile(ProfileView profile, UnitQ2_30 tau) {
 
 Result<RateQ32_32> EvaluateProfileCurvature(ProfileView profile, UnitQ2_30 tau) {
   const Located at = Locate(profile, tau);
-  const int64_t* c = at.piece->coeff;
+  const int64_t* c = at.piece.coeff;
   int64_t bend = 0;  // d2s/dx2, Q24.40
-  switch (static_cast<PieceShape>(at.piece->shape)) {
+  switch (static_cast<PieceShape>(at.piece.shape)) {
     case PieceShape::kCubic:
       bend = MulShift(6 * c[3], at.x, 32) + 2 * c[2];
       break;
     case PieceShape::kSineRise:
     case PieceShape::kSineFall: {
-      const bool rise = at.piece->shape == static_cast<uint8_t>(PieceShape::kSineRise);
+      const bool rise = at.piece.shape == static_cast<uint8_t>(PieceShape::kSineRise);
       const int64_t wave = QuarterSine(LocalQ32_32::FromRaw(rise ? kOneQ32 - at.x : at.x)).raw();
       const int64_t scale = MulShift(MulShift(c[1], kHalfPiQ40, 40), kHalfPiQ40, 40);
       bend = rise ? MulShift(scale, wave, 40) : -MulShift(scale, wave, 40);
@@ -109,10 +109,10 @@ Result<RateQ32_32> EvaluateProfileCurvature(ProfileView profile, UnitQ2_30 tau) 
     }
   }
   // d2s/dtau2 = bend / width^2; in raw units bend * inv_width^2 / 2^72 (Q32), in two checked steps.
-  const Int128 per_width = ShiftRightRound(MulS64(bend, at.piece->inv_width), 40);
+  const Int128 per_width = ShiftRightRound(MulS64(bend, at.piece.inv_width), 40);
   if (!per_width.FitsInt64()) return Status::Overflow();
   const Int128 value =
-      ShiftRightRound(MulS64(per_width.ToInt64Unchecked(), at.piece->inv_width), 32);
+      ShiftRightRound(MulS64(per_width.ToInt64Unchecked(), at.piece.inv_width), 32);
   if (!value.FitsInt64()) return Status::Overflow();
   return RateQ32_32::FromRaw(value.ToInt64Unchecked());
 }

@@ -23,7 +23,7 @@ size_t MaxPieces(ProfileType type) {
     case ProfileType::kAccel:
       return 3;
     case ProfileType::kTable:
-      return kMaxProfilePieces;
+      return kMaxPlanProfilePieces;
     case ProfileType::kTrapezoid:
       return 3;
     case ProfileType::kScurve:
@@ -124,21 +124,53 @@ const char* ProfileTypeName(ProfileType type) {
   return nullptr;
 }
 
+Status ReadProfilePieceRecord(ByteReader& r, ProfilePiece* out) {
+  GLIDEPATH_TRY(r.ReadI32(&out->tau_start));
+  GLIDEPATH_TRY(r.ReadU8(&out->shape));
+  for (uint8_t& byte : out->reserved) GLIDEPATH_TRY(r.ReadU8(&byte));
+  GLIDEPATH_TRY(r.ReadI64(&out->inv_width));
+  for (int64_t& c : out->coeff) GLIDEPATH_TRY(r.ReadI64(&c));
+  return Status::Ok();
+}
+
+ProfilePiece ProfileView::piece(uint32_t i) const {
+  GLIDEPATH_ASSERT(i < count_);
+  if (pieces_ != nullptr) return pieces_[i];
+  ByteReader r(records_.subspan(size_t{i} * kProfilePieceRecordBytes, kProfilePieceRecordBytes));
+  ProfilePiece out{};
+  const Status read = ReadProfilePieceRecord(r, &out);
+  GLIDEPATH_ASSERT(read.ok());  // the record lies inside records_ (count_ is derived from its size)
+  return out;
+}
+
+int32_t ProfileView::tau_start(uint32_t i) const {
+  GLIDEPATH_ASSERT(i < count_);
+  if (pieces_ != nullptr) return pieces_[i].tau_start;
+  ByteReader r(records_.subspan(size_t{i} * kProfilePieceRecordBytes, 4));
+  int32_t tau = 0;
+  const Status read = r.ReadI32(&tau);
+  GLIDEPATH_ASSERT(read.ok());
+  return tau;
+}
+
 Status ValidateProfile(ProfileView profile) {
-  const size_t count = profile.pieces.size();
-  if (count == 0 || count > MaxPieces(profile.type)) return Status::CorruptData();
-  if (profile.pieces[0].tau_start != 0 || profile.pieces[0].coeff[0] != 0) {
-    return Status::CorruptData();
-  }
-  for (size_t i = 0; i < count; ++i) {
-    const ProfilePiece& piece = profile.pieces[i];
+  const uint32_t count = profile.piece_count();
+  if (count == 0 || count > MaxPieces(profile.type())) return Status::CorruptData();
+  // One piece decoded at a time (each with the start of the next), so that a profile in flash is
+  // checked where it lies.
+  ProfilePiece piece = profile.piece(0);
+  if (piece.tau_start != 0 || piece.coeff[0] != 0) return Status::CorruptData();
+  for (uint32_t i = 0; i < count; ++i) {
     const bool last = i + 1 == count;
-    const int32_t end = last ? kTauOne : profile.pieces[i + 1].tau_start;
+    ProfilePiece next{};
+    if (!last) next = profile.piece(i + 1);
+    const int32_t end = last ? kTauOne : next.tau_start;
     if (piece.tau_start < 0 || end <= piece.tau_start || end > kTauOne) {
       return Status::CorruptData();
     }
-    const int64_t next_start_value = last ? kCoeffOne : profile.pieces[i + 1].coeff[0];
-    GLIDEPATH_TRY(ValidatePiece(profile.type, piece, end - piece.tau_start, next_start_value));
+    const int64_t next_start_value = last ? kCoeffOne : next.coeff[0];
+    GLIDEPATH_TRY(ValidatePiece(profile.type(), piece, end - piece.tau_start, next_start_value));
+    piece = next;
   }
   return Status::Ok();
 }

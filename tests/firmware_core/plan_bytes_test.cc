@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "glidepath/plan/byte_reader.h"
+#include "glidepath/base/byte_reader.h"
 #include "glidepath/plan/crc32.h"
 
 namespace glidepath {

@@ -150,6 +150,58 @@ TEST(PlanBlob, RandomDamageNeverCrashes) {
   EXPECT_GT(refused, 2000);
 }
 
+// s = tau cut into `count` (a power of two) linear table pieces: every piece's arithmetic is exact,
+// so the profile is the constant one bit for bit.
+std::vector<ProfilePiece> LinearTablePieces(uint32_t count) {
+  const int32_t width = static_cast<int32_t>((uint32_t{1} << 30) / count);
+  std::vector<ProfilePiece> pieces(count);
+  for (uint32_t i = 0; i < count; ++i) {
+    ProfilePiece& p = pieces[i];
+    p.tau_start = static_cast<int32_t>(i) * width;
+    p.shape = static_cast<uint8_t>(PieceShape::kCubic);
+    p.inv_width = static_cast<int64_t>((uint64_t{1} << 62) / static_cast<uint64_t>(width));
+    p.coeff[0] = int64_t{p.tau_start} << 10;
+    p.coeff[1] = int64_t{width} << 10;
+  }
+  return pieces;
+}
+
+TEST(PlanBlob, ProfilesOfAnyPieceCountAreReadInPlace) {
+  const PlanContents constant = testing::TwoMovePlan();
+  for (const uint32_t count : {256u, 4096u, 32768u}) {
+    PlanContents table = constant;
+    table.moves[0].profile_type = ProfileType::kTable;
+    table.moves[0].profile_pieces = LinearTablePieces(count);
+    const std::vector<uint8_t> blob = EncodePlan(table);
+    // A firmware-sized runner (one curve piece, one span, two entries): the profile takes no RAM.
+    PlanRunner<2, 4, 1, 1, 2> small;
+    ASSERT_EQ(small.Load(Span<const uint8_t>(blob.data(), blob.size())), Status::Ok()) << count;
+    Stream expected(EncodePlan(constant), "constant.bin");
+    std::vector<AxisSetpoint> want, got(2);
+    while (!expected.done()) {
+      expected.Tick(want);
+      ASSERT_EQ(small.Fill(), Status::Ok());
+      const TickInfo info = small.Tick(Span<AxisSetpoint>(got.data(), got.size()));
+      for (int a = 0; a < 2; ++a) {
+        ASSERT_EQ(got[a].position, want[a].position) << count << " pieces, tick " << info.tick;
+        ASSERT_EQ(got[a].velocity.raw(), want[a].velocity.raw()) << count << " pieces, tick " << info.tick;
+      }
+    }
+  }
+}
+
+TEST(PlanBlob, RefusesAProfilePieceBrokenInPlace) {
+  PlanContents plan = testing::TwoMovePlan();
+  plan.moves[0].profile_type = ProfileType::kTable;
+  plan.moves[0].profile_pieces = LinearTablePieces(128);
+  plan.moves[0].profile_pieces[100].coeff[1] += 1;  // piece 100 no longer ends where 101 starts
+  std::vector<uint8_t> blob = EncodePlan(plan);
+  PlanError error;
+  EXPECT_EQ(OpenBlob(blob, &error), Status::CorruptData());
+  EXPECT_EQ(error.field, PlanField::kProfile);
+  EXPECT_EQ(error.move, 0u);
+}
+
 TEST(PlanBlob, StreamReportsTheFieldAsAPointer) {
   std::vector<uint8_t> bad = EncodePlan(testing::TwoMovePlan());
   bad[0] = 'X';

@@ -31,7 +31,8 @@ class MoveStorage {
   uint32_t trigger_ticks() const { return trigger_ticks_; }
   const Curve& curve() const { return curve_; }
   const ArcTable& table() const { return table_; }
-  ProfileView profile() const { return profile_.view(); }
+  // The profile's pieces are read where they lie in the blob, so their number costs no RAM.
+  ProfileView profile() const { return profile_; }
   uint32_t run_count() const { return run_count_; }
   // Where the move starts and ends, exactly (C at piece 0, u = 0 and at the last piece, u = 1).
   PositionQ32_32 start(uint32_t axis) const {
@@ -69,7 +70,7 @@ class MoveStorage {
   size_t runs_offset_ = 0;  // byte offset of the first run in the blob
   Curve curve_;
   ArcTable table_;
-  ProfileDesc profile_{};
+  ProfileView profile_;
   PositionQ32_32 start_[kMaxPlanAxes];
   PositionQ32_32 end_[kMaxPlanAxes];
 };
@@ -77,7 +78,7 @@ class MoveStorage {
 // Storage for moves of up to MaxPieces curve pieces in up to MaxAxes axes, MaxSpans table spans
 // and MaxEntries table entries. Its size is what a firmware spends on plan data, whatever the
 // plan's length: 32 * MaxPieces * MaxAxes + 40 * MaxSpans + 16 * MaxEntries bytes, plus about
-// 3.2 KiB for the profile and the views.
+// 200 bytes for the views and the move's ends (the profile stays in the blob).
 template <uint32_t MaxPieces, uint32_t MaxSpans, uint32_t MaxEntries, uint32_t MaxAxes = kMaxPlanAxes>
 class MoveBuffer : public MoveStorage {
   static_assert(MaxPieces >= 1 && MaxPieces <= kMaxCurvePieces, "MaxPieces must be 1..kMaxCurvePieces");

@@ -5,6 +5,7 @@
 #include <stdint.h>
 
 #include "glidepath/base/fixed.h"
+#include "glidepath/profile/profile_desc.h"
 
 namespace glidepath {
 
@@ -48,7 +49,7 @@ inline constexpr size_t kPlanMoveHeaderBytes = 40;
 inline constexpr size_t kPlanCurveRecordBytes = 32;
 inline constexpr size_t kPlanSpanRecordBytes = 40;
 inline constexpr size_t kPlanEntryRecordBytes = 16;
-inline constexpr size_t kPlanProfilePieceBytes = 48;
+inline constexpr size_t kPlanProfilePieceBytes = kProfilePieceRecordBytes;
 inline constexpr size_t kPlanRunBytes = 8;
 inline constexpr size_t kPlanChecksumBytes = 4;
 

@@ -4,6 +4,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "glidepath/base/byte_reader.h"
 #include "glidepath/base/fixed.h"
 #include "glidepath/base/span.h"
 #include "glidepath/base/status.h"
@@ -48,15 +49,54 @@ struct ProfilePiece {
 };
 static_assert(sizeof(ProfilePiece) == 48, "ProfilePiece is part of the plan format");
 
-// A descriptor can hold this many pieces: a table profile of up to 65 points, and every other
-// type (at most 7 pieces) with room to spare. 48 bytes each: 3 KiB per descriptor.
+// The most pieces one profile may have in a plan: the format's u16 count. A table profile of up
+// to 65536 points; every other type has at most 7 pieces.
+inline constexpr uint32_t kMaxPlanProfilePieces = 0xFFFF;
+
+// What a ProfileDesc (a hand-built or host-encoded descriptor in RAM) can hold: a table profile
+// of up to 65 points, and every other type with room to spare. 48 bytes each: 3 KiB per
+// descriptor. A plan's profile is not bound by it: the runtime reads its pieces in place.
 inline constexpr size_t kMaxProfilePieces = 64;
 
-// A profile without owning its pieces: what validation and evaluation take, so that a plan loader
-// may also check pieces where they lie.
-struct ProfileView {
-  ProfileType type = ProfileType::kConstant;
-  Span<const ProfilePiece> pieces;
+// A profile piece in the plan's byte form: 48 bytes, little-endian, no alignment (the layout of
+// ProfilePiece field by field).
+inline constexpr size_t kProfilePieceRecordBytes = 48;
+
+// Decodes one piece record. Returns: kOk; kCorruptData when fewer than 48 bytes remain (the
+// reader's position and *out then undefined for this piece).
+[[nodiscard]] Status ReadProfilePieceRecord(ByteReader& reader, ProfilePiece* out);
+
+// A profile without owning its pieces: what validation and evaluation take. The pieces are
+// either decoded structs in RAM (ProfileDesc, a host encoder) or the plan's piece records where
+// they lie (flash, any alignment), decoded one at a time when evaluation needs them, so that a
+// profile of any length costs no RAM.
+class ProfileView {
+ public:
+  constexpr ProfileView() = default;
+  // Over decoded pieces.
+  constexpr ProfileView(ProfileType type, Span<const ProfilePiece> pieces)
+      : type_(type), pieces_(pieces.data()), count_(static_cast<uint32_t>(pieces.size())) {}
+  // Over piece records: records.size() / 48 pieces (a remainder is ignored).
+  static ProfileView OverRecords(ProfileType type, Span<const uint8_t> records) {
+    ProfileView view;
+    view.type_ = type;
+    view.records_ = records;
+    view.count_ = static_cast<uint32_t>(records.size() / kProfilePieceRecordBytes);
+    return view;
+  }
+
+  ProfileType type() const { return type_; }
+  uint32_t piece_count() const { return count_; }
+  // Piece i (i < piece_count(), asserted), decoded.
+  ProfilePiece piece(uint32_t i) const;
+  // Its tau_start alone (what the piece search reads).
+  int32_t tau_start(uint32_t i) const;
+
+ private:
+  ProfileType type_ = ProfileType::kConstant;
+  const ProfilePiece* pieces_ = nullptr;  // decoded pieces, or
+  Span<const uint8_t> records_;           // the plan's records
+  uint32_t count_ = 0;
 };
 
 // Checks everything evaluation relies on, so that a validated profile can be evaluated without
@@ -80,7 +120,7 @@ struct ProfileDesc {
   // even before Validate).
   ProfileView view() const {
     const size_t count = piece_count <= kMaxProfilePieces ? piece_count : kMaxProfilePieces;
-    return ProfileView{static_cast<ProfileType>(type), Span<const ProfilePiece>(pieces, count)};
+    return ProfileView(static_cast<ProfileType>(type), Span<const ProfilePiece>(pieces, count));
   }
 
   // Returns: kOk; kCorruptData when piece_count exceeds the capacity, a reserved field is not

@@ -1,5 +1,5 @@
 // ByteReader's signed reads and moves: two's complement from the unsigned bytes, no UB.
-#include "glidepath/plan/byte_reader.h"
+#include "glidepath/base/byte_reader.h"
 
 namespace glidepath {
 
