@@ -109,28 +109,35 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
     return Fail(error, corrupt, PlanField::kChecksum, 0, 0, crc_offset);
   }
 
+  // Each field checked as it is read, so that an error names its own byte.
   uint8_t axis_count = 0, reserved8 = 0;
   uint32_t reserved32 = 0;
+  const auto header_error = [&](size_t at) { return Fail(error, corrupt, PlanField::kHeader, 0, 0, at); };
   GLIDEPATH_TRY(r.ReadU32(&h.tick_hz));
+  if (h.tick_hz < 1 || h.tick_hz > kMaxPlanTickHz) return header_error(12);
   GLIDEPATH_TRY(r.ReadU32(&h.move_count));
+  if (h.move_count == 0) return header_error(16);
   GLIDEPATH_TRY(r.ReadU8(&axis_count));
+  if (axis_count < 1 || axis_count > kMaxPlanAxes) return header_error(20);
   GLIDEPATH_TRY(r.ReadU8(&reserved8));
+  if (reserved8 != 0) return header_error(21);
   GLIDEPATH_TRY(r.ReadU16(&reserved16));
+  if (reserved16 != 0) return header_error(22);
   GLIDEPATH_TRY(r.ReadU64(&h.total_ticks));
+  if (h.total_ticks < 2 || h.total_ticks > kMaxPlanTicks) return header_error(24);
   GLIDEPATH_TRY(r.ReadU32(&h.max_pieces));
   GLIDEPATH_TRY(r.ReadU32(&h.max_spans));
   GLIDEPATH_TRY(r.ReadU32(&h.max_entries));
   GLIDEPATH_TRY(r.ReadU32(&reserved32));
+  if (reserved32 != 0) return header_error(44);
   h.axis_count = axis_count;
-  if (h.tick_hz == 0 || h.move_count == 0 || axis_count < 1 || axis_count > kMaxPlanAxes || reserved8 != 0 ||
-      reserved16 != 0 || reserved32 != 0) {
-    return Fail(error, corrupt, PlanField::kHeader, 0, 0, 12);
-  }
-  if (h.max_pieces > scratch.piece_capacity() || h.max_spans > scratch.span_capacity() ||
-      h.max_entries > scratch.entry_capacity() ||
+  const Status full = Status::Full();
+  if (h.max_pieces > scratch.piece_capacity() ||
       static_cast<uint64_t>(h.max_pieces) * axis_count > scratch.coeff_storage_.size()) {
-    return Fail(error, Status::Full(), PlanField::kCapacity, 0, 0, 32);
+    return Fail(error, full, PlanField::kCapacity, 0, 0, 32);
   }
+  if (h.max_spans > scratch.span_capacity()) return Fail(error, full, PlanField::kCapacity, 0, 0, 36);
+  if (h.max_entries > scratch.entry_capacity()) return Fail(error, full, PlanField::kCapacity, 0, 0, 40);
 
   for (uint32_t i = 0; i < axis_count; ++i) {
     const size_t at = r.position();
@@ -179,10 +186,16 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
     if (entries > max_entries) max_entries = entries;
     offset += record_bytes;
   }
-  if (offset != crc_offset || ticks != h.total_ticks || max_pieces != h.max_pieces || max_spans != h.max_spans ||
-      max_entries != h.max_entries) {
+  // The header field that the moves contradict, by its byte.
+  const size_t bad_total = offset != crc_offset          ? offset
+                           : ticks != h.total_ticks       ? 24
+                           : max_pieces != h.max_pieces   ? 32
+                           : max_spans != h.max_spans     ? 36
+                           : max_entries != h.max_entries ? 40
+                                                          : 0;
+  if (bad_total != 0) {
     blob_ = Span<const uint8_t>();
-    return Fail(error, corrupt, PlanField::kTotals, 0, 0, offset);
+    return Fail(error, corrupt, PlanField::kTotals, 0, 0, bad_total);
   }
   open_ = true;
   Rewind();
@@ -227,10 +240,19 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   const uint64_t implied = kPlanMoveHeaderBytes + uint64_t{pieces} * axes * kPlanCurveRecordBytes +
                            uint64_t{spans} * kPlanSpanRecordBytes + uint64_t{entries} * kPlanEntryRecordBytes +
                            uint64_t{profile_pieces} * kPlanProfilePieceBytes + uint64_t{runs} * kPlanRunBytes;
-  if (implied != bytes || bytes > blob_.size() - offset || ticks < 1 || trigger > dwell || runs < 1 ||
-      reserved8 != 0 || reserved32 != 0 || pieces < 1 || spans < 1 || profile_pieces < 1) {
-    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
-  }
+  if (implied != bytes || bytes > blob_.size() - offset) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  // The field that is wrong, by its byte in the record.
+  const uint32_t bad_field = ticks < 1 || ticks > kMaxPlanTicks ? 4
+                             : dwell > kMaxPlanTicks            ? 8
+                             : trigger > dwell                  ? 12
+                             : pieces < 1                       ? 16
+                             : spans < 1                        ? 20
+                             : runs < 1                         ? 28
+                             : reserved8 != 0                   ? 33
+                             : profile_pieces < 1               ? 34
+                             : reserved32 != 0                  ? 36
+                                                                : 0;
+  if (bad_field != 0) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
   if (pieces > out.piece_capacity() || uint64_t{pieces} * axes > out.coeff_storage_.size() ||
       spans > out.span_capacity() || entries > out.entry_capacity()) {
     return Fail(error, Status::Full(), PlanField::kCapacity, index, 0, offset);

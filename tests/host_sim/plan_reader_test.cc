@@ -119,6 +119,64 @@ TEST(PlanBlob, NamesTheInconsistentField) {
   }
 }
 
+// Every header field checked as it is read: the error names the field's own byte; the reader
+// applies the planner's limits (1 <= tick_hz <= 10^6, at most 2^31 - 1 ticks in all).
+TEST(PlanBlob, HeaderErrorsNameTheirByteAndThePlannersLimits) {
+  const std::vector<uint8_t> good = EncodePlan(testing::TwoMovePlan());
+  struct Case {
+    const char* what;
+    std::size_t at;
+    int width;  // bytes written
+    uint64_t value;
+    PlanField field;
+    uint32_t byte;
+  };
+  const Case cases[] = {
+      {"tick rate zero", 12, 4, 0, PlanField::kHeader, 12},
+      {"tick rate above 10^6", 12, 4, 1000001, PlanField::kHeader, 12},
+      {"tick rate 2^32 - 1", 12, 4, 0xFFFFFFFFu, PlanField::kHeader, 12},
+      {"no moves", 16, 4, 0, PlanField::kHeader, 16},
+      {"no axes", 20, 1, 0, PlanField::kHeader, 20},
+      {"nine axes", 20, 1, 9, PlanField::kHeader, 20},
+      {"reserved byte 21", 21, 1, 1, PlanField::kHeader, 21},
+      {"reserved u16 at 22", 22, 2, 0x100, PlanField::kHeader, 22},
+      {"total ticks 2^31", 24, 8, uint64_t{1} << 31, PlanField::kHeader, 24},
+      {"total ticks 2^32 + 148", 24, 8, (uint64_t{1} << 32) + 148, PlanField::kHeader, 24},
+      {"reserved u32 at 44", 44, 4, 1, PlanField::kHeader, 44},
+      {"total ticks off by one", 24, 8, 149, PlanField::kTotals, 24},
+      {"max pieces wrong", 32, 4, 2, PlanField::kTotals, 32},
+      {"max spans wrong", 36, 4, 2, PlanField::kTotals, 36},
+      {"max entries wrong", 40, 4, 3, PlanField::kTotals, 40},
+      {"max spans beyond the buffer", 36, 4, 1000, PlanField::kCapacity, 36},
+      {"max entries beyond the buffer", 40, 4, 100000, PlanField::kCapacity, 40},
+      {"move ticks 2^31", kMove0 + 4, 4, uint64_t{1} << 31, PlanField::kMoveRecord, kMove0 + 4},
+      {"move dwell 2^31", kMove0 + 8, 4, uint64_t{1} << 31, PlanField::kMoveRecord, kMove0 + 8},
+      {"trigger beyond dwell", kMove0 + 12, 4, 11, PlanField::kMoveRecord, kMove0 + 12},
+      {"move reserved byte", kMove0 + 33, 1, 1, PlanField::kMoveRecord, kMove0 + 33},
+      {"move reserved u32", kMove0 + 36, 4, 1, PlanField::kMoveRecord, kMove0 + 36},
+  };
+  for (const Case& c : cases) {
+    std::vector<uint8_t> bad = good;
+    for (int i = 0; i < c.width; ++i) bad[c.at + static_cast<std::size_t>(i)] = static_cast<uint8_t>(c.value >> (8 * i));
+    Reseal(bad);
+    PlanError error;
+    EXPECT_FALSE(OpenBlob(bad, &error).ok()) << c.what;
+    EXPECT_EQ(error.field, c.field) << c.what << ": got " << PlanFieldName(error.field);
+    EXPECT_EQ(error.byte_offset, c.byte) << c.what;
+  }
+  // A plan whose CRC is right but whose dwell asks for 3e9 ticks (hours of output) is refused.
+  PlanContents endless = testing::TwoMovePlan();
+  endless.moves[0].dwell_ticks = 3000000000u;
+  PlanError error;
+  EXPECT_EQ(OpenBlob(EncodePlan(endless), &error), Status::CorruptData());
+  EXPECT_EQ(error.field, PlanField::kHeader);
+  EXPECT_EQ(error.byte_offset, 24u);
+  PlanContents fast = testing::TwoMovePlan();
+  fast.tick_hz = 4294967295u;
+  EXPECT_EQ(OpenBlob(EncodePlan(fast), &error), Status::CorruptData());
+  EXPECT_EQ(error.byte_offset, 12u);
+}
+
 TEST(PlanBlob, SmallBuffersSayFull) {
   const std::vector<uint8_t> blob = EncodePlan(testing::TwoMovePlan());
   // A firmware-sized runner: one piece, one span, but a table needs two entries... and more.

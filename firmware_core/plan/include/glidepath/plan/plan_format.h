@@ -13,9 +13,9 @@ namespace glidepath {
 //
 //   header (kPlanHeaderBytes)
 //     0  magic "GPLN"              4  u16 version (1)         6  u16 header bytes (48)
-//     8  u32 total bytes (all, CRC included)                  12 u32 tick rate, Hz
+//     8  u32 total bytes (all, CRC included)                  12 u32 tick rate, Hz (1 .. 10^6)
 //     16 u32 move count (>= 1)     20 u8 axis count (1..8)    21 u8 0     22 u16 0
-//     24 u64 total ticks = 1 + sum over moves of (ticks + dwell ticks)
+//     24 u64 total ticks = 1 + sum over moves of (ticks + dwell ticks), at most 2^31 - 1
 //     32 u32 most curve pieces in one move   36 u32 most table spans   40 u32 most table entries
 //     44 u32 0
 //   axis records (kPlanAxisBytes each, axis count of them)
@@ -55,6 +55,10 @@ inline constexpr size_t kPlanChecksumBytes = 4;
 
 // The most axes a plan can carry.
 inline constexpr uint32_t kMaxPlanAxes = 8;
+// The planner's limits, which the reader applies too: the tick rate, and the program's ticks in
+// all (the header's total, 1 + every move's ticks and dwell; each move's ticks and dwell alone).
+inline constexpr uint32_t kMaxPlanTickHz = 1000000;
+inline constexpr uint64_t kMaxPlanTicks = (uint64_t{1} << 31) - 1;
 
 // The header's fields, decoded.
 struct PlanHeader {
