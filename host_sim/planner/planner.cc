@@ -43,7 +43,17 @@ int32_t ToCountsLimit(const std::optional<double>& units, double counts_per_unit
   return static_cast<int32_t>(std::clamp(counts, static_cast<double>(INT32_MIN), static_cast<double>(INT32_MAX)));
 }
 
-std::vector<PlanAxis> PlanAxes(const Program& program) {
+// A rate limit in the plan's raw units (2^-32 counts per tick, or per tick^2): a limit too fine
+// for them becomes the smallest one they hold (1 raw; 0 would mean "unlimited"), said in *note.
+int64_t RawLimit(double per_tick, const std::string& what, std::string* note) {
+  const int64_t raw = static_cast<int64_t>(std::llround(per_tick * kRawPerCount));
+  if (raw >= 1) return raw;
+  *note = what + " is below the plan's resolution at this tick rate; the plan carries the smallest value it can "
+                 "represent, 2^-32 counts per tick" + (what.find("a_max") != std::string::npos ? "^2, and a controlled stop brakes at that" : "");
+  return 1;
+}
+
+std::vector<PlanAxis> PlanAxes(const Program& program, std::vector<std::string>* notes = nullptr) {
   std::vector<PlanAxis> axes;
   const double hz = program.tick_hz;
   for (std::size_t a = 0; a < program.axis_count(); ++a) {
@@ -52,10 +62,14 @@ std::vector<PlanAxis> PlanAxes(const Program& program) {
     PlanAxis axis;
     axis.min_counts = ToCountsLimit(spec.min, k, INT32_MIN);
     axis.max_counts = ToCountsLimit(spec.max, k, INT32_MAX);
-    if (spec.v_max) axis.v_max = VelocityQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.v_max * k / hz * kRawPerCount)));
+    std::string note;
+    if (spec.v_max) axis.v_max = VelocityQ32_32::FromRaw(RawLimit(*spec.v_max * k / hz, "axis \"" + spec.name + "\": v_max", &note));
+    if (notes != nullptr && !note.empty()) notes->push_back(note);
+    note.clear();
     if (spec.a_max) {
-      axis.a_max = AccelQ32_32::FromRaw(static_cast<int64_t>(std::llround(*spec.a_max * k / (hz * hz) * kRawPerCount)));
+      axis.a_max = AccelQ32_32::FromRaw(RawLimit(*spec.a_max * k / (hz * hz), "axis \"" + spec.name + "\": a_max", &note));
     }
+    if (notes != nullptr && !note.empty()) notes->push_back(note);
     axes.push_back(axis);
   }
   return axes;
@@ -111,7 +125,7 @@ class Planner {
     program_.last_tick = next_start_;
     PlanContents contents;
     contents.tick_hz = program_.tick_hz;
-    contents.axes = PlanAxes(program_);
+    contents.axes = PlanAxes(program_, &program_.notes);
     for (const PlannedMove& move : program_.moves) contents.moves.push_back(Encode(move));
     program_.blob = EncodePlan(contents);
 

@@ -135,6 +135,21 @@ TEST(SimFaults, EstopMidMoveStopsEveryAxisWithinItsAMax) {
   EXPECT_GT(fault.files.summary["sim"]["stop"]["rest_s"].get<double>(), 1.0);
 }
 
+// Issue 16 item 21: at 50 kHz the pan axis's 360 deg/s^2 at 100 counts/deg is 1.44e-5 counts per
+// tick^2, below the 2^16 raw the stop once refused (exit 5, no stop); it stops under control.
+TEST(SimFaults, EstopAt50kHzStopsUnderControlWithinEveryAMax) {
+  json scenario = CameraSlider();
+  scenario["tick_hz"] = 50000;
+  scenario["sim"].erase("stepper_axes");  // the slide as a servo, like the others
+  scenario["sim"].erase("stepper");
+  const FaultRun fault = SimulateWith(scenario, {{"at_s", 1.0}, {"type", "estop"}});
+  ASSERT_EQ(fault.run.status, 3) << fault.run.out << fault.run.err;
+  EXPECT_EQ(fault.files.summary["sim"]["outcome"], "stopped");
+  ExpectStderrLine(fault, "glidepath: stopped: e-stop at 1.000 s: every axis at rest at ");
+  ExpectControlledStop(fault);
+  EXPECT_GT(fault.files.summary["sim"]["stop"]["rest_s"].get<double>(), 1.0);
+}
+
 TEST(SimFaults, EstopInADwellIsAtRestAtOnce) {
   const FaultRun fault = SimulateWith(CameraSlider(), {{"at_s", 2.5}, {"type", "estop"}});
   ASSERT_EQ(fault.run.status, 3) << fault.run.err;

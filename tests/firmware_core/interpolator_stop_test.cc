@@ -20,6 +20,10 @@ using Interp = Interpolator<kAxes, 8>;
 
 int64_t Abs(int64_t v) { return v < 0 ? -v : v; }
 
+// From this limit up (2^16 raw) and within kMaxSegmentTicks, every stop takes the split profile,
+// whose ramp and distance the first tests below check closely.
+constexpr int64_t kSplitFloorRaw = int64_t{1} << 16;
+
 // Runs random motion on every axis for `ticks` ticks, keeping the queue topped up; returns the
 // step each axis took on the last tick (exact, from position()).
 std::vector<int64_t> RunFor(Interp& interp, std::mt19937_64& rng, uint32_t ticks, bool fast) {
@@ -131,7 +135,7 @@ TEST(InterpolatorStop, RandomStopsAreSynchronizedWithinLimitsAndNeverSpeedUp) {
     // Limits: the slowest stop takes 1..3,000 ticks; some axes have far more than they need.
     int64_t m_max = 1;
     for (int64_t s : s0) m_max = std::max(m_max, Abs(s));
-    const int64_t base = std::max<int64_t>(kMinStopAccelRaw, m_max / (1 + static_cast<int64_t>(rng() % 3000)));
+    const int64_t base = std::max<int64_t>(kSplitFloorRaw, m_max / (1 + static_cast<int64_t>(rng() % 3000)));
     std::vector<int64_t> a_max(kAxes);
     std::vector<AccelQ32_32> limits(kAxes);
     for (int a = 0; a < kAxes; ++a) {
@@ -176,8 +180,8 @@ TEST(InterpolatorStop, TinyVelocitiesStopCleanly) {
     ASSERT_TRUE(interp.TryPush(s).ok());
     AxisSetpoint out[kAxes];
     for (int k = 0; k < 10; ++k) interp.Tick(out);
-    std::vector<int64_t> a_max(kAxes, kMinStopAccelRaw);
-    std::vector<AccelQ32_32> limits(kAxes, AccelQ32_32::FromRaw(kMinStopAccelRaw));
+    std::vector<int64_t> a_max(kAxes, kSplitFloorRaw);
+    std::vector<AccelQ32_32> limits(kAxes, AccelQ32_32::FromRaw(kSplitFloorRaw));
     ASSERT_TRUE(interp.RequestStop(Span<const AccelQ32_32>(limits.data(), limits.size())).ok());
     const StopRecord rec = RunStop(interp, 100000);
     ASSERT_NO_FATAL_FAILURE(ExpectGoodStop(v, a_max, rec)) << "trial " << trial;
@@ -207,7 +211,7 @@ TEST(InterpolatorStop, SecondRequestWhileStoppingReplansFromTheCurrentStep) {
 TEST(InterpolatorStop, AtRestTheStopIsImmediate) {
   Interp interp;
   testing::ResetAt(interp, {1, 2, 3, 4});
-  std::vector<AccelQ32_32> limits(kAxes, AccelQ32_32::FromRaw(kMinStopAccelRaw));
+  std::vector<AccelQ32_32> limits(kAxes, AccelQ32_32::FromRaw(kSplitFloorRaw));
   ASSERT_TRUE(interp.RequestStop(Span<const AccelQ32_32>(limits.data(), limits.size())).ok());
   EXPECT_EQ(interp.state(), RunState::kStopped);
   AxisSetpoint out[kAxes];
@@ -222,9 +226,9 @@ TEST(InterpolatorStop, RefusesBadLimitsWithoutSideEffects) {
   RunFor(interp, rng, 20, false);
   std::vector<AccelQ32_32> three(3, AccelQ32_32::FromRaw(int64_t{1} << 30));
   EXPECT_EQ(interp.RequestStop(Span<const AccelQ32_32>(three.data(), three.size())), Status::InvalidArgument());
-  std::vector<AccelQ32_32> weak(kAxes, AccelQ32_32::FromRaw(int64_t{1} << 30));
-  weak[2] = AccelQ32_32::FromRaw(kMinStopAccelRaw - 1);
-  EXPECT_EQ(interp.RequestStop(Span<const AccelQ32_32>(weak.data(), weak.size())), Status::InvalidArgument());
+  std::vector<AccelQ32_32> negative(kAxes, AccelQ32_32::FromRaw(int64_t{1} << 30));
+  negative[2] = AccelQ32_32::FromRaw(-1);
+  EXPECT_EQ(interp.RequestStop(Span<const AccelQ32_32>(negative.data(), negative.size())), Status::InvalidArgument());
   EXPECT_EQ(interp.state(), RunState::kMoving);
   EXPECT_FALSE(interp.stop_requested());
   EXPECT_LT(interp.free_slots(), Interp::kQueueCapacity);  // the queue was not discarded
@@ -232,23 +236,104 @@ TEST(InterpolatorStop, RefusesBadLimitsWithoutSideEffects) {
   EXPECT_EQ(interp.Tick(out), RunState::kMoving);
 }
 
-TEST(InterpolatorStop, TooLongForOneSegmentStillStopsInTheLongestOne) {
-  Interp interp;
+// Ticks a stop to its end checking, tick by tick and without recording, what RequestStop
+// promises for any limit: T = max ceil(|s| / a) ticks for all axes together, steps that never
+// grow or reverse, every fall (the last one to rest included) within a, and the rest position
+// the one published at once. Returns T.
+uint64_t ExpectStopWithinLimits(Interp& interp, const std::vector<int64_t>& s0, const std::vector<int64_t>& a_max) {
+  uint64_t t_expected = 0;
+  for (int a = 0; a < kAxes; ++a) {
+    const size_t i = static_cast<size_t>(a);
+    const uint64_t m = static_cast<uint64_t>(Abs(s0[i]));
+    const uint64_t t = a_max[i] > 0 ? CeilDiv(m, static_cast<uint64_t>(a_max[i])) : (m > 0 ? 1 : 0);
+    t_expected = std::max(t_expected, t);
+  }
+  PositionQ32_32 published[kAxes];
+  EXPECT_TRUE(interp.AcknowledgeStop(Span<PositionQ32_32>(published, kAxes)).ok());
+  std::vector<int64_t> previous = s0, before(kAxes);
+  AxisSetpoint out[kAxes];
+  uint64_t ticks = 0;
+  for (RunState state = RunState::kStopping; state == RunState::kStopping;) {
+    for (int a = 0; a < kAxes; ++a) before[static_cast<size_t>(a)] = interp.position(a).raw();
+    state = interp.Tick(out);
+    ++ticks;
+    if (ticks > t_expected) {
+      ADD_FAILURE() << "still stopping after " << ticks << " ticks, T = " << t_expected;
+      return ticks;
+    }
+    for (int a = 0; a < kAxes; ++a) {
+      const size_t i = static_cast<size_t>(a);
+      const int64_t s = interp.position(a).raw() - before[i];
+      if (Abs(s) > Abs(previous[i]) || (s > 0 && s0[i] < 0) || (s < 0 && s0[i] > 0) ||
+          (a_max[i] > 0 && Abs(previous[i] - s) > a_max[i])) {
+        ADD_FAILURE() << "axis " << a << " tick " << ticks << ": step " << s << " after " << previous[i] << ", a_max "
+                      << a_max[i];
+        return ticks;
+      }
+      previous[i] = s;
+    }
+  }
+  EXPECT_EQ(ticks, t_expected);
+  EXPECT_EQ(interp.state(), RunState::kStopped);
+  for (int a = 0; a < kAxes; ++a) {
+    const size_t i = static_cast<size_t>(a);
+    if (a_max[i] > 0) {
+      EXPECT_LE(Abs(previous[i]), a_max[i]) << "axis " << a << ": the last fall to rest";
+    }
+    EXPECT_EQ(interp.position(a), published[a]) << "axis " << a;
+  }
+  return ticks;
+}
+
+// Pushes one segment of constant steps v and runs it a few ticks: the state a stop starts from.
+void MoveAtConstantSteps(Interp& interp, const std::vector<int64_t>& v) {
   testing::ResetAt(interp, {0, 0, 0, 0});
   Segment<kAxes> s;
-  s.ticks = 1000;
+  s.ticks = 100;
   s.axis_count = kAxes;
   for (int a = 0; a < kAxes; ++a) {
-    s.axes[a] = *AxisCubic::FromDifferences(interp.producer_end(a), int64_t{100} << 32, 0, 0, 1000);
+    s.axes[a] = *AxisCubic::FromDifferences(interp.producer_end(a), v[static_cast<size_t>(a)], 0, 0, 100);
   }
   ASSERT_TRUE(interp.TryPush(s).ok());
   AxisSetpoint out[kAxes];
-  interp.Tick(out);
-  std::vector<AccelQ32_32> limits(kAxes, AccelQ32_32::FromRaw(kMinStopAccelRaw));  // 2^24 ticks needed
-  EXPECT_EQ(interp.RequestStop(Span<const AccelQ32_32>(limits.data(), limits.size())), Status::OutOfRange());
-  const StopRecord rec = RunStop(interp, 2 * kMaxSegmentTicks);
-  EXPECT_EQ(rec.steps.size(), kMaxSegmentTicks);
-  EXPECT_EQ(interp.state(), RunState::kStopped);
+  for (int k = 0; k < 3; ++k) interp.Tick(out);
+}
+
+// Issue 16 item 21: limits below the old floor of 2^16 raw (1.5e-5 counts/tick^2: the camera
+// slider's pan axis at 50 kHz is 61,847 raw, at 1 MHz 155) stop under control, down to 1 raw.
+TEST(InterpolatorStop, AnyLimitTheFormatCarriesStopsWithinIt) {
+  std::mt19937_64 rng(61007);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<int64_t> v(kAxes), a_max(kAxes);
+    const int64_t a_base = 1 + static_cast<int64_t>(rng() % (trial % 2 == 0 ? 70000 : 300));
+    const uint64_t t = 1 + rng() % 20000;  // the limiting axis's stop
+    for (int a = 0; a < kAxes; ++a) {
+      const size_t i = static_cast<size_t>(a);
+      a_max[i] = a_base * (1 + static_cast<int64_t>(rng() % 4));
+      const int64_t magnitude = static_cast<int64_t>(rng() % (t * static_cast<uint64_t>(a_base) + 1));
+      v[i] = rng() % 2 == 0 ? magnitude : -magnitude;
+    }
+    v[static_cast<size_t>(trial % kAxes)] = static_cast<int64_t>(t) * a_max[static_cast<size_t>(trial % kAxes)];
+    if (trial % 7 == 3) a_max[1] = 0;  // an axis without a limit follows the others
+    Interp interp;
+    ASSERT_NO_FATAL_FAILURE(MoveAtConstantSteps(interp, v));
+    std::vector<AccelQ32_32> limits(kAxes);
+    for (int a = 0; a < kAxes; ++a) limits[static_cast<size_t>(a)] = AccelQ32_32::FromRaw(a_max[static_cast<size_t>(a)]);
+    ASSERT_EQ(interp.RequestStop(Span<const AccelQ32_32>(limits.data(), limits.size())), Status::Ok());
+    ExpectStopWithinLimits(interp, v, a_max);
+    if (::testing::Test::HasFailure()) FAIL() << "trial " << trial;
+  }
+}
+
+TEST(InterpolatorStop, LongerThanOneSegmentStillKeepsTheLimit) {
+  // 100 counts per tick against 2^16 raw: 100 * 2^16 ticks (6.6 s at 1 MHz), past kMaxSegmentTicks.
+  Interp interp;
+  const std::vector<int64_t> v = {int64_t{100} << 32, -(int64_t{37} << 32), int64_t{3} << 20, 0};
+  ASSERT_NO_FATAL_FAILURE(MoveAtConstantSteps(interp, v));
+  const std::vector<int64_t> a_max(kAxes, int64_t{1} << 16);
+  std::vector<AccelQ32_32> limits(kAxes, AccelQ32_32::FromRaw(int64_t{1} << 16));
+  ASSERT_EQ(interp.RequestStop(Span<const AccelQ32_32>(limits.data(), limits.size())), Status::Ok());
+  EXPECT_EQ(ExpectStopWithinLimits(interp, v, a_max), uint64_t{100} << 16);
 }
 
 TEST(InterpolatorStop, StopThatWouldLeaveThePositionRangeHoldsAtOnce) {

@@ -57,6 +57,21 @@ TEST(PlanLimits, VelocityViolationIsNamedAndFitStretchesToTheShortest) {
   EXPECT_LE(move.duration_s(), shortest + 2e-3);
 }
 
+// Issue 16 item 21: a limit finer than the plan's 2^-32 counts per tick^2 would round to 0, which
+// the plan reads as "unlimited"; it becomes the smallest representable one, and the planner says so.
+TEST(PlanLimits, ALimitBelowThePlansResolutionIsTheSmallestItHoldsAndIsSaid) {
+  json scenario = OneMove(json::array({{0, 0}, {100, 0}}), {{"type", "constant"}, {"duration_s", 2.0}}, json::object());
+  scenario["axes"][1]["a_max"] = 1e-9;  // y does not move; 1e-13 counts per tick^2 is 0.0004 raw
+  const Program program = Plan(scenario);
+  ASSERT_EQ(program.notes.size(), 1u);
+  EXPECT_NE(program.notes[0].find("axis \"y\": a_max is below the plan's resolution"), std::string::npos) << program.notes[0];
+  EXPECT_NE(program.notes[0].find("a controlled stop brakes at that"), std::string::npos) << program.notes[0];
+  const std::size_t at = 48 + 24 + 16;  // axis 1's a_max
+  int64_t raw = 0;
+  for (int i = 7; i >= 0; --i) raw = raw * 256 + program.blob[at + static_cast<std::size_t>(i)];
+  EXPECT_EQ(raw, 1);
+}
+
 TEST(PlanLimits, AccelerationAndCornerSteps) {
   // accel profile on a line: a = v0 L / (t1 T^2) with v0 = 2 / (1 + t2 - t1).
   const double t1 = 0.2, t2 = 0.8, length = 100, a_max = 500;

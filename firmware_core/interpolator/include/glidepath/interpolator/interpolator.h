@@ -20,9 +20,8 @@
 
 namespace glidepath {
 
-// The smallest acceleration limit RequestStop() accepts: 2^16 raw, 1.5e-5 counts per tick^2.
-// From there up the integer stop profile provably keeps every axis within its limit.
-inline constexpr int64_t kMinStopAccelRaw = int64_t{1} << 16;
+// The longest controlled stop, in ticks (the tick counter's range): 71 minutes at 1 MHz.
+inline constexpr uint64_t kMaxStopTicks = UINT32_MAX;
 
 // Runs up to MaxAxes axes in lockstep from a queue of QueueCapacity segments.
 //
@@ -40,13 +39,20 @@ inline constexpr int64_t kMinStopAccelRaw = int64_t{1} << 16;
 //
 // Controlled stop. RequestStop() discards the queue and decelerates every axis along its current
 // velocity vector to rest within T = max_i ceil(|s_i| / a_i) ticks, s_i being the step each axis
-// took last tick. Each axis's steps fall by a constant q_i = floor(|s_i| / T) per tick, with the
-// remainder split over the first and the last tick, so: every step lies between 0 and |s_i|
-// (never larger than the current one, never reversed), every change of step is at most a_i, all
-// axes reach rest on the same tick, and each covers |s_i| T / 2 (to within T/2 raw units), which
-// is s^2 / 2a for the limiting axis. The profile is the cubic FromHermite(p, s, p + s T/2, 0, T)
-// would aim at, built exactly with FromDifferences: no division beyond two 64-bit ones per axis,
-// and no lattice rounding that could make a tiny step grow.
+// took last tick and a_i its limit in raw units (any a_i >= 1, 2^-32 counts per tick^2: every
+// limit a plan can carry; 0 = unlimited). The steps fall from |s_i| to 0 in T + 1 falls of at
+// most a_i each: every step lies between 0 and |s_i| (never larger than the one before, never
+// reversed), all axes reach rest on the same tick, and each covers about |s_i| T / 2, which is
+// s^2 / 2a for the limiting axis. Two integer profiles, per axis:
+//  - the split one: a constant fall q_i = floor(|s_i| / T), the remainder r_i split over the
+//    first and the last fall, when that first fall ceil((q_i + r_i) / 2) is within a_i and
+//    T <= kMaxSegmentTicks (the cubic FromHermite(p, s, p + s T/2, 0, T) would aim at, built
+//    with FromDifferences);
+//  - otherwise the spread one: falls of q + 1, then q (q = floor(|s_i| / (T + 1)), as many q + 1
+//    as the remainder), so that no fall exceeds ceil(|s_i| / (T + 1)) <= a_i however small a_i
+//    is against T; its one change of fall is a phase boundary of the stop, not per-tick work.
+// No division beyond a few 64-bit ones per axis, and no lattice rounding that could make a tiny
+// step grow. A stop longer than kMaxStopTicks is carried out in kMaxStopTicks, harder than a_i.
 //
 // After a stop or HoldNow() the interpolator stays kStopped, discarding anything pushed before
 // the producer saw the stop, until the producer calls AcknowledgeStop() (which tells it the rest
@@ -82,6 +88,7 @@ class Interpolator {
       producer_end_[i] = start[static_cast<size_t>(i)].raw();
     }
     remaining_ = 0;
+    stop_left_ = 0;
     last_ = false;
     tag_ = 0;
     state_ = RunState::kIdle;
@@ -99,14 +106,14 @@ class Interpolator {
   RunState Tick(Span<AxisSetpoint> out) {
     GLIDEPATH_ASSERT(out.size() == static_cast<size_t>(axis_count_));
     ++tick_count_;
-    if (remaining_ == 0 && !StartNext()) {
+    if (remaining_ == 0 && !(state_ == RunState::kStopping ? NextStopPhase() : StartNext())) {
       Hold(out.data());
       return state_;
     }
     // This tick gives the motion's last setpoint: report where that leaves us.
     if (--remaining_ == 0) {
       if (state_ == RunState::kStopping) {
-        state_ = RunState::kStopped;
+        if (stop_left_ == 0) state_ = RunState::kStopped;
       } else if (last_) {
         state_ = RunState::kFinished;
       }
@@ -115,20 +122,20 @@ class Interpolator {
   }
 
   // Starts a controlled stop (e-stop, limit switch): discards every queued segment and brings all
-  // axes to rest as described above; a_max[i] is axis i's deceleration limit. At rest already
-  // (idle, underrun, finished, stopped), the stop is immediate. Call in the consumer context.
+  // axes to rest as described above; a_max[i] is axis i's deceleration limit (raw, >= 0; 0 puts
+  // no limit on that axis). At rest already (idle, underrun, finished, stopped), the stop is
+  // immediate. Call in the consumer context.
   // Returns:
-  //   kOk: stopping (or stopped).
-  //   kInvalidArgument: a_max.size() != axis_count(), or a limit below kMinStopAccelRaw; nothing
-  //     changed (fall back to HoldNow()).
-  //   kOutOfRange: stopping within a_max needs more than kMaxSegmentTicks ticks; the stop is
-  //     carried out in kMaxSegmentTicks ticks, decelerating harder than a_max.
+  //   kOk: stopping (or stopped), every axis within its limit.
+  //   kInvalidArgument: a_max.size() != axis_count(), or a negative limit; nothing changed.
+  //   kOutOfRange: stopping within a_max needs more than kMaxStopTicks ticks; the stop is
+  //     carried out in kMaxStopTicks ticks, decelerating harder than a_max.
   //   kOverflow: the stopping distance would leave the position range; held at once instead.
   [[nodiscard]] Status RequestStop(Span<const AccelQ32_32> a_max) {
     const int n = axis_count_;
     if (a_max.size() != static_cast<size_t>(n)) return Status::InvalidArgument();
     for (const AccelQ32_32& a : a_max) {
-      if (a.raw() < kMinStopAccelRaw) return Status::InvalidArgument();
+      if (a.raw() < 0) return Status::InvalidArgument();
     }
     const bool moving = state_ == RunState::kMoving || state_ == RunState::kStopping;
     int64_t step[kAxes];
@@ -138,12 +145,12 @@ class Interpolator {
       step[i] = moving ? d1_[i] - (d2_[i] - d3_[i]) : 0;
       const uint64_t m = Magnitude(step[i]);
       const uint64_t a = static_cast<uint64_t>(a_max[static_cast<size_t>(i)].raw());
-      const uint64_t t = m / a + (m % a != 0 ? 1u : 0u);
+      const uint64_t t = m == 0 ? 0 : a == 0 ? 1 : m / a + (m % a != 0 ? 1u : 0u);
       if (t > ticks) ticks = t;
     }
     Status result = Status::Ok();
-    if (ticks > kMaxSegmentTicks) {
-      ticks = kMaxSegmentTicks;
+    if (ticks > kMaxStopTicks) {
+      ticks = kMaxStopTicks;
       result = Status::OutOfRange();
     }
     queue_.DiscardAll();
@@ -152,31 +159,31 @@ class Interpolator {
       return result;
     }
     const uint32_t t = static_cast<uint32_t>(ticks);
-    int64_t d1[kAxes], d2[kAxes], rest[kAxes];
+    StopAxis plan[kAxes];
     bool fits = true;
     for (int i = 0; i < n; ++i) {
-      const uint64_t m = Magnitude(step[i]);
-      const uint64_t q = m / t;                // the constant fall of the step per tick
-      const uint64_t r = m - q * t;            // what constant falls cannot shed ...
-      const uint64_t first = (q + r + 1) / 2;  // ... goes half into the first fall, half the last
-      const int64_t first_step = static_cast<int64_t>(m - first);
-      d1[i] = step[i] < 0 ? -first_step : first_step;
-      d2[i] = step[i] < 0 ? static_cast<int64_t>(q) : -static_cast<int64_t>(q);
-      const Result<AxisCubic> profile =
-          AxisCubic::FromDifferences(position(i), d1[i], d2[i], 0, t);
-      if (!profile.ok()) {
+      const Result<StopAxis> axis = PlanStopAxis(step[i], a_max[static_cast<size_t>(i)].raw(), position(i).raw(), t);
+      if (!axis.ok()) {
         HoldNow();
-        return profile.status();
+        return axis.status();
       }
-      fits = fits && profile->feed_forward_fits();
-      rest[i] = profile->end_position().raw();
+      plan[i] = *axis;
+      fits = fits && axis->feed_forward_fits;
     }
+    int64_t rest[kAxes];
+    uint32_t first_phase = t;
     for (int i = 0; i < n; ++i) {
-      d1_[i] = d1[i];
-      d2_[i] = d2[i];
+      d1_[i] = plan[i].d1;
+      d2_[i] = plan[i].d2;
       d3_[i] = 0;
+      stop_switch_[i] = plan[i].switch_after;
+      stop_slow_d2_[i] = plan[i].slow_d2;
+      rest[i] = plan[i].rest;
+      if (plan[i].switch_after != 0 && plan[i].switch_after < first_phase) first_phase = plan[i].switch_after;
     }
-    remaining_ = t;
+    remaining_ = first_phase;
+    stop_elapsed_ = first_phase;
+    stop_left_ = t - first_phase;
     advance_ = PickAdvance(fits);
     last_ = false;
     state_ = RunState::kStopping;
@@ -363,6 +370,80 @@ class Interpolator {
     return feed_forward_fits ? kAdvance.fast[lanes] : kAdvance.saturating[lanes];
   }
 
+  // One axis's controlled stop: its differences at the start, when its fall changes (after that
+  // many ticks of the stop; 0: never) and to what, and where it comes to rest.
+  struct StopAxis {
+    int64_t d1 = 0;
+    int64_t d2 = 0;
+    uint32_t switch_after = 0;
+    int64_t slow_d2 = 0;
+    int64_t rest = 0;
+    bool feed_forward_fits = true;
+  };
+
+  // The profile of the class comment for an axis whose last step was `step`, limit a_raw (0:
+  // none), at `position`, over t >= 1 ticks.
+  // Returns: the profile; kOverflow when the rest position would leave +-kMaxPositionRaw.
+  static Result<StopAxis> PlanStopAxis(int64_t step, int64_t a_raw, int64_t position, uint32_t t) {
+    const uint64_t m = Magnitude(step);
+    const bool negative = step < 0;
+    const auto signed_of = [negative](uint64_t v) { return negative ? -static_cast<int64_t>(v) : static_cast<int64_t>(v); };
+    StopAxis out;
+    const uint64_t q = m / t;
+    const uint64_t r = m - q * t;
+    const uint64_t first = (q + r + 1) / 2;
+    const uint64_t a = static_cast<uint64_t>(a_raw);
+    if (t <= kMaxSegmentTicks && (a == 0 || first <= a)) {
+      // Split: falls first, q (T - 1 times), q + r - first.
+      out.d1 = signed_of(m - first);
+      out.d2 = -signed_of(q);
+      const Result<AxisCubic> profile =
+          AxisCubic::FromDifferences(PositionQ32_32::FromRaw(position), out.d1, out.d2, 0, t);
+      if (!profile.ok()) return profile.status();
+      out.feed_forward_fits = profile->feed_forward_fits();
+      out.rest = profile->end_position().raw();
+      return out;
+    }
+    // Spread: T + 1 falls, the first r2 of them q2 + 1, the rest q2. The fall of tick k's update
+    // is fall k + 1, so d2 switches to -q2 after r2 - 1 ticks.
+    const uint64_t falls = uint64_t{t} + 1u;
+    const uint64_t q2 = m / falls;
+    const uint64_t r2 = m - q2 * falls;
+    out.d1 = signed_of(m - q2 - (r2 > 0 ? 1u : 0u));
+    out.d2 = -signed_of(r2 >= 2 ? q2 + 1u : q2);
+    out.switch_after = r2 >= 2 ? static_cast<uint32_t>(r2 - 1u) : 0u;
+    out.slow_d2 = -signed_of(q2);
+    // Distance = T m - sum over k = 1..T of the falls so far F(k) = q2 k + min(k, r2), exact.
+    const uint64_t tt = t;
+    const Int128 falls_sum = Add(MulU64(q2, tt * (tt + 1u) / 2u),
+                                 Int128{0, r2 * (r2 + 1u) / 2u + r2 * (tt - r2)});
+    const Int128 distance = Sub(MulU64(m, tt), falls_sum);
+    const Int128 rest = Add(Int128::FromInt64(position), negative ? Negate(distance) : distance);
+    if (rest > Int128::FromInt64(kMaxPositionRaw) || rest < Int128::FromInt64(-kMaxPositionRaw)) {
+      return Status::Overflow();
+    }
+    out.rest = rest.ToInt64Unchecked();
+    out.feed_forward_fits = m <= static_cast<uint64_t>(kMaxFeedForwardStepRaw);
+    return out;
+  }
+
+  // The next phase of a spread stop: the axes whose fall changes now take their slower fall,
+  // and the phase runs to the next such change or the stop's end. Always true (a stop phase is
+  // always there while stop_left_ > 0, and Tick() calls this only then).
+  // Kept out of Tick(): it runs once per phase of a stop, and inlined it would cost the hot path.
+  [[gnu::noinline, gnu::cold]] bool NextStopPhase() {
+    GLIDEPATH_ASSERT(stop_left_ > 0);
+    uint32_t next = stop_elapsed_ + stop_left_;
+    for (int i = 0; i < axis_count_; ++i) {
+      if (stop_switch_[i] == stop_elapsed_) d2_[i] = stop_slow_d2_[i];
+      if (stop_switch_[i] > stop_elapsed_ && stop_switch_[i] < next) next = stop_switch_[i];
+    }
+    remaining_ = next - stop_elapsed_;
+    stop_left_ -= remaining_;
+    stop_elapsed_ = next;
+    return true;
+  }
+
   void Hold(AxisSetpoint* out) {
     if (state_ == RunState::kMoving) {
       state_ = RunState::kUnderrun;
@@ -414,6 +495,7 @@ class Interpolator {
 
   void EnterStopped() {
     remaining_ = 0;
+    stop_left_ = 0;
     last_ = false;
     state_ = RunState::kStopped;
     int64_t rest[kAxes];
@@ -440,7 +522,13 @@ class Interpolator {
   int64_t d1_[kAxes] = {};
   int64_t d2_[kAxes] = {};
   int64_t d3_[kAxes] = {};
-  uint32_t remaining_ = 0;  // ticks left in the running segment or stop
+  uint32_t remaining_ = 0;  // ticks left in the running segment or stop phase
+  // A spread stop's phases: ticks of the stop done at the current phase's end, ticks after it,
+  // and per axis when its fall changes (ticks into the stop; 0: never) and to which d2.
+  uint32_t stop_elapsed_ = 0;
+  uint32_t stop_left_ = 0;
+  uint32_t stop_switch_[kAxes] = {};
+  int64_t stop_slow_d2_[kAxes] = {};
   int axis_count_ = 0;
   bool last_ = false;
   AdvanceFn advance_ = nullptr;  // the loop for the running motion (set when it starts)
