@@ -2,10 +2,26 @@
 # size_report.sh: flash and RAM of firmware_core and of the bare-metal images for Cortex-M4 and
 # Cortex-M0+, and the interpolator's instructions per axis-tick, counted deterministically
 # under QEMU (-icount), with the share of a 168 MHz Cortex-M4 that six axes at 10 kHz take.
-#   ./toolchain/size_report.sh      builds the release glidepath (which plans the plan_firmware
-#                                   images), then the cortex-m4 and cortex-m0plus presets as needed
+#   ./toolchain/size_report.sh [--json FILE]
+#       builds the release glidepath (which plans the plan_firmware images), then the cortex-m4 and
+#       cortex-m0plus presets as needed; prints markdown tables, and with --json also writes the
+#       figures to FILE: {"images": [{"cpu", "image", "core_flash", "flash", "ram",
+#       "plan_runner_ram" (null without a PlanRunner)}, ...],
+#       "interpolator_instructions_per_axis_tick": {CPU: X}, "runtime_instructions_per_tick":
+#       {CPU: {PLAN: Z}}} (bytes; RAM without the stack; instructions exact under QEMU -icount)
 # GLIDEPATH_JOBS=N sets the parallel build jobs. Needs the packages `./toolchain/dev` installs.
 set -euo pipefail
+
+json_out=""
+if [ "${1:-}" = "--json" ]; then
+  [ -n "${2:-}" ] || { echo "size_report: --json needs a FILE" >&2; exit 2; }
+  json_out="$2"
+elif [ -n "${1:-}" ]; then
+  echo "usage: size_report.sh [--json FILE]" >&2
+  exit 2
+fi
+json_images=()
+declare -A json_per_axis_tick json_runtime
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -54,6 +70,10 @@ for preset in "${presets[@]}"; do
     read -r core_flash core_ram < <(sizes core-in-map "${elf%.elf}.map")
     read -r flash ram < <(sizes file "$elf")
     echo "| $preset | $image.elf | $core_flash | $core_ram | $flash | $ram |"
+    runner_hex="$(arm-none-eabi-nm -S -C "$elf" | awk '/[ :]g_runner$/ { size = $2 } END { print size }')"
+    runner_ram=null
+    [ -z "$runner_hex" ] || runner_ram=$((16#$runner_hex))
+    json_images+=("{\"cpu\": \"$preset\", \"image\": \"$image\", \"core_flash\": $core_flash, \"flash\": $flash, \"ram\": $ram, \"plan_runner_ram\": $runner_ram}")
   done
 done
 echo
@@ -75,6 +95,7 @@ for preset in "${presets[@]}"; do
   per_axis="$(sed -nE 's/^tick_cost: per axis-tick: ([0-9.]+) instructions.*each added axis: ([0-9.]+)$/\1 | \2/p' <<<"$out")"
   echo "| $preset | $machine | $one | $six | $per_axis |"
   six_avg[$preset]="${six%% *}"
+  json_per_axis_tick[$preset]="${per_axis%% *}"
   six_max[$preset]="${six##* }"
 done
 
@@ -102,6 +123,7 @@ for preset in "${presets[@]}"; do
     both="$(sed -nE 's/^plan_cost: runtime per tick .*: ([0-9.]+) instructions on average$/\1/p' <<<"$out")"
     per_axis="$(awk -v b="$both" -v a="$axes" 'BEGIN { printf "%.1f", b / a }')"
     echo "| $preset | $machine | $plan | $axes | $ticks | $tick | $segments | $step | $both | $per_axis |"
+    json_runtime[$preset]+="${json_runtime[$preset]:+, }\"$plan\": $both"
     if [ "$preset" = cortex-m4 ] && [ "$plan" = six_axis_10khz ]; then
       plan_both="$both" plan_tick_max="${tick##* }"
     fi
@@ -122,4 +144,19 @@ if [ -n "${plan_both:-}" ]; then
     printf "%.0f instructions per tick on average, %.2f M instructions/s: %.1f %% of a 168 MHz Cortex-M4 at one cycle per\n", both, both * rate / 1e6, 100 * both * rate / clock
     printf "instruction, %.1f %% at two; its longest tick (the interrupt) is %d instructions, %.1f us.\n", 200 * both * rate / clock, max, max / clock * 1e6
   }'
+fi
+
+if [ -n "$json_out" ]; then
+  {
+    printf '{"images": ['
+    for i in "${!json_images[@]}"; do printf '%s%s' "$([ "$i" -gt 0 ] && echo ', ')" "${json_images[$i]}"; done
+    printf '],\n "interpolator_instructions_per_axis_tick": {'
+    sep=""
+    for preset in "${presets[@]}"; do printf '%s"%s": %s' "$sep" "$preset" "${json_per_axis_tick[$preset]}"; sep=", "; done
+    printf '},\n "runtime_instructions_per_tick": {'
+    sep=""
+    for preset in "${presets[@]}"; do printf '%s"%s": {%s}' "$sep" "$preset" "${json_runtime[$preset]:-}"; sep=", "; done
+    printf '}}\n'
+  } > "$json_out.partial"
+  mv "$json_out.partial" "$json_out"
 fi
