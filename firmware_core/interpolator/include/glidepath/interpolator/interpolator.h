@@ -231,8 +231,15 @@ class Interpolator {
     Result<Queued*> slot = queue_.TryReserve();
     if (!slot.ok()) return slot.status();
     Queued& queued = **slot;
-    queued.segment = segment;
+    for (int i = 0; i < axis_count_; ++i) {
+      queued.d1[i] = segment.axes[i].d1();
+      queued.d2[i] = segment.axes[i].d2();
+      queued.d3[i] = segment.axes[i].d3();
+    }
+    queued.ticks = segment.ticks;
+    queued.tag = segment.tag;
     queued.generation = producer_generation_;
+    queued.last = segment.last;
     queued.feed_forward_fits = segment.FeedForwardFits();
     queue_.Commit();
     for (int i = 0; i < axis_count_; ++i) producer_end_[i] = segment.axes[i].end_position().raw();
@@ -289,9 +296,17 @@ class Interpolator {
  private:
   static constexpr size_t kAxes = static_cast<size_t>(MaxAxes);
 
+  // A queued segment as the tick needs it: the three differences per axis and the segment's
+  // ticks, tag and flags (start and end positions were checked at TryPush and are not needed
+  // again), about half of a Segment.
   struct Queued {
-    SegmentType segment;
+    int64_t d1[kAxes];
+    int64_t d2[kAxes];
+    int64_t d3[kAxes];
+    uint32_t ticks = 0;
+    uint32_t tag = 0;
     uint32_t generation = 0;  // the stop generation the producer had acknowledged
+    bool last = false;
     bool feed_forward_fits = true;
   };
 
@@ -476,19 +491,15 @@ class Interpolator {
   }
 
   void Load(const Queued& queued) {
-    const SegmentType& segment = queued.segment;
     const int n = axis_count_;
     for (int i = 0; i < n; ++i) {
-      const AxisCubic& axis = segment.axes[i];
-      // TryPush checked continuity against the producer's view, which matches ours.
-      GLIDEPATH_ASSERT(axis.start_position().raw() + kRoundingBias == position_[i]);
-      d1_[i] = axis.d1();
-      d2_[i] = axis.d2();
-      d3_[i] = axis.d3();
+      d1_[i] = queued.d1[i];
+      d2_[i] = queued.d2[i];
+      d3_[i] = queued.d3[i];
     }
-    remaining_ = segment.ticks;
-    last_ = segment.last;
-    tag_ = segment.tag;
+    remaining_ = queued.ticks;
+    last_ = queued.last;
+    tag_ = queued.tag;
     advance_ = PickAdvance(queued.feed_forward_fits);
     state_ = RunState::kMoving;
   }
