@@ -119,6 +119,64 @@ TEST(PlanBlob, NamesTheInconsistentField) {
   }
 }
 
+// Every header field checked as it is read: the error names the field's own byte; the reader
+// applies the planner's limits (1 <= tick_hz <= 10^6, at most 2^31 - 1 ticks in all).
+TEST(PlanBlob, HeaderErrorsNameTheirByteAndThePlannersLimits) {
+  const std::vector<uint8_t> good = EncodePlan(testing::TwoMovePlan());
+  struct Case {
+    const char* what;
+    std::size_t at;
+    int width;  // bytes written
+    uint64_t value;
+    PlanField field;
+    uint32_t byte;
+  };
+  const Case cases[] = {
+      {"tick rate zero", 12, 4, 0, PlanField::kHeader, 12},
+      {"tick rate above 10^6", 12, 4, 1000001, PlanField::kHeader, 12},
+      {"tick rate 2^32 - 1", 12, 4, 0xFFFFFFFFu, PlanField::kHeader, 12},
+      {"no moves", 16, 4, 0, PlanField::kHeader, 16},
+      {"no axes", 20, 1, 0, PlanField::kHeader, 20},
+      {"nine axes", 20, 1, 9, PlanField::kHeader, 20},
+      {"reserved byte 21", 21, 1, 1, PlanField::kHeader, 21},
+      {"reserved u16 at 22", 22, 2, 0x100, PlanField::kHeader, 22},
+      {"total ticks 2^31 + 1", 24, 8, (uint64_t{1} << 31) + 1, PlanField::kHeader, 24},
+      {"total ticks 2^32 + 148", 24, 8, (uint64_t{1} << 32) + 148, PlanField::kHeader, 24},
+      {"reserved u32 at 44", 44, 4, 1, PlanField::kHeader, 44},
+      {"total ticks off by one", 24, 8, 149, PlanField::kTotals, 24},
+      {"max pieces wrong", 32, 4, 2, PlanField::kTotals, 32},
+      {"max spans wrong", 36, 4, 2, PlanField::kTotals, 36},
+      {"max entries wrong", 40, 4, 3, PlanField::kTotals, 40},
+      {"max spans beyond the buffer", 36, 4, 1000, PlanField::kCapacity, 36},
+      {"max entries beyond the buffer", 40, 4, 100000, PlanField::kCapacity, 40},
+      {"move ticks 2^31", kMove0 + 4, 4, uint64_t{1} << 31, PlanField::kMoveRecord, kMove0 + 4},
+      {"move dwell 2^31", kMove0 + 8, 4, uint64_t{1} << 31, PlanField::kMoveRecord, kMove0 + 8},
+      {"trigger beyond dwell", kMove0 + 12, 4, 11, PlanField::kMoveRecord, kMove0 + 12},
+      {"move reserved byte", kMove0 + 33, 1, 1, PlanField::kMoveRecord, kMove0 + 33},
+      {"move reserved u32", kMove0 + 36, 4, 1, PlanField::kMoveRecord, kMove0 + 36},
+  };
+  for (const Case& c : cases) {
+    std::vector<uint8_t> bad = good;
+    for (int i = 0; i < c.width; ++i) bad[c.at + static_cast<std::size_t>(i)] = static_cast<uint8_t>(c.value >> (8 * i));
+    Reseal(bad);
+    PlanError error;
+    EXPECT_FALSE(OpenBlob(bad, &error).ok()) << c.what;
+    EXPECT_EQ(error.field, c.field) << c.what << ": got " << PlanFieldName(error.field);
+    EXPECT_EQ(error.byte_offset, c.byte) << c.what;
+  }
+  // A plan whose CRC is right but whose dwell asks for 3e9 ticks (hours of output) is refused.
+  PlanContents endless = testing::TwoMovePlan();
+  endless.moves[0].dwell_ticks = 3000000000u;
+  PlanError error;
+  EXPECT_EQ(OpenBlob(EncodePlan(endless), &error), Status::CorruptData());
+  EXPECT_EQ(error.field, PlanField::kHeader);
+  EXPECT_EQ(error.byte_offset, 24u);
+  PlanContents fast = testing::TwoMovePlan();
+  fast.tick_hz = 4294967295u;
+  EXPECT_EQ(OpenBlob(EncodePlan(fast), &error), Status::CorruptData());
+  EXPECT_EQ(error.byte_offset, 12u);
+}
+
 TEST(PlanBlob, SmallBuffersSayFull) {
   const std::vector<uint8_t> blob = EncodePlan(testing::TwoMovePlan());
   // A firmware-sized runner: one piece, one span, but a table needs two entries... and more.
@@ -148,6 +206,58 @@ TEST(PlanBlob, RandomDamageNeverCrashes) {
     for (int t = 0; t < 400 && !stream.done(); ++t) stream.Tick(out);
   }
   EXPECT_GT(refused, 2000);
+}
+
+// s = tau cut into `count` (a power of two) linear table pieces: every piece's arithmetic is exact,
+// so the profile is the constant one bit for bit.
+std::vector<ProfilePiece> LinearTablePieces(uint32_t count) {
+  const int32_t width = static_cast<int32_t>((uint32_t{1} << 30) / count);
+  std::vector<ProfilePiece> pieces(count);
+  for (uint32_t i = 0; i < count; ++i) {
+    ProfilePiece& p = pieces[i];
+    p.tau_start = static_cast<int32_t>(i) * width;
+    p.shape = static_cast<uint8_t>(PieceShape::kCubic);
+    p.inv_width = static_cast<int64_t>((uint64_t{1} << 62) / static_cast<uint64_t>(width));
+    p.coeff[0] = int64_t{p.tau_start} << 10;
+    p.coeff[1] = int64_t{width} << 10;
+  }
+  return pieces;
+}
+
+TEST(PlanBlob, ProfilesOfAnyPieceCountAreReadInPlace) {
+  const PlanContents constant = testing::TwoMovePlan();
+  for (const uint32_t count : {256u, 4096u, 32768u}) {
+    PlanContents table = constant;
+    table.moves[0].profile_type = ProfileType::kTable;
+    table.moves[0].profile_pieces = LinearTablePieces(count);
+    const std::vector<uint8_t> blob = EncodePlan(table);
+    // A firmware-sized runner (one curve piece, one span, two entries): the profile takes no RAM.
+    PlanRunner<2, 4, 1, 1, 2> small;
+    ASSERT_EQ(small.Load(Span<const uint8_t>(blob.data(), blob.size())), Status::Ok()) << count;
+    Stream expected(EncodePlan(constant), "constant.bin");
+    std::vector<AxisSetpoint> want, got(2);
+    while (!expected.done()) {
+      expected.Tick(want);
+      ASSERT_EQ(small.Fill(), Status::Ok());
+      const TickInfo info = small.Tick(Span<AxisSetpoint>(got.data(), got.size()));
+      for (int a = 0; a < 2; ++a) {
+        ASSERT_EQ(got[a].position, want[a].position) << count << " pieces, tick " << info.tick;
+        ASSERT_EQ(got[a].velocity.raw(), want[a].velocity.raw()) << count << " pieces, tick " << info.tick;
+      }
+    }
+  }
+}
+
+TEST(PlanBlob, RefusesAProfilePieceBrokenInPlace) {
+  PlanContents plan = testing::TwoMovePlan();
+  plan.moves[0].profile_type = ProfileType::kTable;
+  plan.moves[0].profile_pieces = LinearTablePieces(128);
+  plan.moves[0].profile_pieces[100].coeff[1] += 1;  // piece 100 no longer ends where 101 starts
+  std::vector<uint8_t> blob = EncodePlan(plan);
+  PlanError error;
+  EXPECT_EQ(OpenBlob(blob, &error), Status::CorruptData());
+  EXPECT_EQ(error.field, PlanField::kProfile);
+  EXPECT_EQ(error.move, 0u);
 }
 
 TEST(PlanBlob, StreamReportsTheFieldAsAPointer) {

@@ -5,6 +5,7 @@
 #include <stdint.h>
 
 #include "glidepath/base/fixed.h"
+#include "glidepath/profile/profile_desc.h"
 
 namespace glidepath {
 
@@ -12,9 +13,9 @@ namespace glidepath {
 //
 //   header (kPlanHeaderBytes)
 //     0  magic "GPLN"              4  u16 version (1)         6  u16 header bytes (48)
-//     8  u32 total bytes (all, CRC included)                  12 u32 tick rate, Hz
+//     8  u32 total bytes (all, CRC included)                  12 u32 tick rate, Hz (1 .. 10^6)
 //     16 u32 move count (>= 1)     20 u8 axis count (1..8)    21 u8 0     22 u16 0
-//     24 u64 total ticks = 1 + sum over moves of (ticks + dwell ticks)
+//     24 u64 total ticks = 1 + sum over moves of (ticks + dwell ticks), at most 2^31 - 1
 //     32 u32 most curve pieces in one move   36 u32 most table spans   40 u32 most table entries
 //     44 u32 0
 //   axis records (kPlanAxisBytes each, axis count of them)
@@ -48,12 +49,17 @@ inline constexpr size_t kPlanMoveHeaderBytes = 40;
 inline constexpr size_t kPlanCurveRecordBytes = 32;
 inline constexpr size_t kPlanSpanRecordBytes = 40;
 inline constexpr size_t kPlanEntryRecordBytes = 16;
-inline constexpr size_t kPlanProfilePieceBytes = 48;
+inline constexpr size_t kPlanProfilePieceBytes = kProfilePieceRecordBytes;
 inline constexpr size_t kPlanRunBytes = 8;
 inline constexpr size_t kPlanChecksumBytes = 4;
 
 // The most axes a plan can carry.
 inline constexpr uint32_t kMaxPlanAxes = 8;
+// The planner's limits, which the reader applies too: the tick rate, and the program's ticks after
+// tick 0 in all (the header's total is 1 + every move's ticks and dwell, at most kMaxPlanTicks + 1,
+// so that every tick's index fits an int32) and each move's ticks and dwell alone.
+inline constexpr uint32_t kMaxPlanTickHz = 1000000;
+inline constexpr uint64_t kMaxPlanTicks = (uint64_t{1} << 31) - 1;
 
 // The header's fields, decoded.
 struct PlanHeader {
