@@ -44,6 +44,25 @@ json TableJson(const PlannedMove& move) {
               {"entry_list", entries}};
 }
 
+// What bound on each axis: the reference's largest velocity, acceleration and jerk in the move.
+json MoveAxesJson(const Program& program, const PlannedMove& move) {
+  json axes = json::array();
+  for (std::size_t a = 0; a < program.axis_count(); ++a) {
+    axes.push_back({{"name", program.axes[a].name},
+                    {"max_velocity", move.max_velocity.at(a)},
+                    {"max_acceleration", move.max_acceleration.at(a)},
+                    {"max_jerk", move.max_jerk.at(a)}});
+  }
+  return axes;
+}
+
+json OptimalJson(const OptimalFigures& f) {
+  return json{{"closed_form", f.closed_form},
+              {"grid_intervals", f.grid_intervals},
+              {"grid_duration_s", f.grid_duration_s},
+              {"grid_change", f.grid_change}};
+}
+
 }  // namespace
 
 json PlanReportJson(const Program& program) {
@@ -65,12 +84,14 @@ json PlanReportJson(const Program& program) {
                   {"length", move.table->length()},
                   {"piece_lengths", pieces},
                   {"curve_pieces", move.curve.desc.piece_count},
-                  {"profile", {{"type", ProfileTypeName(move.profile_type)}, {"pieces", move.profile_desc.piece_count}}},
+                  {"profile", {{"type", ProfileName(move)}, {"pieces", move.profile_desc.piece_count}}},
                   {"segments", move.segments},
                   {"segment_runs", runs},
                   {"table", TableJson(move)},
                   {"max_deviation_counts", move.max_deviation_counts},
-                  {"max_unrounded_deviation_counts", move.max_unrounded_deviation_counts}};
+                  {"max_unrounded_deviation_counts", move.max_unrounded_deviation_counts},
+                  {"axes", MoveAxesJson(program, move)}};
+    if (move.optimal) entry["optimal"] = OptimalJson(*move.optimal);
     moves.push_back(std::move(entry));
   }
   json axes = json::array();
@@ -79,6 +100,7 @@ json PlanReportJson(const Program& program) {
   }
   return json{{"format", "glidepath plan v1"},
               {"plan_bytes", program.blob.size()},
+              {"plan_bytes_per_s", program.duration_s() > 0 ? program.blob.size() / program.duration_s() : 0.0},
               {"tick_hz", program.tick_hz},
               {"ticks", program.last_tick + 1},
               {"duration_s", program.duration_s()},
@@ -92,15 +114,24 @@ json PlanReportJson(const Program& program) {
 json SimSummaryJson(const Program& program) {
   json axes = json::array();
   for (std::size_t a = 0; a < program.axis_count(); ++a) {
-    double v = 0, acc = 0;
+    double v = 0, acc = 0, jerk = 0;
     for (const PlannedMove& move : program.moves) {
       v = std::max(v, move.max_velocity[a]);
       acc = std::max(acc, move.max_acceleration[a]);
+      jerk = std::max(jerk, move.max_jerk[a]);
     }
     axes.push_back({{"name", program.axes[a].name},
                     {"unit", program.axes[a].unit},
                     {"max_velocity", v},
-                    {"max_acceleration", acc}});
+                    {"max_acceleration", acc},
+                    {"max_jerk", jerk}});
+  }
+  json moves = json::array();
+  for (const PlannedMove& move : program.moves) {
+    moves.push_back({{"index", move.index},
+                     {"profile", ProfileName(move)},
+                     {"duration_s", move.duration_s()},
+                     {"axes", MoveAxesJson(program, move)}});
   }
   const Certification& c = program.certification;
   return json{{"ticks", program.last_tick + 1},
@@ -111,6 +142,7 @@ json SimSummaryJson(const Program& program) {
               {"max_unrounded_deviation_counts", c.max_unrounded_deviation_counts},
               {"stream_fnv1a64", c.stream_fnv1a64},
               {"moves", program.moves.size()},
+              {"move_list", moves},
               {"plan_bytes", program.blob.size()},
               {"axes", axes},
               {"notes", program.notes}};

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 
+#include "glidepath/host/geometry/corners.h"
 #include "glidepath/planner/move_sampler.h"
 #include "glidepath/segment/axis_cubic.h"
 
@@ -15,26 +16,11 @@ namespace {
 constexpr double kRawPerCount = 4294967296.0;  // Q32.32
 constexpr uint32_t kRing = 1024;               // > kMaxPlannerSegmentTicks + 1
 constexpr double kSlack = 1e-9;                // relative slack on limits (the profiles' own)
-// Below this change of direction (radians) a join is smooth; above it the velocity steps.
-constexpr double kCornerAngle = 1e-7;
 
 double Norm(const Point& p, int axes) {
   double sum = 0;
   for (int i = 0; i < axes; ++i) sum += p[i] * p[i];
   return std::sqrt(sum);
-}
-
-// The angle between the tangents at the end of piece i and the start of piece i + 1.
-double JoinAngle(const Path& path, std::size_t i) {
-  const int axes = path.axis_count();
-  Point a = PieceDerivative(path.piece(i), axes, 1.0), b = PieceDerivative(path.piece(i + 1), axes, 0.0);
-  if (Norm(a, axes) == 0) a = PieceSecondDerivative(path.piece(i), axes, 1.0);
-  if (Norm(b, axes) == 0) b = PieceSecondDerivative(path.piece(i + 1), axes, 0.0);
-  const double na = Norm(a, axes), nb = Norm(b, axes);
-  if (na == 0 || nb == 0) return 0;
-  double dot = 0;
-  for (int k = 0; k < axes; ++k) dot += a[k] * b[k];
-  return std::acos(std::clamp(dot / (na * nb), -1.0, 1.0));
 }
 
 // The ticks of one move: the reference computed ahead into a ring, limits checked as it goes.
@@ -44,9 +30,10 @@ class ReferenceWindow {
       : in_(in), out_(out), cursor_(*in.move->reference), axes_(static_cast<int>(in.program->axis_count())),
         positions_(static_cast<std::size_t>(kRing) * axes_), pieces_(kRing) {
     const PlannedMove& move = *in.move;
-    for (std::size_t i = 0; i + 1 < move.path->piece_count(); ++i) corner_.push_back(JoinAngle(*move.path, i) > kCornerAngle);
+    for (std::size_t i = 0; i + 1 < move.path->piece_count(); ++i) corner_.push_back(IsCorner(*move.path, i));
     out.max_velocity.assign(axes_, 0.0);
     out.max_acceleration.assign(axes_, 0.0);
+    out.max_jerk.assign(axes_, 0.0);
   }
 
   // Computes the reference up to tick j (inclusive). Returns false when a limit broke.
@@ -106,7 +93,9 @@ class ReferenceWindow {
       }
       out_.max_velocity[a] = std::max(out_.max_velocity[a], std::fabs(v));
       out_.max_acceleration[a] = std::max(out_.max_acceleration[a], accel);
+      if (j > 0) out_.max_jerk[a] = std::max(out_.max_jerk[a], std::fabs(acc - acceleration_[a]) * hz);
       velocity_[a] = v;
+      acceleration_[a] = acc;
       if (!in_.check_limits) continue;
       const double scale = std::max(1.0, std::fabs(p));
       if (axis.min && p < *axis.min - kSlack * scale) return Violate("position", a, j, p, *axis.min, "");
@@ -137,6 +126,7 @@ class ReferenceWindow {
   std::vector<bool> corner_;
   std::deque<uint32_t> forced_;
   double velocity_[kMaxPlanAxes] = {};
+  double acceleration_[kMaxPlanAxes] = {};
   uint32_t next_ = 0;
 };
 
@@ -259,7 +249,7 @@ uint32_t EstimateFitTicks(const Program& program, const PlannedMove& move, uint3
   // Steps at corners: the change of direction times the speed there.
   const ArcLengthTable& table = *move.table;
   for (std::size_t p = 0; p + 1 < move.path->piece_count(); ++p) {
-    if (JoinAngle(*move.path, p) <= kCornerAngle) continue;
+    if (!IsCorner(*move.path, p)) continue;
     const double s_join = table.PieceStart(p + 1) / table.length();
     double lo = 0, hi = 1;
     for (int it = 0; it < 60; ++it) {

@@ -6,6 +6,8 @@
 
 #include "glidepath/host/arclength/compact_table.h"
 #include "glidepath/host/certifier/certifier.h"
+#include "glidepath/host/geometry/blend.h"
+#include "glidepath/host/geometry/corners.h"
 #include "glidepath/host/planner/move_pass.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
@@ -22,6 +24,8 @@ double PlannedMove::duration_s() const {
   return reference ? reference->duration_s() : 0.0;
 }
 
+const char* ProfileName(const PlannedMove& move) { return move.optimal ? "optimal" : ProfileTypeName(move.profile_type); }
+
 namespace {
 
 constexpr double kRawPerCount = 4294967296.0;
@@ -30,6 +34,9 @@ constexpr double kTableShare = 0.3;
 constexpr int kTableRefinements = 5;
 // How often a "fit" move may be lengthened after the estimate, by 1% or more each time.
 constexpr int kFitRetries = 100;
+// The look-ahead window of a flowing run of "optimal" moves, in path pieces (before blending,
+// which at most doubles them; the core's move holds kHostMaxPieces).
+constexpr std::size_t kFlowWindowPieces = 2048;
 
 std::string Number(double v) {
   char text[32];
@@ -98,10 +105,16 @@ class Planner {
 
   Program Run() {
     const uint32_t axes = static_cast<uint32_t>(program_.axis_count());
-    for (std::size_t i = 0; i < scenario_.moves.size(); ++i) {
-      PlannedMove move = Prepare(i);
+    for (std::size_t i = 0; i < scenario_.moves.size();) {
+      const std::size_t run_end = RunEnd(i);
+      PlannedMove move = Prepare(i, run_end);
+      if (run_end > i) {
+        program_.notes.push_back("moves " + std::to_string(i) + " to " + std::to_string(run_end) +
+                                 ": planned as one optimal chain that flows through their junctions");
+      }
+      i = run_end + 1;
       move.start_tick = next_start_;
-      const bool last = i + 1 == scenario_.moves.size();
+      const bool last = i == scenario_.moves.size();
       const bool rest_after = last || move.dwell_ticks > 0;
       Segment(move, rest_after);
       next_start_ += uint64_t{move.ticks} + move.dwell_ticks;
@@ -131,13 +144,84 @@ class Planner {
     throw InputError(program_.file, pointer, message);
   }
 
-  // Reference, timing and core records of move i, before segmentation.
-  PlannedMove Prepare(std::size_t i) {
-    const MoveSpec& spec = scenario_.moves[i];
+  // Whether move k flows into move k + 1 as one chain: both "optimal" with one feed rate, and
+  // nothing (dwell, trigger) holds the motion between them.
+  bool FlowsOn(std::size_t k) const {
+    if (k + 1 >= scenario_.moves.size()) return false;
+    const MoveSpec& a = scenario_.moves[k];
+    const MoveSpec& b = scenario_.moves[k + 1];
+    const bool held = DwellTicks(a.dwell_s, program_.tick_hz, program_.file, a.pointer + "/dwell_s") > 0 ||
+                      a.trigger_pulse_s.has_value();
+    return a.profile.optimal && b.profile.optimal && a.profile.v_path == b.profile.v_path && !held;
+  }
+
+  // The corners where move k must stop (none when it blends), its junction with the next included.
+  std::size_t Stops(std::size_t k) const {
+    const MoveSpec& m = scenario_.moves[k];
+    if (m.blend) return 0;
+    const Path& path = *m.path;
+    std::size_t stops = 0;
+    for (std::size_t p = 0; p + 1 < path.piece_count(); ++p) stops += IsCorner(path, p) ? 1 : 0;
+    if (FlowsOn(k)) {
+      const CubicPiece& next = scenario_.moves[k + 1].path->piece(0);
+      stops += JoinAngle(path.piece(path.piece_count() - 1), next, path.axis_count()) > kCornerAngle ? 1 : 0;
+    }
+    return stops;
+  }
+
+  // The last move of the flowing run that starts at `first`: a bounded window (kFlowWindowPieces
+  // path pieces, and a quarter of a profile's pieces in stops, each stop needing a few).
+  std::size_t RunEnd(std::size_t first) const {
+    std::size_t last = first;
+    std::size_t pieces = scenario_.moves[first].path->piece_count(), stops = Stops(first);
+    while (FlowsOn(last)) {
+      const std::size_t more = scenario_.moves[last + 1].path->piece_count();
+      const std::size_t more_stops = Stops(last + 1);
+      if (pieces + more > kFlowWindowPieces || stops + more_stops > kHostMaxProfilePieces / 4) break;
+      pieces += more;
+      stops += more_stops;
+      ++last;
+    }
+    return last;
+  }
+
+  // The chain of moves first..last as one path, each move's corners (and its junction with the
+  // next) blended by its own "blend".
+  Path ChainPath(std::size_t first, std::size_t last) const {
+    if (first == last) {
+      const MoveSpec& m = scenario_.moves[first];
+      return m.blend ? BlendCorners(*m.path, *m.blend) : *m.path;
+    }
+    std::vector<CubicPiece> pieces;
+    std::vector<double> tolerances;  // one per join: the blend of the move the join ends
+    for (std::size_t k = first; k <= last; ++k) {
+      const MoveSpec& m = scenario_.moves[k];
+      for (const CubicPiece& piece : m.path->pieces()) {
+        if (!pieces.empty()) tolerances.push_back(scenario_.moves[&piece == &m.path->pieces().front() ? k - 1 : k].blend.value_or(0.0));
+        pieces.push_back(piece);
+      }
+    }
+    // Each move starts where the one before ends to within 1e-9 (ParseScenario): make it exact.
+    const Path chain(static_cast<int>(program_.axis_count()), std::move(pieces));
+    bool blends = false;
+    for (const double t : tolerances) blends = blends || t > 0;
+    return blends ? BlendCorners(chain, tolerances) : chain;
+  }
+
+  // Reference, timing and core records of moves first..last (one move unless they flow), before
+  // segmentation.
+  PlannedMove Prepare(std::size_t first, std::size_t last_move) {
+    const MoveSpec& spec = scenario_.moves[first];
+    const MoveSpec& end_spec = scenario_.moves[last_move];
     PlannedMove move;
-    move.index = i;
+    move.index = first;
+    move.last_index = last_move;
     move.pointer = spec.pointer;
-    move.path = std::make_unique<Path>(*spec.path);
+    try {
+      move.path = std::make_unique<Path>(ChainPath(first, last_move));
+    } catch (const std::invalid_argument& e) {
+      Fail(spec.pointer + "/blend", std::string("cannot blend the path's corners: ") + e.what());
+    }
     if (move.path->piece_count() > kHostMaxPieces) {
       Fail(spec.pointer + "/path", "has " + std::to_string(move.path->piece_count()) + " pieces; a move holds at most " +
                                        std::to_string(kHostMaxPieces));
@@ -145,22 +229,27 @@ class Planner {
     move.table = std::make_unique<ArcLengthTable>(*move.path);
     const double length = move.table->length();
     try {
-      move.profile = std::make_unique<Profile>(BuildProfile(spec.profile, length));
+      if (spec.profile.optimal) {
+        BuildOptimal(spec, move);
+      } else {
+        move.profile = std::make_unique<Profile>(BuildProfile(spec.profile, length));
+      }
     } catch (const std::invalid_argument& e) {
       Fail(spec.pointer + "/profile", e.what());
     }
     move.profile_type = spec.profile.type;
     move.fit = spec.profile.fit;
-    const bool computed = spec.profile.type == ProfileType::kTrapezoid || spec.profile.type == ProfileType::kScurve;
+    const bool computed = spec.profile.optimal || spec.profile.type == ProfileType::kTrapezoid ||
+                          spec.profile.type == ProfileType::kScurve;
     move.requested_duration_s = computed ? move.profile->duration_s() : spec.profile.duration_s;
     const uint32_t hz = program_.tick_hz;
     move.ticks = MoveTicks(move.requested_duration_s, hz, computed ? DurationKind::kComputed : DurationKind::kGiven,
                            program_.file, spec.pointer + "/profile");
-    move.dwell_ticks = DwellTicks(spec.dwell_s, hz, program_.file, spec.pointer + "/dwell_s");
-    if (spec.trigger_pulse_s) {
-      move.trigger_ticks = PulseTicks(*spec.trigger_pulse_s, hz, program_.file, spec.pointer + "/trigger_pulse_s");
+    move.dwell_ticks = DwellTicks(end_spec.dwell_s, hz, program_.file, end_spec.pointer + "/dwell_s");
+    if (end_spec.trigger_pulse_s) {
+      move.trigger_ticks = PulseTicks(*end_spec.trigger_pulse_s, hz, program_.file, end_spec.pointer + "/trigger_pulse_s");
       if (move.trigger_ticks > move.dwell_ticks) {
-        Fail(spec.pointer + "/trigger_pulse_s", "the trigger pulse (" + std::to_string(move.trigger_ticks) +
+        Fail(end_spec.pointer + "/trigger_pulse_s", "the trigger pulse (" + std::to_string(move.trigger_ticks) +
                                                     " ticks) is longer than the dwell (" +
                                                     std::to_string(move.dwell_ticks) + " ticks): the camera would fire while moving");
       }
@@ -174,6 +263,25 @@ class Planner {
     move.profile_desc = EncodeProfile(*move.profile);
     SetTicks(move, move.ticks);
     return move;
+  }
+
+  // The time-optimal profile under the axes' limits (ParseScenario made sure every axis has them).
+  void BuildOptimal(const MoveSpec& spec, PlannedMove& move) {
+    PathLimits limits;
+    for (std::size_t a = 0; a < program_.axis_count(); ++a) {
+      limits.v_max[a] = program_.axes[a].v_max.value_or(0.0);
+      limits.a_max[a] = program_.axes[a].a_max.value_or(0.0);
+    }
+    limits.v_path = spec.profile.v_path;
+    TimeOptimalPlan plan = PlanTimeOptimal(*move.path, *move.table, limits);
+    OptimalFigures figures;
+    figures.grid_duration_s = plan.grid_duration_s;
+    figures.grid_change = plan.grid_change;
+    figures.grid_intervals = plan.grid_intervals;
+    figures.closed_form = plan.closed_form;
+    figures.curve = std::move(plan.curve);
+    move.optimal = std::move(figures);
+    move.profile = std::make_unique<Profile>(std::move(plan.profile));
   }
 
   // The curve must start exactly where the previous move's curve ends (in Q40.24): shift the
@@ -279,6 +387,7 @@ class Planner {
       move.segments = result.segments;
       move.max_velocity = std::move(result.max_velocity);
       move.max_acceleration = std::move(result.max_acceleration);
+      move.max_jerk = std::move(result.max_jerk);
       for (uint32_t a = 0; a < axes; ++a) {
         stream_end_[a] = result.end[a];
         velocity_end_[a] = result.velocity_end[a];
@@ -286,7 +395,7 @@ class Planner {
       break;
     }
     move.stretched = move.ticks > MoveTicks(move.requested_duration_s, program_.tick_hz,
-                                            (move.profile_type == ProfileType::kTrapezoid ||
+                                            (move.optimal || move.profile_type == ProfileType::kTrapezoid ||
                                              move.profile_type == ProfileType::kScurve)
                                                 ? DurationKind::kComputed
                                                 : DurationKind::kGiven,

@@ -166,9 +166,14 @@ ProfileSpec ParseProfile(const nlohmann::json& j, const std::string& file,
     spec.v_max = r.Positive("v_max");
     spec.a_max = r.Positive("a_max");
     spec.j_max = r.Positive("j_max");
+  } else if (type == "optimal") {
+    r.CheckKeys(type, {"type", "v_path"}, {});
+    spec.type = ProfileType::kTable;
+    spec.optimal = true;
+    if (j.contains("v_path")) spec.v_path = r.Positive("v_path");
   } else {
     r.Fail("/type", "unknown profile type \"" + type +
-                        "\" (known: constant, ease, accel, table, trapezoid, scurve)");
+                        "\" (known: constant, ease, accel, table, trapezoid, scurve, optimal)");
   }
   if (j.contains("duration_s")) spec.duration_s = r.Positive("duration_s");
   spec.fit = r.Fit();

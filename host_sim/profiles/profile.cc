@@ -212,6 +212,14 @@ Profile Profile::Scurve(double length, double v_max, double a_max, double j_max)
   return Profile(ProfileType::kScurve, m.duration, m.duration, length, MotionPieces(m));
 }
 
+Profile Profile::Computed(std::vector<ReferencePiece> pieces, double duration_s, double length) {
+  RequireDuration(duration_s);
+  if (pieces.empty() || pieces.front().tau_begin != 0 || pieces.back().tau_end != 1) {
+    throw std::invalid_argument("a computed profile's pieces must cover [0, 1]");
+  }
+  return Profile(ProfileType::kTable, duration_s, duration_s, length, std::move(pieces));
+}
+
 Profile Profile::WithDuration(double duration_s) const {
   RequireDuration(duration_s);
   if (duration_s < min_duration_s_) {

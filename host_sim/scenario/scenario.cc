@@ -49,13 +49,14 @@ AxisSpec ReadAxis(const json& value, const std::string& file, const std::string&
 }
 
 MoveSpec ReadMove(const json& value, const std::string& file, const std::string& pointer, int axes) {
-  const JsonFields fields(value, file, pointer, {"path", "profile", "dwell_s", "trigger_pulse_s"});
+  const JsonFields fields(value, file, pointer, {"path", "profile", "dwell_s", "trigger_pulse_s", "blend"});
   MoveSpec move;
   move.pointer = pointer;
   move.path = ParsePath(fields.Get("path"), file, fields.PointerOf("path"), axes);
   move.profile = ParseProfile(fields.Get("profile"), file, fields.PointerOf("profile"));
   move.dwell_s = fields.OptionalNonNegativeNumber("dwell_s").value_or(0.0);
   move.trigger_pulse_s = fields.OptionalNonNegativeNumber("trigger_pulse_s");
+  move.blend = fields.OptionalPositiveNumber("blend");
   return move;
 }
 
@@ -80,6 +81,19 @@ void CheckJoin(const Scenario& scenario, std::size_t i) {
       throw InputError(scenario.file, PointerAppend(scenario.moves[i].pointer, "path"),
                        "the path starts at " + FormatPoint(start, axes) + " but move " + std::to_string(i - 1) +
                            " ends at " + FormatPoint(end, axes));
+    }
+  }
+}
+
+// An optimal move runs as fast as every axis allows: each axis must say how fast that is.
+void CheckOptimalLimits(const Scenario& scenario, std::size_t i) {
+  for (const AxisSpec& axis : scenario.axes) {
+    for (const char* key : {"v_max", "a_max"}) {
+      const bool has = key[0] == 'v' ? axis.v_max.has_value() : axis.a_max.has_value();
+      if (has) continue;
+      throw InputError(scenario.file, axis.pointer,
+                       "axis \"" + axis.name + "\" has no " + key + ", which the \"optimal\" profile of move " +
+                           std::to_string(i) + " needs on every axis");
     }
   }
 }
@@ -125,6 +139,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
   for (std::size_t i = 0; i < moves.size(); ++i) {
     scenario.moves.push_back(ReadMove(moves[i], file, PointerAppend("/moves", i), axis_count));
     if (i > 0) CheckJoin(scenario, i);
+    if (scenario.moves.back().profile.optimal) CheckOptimalLimits(scenario, i);
   }
 
   if (fields.Has("faults")) {

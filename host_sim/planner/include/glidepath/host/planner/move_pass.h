@@ -55,6 +55,7 @@ struct MovePassResult {
   PositionQ32_32 end[kMaxPlanAxes];         // where the core's stream ends the move
   double velocity_end[kMaxPlanAxes] = {};   // units/s at the last tick (reference)
   std::vector<double> max_velocity, max_acceleration;
+  std::vector<double> max_jerk;  // |a(tick) - a(tick - 1)| * tick_hz, the reference's own acceleration
 };
 
 MovePassResult RunMovePass(const MovePassInput& input);

@@ -11,6 +11,7 @@
 #include "glidepath/host/arclength/compact_table.h"
 #include "glidepath/host/geometry/path.h"
 #include "glidepath/host/profiles/profile.h"
+#include "glidepath/host/profiles/time_optimal.h"
 #include "glidepath/host/reference/reference_move.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/plan/plan_format.h"
@@ -18,10 +19,21 @@
 
 namespace glidepath::host {
 
+// What the time-optimal planner found for an "optimal" move.
+struct OptimalFigures {
+  double grid_duration_s = 0;  // the optimum on the finest grid (before merging into pieces)
+  double grid_change = 0;      // the last refinement's relative change of duration
+  std::size_t grid_intervals = 0;
+  bool closed_form = false;    // a straight line: the trapezoid of the binding limits
+  std::vector<SpeedCurvePoint> curve;  // path speed and the maximum-velocity curve against s
+};
+
 // One move after planning: its geometry and profile (the reference), the core's records, the
 // segment runs the certifier settled on, and the figures.
 struct PlannedMove {
-  std::size_t index = 0;
+  std::size_t index = 0;       // the scenario's move (the first of a flowing run)
+  std::size_t last_index = 0;  // the last scenario move planned into this one (consecutive
+                               // "optimal" moves without dwell flow as one chain)
   std::string pointer;  // "/moves/N"
   std::unique_ptr<Path> path;
   std::unique_ptr<ArcLengthTable> table;
@@ -31,6 +43,7 @@ struct PlannedMove {
   ProfileType profile_type = ProfileType::kConstant;
   double requested_duration_s = 0;  // as given, or as computed from the limits
   bool fit = false;
+  std::optional<OptimalFigures> optimal;  // set for an "optimal" move
   bool stretched = false;  // "fit" made it longer
   uint32_t ticks = 0;
   uint32_t dwell_ticks = 0;
@@ -47,6 +60,7 @@ struct PlannedMove {
 
   std::vector<double> max_velocity;      // per axis, units/s (reference, at ticks)
   std::vector<double> max_acceleration;  // per axis, units/s^2 (reference, velocity steps included)
+  std::vector<double> max_jerk;          // per axis, units/s^3 (reference, tick to tick)
   double max_deviation_counts = 0;       // certified, rounded setpoints
   double max_unrounded_deviation_counts = 0;
 };
@@ -61,6 +75,9 @@ struct Certification {
   uint64_t ticks = 0;
   std::string stream_fnv1a64;
 };
+
+// The profile's name as the scenario gave it ("optimal" runs as a table).
+const char* ProfileName(const PlannedMove& move);
 
 struct Program {
   std::string file;

@@ -57,6 +57,11 @@ class Profile {
   // is never reached) with |v| <= v_max, |a| <= a_max, |jerk| <= j_max.
   static Profile Scurve(double length, double v_max, double a_max, double j_max);
 
+  // A computed profile (PlanTimeOptimal's): polynomial pieces covering [0, 1] in order, with
+  // s(0) = 0, s(1) = 1, continuous and non-decreasing, lasting duration_s, which is also its
+  // shortest. The core runs it as a table of cubics (type kTable).
+  static Profile Computed(std::vector<ReferencePiece> pieces, double duration_s, double length);
+
   // The same s(tau) lasting duration_s (> 0) instead: this is what `"fit": true` stretches.
   // For trapezoid and scurve, duration_s must be at least min_duration_s(); stretching time
   // uniformly scales velocity by T_min / T, acceleration by its square and jerk by its cube, so

@@ -1,6 +1,7 @@
 // ProfileSpec: a move's profile as the scenario states it, before the move's length is known.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "glidepath/profile/profile_desc.h"
@@ -25,6 +26,10 @@ struct ProfileSpec {
   double a_max = 0;                // trapezoid, scurve: > 0, path units/s^2
   double j_max = 0;                // scurve: > 0, path units/s^3
   bool fit = false;                // stretch the duration until the axis limits hold
+  // "optimal": the time-optimal motion under the axes' own limits (PlanTimeOptimal), run by the
+  // core as a table (type is kTable); v_path caps the path speed (> 0; infinity when absent).
+  bool optimal = false;
+  double v_path = std::numeric_limits<double>::infinity();
 };
 
 // Table points: at most one per piece the core can hold, plus one.

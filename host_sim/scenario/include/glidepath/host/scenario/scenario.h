@@ -29,6 +29,7 @@ struct MoveSpec {
   ProfileSpec profile;       // from ParseProfile (profile stage), "fit" included
   double dwell_s = 0;      // >= 0
   std::optional<double> trigger_pulse_s;  // >= 0: a pulse at the start of the dwell
+  std::optional<double> blend;            // > 0, units: round the path's corners within this (BlendCorners)
   std::string pointer;                    // "/moves/N"
 };
 

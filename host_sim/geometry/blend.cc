@@ -1,0 +1,147 @@
+// BlendCorners: each corner's neighbours cut back and bridged by a tangent cubic.
+#include "glidepath/host/geometry/blend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "glidepath/host/geometry/builders.h"
+#include "glidepath/host/geometry/corners.h"
+
+namespace glidepath::host {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The part of a piece over [u0, u1], as a cubic over [0, 1].
+CubicPiece SubPiece(const CubicPiece& p, int axes, double u0, double u1) {
+  CubicPiece out;
+  const double h = u1 - u0;
+  for (int i = 0; i < axes; ++i) {
+    out.a[i] = p.a[i] * h * h * h;
+    out.b[i] = (3 * p.a[i] * u0 + p.b[i]) * h * h;
+    out.c[i] = ((3 * p.a[i] * u0 + 2 * p.b[i]) * u0 + p.c[i]) * h;
+    out.d[i] = ((p.a[i] * u0 + p.b[i]) * u0 + p.c[i]) * u0 + p.d[i];
+  }
+  return out;
+}
+
+Point UnitTangent(const CubicPiece& p, int axes, double u) {
+  Point d = PieceDerivative(p, axes, u);
+  double norm = 0;
+  for (int i = 0; i < axes; ++i) norm += d[i] * d[i];
+  if (norm == 0) d = PieceSecondDerivative(p, axes, u);
+  norm = 0;
+  for (int i = 0; i < axes; ++i) norm += d[i] * d[i];
+  norm = std::sqrt(norm);
+  for (int i = 0; i < axes; ++i) d[i] /= norm;
+  return d;
+}
+
+// One corner's blend for cut-back distance d: the u where each neighbour is cut, and the bridge.
+struct Blend {
+  double u_before = 1, u_after = 0;
+  CubicPiece bridge;
+};
+
+Blend MakeBlend(const Path& path, const ArcLengthTable& table, std::size_t corner, double d) {
+  const int axes = path.axis_count();
+  const CubicPiece& before = path.piece(corner);
+  const CubicPiece& after = path.piece(corner + 1);
+  Blend out;
+  out.u_before = table.PieceParamAt(corner, table.PieceStart(corner + 1) - d);
+  out.u_after = table.PieceParamAt(corner + 1, table.PieceStart(corner + 1) + d);
+  const Point c = after.d;
+  const Point p0 = PiecePosition(before, axes, out.u_before);
+  const Point p3 = PiecePosition(after, axes, out.u_after);
+  const Point t0 = UnitTangent(before, axes, out.u_before);
+  const Point t1 = UnitTangent(after, axes, out.u_after);
+  const double h0 = Distance(c, p0, axes), h1 = Distance(p3, c, axes);
+  Point p1{}, p2{};
+  for (int i = 0; i < axes; ++i) {
+    p1[i] = p0[i] + t0[i] * h0;
+    p2[i] = p3[i] - t1[i] * h1;
+  }
+  out.bridge = BezierPiece(p0, p1, p2, p3, axes);
+  return out;
+}
+
+}  // namespace
+
+double DistanceToPiece(const CubicPiece& piece, int axes, const Point& point) {
+  constexpr int kSamples = 64;
+  int best = 0;
+  double best_d = INFINITY;
+  for (int k = 0; k <= kSamples; ++k) {
+    const double d = Distance(PiecePosition(piece, axes, static_cast<double>(k) / kSamples), point, axes);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  double lo = std::max(0, best - 1) / static_cast<double>(kSamples);
+  double hi = std::min(kSamples, best + 1) / static_cast<double>(kSamples);
+  const auto at = [&](double u) { return Distance(PiecePosition(piece, axes, u), point, axes); };
+  for (int it = 0; it < 80; ++it) {
+    const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
+    if (at(m1) < at(m2)) {
+      hi = m2;
+    } else {
+      lo = m1;
+    }
+  }
+  return std::min(best_d, at(0.5 * (lo + hi)));
+}
+
+Path BlendCorners(const Path& path, double tolerance) {
+  if (!std::isfinite(tolerance) || !(tolerance > 0)) throw std::invalid_argument("a blend tolerance must be > 0");
+  return BlendCorners(path, std::vector<double>(path.piece_count() - 1, tolerance));
+}
+
+Path BlendCorners(const Path& path, const std::vector<double>& tolerances) {
+  if (tolerances.size() + 1 != path.piece_count()) throw std::invalid_argument("one blend tolerance per join");
+  for (const double t : tolerances) {
+    if (!std::isfinite(t) || t < 0) throw std::invalid_argument("a blend tolerance must be >= 0 and finite");
+  }
+  const int axes = path.axis_count();
+  const ArcLengthTable table(path);
+  const std::size_t n = path.piece_count();
+  std::vector<Blend> blends(n > 0 ? n - 1 : 0);
+  std::vector<bool> blended(blends.size(), false);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double theta = JoinAngle(path, k);
+    const double tolerance = tolerances[k];
+    if (tolerance == 0 || theta <= kCornerAngle || theta > kPi - 1e-6) continue;
+    double d = std::min({4 * tolerance / std::sin(theta / 2), table.PieceLength(k) / 2, table.PieceLength(k + 1) / 2});
+    const Point corner = path.piece(k + 1).d;
+    for (int attempt = 0; attempt < 60; ++attempt, d *= 0.8) {
+      blends[k] = MakeBlend(path, table, k, d);
+      if (DistanceToPiece(blends[k].bridge, axes, corner) <= tolerance) break;
+    }
+    blended[k] = true;
+  }
+  std::vector<CubicPiece> pieces;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double u0 = k > 0 && blended[k - 1] ? blends[k - 1].u_after : 0.0;
+    const double u1 = k + 1 < n && blended[k] ? blends[k].u_before : 1.0;
+    // Blends at both ends of a piece may take all of it (each reaches at most its middle).
+    if (u1 - u0 > 1e-9) {
+      CubicPiece piece = u0 == 0 && u1 == 1 ? path.piece(k) : SubPiece(path.piece(k), axes, u0, u1);
+      if (k > 0 && blended[k - 1]) piece.d = PiecePosition(pieces.back(), axes, 1.0);  // meet the bridge exactly
+      pieces.push_back(piece);
+    }
+    if (k + 1 < n && blended[k]) {
+      CubicPiece bridge = blends[k].bridge;
+      const Point start = PiecePosition(pieces.back(), axes, 1.0);
+      for (int i = 0; i < axes; ++i) {
+        bridge.a[i] -= start[i] - bridge.d[i];  // shift the start onto the cut, keeping the end
+        bridge.d[i] = start[i];
+      }
+      pieces.push_back(bridge);
+    }
+  }
+  return Path(axes, std::move(pieces));
+}
+
+}  // namespace glidepath::host

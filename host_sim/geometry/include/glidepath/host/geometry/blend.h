@@ -1,0 +1,32 @@
+// BlendCorners: a chain's corners rounded by G1 cubic blends within a tolerance of each corner.
+#pragma once
+
+#include <vector>
+
+#include "glidepath/host/arclength/arc_length_table.h"
+#include "glidepath/host/geometry/path.h"
+
+namespace glidepath::host {
+
+// The path with every corner (IsCorner) replaced by a cubic blend: both neighbouring pieces are
+// cut back by the same arc length d from the corner C (their remainders reparameterized onto
+// [0, 1], so the rest of the path is unchanged), and the gap is bridged by the Bezier curve with
+// control points P0, P0 + T0 |C - P0|, P3 - T1 |P3 - C|, P3 (T0, T1 the unit tangents at the
+// cuts): tangent to both sides, so the motion flows through. On straight neighbours the inner
+// control points are C itself and the blend comes closest to C at its middle, at
+// d sin(theta / 2) / 4 for a turn by theta; d is chosen so that the closest approach is at most
+// `tolerance` (checked on the curve itself, and d shrunk until it holds for curved neighbours),
+// and never more than half of either neighbouring piece, so blends at both ends of a short piece
+// never meet. A corner that turns back on itself (theta within 1e-6 of pi) is left as it is.
+// Throws std::invalid_argument unless tolerance is finite and > 0.
+Path BlendCorners(const Path& path, double tolerance);
+
+// The same with a tolerance per join (tolerances[i] between pieces i and i + 1; 0 leaves that join
+// as it is): how the planner blends a run of moves, each with its own "blend". Throws
+// std::invalid_argument for a size other than piece_count - 1 or a negative or non-finite entry.
+Path BlendCorners(const Path& path, const std::vector<double>& tolerances);
+
+// The smallest distance from `point` to the piece, by sampling and golden-section refinement.
+double DistanceToPiece(const CubicPiece& piece, int axes, const Point& point);
+
+}  // namespace glidepath::host

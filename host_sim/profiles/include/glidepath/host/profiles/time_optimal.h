@@ -1,0 +1,83 @@
+// PlanTimeOptimal: the fastest distance-time function along a path under per-axis velocity and
+// acceleration limits (and a path-speed cap), as profile pieces the core runs.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "glidepath/host/arclength/arc_length_table.h"
+#include "glidepath/host/geometry/path.h"
+#include "glidepath/host/profiles/profile.h"
+#include "glidepath/profile/profile_desc.h"
+
+namespace glidepath::host {
+
+// The most profile pieces the host gives one move: the core's capacity. The one constant to
+// change when the core holds more.
+inline constexpr std::size_t kHostMaxProfilePieces = kMaxProfilePieces;
+
+// The limits an optimal move obeys: per axis (path units), and along the path.
+struct PathLimits {
+  double v_max[kMaxAxes] = {};  // > 0 for every axis of the path
+  double a_max[kMaxAxes] = {};  // > 0 for every axis of the path
+  double v_path = std::numeric_limits<double>::infinity();  // the feed rate cap, > 0
+};
+
+// Path speed at one place: what the limits alone allow there (the maximum-velocity curve) and
+// what the profile runs.
+struct SpeedCurvePoint {
+  double s = 0;        // arc length from the move's start
+  double v_limit = 0;  // the maximum-velocity curve: the speed above which no acceleration fits
+  double v = 0;        // the profile's path speed there
+};
+
+struct TimeOptimalPlan {
+  explicit TimeOptimalPlan(Profile p) : profile(std::move(p)) {}
+  Profile profile;
+  double duration_s = 0;       // the profile's own (before rounding up to whole ticks)
+  double grid_duration_s = 0;  // the optimum on the finest grid used (before merging into pieces)
+  double grid_change = 0;      // |T(N) - T(N/2)| / T(N) of the last grid refinement
+  std::size_t grid_intervals = 0;
+  bool closed_form = false;         // a straight line: the trapezoid with the binding limit
+  std::vector<SpeedCurvePoint> curve;  // at most ~1000 points, ascending s
+};
+
+struct TimeOptimalOptions {
+  std::size_t max_pieces = kHostMaxProfilePieces;
+  // The grid is refined (doubled) until its duration changes by less than this fraction.
+  double grid_tolerance = 5e-4;
+  std::size_t max_grid_intervals = std::size_t{1} << 19;
+};
+
+// The limits each hold with this factor on curved paths, leaving room for what happens between
+// grid points (the plan's own check at every tick allows 1e-9).
+inline constexpr double kOptimalLimitMargin = 0.9995;
+
+// The time-optimal rest-to-rest motion along `path` (whose arc length `table` measures):
+// * A straight line (every piece straight, one direction): the trapezoid of the binding limits,
+//   min over axes of v_max / |d_i| (and v_path) and a_max / |d_i|, in closed form.
+// * Otherwise reachability analysis in the phase plane (x = v^2 against arc length s, path
+//   acceleration constant on each grid interval, so x is linear there and s(t) quadratic): a
+//   backward pass computes on each grid point the largest x from which the rest of the path can
+//   still be followed to rest within the limits (a 2-variable linear programme per interval,
+//   solved exactly by clipping a polygon), then a forward pass accelerates as hard as those sets
+//   allow. Every corner of the path (IsCorner) is a stop. The grid is uniform in arc length per
+//   piece, with at least 8 intervals per piece and at most 0.01 rad of turning per interval, and
+//   is doubled until the duration converges (grid_tolerance). The limits are checked at both
+//   ends of every interval, scaled by kOptimalLimitMargin.
+// * The grid's solution is merged into at most max_pieces pieces: breakpoints where x stops
+//   being nearly linear, then the same analysis on those coarse intervals with every fine grid
+//   point as a constraint, so the merged profile still obeys the limits everywhere the fine one
+//   was checked (it is slower: duration_s >= grid_duration_s).
+// Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path.
+TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
+                                const TimeOptimalOptions& options = {});
+
+// The maximum-velocity curve at one place of a path: the largest path speed at which some path
+// acceleration keeps every axis within v_max and a_max, given the unit tangent dq/ds and the
+// curvature vector d2q/ds2 there.
+double MaxPathSpeed(const Point& tangent, const Point& curvature, int axes, const PathLimits& limits);
+
+}  // namespace glidepath::host

@@ -1,0 +1,457 @@
+// Time-optimal path parameterization: reachability in the phase plane (x = v^2 over arc length)
+// on a refined grid, merged into the few constant-acceleration pieces the core runs.
+#include "glidepath/host/profiles/time_optimal.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "glidepath/host/geometry/corners.h"
+#include "glidepath/host/profiles/limited_motion.h"
+
+namespace glidepath::host {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kMinIntervalsPerPiece = 8;
+constexpr std::size_t kBaseIntervals = 2000;
+constexpr double kMaxTurnPerInterval = 0.01;  // radians
+constexpr std::size_t kCurvePoints = 1000;
+
+double Dot(const Point& a, const Point& b, int axes) {
+  double sum = 0;
+  for (int i = 0; i < axes; ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+// The path's geometry at one place, seen from one side of a join.
+struct Sample {
+  Point tangent{};    // dq/ds
+  Point curvature{};  // d2q/ds2
+  double x_velocity = 0;  // the largest x = v^2 the velocity limits allow (0 at a stop)
+};
+
+// A grid point: its arc length and the geometry just before and just after it (different only at
+// a join of pieces). `stop`: the motion must be at rest here (the ends, every corner, a cusp).
+struct Node {
+  double s = 0;
+  Sample left, right;
+  bool stop = false;
+};
+
+Sample MakeSample(const CubicPiece& piece, int axes, double u, const PathLimits& limits, bool* cusp) {
+  Sample out;
+  const Point d1 = PieceDerivative(piece, axes, u);
+  const Point d2 = PieceSecondDerivative(piece, axes, u);
+  const double speed2 = Dot(d1, d1, axes);
+  double scale = 0;
+  for (int i = 0; i < axes; ++i) scale = std::max({scale, std::fabs(piece.a[i]), std::fabs(piece.b[i]), std::fabs(piece.c[i])});
+  if (!(speed2 > 1e-18 * scale * scale)) {
+    *cusp = true;
+    return out;
+  }
+  const double speed = std::sqrt(speed2);
+  const double along = Dot(d1, d2, axes) / speed;
+  double x = limits.v_path * limits.v_path;
+  for (int i = 0; i < axes; ++i) {
+    out.tangent[i] = d1[i] / speed;
+    out.curvature[i] = (d2[i] - out.tangent[i] * along) / speed2;
+    const double t = std::fabs(out.tangent[i]);
+    if (t > 0) x = std::min(x, std::pow(limits.v_max[i] * kOptimalLimitMargin / t, 2));
+  }
+  out.x_velocity = x;
+  return out;
+}
+
+// The largest turning rate |d2q/ds2| of a piece, sampled.
+double MaxCurvature(const CubicPiece& piece, int axes) {
+  const PathLimits unlimited{};
+  double most = 0;
+  for (int k = 0; k <= 32; ++k) {
+    bool cusp = false;
+    const Sample s = MakeSample(piece, axes, k / 32.0, unlimited, &cusp);
+    if (!cusp) most = std::max(most, std::sqrt(Dot(s.curvature, s.curvature, axes)));
+  }
+  return most;
+}
+
+// Grid points uniform in arc length on each piece: about kBaseIntervals over the whole path, at
+// least kMinIntervalsPerPiece per piece, and fine enough to turn at most kMaxTurnPerInterval each;
+// all of it times `refine`.
+std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits, std::size_t refine) {
+  const int axes = path.axis_count();
+  const double length = table.length();
+  std::vector<Node> nodes;
+  for (std::size_t p = 0; p < path.piece_count(); ++p) {
+    const CubicPiece& piece = path.piece(p);
+    const double piece_length = table.PieceLength(p);
+    const double by_share = std::ceil(piece_length / length * static_cast<double>(kBaseIntervals));
+    const double by_turn = std::ceil(piece_length * MaxCurvature(piece, axes) / kMaxTurnPerInterval);
+    const std::size_t n =
+        refine * std::max<std::size_t>(kMinIntervalsPerPiece, static_cast<std::size_t>(std::max(by_share, by_turn)));
+    const double start = table.PieceStart(p);
+    for (std::size_t k = 0; k <= n; ++k) {
+      bool cusp = false;
+      const double u = k == 0 ? 0.0 : (k == n ? 1.0 : table.PieceParamAt(p, start + piece_length * k / n));
+      const Sample sample = MakeSample(piece, axes, u, limits, &cusp);
+      if (k == 0 && !nodes.empty()) {
+        nodes.back().right = sample;
+        nodes.back().stop = nodes.back().stop || cusp || IsCorner(path, p - 1);
+        continue;
+      }
+      Node node;
+      node.s = k == n ? table.PieceStart(p + 1) : start + piece_length * k / n;
+      node.left = node.right = sample;
+      node.stop = cusp;
+      nodes.push_back(node);
+    }
+  }
+  nodes.front().stop = true;
+  nodes.back().stop = true;
+  return nodes;
+}
+
+// One linear constraint a x + b y <= c on an interval's end speeds squared (x at its start, y at
+// its end).
+struct Row {
+  double a, b, c;
+};
+
+// The constraints of one sample at fraction f of an interval of length `width`: there
+// x_f = (1 - f) x + f y, the path acceleration is (y - x) / (2 width), and each axis's
+// acceleration is curvature_i x_f + tangent_i (y - x) / (2 width).
+void AddSampleRows(const Sample& sample, double f, double width, int axes, const PathLimits& limits, std::vector<Row>& rows) {
+  rows.push_back({1 - f, f, sample.x_velocity});
+  const double rate = 1 / (2 * width);
+  for (int i = 0; i < axes; ++i) {
+    const double a = sample.curvature[i] * (1 - f) - sample.tangent[i] * rate;
+    const double b = sample.curvature[i] * f + sample.tangent[i] * rate;
+    const double limit = limits.a_max[i] * kOptimalLimitMargin;
+    if (a == 0 && b == 0) continue;
+    rows.push_back({a, b, limit});
+    rows.push_back({-a, -b, limit});
+  }
+}
+
+// The constraints of the interval from node `first` to node `last` (every node in it a sample).
+void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t last, int axes, const PathLimits& limits,
+                  std::vector<Row>& rows) {
+  rows.clear();
+  const double width = nodes[last].s - nodes[first].s;
+  for (std::size_t k = first; k <= last; ++k) {
+    const double f = (nodes[k].s - nodes[first].s) / width;
+    if (k > first) AddSampleRows(nodes[k].left, f, width, axes, limits, rows);
+    if (k < last) AddSampleRows(nodes[k].right, f, width, axes, limits, rows);
+  }
+}
+
+using Vertex = std::array<double, 2>;
+
+// Sutherland-Hodgman: the part of a convex polygon where a x + b y <= c.
+void Clip(std::vector<Vertex>& poly, const Row& row, std::vector<Vertex>& scratch) {
+  scratch.clear();
+  const std::size_t n = poly.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vertex& p = poly[k];
+    const Vertex& q = poly[(k + 1) % n];
+    const double fp = row.a * p[0] + row.b * p[1] - row.c;
+    const double fq = row.a * q[0] + row.b * q[1] - row.c;
+    if (fp <= 0) scratch.push_back(p);
+    if ((fp < 0 && fq > 0) || (fp > 0 && fq < 0)) {
+      const double t = fp / (fp - fq);
+      scratch.push_back({p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])});
+    }
+  }
+  poly.swap(scratch);
+}
+
+// The largest x from which some y in [0, y_max] satisfies every row: a linear programme in two
+// variables, solved by clipping the box [0, x_box] x [0, y_max].
+double LargestControllable(const std::vector<Row>& rows, double x_box, double y_max) {
+  if (!(x_box > 0)) return 0;
+  const double scale = std::max(x_box, y_max);
+  std::vector<Vertex> poly = {{0, 0}, {x_box / scale, 0}, {x_box / scale, y_max / scale}, {0, y_max / scale}};
+  std::vector<Vertex> scratch;
+  for (const Row& r : rows) {
+    // In units of `scale`, normalized so that rounding is relative to the row.
+    const double a = r.a * scale, b = r.b * scale;
+    const double norm = std::max({std::fabs(a), std::fabs(b), std::fabs(r.c)});
+    Clip(poly, Row{a / norm, b / norm, r.c / norm + 1e-13}, scratch);
+    if (poly.empty()) return 0;
+  }
+  double most = 0;
+  for (const Vertex& v : poly) most = std::max(most, v[0]);
+  return std::min(most * scale, x_box);
+}
+
+// The largest y in [0, y_max] that every row allows with x given (the lower bounds win if
+// rounding makes them cross).
+double LargestNext(const std::vector<Row>& rows, double x, double y_max) {
+  double hi = y_max, lo = 0;
+  for (const Row& r : rows) {
+    if (r.b > 0) hi = std::min(hi, (r.c - r.a * x) / r.b);
+    if (r.b < 0) lo = std::max(lo, (r.c - r.a * x) / r.b);
+  }
+  return std::max(std::min(hi, y_max), std::min(lo, y_max));
+}
+
+double XBox(const std::vector<Node>& nodes, std::size_t first, std::size_t last) {
+  double x = kInf;
+  for (std::size_t k = first; k <= last; ++k) {
+    if (k > first) x = std::min(x, nodes[k].left.x_velocity);
+    if (k < last) x = std::min(x, nodes[k].right.x_velocity);
+  }
+  return x;
+}
+
+// Reachability over intervals between consecutive `cuts` (indices into nodes, first 0, last the
+// end): x = v^2 at each cut, fastest first.
+std::vector<double> SolveIntervals(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, int axes,
+                                   const PathLimits& limits) {
+  const std::size_t m = cuts.size() - 1;
+  std::vector<double> controllable(m + 1, 0.0);
+  std::vector<Row> rows;
+  for (std::size_t k = m; k-- > 0;) {
+    const std::size_t first = cuts[k], last = cuts[k + 1];
+    if (nodes[first].stop) continue;  // controllable[k] stays 0
+    IntervalRows(nodes, first, last, axes, limits, rows);
+    controllable[k] = LargestControllable(rows, XBox(nodes, first, last), controllable[k + 1]);
+  }
+  std::vector<double> x(m + 1, 0.0);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t first = cuts[k], last = cuts[k + 1];
+    if (nodes[last].stop) continue;  // x[k + 1] stays 0
+    IntervalRows(nodes, first, last, axes, limits, rows);
+    x[k + 1] = std::max(0.0, LargestNext(rows, x[k], controllable[k + 1]));
+  }
+  return x;
+}
+
+double Duration(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, const std::vector<double>& x) {
+  double t = 0;
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    t += 2 * (nodes[cuts[k + 1]].s - nodes[cuts[k]].s) / (std::sqrt(x[k]) + std::sqrt(x[k + 1]));
+  }
+  return t;
+}
+
+std::vector<std::size_t> AllCuts(std::size_t n) {
+  std::vector<std::size_t> cuts(n);
+  for (std::size_t k = 0; k < n; ++k) cuts[k] = k;
+  return cuts;
+}
+
+// Coarse breakpoints: from each breakpoint, the longest run of nodes over which one straight line
+// in (s, x) stays within a relative `tolerance` of the fine solution's speed (the cone of allowed
+// slopes narrows node by node); every stop is a breakpoint.
+std::vector<std::size_t> MergeCuts(const std::vector<Node>& nodes, const std::vector<double>& x, double tolerance) {
+  const double peak = *std::max_element(x.begin(), x.end());
+  const double floor = 1e-6 * peak;
+  const double lo_factor = (1 - tolerance) * (1 - tolerance), hi_factor = (1 + tolerance) * (1 + tolerance);
+  std::vector<std::size_t> cuts = {0};
+  const std::size_t last = nodes.size() - 1;
+  while (cuts.back() < last) {
+    const std::size_t b = cuts.back();
+    double lo = -kInf, hi = kInf;
+    std::size_t e = b + 1;
+    for (std::size_t k = b + 1; k <= last; ++k) {
+      const double ds = nodes[k].s - nodes[b].s;
+      lo = std::max(lo, (x[k] * lo_factor - floor - x[b]) / ds);
+      hi = std::min(hi, (x[k] * hi_factor + floor - x[b]) / ds);
+      if (lo > hi) break;
+      e = k;
+      if (nodes[k].stop) break;
+    }
+    cuts.push_back(e);
+  }
+  return cuts;
+}
+
+// The coarse cuts with the fewest pieces above max_pieces' reach: the smallest tolerance (by
+// bisection on its logarithm) whose cuts fit.
+std::vector<std::size_t> FittingCuts(const std::vector<Node>& nodes, const std::vector<double>& x, std::size_t max_pieces) {
+  std::vector<std::size_t> best = MergeCuts(nodes, x, 1e-6);
+  if (best.size() - 1 <= max_pieces) return best;
+  double lo = std::log(1e-6), hi = std::log(0.9);
+  best = MergeCuts(nodes, x, 0.9);
+  if (best.size() - 1 > max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    std::vector<std::size_t> cuts = MergeCuts(nodes, x, std::exp(mid));
+    if (cuts.size() - 1 <= max_pieces) {
+      best = std::move(cuts);
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return best;
+}
+
+// The constant-acceleration pieces through (s, x) at the cuts, normalized for Profile.
+Profile PiecesProfile(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, const std::vector<double>& x,
+                      double length, double* duration) {
+  const std::size_t m = cuts.size() - 1;
+  std::vector<double> t(m + 1, 0.0);
+  for (std::size_t k = 0; k < m; ++k) {
+    t[k + 1] = t[k] + 2 * (nodes[cuts[k + 1]].s - nodes[cuts[k]].s) / (std::sqrt(x[k]) + std::sqrt(x[k + 1]));
+  }
+  const double total = t[m];
+  if (!std::isfinite(total) || !(total > 0)) throw std::invalid_argument("the limits allow no motion along this path");
+  std::vector<ReferencePiece> pieces;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double width = nodes[cuts[k + 1]].s - nodes[cuts[k]].s;
+    const double accel = (x[k + 1] - x[k]) / (2 * width);
+    ReferencePiece p;
+    p.tau_begin = t[k] / total;
+    p.tau_end = k + 1 == m ? 1.0 : t[k + 1] / total;
+    p.shape = ReferenceShape::kPolynomial;
+    const bool last = k + 1 == m;  // anchored at tau = 1, where s = 1 exactly
+    p.anchor = last ? 1.0 : p.tau_begin;
+    p.c[0] = last ? 1.0 : nodes[cuts[k]].s / length;
+    p.c[1] = std::sqrt(last ? x[k + 1] : x[k]) * total / length;
+    p.c[2] = accel * total * total / (2 * length);
+    pieces.push_back(p);
+  }
+  *duration = total;
+  return Profile::Computed(std::move(pieces), total, length);
+}
+
+// The straight-line case: every piece straight and all in one direction. Returns the direction.
+bool StraightLine(const Path& path, Point* direction) {
+  const int axes = path.axis_count();
+  const Point delta = [&] {
+    Point d{};
+    const Point a = path.Start(), b = path.End();
+    for (int i = 0; i < axes; ++i) d[i] = b[i] - a[i];
+    return d;
+  }();
+  const double norm = std::sqrt(Dot(delta, delta, axes));
+  if (!(norm > 0)) return false;
+  for (std::size_t p = 0; p < path.piece_count(); ++p) {
+    for (int k = 0; k <= 8; ++k) {
+      const Point d1 = PieceDerivative(path.piece(p), axes, k / 8.0);
+      const double speed = std::sqrt(Dot(d1, d1, axes));
+      if (speed == 0) return false;
+      if (Dot(d1, delta, axes) / (speed * norm) < 1 - 1e-15) return false;
+    }
+  }
+  for (int i = 0; i < axes; ++i) (*direction)[i] = delta[i] / norm;
+  return true;
+}
+
+std::vector<SpeedCurvePoint> SpeedCurve(const std::vector<Node>& nodes, const std::vector<double>& x_nodes, int axes,
+                                        const PathLimits& limits) {
+  std::vector<SpeedCurvePoint> curve;
+  const std::size_t step = std::max<std::size_t>(1, nodes.size() / kCurvePoints);
+  std::vector<std::size_t> picked;
+  for (std::size_t k = 0; k + 1 < nodes.size(); k += step) picked.push_back(k);
+  picked.push_back(nodes.size() - 1);
+  for (const std::size_t k : picked) {
+    const Node& n = nodes[k];
+    const double v = std::min(MaxPathSpeed(n.left.tangent, n.left.curvature, axes, limits),
+                              MaxPathSpeed(n.right.tangent, n.right.curvature, axes, limits));
+    curve.push_back({n.s, n.stop && k != 0 && k + 1 != nodes.size() ? 0.0 : v, std::sqrt(x_nodes[k])});
+  }
+  return curve;
+}
+
+void CheckLimits(int axes, const PathLimits& limits) {
+  if (!(limits.v_path > 0)) throw std::invalid_argument("v_path must be greater than 0");
+  for (int i = 0; i < axes; ++i) {
+    if (!(std::isfinite(limits.v_max[i]) && limits.v_max[i] > 0 && std::isfinite(limits.a_max[i]) && limits.a_max[i] > 0)) {
+      throw std::invalid_argument("an optimal profile needs a finite v_max and a_max > 0 on every axis");
+    }
+  }
+}
+
+}  // namespace
+
+double MaxPathSpeed(const Point& tangent, const Point& curvature, int axes, const PathLimits& limits) {
+  double x = limits.v_path * limits.v_path;
+  // Each axis allows path accelerations u in [lo_i(x), hi_i(x)], linear in x; some u fits all of
+  // them while lo_i(x) <= hi_j(x) for every pair.
+  for (int i = 0; i < axes; ++i) {
+    const double t = std::fabs(tangent[i]);
+    if (t > 0) x = std::min(x, std::pow(limits.v_max[i] / t, 2));
+    if (t == 0 && curvature[i] != 0) x = std::min(x, limits.a_max[i] / std::fabs(curvature[i]));
+  }
+  for (int i = 0; i < axes; ++i) {
+    if (tangent[i] == 0) continue;
+    for (int j = 0; j < axes; ++j) {
+      if (tangent[j] == 0 || i == j) continue;
+      // lo_i(x) = (-A_i sign - k_i x) / t_i ..., written as u bounds: u >= (-A_i - k_i x)/t_i for t_i > 0.
+      const double ti = tangent[i], tj = tangent[j];
+      const double ki = curvature[i] / ti, kj = curvature[j] / tj;
+      const double ai = limits.a_max[i] / std::fabs(ti), aj = limits.a_max[j] / std::fabs(tj);
+      // lo_i = -ai - ki x, hi_j = aj - kj x: need (kj - ki) x <= ai + aj.
+      if (kj - ki > 0) x = std::min(x, (ai + aj) / (kj - ki));
+    }
+  }
+  return std::sqrt(x);
+}
+
+TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
+                                const TimeOptimalOptions& options) {
+  const int axes = path.axis_count();
+  CheckLimits(axes, limits);
+  const double length = table.length();
+  Point direction{};
+  if (StraightLine(path, &direction)) {
+    double v = limits.v_path, a = kInf;
+    for (int i = 0; i < axes; ++i) {
+      const double d = std::fabs(direction[i]);
+      if (d == 0) continue;
+      v = std::min(v, limits.v_max[i] / d);
+      a = std::min(a, limits.a_max[i] / d);
+    }
+    TimeOptimalPlan plan{Profile::Trapezoid(length, v, a)};
+    plan.duration_s = plan.grid_duration_s = plan.profile.duration_s();
+    plan.closed_form = true;
+    const LimitedMotion motion = PlanTrapezoidMotion(length, v, a);
+    const double peak = motion.peak_velocity;
+    for (int k = 0; k <= 100; ++k) {
+      const double s = length * k / 100;
+      plan.curve.push_back({s, v, std::min({peak, std::sqrt(2 * a * s), std::sqrt(2 * a * (length - s))})});
+    }
+    return plan;
+  }
+  std::size_t refine = 1;
+  std::vector<Node> nodes = BuildGrid(path, table, limits, refine);
+  std::vector<double> x = SolveIntervals(nodes, AllCuts(nodes.size()), axes, limits);
+  double fine = Duration(nodes, AllCuts(nodes.size()), x);
+  double change = 1;
+  while (nodes.size() * 2 <= options.max_grid_intervals) {
+    refine *= 2;
+    std::vector<Node> finer = BuildGrid(path, table, limits, refine);
+    std::vector<double> xf = SolveIntervals(finer, AllCuts(finer.size()), axes, limits);
+    const double t = Duration(finer, AllCuts(finer.size()), xf);
+    change = std::fabs(fine - t) / t;
+    nodes = std::move(finer);
+    x = std::move(xf);
+    fine = t;
+    if (change < options.grid_tolerance) break;
+  }
+  const std::vector<std::size_t> cuts = FittingCuts(nodes, x, options.max_pieces);
+  const std::vector<double> coarse = SolveIntervals(nodes, cuts, axes, limits);
+  double duration = 0;
+  TimeOptimalPlan plan{PiecesProfile(nodes, cuts, coarse, length, &duration)};
+  plan.duration_s = duration;
+  plan.grid_duration_s = fine;
+  plan.grid_change = change;
+  plan.grid_intervals = nodes.size() - 1;
+  // The merged profile's speed at the fine nodes, for the plot: x is linear between cuts.
+  std::vector<double> x_nodes(nodes.size(), 0.0);
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    for (std::size_t n = cuts[k]; n <= cuts[k + 1]; ++n) {
+      const double f = (nodes[n].s - nodes[cuts[k]].s) / (nodes[cuts[k + 1]].s - nodes[cuts[k]].s);
+      x_nodes[n] = (1 - f) * coarse[k] + f * coarse[k + 1];
+    }
+  }
+  plan.curve = SpeedCurve(nodes, x_nodes, axes, limits);
+  return plan;
+}
+
+}  // namespace glidepath::host

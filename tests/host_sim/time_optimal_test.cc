@@ -1,0 +1,373 @@
+// profiles/ time_optimal: "optimal" moves against an independent reference (a much finer grid,
+// integrated the classic way: maximum-velocity curve, forward and backward passes), the closed
+// form on straight lines, the limits at every tick, blends, and bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "glidepath/drivers/input_error.h"
+#include "glidepath/host/arclength/arc_length_table.h"
+#include "glidepath/host/geometry/blend.h"
+#include "glidepath/host/geometry/builders.h"
+#include "glidepath/host/geometry/corners.h"
+#include "glidepath/host/planner/program.h"
+#include "glidepath/host/profiles/time_optimal.h"
+#include "glidepath/host/scenario/scenario.h"
+
+namespace glidepath::host {
+namespace {
+
+using nlohmann::json;
+
+// --- The independent reference: numerical integration of the phase plane on a fine grid. ---
+
+struct Geometry {
+  Point t{}, k{};  // dq/ds, d2q/ds2
+};
+
+Geometry GeometryAt(const CubicPiece& piece, int axes, double u) {
+  const Point d1 = PieceDerivative(piece, axes, u), d2 = PieceSecondDerivative(piece, axes, u);
+  double s2 = 0, dot = 0;
+  for (int i = 0; i < axes; ++i) s2 += d1[i] * d1[i];
+  const double speed = std::sqrt(s2);
+  for (int i = 0; i < axes; ++i) dot += d1[i] * d2[i];
+  Geometry g;
+  for (int i = 0; i < axes; ++i) {
+    g.t[i] = d1[i] / speed;
+    g.k[i] = (d2[i] - g.t[i] * dot / speed) / s2;
+  }
+  return g;
+}
+
+// The range of path accelerations u with |k_i x + t_i u| <= a_i on every axis (lo > hi: none).
+void AccelRange(const Geometry& g, int axes, const PathLimits& l, double x, double* lo, double* hi) {
+  *lo = -INFINITY;
+  *hi = INFINITY;
+  for (int i = 0; i < axes; ++i) {
+    if (std::fabs(g.t[i]) < 1e-12) {
+      if (std::fabs(g.k[i]) * x > l.a_max[i]) *lo = INFINITY;
+      continue;
+    }
+    const double a = (-l.a_max[i] - g.k[i] * x) / g.t[i], b = (l.a_max[i] - g.k[i] * x) / g.t[i];
+    *lo = std::max(*lo, std::min(a, b));
+    *hi = std::min(*hi, std::max(a, b));
+  }
+}
+
+// The maximum-velocity curve by bisection on x (not the closed form the planner uses).
+double MvcX(const Geometry& g, int axes, const PathLimits& l) {
+  double top = l.v_path * l.v_path;
+  for (int i = 0; i < axes; ++i) {
+    if (std::fabs(g.t[i]) > 0) top = std::min(top, std::pow(l.v_max[i] / std::fabs(g.t[i]), 2));
+  }
+  double lo_u, hi_u;
+  AccelRange(g, axes, l, top, &lo_u, &hi_u);
+  if (lo_u <= hi_u) return top;
+  double a = 0, b = top;
+  for (int it = 0; it < 100; ++it) {
+    const double m = 0.5 * (a + b);
+    AccelRange(g, axes, l, m, &lo_u, &hi_u);
+    (lo_u <= hi_u ? a : b) = m;
+  }
+  return a;
+}
+
+// Rest-to-rest, stopping at corners: forward pass at the largest u, backward at the smallest,
+// both clipped by the maximum-velocity curve, on `per_unit` grid points per unit of length (and
+// at least 400 per piece).
+double ReferenceDuration(const Path& path, const PathLimits& l, double per_unit) {
+  const int axes = path.axis_count();
+  const ArcLengthTable table(path);
+  std::vector<double> s;
+  std::vector<Geometry> geo;
+  std::vector<double> mvc;
+  for (std::size_t p = 0; p < path.piece_count(); ++p) {
+    const std::size_t n = std::max<std::size_t>(400, static_cast<std::size_t>(table.PieceLength(p) * per_unit));
+    for (std::size_t k = 0; k <= n; ++k) {
+      const double sk = table.PieceStart(p) + table.PieceLength(p) * k / n;
+      const double u = k == 0 ? 0 : (k == n ? 1 : table.PieceParamAt(p, sk));
+      s.push_back(sk);
+      geo.push_back(GeometryAt(path.piece(p), axes, u));
+      const bool stop = (k == 0 && (p == 0 || IsCorner(path, p - 1))) || (k == n && (p + 1 == path.piece_count() || IsCorner(path, p)));
+      mvc.push_back(stop ? 0.0 : MvcX(geo.back(), axes, l));
+    }
+  }
+  const std::size_t n = s.size();
+  std::vector<double> fwd(n), bwd(n);
+  fwd[0] = 0;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    double lo, hi;
+    AccelRange(geo[k], axes, l, fwd[k], &lo, &hi);
+    fwd[k + 1] = std::min(mvc[k + 1], std::max(0.0, fwd[k] + 2 * (s[k + 1] - s[k]) * std::max(hi, 0.0)));
+  }
+  bwd[n - 1] = 0;
+  for (std::size_t k = n - 1; k-- > 0;) {
+    double lo, hi;
+    AccelRange(geo[k + 1], axes, l, bwd[k + 1], &lo, &hi);
+    bwd[k] = std::min(mvc[k], std::max(0.0, bwd[k + 1] - 2 * (s[k + 1] - s[k]) * std::min(lo, 0.0)));
+  }
+  double t = 0;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double x0 = std::min(fwd[k], bwd[k]), x1 = std::min(fwd[k + 1], bwd[k + 1]);
+    if (s[k + 1] > s[k]) t += 2 * (s[k + 1] - s[k]) / (std::sqrt(x0) + std::sqrt(x1));
+  }
+  return t;
+}
+
+PathLimits Limits(std::vector<double> v, std::vector<double> a) {
+  PathLimits l;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    l.v_max[i] = v[i];
+    l.a_max[i] = a[i];
+  }
+  return l;
+}
+
+struct Case {
+  const char* name;
+  Path path;
+  PathLimits limits;
+};
+
+std::vector<Case> CurvedCases() {
+  std::vector<Case> cases;
+  cases.push_back({"quarter arc", MakeBezierPath(2, {{0, 0}, {27.614, 0}, {50, 22.386}, {50, 50}}),
+                   Limits({300, 200}, {3000, 2000})});
+  cases.push_back({"hairpin", MakeCatmullRomPath(2, {{0, 0}, {100, 0}, {103, 3}, {100, 6}, {0, 6}}),
+                   Limits({300, 300}, {3000, 3000})});
+  std::vector<Point> spiral;
+  for (int k = 0; k <= 24; ++k) {
+    const double angle = 0.5 * k, r = 5 + 2.0 * k;
+    spiral.push_back({r * std::cos(angle), r * std::sin(angle), 1.5 * k});
+  }
+  cases.push_back({"spiral", MakeCatmullRomPath(3, spiral), Limits({250, 250, 50}, {2500, 2500, 500})});
+  cases.push_back({"1 mm next to 300 mm", MakeCatmullRomPath(3, {{0, 0, 0}, {300, 0, 0}, {301, 1, 0}, {301, 301, 10}, {0, 302, 0}}),
+                   Limits({400, 300, 100}, {4000, 3000, 1000})});
+  return cases;
+}
+
+// With pieces enough for the grid (the core's u16 piece count), the profile is within 1 % of the
+// reference; merged into the host's cap it is slower, never faster, than the grid's optimum.
+TEST(TimeOptimal, CurvedPathsAreWithinOnePercentOfAnIndependentFineGrid) {
+  for (const Case& c : CurvedCases()) {
+    const ArcLengthTable table(c.path);
+    TimeOptimalOptions unmerged;
+    unmerged.max_pieces = 65535;
+    const TimeOptimalPlan plan = PlanTimeOptimal(c.path, table, c.limits, unmerged);
+    const TimeOptimalPlan capped = PlanTimeOptimal(c.path, table, c.limits);
+    const double reference = ReferenceDuration(c.path, c.limits, 400.0);
+    const double gap = plan.duration_s / reference - 1;
+    std::printf("%-20s grid %6zu: %5zu pieces %.6f s (gap %+.3f %%), %2zu pieces %.6f s (gap %+.3f %%); reference %.6f s\n",
+                c.name, plan.grid_intervals, plan.profile.pieces().size(), plan.duration_s, 100 * gap,
+                capped.profile.pieces().size(), capped.duration_s, 100 * (capped.duration_s / reference - 1), reference);
+    EXPECT_FALSE(plan.closed_form) << c.name;
+    EXPECT_LT(std::fabs(gap), 0.01) << c.name;
+    EXPECT_LT(std::fabs(plan.grid_duration_s / reference - 1), 0.005) << c.name;
+    EXPECT_LE(capped.profile.pieces().size(), kHostMaxProfilePieces) << c.name;
+    EXPECT_GE(capped.duration_s, capped.grid_duration_s * (1 - 1e-12)) << c.name;
+    EXPECT_LT(capped.duration_s / reference - 1, 0.05) << c.name;
+  }
+}
+
+// --- Through the planner: the scenario key, ticks, limits at every tick. ---
+
+json Axis(const char* name, double v, double a) {
+  return {{"name", name}, {"unit", "mm"}, {"counts_per_unit", 100}, {"v_max", v}, {"a_max", a}};
+}
+
+Program Plan(const json& scenario) { return PlanScenario(ParseScenario(scenario.dump(), "optimal.json")); }
+
+TEST(TimeOptimal, StraightLineIsTheTrapezoidOfTheBindingLimit) {
+  // Direction (0.6, 0.8): y binds both, at 300 / 0.8 = 375 mm/s and 3000 / 0.8 = 3750 mm/s^2.
+  const json line = {{"type", "polyline"}, {"points", {{0, 0}, {150, 200}, {300, 400}}}};
+  json scenario = {{"tick_hz", 1000},
+                   {"axes", {Axis("x", 300, 3000), Axis("y", 300, 3000)}},
+                   {"moves", {{{"path", line}, {"profile", {{"type", "optimal"}}}}}}};
+  const Program optimal = Plan(scenario);
+  scenario["moves"][0]["profile"] = {{"type", "trapezoid"}, {"v_max", 375}, {"a_max", 3750}};
+  const Program trapezoid = Plan(scenario);
+  ASSERT_TRUE(optimal.moves[0].optimal);
+  EXPECT_TRUE(optimal.moves[0].optimal->closed_form);
+  EXPECT_EQ(optimal.moves[0].ticks, trapezoid.moves[0].ticks);
+  EXPECT_NEAR(optimal.moves[0].profile->duration_s(), trapezoid.moves[0].profile->duration_s(), 1e-12);
+  EXPECT_EQ(optimal.certification.stream_fnv1a64, trapezoid.certification.stream_fnv1a64);
+  // A path-speed cap below the axes' binds instead.
+  scenario["moves"][0]["profile"] = {{"type", "optimal"}, {"v_path", 100}};
+  const Program capped = Plan(scenario);
+  EXPECT_NEAR(capped.moves[0].profile->duration_s(), 500.0 / 100 + 100 / 3750.0, 1e-9);
+}
+
+TEST(TimeOptimal, EveryTickStaysWithinTheAxisLimits) {
+  for (const Case& c : CurvedCases()) {
+    json axes = json::array();
+    const char* names[] = {"x", "y", "z"};
+    for (int i = 0; i < c.path.axis_count(); ++i) axes.push_back(Axis(names[i], c.limits.v_max[i], c.limits.a_max[i]));
+    json pieces = json::array();
+    for (const CubicPiece& p : c.path.pieces()) {
+      json piece = {{"a", json::array()}, {"b", json::array()}, {"c", json::array()}, {"d", json::array()}};
+      for (int i = 0; i < c.path.axis_count(); ++i) {
+        piece["a"].push_back(p.a[i]);
+        piece["b"].push_back(p.b[i]);
+        piece["c"].push_back(p.c[i]);
+        piece["d"].push_back(p.d[i]);
+      }
+      pieces.push_back(piece);
+    }
+    const json scenario = {{"tick_hz", 1000},
+                           {"axes", axes},
+                           {"moves", {{{"path", {{"type", "cubic"}, {"pieces", pieces}}}, {"profile", {{"type", "optimal"}}}}}}};
+    const Program program = Plan(scenario);
+    const PlannedMove& move = program.moves[0];
+    for (int i = 0; i < c.path.axis_count(); ++i) {
+      EXPECT_LE(move.max_velocity[i], c.limits.v_max[i] * 1.001) << c.name << " axis " << i;
+      EXPECT_LE(move.max_acceleration[i], c.limits.a_max[i] * 1.001) << c.name << " axis " << i;
+    }
+    EXPECT_EQ(move.ticks, static_cast<uint32_t>(std::ceil(move.profile->duration_s() * 1000)));
+    EXPECT_LE(program.certification.max_deviation_counts, program.certification.bound_counts);
+  }
+}
+
+// --- Blends. ---
+
+json Square(bool blend, const json& profile) {
+  json move = {{"path", {{"type", "polyline"}, {"points", {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}}}}}, {"profile", profile}};
+  if (blend) move["blend"] = 0.5;
+  return {{"tick_hz", 1000}, {"axes", {Axis("x", 300, 3000), Axis("y", 300, 3000)}}, {"moves", {move}}};
+}
+
+TEST(TimeOptimal, BlendedSquareFlowsThroughItsCornersWithinTheTolerance) {
+  const json optimal = {{"type", "optimal"}};
+  const Program stopping = Plan(Square(false, optimal));
+  const Program blended = Plan(Square(true, optimal));
+  EXPECT_LT(blended.duration_s(), stopping.duration_s());
+  std::printf("square 100 mm: stopping at corners %.4f s, blended 0.5 mm %.4f s\n", stopping.duration_s(),
+              blended.duration_s());
+  const PlannedMove& move = blended.moves[0];
+  const double bound_units = blended.certification.bound_counts / 100;
+  const Point corners[] = {{100, 0}, {100, 100}, {0, 100}};
+  double nearest[3] = {INFINITY, INFINITY, INFINITY};
+  double slowest_inside = INFINITY;
+  ReferenceCursor cursor(*move.reference);
+  for (uint32_t j = 0; j <= move.ticks; ++j) {
+    const ReferenceState state = cursor.Advance(static_cast<double>(j) / move.ticks);
+    for (int c = 0; c < 3; ++c) nearest[c] = std::min(nearest[c], Distance(state.position, corners[c], 2));
+    if (j > move.ticks / 20 && j < move.ticks - move.ticks / 20) {
+      slowest_inside = std::min(slowest_inside, std::hypot(state.velocity[0], state.velocity[1]));
+    }
+  }
+  for (int c = 0; c < 3; ++c) EXPECT_LE(nearest[c], 0.5 + bound_units) << "corner " << c;
+  EXPECT_GT(slowest_inside, 1.0);  // mm/s: never at rest at a corner
+  // Without blend the optimal move stops at each corner.
+  double slowest_unblended = INFINITY;
+  ReferenceCursor stop_cursor(*stopping.moves[0].reference);
+  for (uint32_t j = 0; j <= stopping.moves[0].ticks; ++j) {
+    const ReferenceState state = stop_cursor.Advance(static_cast<double>(j) / stopping.moves[0].ticks);
+    if (std::fabs(state.position[0] - 100) + std::fabs(state.position[1]) < 0.01) {
+      slowest_unblended = std::min(slowest_unblended, std::hypot(state.velocity[0], state.velocity[1]));
+    }
+  }
+  EXPECT_LT(slowest_unblended, 3.1);  // one tick of 3000 mm/s^2 from the stop
+}
+
+TEST(TimeOptimal, BlendsNeverReachPastTheMiddleOfShortSegments) {
+  const Path zigzag = MakePolylinePath(2, {{0, 0}, {0.02, 0}, {0.02, 0.02}, {0.04, 0.02}, {0.04, 0.04}});
+  const Path blended = BlendCorners(zigzag, 1.0);
+  ASSERT_EQ(blended.piece_count(), 5u);  // the middle pieces are all blend
+  for (std::size_t k = 0; k + 1 < blended.piece_count(); ++k) EXPECT_FALSE(IsCorner(blended, k)) << k;
+  const ArcLengthTable table(blended);
+  // Blends at both ends of a 0.02 piece each take half of it; the end pieces keep their outer halves.
+  EXPECT_NEAR(table.PieceLength(0), 0.01, 1e-12);
+  EXPECT_NEAR(table.PieceLength(4), 0.01, 1e-12);
+}
+
+// --- Flow from move to move. ---
+
+double SlowestNear(const PlannedMove& move, const Point& at, double within) {
+  double slowest = INFINITY;
+  ReferenceCursor cursor(*move.reference);
+  for (uint32_t j = 0; j <= move.ticks; ++j) {
+    const ReferenceState state = cursor.Advance(static_cast<double>(j) / move.ticks);
+    if (Distance(state.position, at, 2) < within) slowest = std::min(slowest, std::hypot(state.velocity[0], state.velocity[1]));
+  }
+  return slowest;
+}
+
+TEST(TimeOptimal, ConsecutiveMovesFlowThroughTangentAndBlendedJunctions) {
+  const json line = {{"type", "polyline"}, {"points", {{0, 0}, {100, 0}}}};
+  const json arc = {{"type", "bezier"}, {"points", {{100, 0}, {127.614, 0}, {150, 22.386}, {150, 50}}}};
+  const json up = {{"type", "polyline"}, {"points", {{150, 50}, {150, 150}}}};
+  const json optimal = {{"type", "optimal"}};
+  json scenario = {{"tick_hz", 1000},
+                   {"axes", {Axis("x", 300, 3000), Axis("y", 300, 3000)}},
+                   {"moves", {{{"path", line}, {"profile", optimal}}, {{"path", arc}, {"profile", optimal}},
+                              {{"path", up}, {"profile", optimal}}}}};
+  const Program flowing = Plan(scenario);
+  ASSERT_EQ(flowing.moves.size(), 1u);
+  EXPECT_EQ(flowing.moves[0].last_index, 2u);
+  EXPECT_GT(SlowestNear(flowing.moves[0], {100, 0}, 1.0), 50.0);  // tangent: at speed
+  EXPECT_GT(SlowestNear(flowing.moves[0], {150, 50}, 1.0), 50.0);
+  // A dwell holds the motion: two planned moves, at rest in between.
+  scenario["moves"][0]["dwell_s"] = 0.1;
+  const Program held = Plan(scenario);
+  ASSERT_EQ(held.moves.size(), 2u);
+  EXPECT_EQ(held.moves[1].index, 1u);
+  EXPECT_GT(held.duration_s(), flowing.duration_s() + 0.1);
+  // A corner between moves stops unless the move before blends it.
+  const json turn = {{"type", "polyline"}, {"points", {{100, 0}, {100, 100}}}};
+  json corner = {{"tick_hz", 1000},
+                 {"axes", {Axis("x", 300, 3000), Axis("y", 300, 3000)}},
+                 {"moves", {{{"path", line}, {"profile", optimal}}, {{"path", turn}, {"profile", optimal}}}}};
+  const Program stopping = Plan(corner);
+  EXPECT_LT(SlowestNear(stopping.moves[0], {100, 0}, 0.01), 3.1);
+  corner["moves"][0]["blend"] = 0.5;
+  const Program blended = Plan(corner);
+  ASSERT_EQ(blended.moves.size(), 1u);
+  EXPECT_GT(SlowestNear(blended.moves[0], {100, 0}, 2.0), 1.0);
+  EXPECT_LT(blended.duration_s(), stopping.duration_s());
+}
+
+// --- Bad input. ---
+
+std::string PointerOf(const json& scenario) {
+  try {
+    Plan(scenario);
+  } catch (const InputError& e) {
+    return e.pointer();
+  }
+  return "(accepted)";
+}
+
+TEST(TimeOptimal, RefusesBadInputAtItsPointer) {
+  const json line = {{"type", "polyline"}, {"points", {{0, 0}, {10, 10}}}};
+  json no_a = {{"name", "y"}, {"unit", "mm"}, {"counts_per_unit", 100}, {"v_max", 100}};
+  json scenario = {{"tick_hz", 1000}, {"axes", {Axis("x", 300, 3000), no_a}},
+                   {"moves", {{{"path", line}, {"profile", {{"type", "optimal"}}}}}}};
+  EXPECT_EQ(PointerOf(scenario), "/axes/1");
+  scenario["axes"][1]["a_max"] = 1000;
+  scenario["axes"][1].erase("v_max");
+  EXPECT_EQ(PointerOf(scenario), "/axes/1");
+  scenario["axes"][1]["v_max"] = 100;
+  EXPECT_EQ(PointerOf(scenario), "(accepted)");
+  scenario["moves"][0]["profile"]["v_path"] = 0;
+  EXPECT_EQ(PointerOf(scenario), "/moves/0/profile/v_path");
+  scenario["moves"][0]["profile"]["v_path"] = -3;
+  EXPECT_EQ(PointerOf(scenario), "/moves/0/profile/v_path");
+  scenario["moves"][0]["profile"] = {{"type", "optimal"}, {"fit", true}};
+  EXPECT_EQ(PointerOf(scenario), "/moves/0/profile/fit");
+  scenario["moves"][0]["profile"] = {{"type", "optimal"}};
+  scenario["moves"][0]["blend"] = 0;
+  EXPECT_EQ(PointerOf(scenario), "/moves/0/blend");
+  scenario["moves"][0]["blend"] = -1;
+  EXPECT_EQ(PointerOf(scenario), "/moves/0/blend");
+  scenario["moves"][0]["blend"] = "wide";
+  EXPECT_EQ(PointerOf(scenario), "/moves/0/blend");
+}
+
+}  // namespace
+}  // namespace glidepath::host
