@@ -73,6 +73,7 @@ json PlanReportJson(const Program& program) {
     json pieces = json::array();
     for (std::size_t p = 0; p < move.path->piece_count(); ++p) pieces.push_back(move.table->PieceLength(p));
     json entry = {{"index", move.index},
+                  {"last_index", move.last_index},
                   {"start_tick", move.start_tick},
                   {"ticks", move.ticks},
                   {"duration_s", move.duration_s()},
@@ -129,6 +130,7 @@ json SimSummaryJson(const Program& program) {
   json moves = json::array();
   for (const PlannedMove& move : program.moves) {
     moves.push_back({{"index", move.index},
+                     {"last_index", move.last_index},
                      {"profile", ProfileName(move)},
                      {"duration_s", move.duration_s()},
                      {"axes", MoveAxesJson(program, move)}});

@@ -291,6 +291,47 @@ void DrawPath(SvgBuilder& svg, double ox, double oy, double ow, double oh, const
            kTickStyle, "end");
 }
 
+// Path speed against time over the whole width, the maximum-velocity curve (what the limits
+// alone allow at that place) drawn behind it, so that the binding constraint shows where the
+// speed touches it.
+void DrawSpeedPanel(SvgBuilder& svg, double oy, const SimProgram& program, const SimReport& report) {
+  Frame f;
+  f.x = kPanelPadLeft;
+  f.y = oy + kPanelPadTop;
+  f.w = kWidth - kPanelPadLeft - kPanelPadRight;
+  f.h = kPanelInnerHeight;
+  f.x_lo = 0.0;
+  f.x_hi = std::max(1.0 / program.tick_hz, program.duration_s());
+  double top = 0;
+  for (const PathSpeedPoint& p : program.path_speed) top = std::max(top, p.v);
+  double lo = 0, hi = top * kLimitHeadroom;
+  PadRange(&lo, &hi);
+  f.y_lo = lo;
+  f.y_hi = hi;
+  svg.Text(f.x, oy + 18, "path speed of the optimal moves, and the maximum-velocity curve behind it", kTitleStyle);
+  svg.BeginClip("clip_speed", f.x, f.y, f.w, f.h);
+  DrawEvents(svg, f, report, 1.0 / program.tick_hz, false);
+  for (int which = 0; which < 2; ++which) {
+    std::string points;
+    double last_t = -1;
+    for (const PathSpeedPoint& p : program.path_speed) {
+      if (p.t_s < last_t && !points.empty()) {  // the next move: a new line
+        svg.Polyline(points, which == 0 ? "stroke=\"#bbbbbb\" stroke-width=\"3\"" : "stroke=\"#1f77b4\" stroke-width=\"1.4\"");
+        points.clear();
+      }
+      last_t = p.t_s;
+      const double v = which == 0 ? std::min(p.v_limit, hi) : p.v;
+      points += SvgCoord(f.X(p.t_s)) + "," + SvgCoord(f.Y(v)) + " ";
+    }
+    if (!points.empty()) {
+      svg.Polyline(points, which == 0 ? "stroke=\"#bbbbbb\" stroke-width=\"3\"" : "stroke=\"#1f77b4\" stroke-width=\"1.4\"");
+    }
+  }
+  svg.EndClip();
+  svg.Text(f.x + f.w - 4, f.y + 14, "grey: maximum-velocity curve; blue: planned path speed", kTickStyle, "end");
+  DrawFrameAndTicks(svg, f, "time (s)", "path speed");
+}
+
 void DrawLegend(SvgBuilder& svg, double x, double y) {
   auto swatch_band = [&](double at, const char* fill, const char* label) {
     svg.Rect(at, y - 10, 22, 12, std::string("fill=\"") + fill + "\" stroke=\"#bbbbbb\"");
@@ -319,7 +360,9 @@ std::string RenderPlotSvg(const std::string& title, const SimProgram& program,
   const size_t axes = program.axes.size();
   const bool has_path = axes >= 2;
   const double path_height = kPathOuterHeight;
-  const double height = kHeaderHeight + axes * kPanelOuterHeight + path_height + 10;
+  const bool has_speed = !program.path_speed.empty();
+  const double speed_height = has_speed ? kPanelOuterHeight : 0.0;
+  const double height = kHeaderHeight + axes * kPanelOuterHeight + speed_height + path_height + 10;
   SvgBuilder svg(kWidth, height);
 
   svg.Text(16, 28, title, "font-size=\"18\" font-weight=\"bold\" fill=\"#111111\"");
@@ -333,7 +376,8 @@ std::string RenderPlotSvg(const std::string& title, const SimProgram& program,
                     program, report, i, q);
     }
   }
-  const double bottom = kHeaderHeight + axes * kPanelOuterHeight;
+  if (has_speed) DrawSpeedPanel(svg, kHeaderHeight + axes * kPanelOuterHeight, program, report);
+  const double bottom = kHeaderHeight + axes * kPanelOuterHeight + speed_height;
   double text_x = 16;
   if (has_path) {
     DrawPath(svg, 0, bottom, 2 * kPanelOuterWidth * 0.75, path_height, recorder, program, report);

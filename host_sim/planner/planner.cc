@@ -155,31 +155,31 @@ class Planner {
     return a.profile.optimal && b.profile.optimal && a.profile.v_path == b.profile.v_path && !held;
   }
 
-  // The corners where move k must stop (none when it blends), its junction with the next included.
-  std::size_t Stops(std::size_t k) const {
-    const MoveSpec& m = scenario_.moves[k];
-    if (m.blend) return 0;
-    const Path& path = *m.path;
-    std::size_t stops = 0;
-    for (std::size_t p = 0; p + 1 < path.piece_count(); ++p) stops += IsCorner(path, p) ? 1 : 0;
+  // The corners of move k, its junction with the next included: each is a slow (or stopping)
+  // place of the profile and costs it a few pieces, blended or not.
+  std::size_t Corners(std::size_t k) const {
+    const Path& path = *scenario_.moves[k].path;
+    std::size_t corners = 0;
+    for (std::size_t p = 0; p + 1 < path.piece_count(); ++p) corners += IsCorner(path, p) ? 1 : 0;
     if (FlowsOn(k)) {
       const CubicPiece& next = scenario_.moves[k + 1].path->piece(0);
-      stops += JoinAngle(path.piece(path.piece_count() - 1), next, path.axis_count()) > kCornerAngle ? 1 : 0;
+      corners += JoinAngle(path.piece(path.piece_count() - 1), next, path.axis_count()) > kCornerAngle ? 1 : 0;
     }
-    return stops;
+    return corners;
   }
 
-  // The last move of the flowing run that starts at `first`: a bounded window (kFlowWindowPieces
-  // path pieces, and a quarter of a profile's pieces in stops, each stop needing a few).
+  // The last move of the flowing run that starts at `first`: a bounded window of at most
+  // kFlowWindowPieces path pieces and an eighth of a profile's pieces in corners (so that the
+  // merged profile stays near the optimum). The run comes to rest at the window's end.
   std::size_t RunEnd(std::size_t first) const {
     std::size_t last = first;
-    std::size_t pieces = scenario_.moves[first].path->piece_count(), stops = Stops(first);
+    std::size_t pieces = scenario_.moves[first].path->piece_count(), corners = Corners(first);
     while (FlowsOn(last)) {
       const std::size_t more = scenario_.moves[last + 1].path->piece_count();
-      const std::size_t more_stops = Stops(last + 1);
-      if (pieces + more > kFlowWindowPieces || stops + more_stops > kHostMaxProfilePieces / 4) break;
+      const std::size_t more_corners = Corners(last + 1);
+      if (pieces + more > kFlowWindowPieces || corners + more_corners > kHostMaxProfilePieces / 8) break;
       pieces += more;
-      stops += more_stops;
+      corners += more_corners;
       ++last;
     }
     return last;
@@ -271,6 +271,7 @@ class Planner {
     for (std::size_t a = 0; a < program_.axis_count(); ++a) {
       limits.v_max[a] = program_.axes[a].v_max.value_or(0.0);
       limits.a_max[a] = program_.axes[a].a_max.value_or(0.0);
+      limits.j_max[a] = program_.axes[a].j_max.value_or(0.0);
     }
     limits.v_path = spec.profile.v_path;
     TimeOptimalPlan plan = PlanTimeOptimal(*move.path, *move.table, limits);
@@ -280,6 +281,12 @@ class Planner {
     figures.grid_intervals = plan.grid_intervals;
     figures.closed_form = plan.closed_form;
     figures.curve = std::move(plan.curve);
+    const double lost = plan.duration_s / plan.grid_duration_s - 1;
+    if (lost > 0.01) {
+      program_.notes.push_back("move " + std::to_string(move.index) + ": its optimal profile is " + Number(100 * lost) +
+                               " % slower than the grid's optimum: " + std::to_string(kHostMaxProfilePieces) +
+                               " profile pieces cannot follow that many slow places");
+    }
     move.optimal = std::move(figures);
     move.profile = std::make_unique<Profile>(std::move(plan.profile));
   }

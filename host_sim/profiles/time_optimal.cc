@@ -400,14 +400,15 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
   const double length = table.length();
   Point direction{};
   if (StraightLine(path, &direction)) {
-    double v = limits.v_path, a = kInf;
+    double v = limits.v_path, a = kInf, j = kInf;
     for (int i = 0; i < axes; ++i) {
       const double d = std::fabs(direction[i]);
       if (d == 0) continue;
       v = std::min(v, limits.v_max[i] / d);
       a = std::min(a, limits.a_max[i] / d);
+      if (limits.j_max[i] > 0) j = std::min(j, limits.j_max[i] / d);
     }
-    TimeOptimalPlan plan{Profile::Trapezoid(length, v, a)};
+    TimeOptimalPlan plan{j < kInf ? Profile::Scurve(length, v, a, j) : Profile::Trapezoid(length, v, a)};
     plan.duration_s = plan.grid_duration_s = plan.profile.duration_s();
     plan.closed_form = true;
     const LimitedMotion motion = PlanTrapezoidMotion(length, v, a);
@@ -417,6 +418,11 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
       plan.curve.push_back({s, v, std::min({peak, std::sqrt(2 * a * s), std::sqrt(2 * a * (length - s))})});
     }
     return plan;
+  }
+  for (int i = 0; i < axes; ++i) {
+    if (limits.j_max[i] > 0) {
+      throw std::invalid_argument("j_max is honoured on straight optimal moves only; this path is curved (not built yet)");
+    }
   }
   std::size_t refine = 1;
   std::vector<Node> nodes = BuildGrid(path, table, limits, refine);

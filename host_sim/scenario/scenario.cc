@@ -30,7 +30,7 @@ bool IsPlainName(const std::string& name) {
 
 AxisSpec ReadAxis(const json& value, const std::string& file, const std::string& pointer) {
   const JsonFields fields(value, file, pointer,
-                          {"name", "unit", "counts_per_unit", "min", "max", "v_max", "a_max"});
+                          {"name", "unit", "counts_per_unit", "min", "max", "v_max", "a_max", "j_max"});
   AxisSpec axis;
   axis.pointer = pointer;
   axis.name = fields.String("name");
@@ -45,6 +45,7 @@ AxisSpec ReadAxis(const json& value, const std::string& file, const std::string&
   if (axis.min && axis.max && !(*axis.min < *axis.max)) fields.Fail("max", "must be greater than min");
   axis.v_max = fields.OptionalPositiveNumber("v_max");
   axis.a_max = fields.OptionalPositiveNumber("a_max");
+  axis.j_max = fields.OptionalPositiveNumber("j_max");
   return axis;
 }
 

@@ -25,3 +25,9 @@ target_compile_options(interpolator_bench PRIVATE -Wall -Wextra -Werror)
 add_executable(pipeline_bench pipeline_bench.cc)
 target_link_libraries(pipeline_bench PRIVATE glidepath::host benchmark::benchmark)
 target_compile_options(pipeline_bench PRIVATE -Wall -Wextra -Werror)
+
+# optimal_bench: planning chains of short "optimal" segments with blends (per segment, per
+# second of motion, peak RSS).
+add_executable(optimal_bench optimal_bench.cc)
+target_link_libraries(optimal_bench PRIVATE glidepath::host benchmark::benchmark)
+target_compile_options(optimal_bench PRIVATE -Wall -Wextra -Werror)

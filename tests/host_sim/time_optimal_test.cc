@@ -233,6 +233,21 @@ TEST(TimeOptimal, EveryTickStaysWithinTheAxisLimits) {
   }
 }
 
+// --- Jerk limits. ---
+
+TEST(TimeOptimal, OneAxisStraightLineWithJerkLimitIsTheScurve) {
+  json axis = Axis("slide", 250, 1500);
+  axis["j_max"] = 20000;
+  const json line = {{"type", "polyline"}, {"points", {{0}, {400}}}};
+  json scenario = {{"tick_hz", 1000}, {"axes", {axis}}, {"moves", {{{"path", line}, {"profile", {{"type", "optimal"}}}}}}};
+  const Program optimal = Plan(scenario);
+  scenario["moves"][0]["profile"] = {{"type", "scurve"}, {"v_max", 250}, {"a_max", 1500}, {"j_max", 20000}};
+  const Program scurve = Plan(scenario);
+  EXPECT_EQ(optimal.moves[0].ticks, scurve.moves[0].ticks);
+  EXPECT_EQ(optimal.certification.stream_fnv1a64, scurve.certification.stream_fnv1a64);
+  EXPECT_LE(optimal.moves[0].max_jerk[0], 20000 * 1.001);
+}
+
 // --- Blends. ---
 
 json Square(bool blend, const json& profile) {
@@ -367,6 +382,13 @@ TEST(TimeOptimal, RefusesBadInputAtItsPointer) {
   EXPECT_EQ(PointerOf(scenario), "/moves/0/blend");
   scenario["moves"][0]["blend"] = "wide";
   EXPECT_EQ(PointerOf(scenario), "/moves/0/blend");
+  scenario["moves"][0].erase("blend");
+  scenario["axes"][0]["j_max"] = 0;
+  EXPECT_EQ(PointerOf(scenario), "/axes/0/j_max");
+  scenario["axes"][0]["j_max"] = 1e5;
+  EXPECT_EQ(PointerOf(scenario), "(accepted)");
+  scenario["moves"][0]["path"] = {{"type", "bezier"}, {"points", {{0, 0}, {5, 0}, {10, 5}, {10, 10}}}};
+  EXPECT_EQ(PointerOf(scenario), "/moves/0/profile");  // jerk limits on curves: not built yet
 }
 
 }  // namespace

@@ -46,4 +46,7 @@ class StreamTickSource final : public TickSource {
 // What the simulation needs to know of a planned program: its axes, tick rate and length.
 SimProgram MakeSimProgram(const Program& program);
 
+// The "optimal" moves' path speed against the program's time, beside the maximum-velocity curve.
+std::vector<PathSpeedPoint> PathSpeedOverTime(const Program& program);
+
 }  // namespace glidepath::host

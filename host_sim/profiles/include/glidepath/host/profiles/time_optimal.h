@@ -22,6 +22,7 @@ inline constexpr std::size_t kHostMaxProfilePieces = kMaxProfilePieces;
 struct PathLimits {
   double v_max[kMaxAxes] = {};  // > 0 for every axis of the path
   double a_max[kMaxAxes] = {};  // > 0 for every axis of the path
+  double j_max[kMaxAxes] = {};  // > 0 to limit the axis's jerk (straight lines only), 0 for none
   double v_path = std::numeric_limits<double>::infinity();  // the feed rate cap, > 0
 };
 
@@ -57,7 +58,8 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 
 // The time-optimal rest-to-rest motion along `path` (whose arc length `table` measures):
 // * A straight line (every piece straight, one direction): the trapezoid of the binding limits,
-//   min over axes of v_max / |d_i| (and v_path) and a_max / |d_i|, in closed form.
+//   min over axes of v_max / |d_i| (and v_path) and a_max / |d_i|, in closed form; where an axis
+//   has j_max, the scurve of those and min j_max / |d_i| (the time-optimal jerk-limited move).
 // * Otherwise reachability analysis in the phase plane (x = v^2 against arc length s, path
 //   acceleration constant on each grid interval, so x is linear there and s(t) quadratic): a
 //   backward pass computes on each grid point the largest x from which the rest of the path can
@@ -71,7 +73,8 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   being nearly linear, then the same analysis on those coarse intervals with every fine grid
 //   point as a constraint, so the merged profile still obeys the limits everywhere the fine one
 //   was checked (it is slower: duration_s >= grid_duration_s).
-// Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path.
+// Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path,
+// and for j_max on a path that is not a straight line (jerk limits on curves are not built yet).
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
                                 const TimeOptimalOptions& options = {});
 

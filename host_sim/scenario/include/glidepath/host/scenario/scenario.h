@@ -20,6 +20,7 @@ struct AxisSpec {
   double counts_per_unit = 1;  // > 0
   std::optional<double> min, max;      // position range in units
   std::optional<double> v_max, a_max;  // > 0, units/s and units/s^2
+  std::optional<double> j_max;         // > 0, units/s^3: "optimal" moves keep the axis's jerk within it
   std::string pointer;                 // "/axes/N", for messages
 };
 

@@ -29,10 +29,19 @@ struct SimMove {
   double trigger_pulse_s = 0.0;  // a camera-trigger pulse of this length at the dwell's start; 0: none
 };
 
+// The planned path speed at one instant beside the maximum-velocity curve there (the speed the
+// limits alone would allow), for plot.svg's speed panel.
+struct PathSpeedPoint {
+  double t_s = 0;
+  double v = 0;
+  double v_limit = 0;
+};
+
 struct SimProgram {
   uint32_t tick_hz = 1000;
   std::vector<SimAxis> axes;
   uint64_t program_ticks = 0;  // last tick + 1
+  std::vector<PathSpeedPoint> path_speed;  // the "optimal" moves' (empty when there are none)
 
   double duration_s() const {
     return program_ticks == 0 ? 0.0 : static_cast<double>(program_ticks - 1) / tick_hz;
