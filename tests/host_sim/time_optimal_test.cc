@@ -16,7 +16,9 @@
 #include "glidepath/host/geometry/blend.h"
 #include "glidepath/host/geometry/builders.h"
 #include "glidepath/host/geometry/corners.h"
+#include "glidepath/host/output/plan_reports.h"
 #include "glidepath/host/planner/program.h"
+#include "glidepath/host/planner/stream_tick_source.h"
 #include "glidepath/host/profiles/time_optimal.h"
 #include "glidepath/host/scenario/scenario.h"
 
@@ -345,6 +347,38 @@ TEST(TimeOptimal, ConsecutiveMovesFlowThroughTangentAndBlendedJunctions) {
   ASSERT_EQ(blended.moves.size(), 1u);
   EXPECT_GT(SlowestNear(blended.moves[0], {100, 0}, 2.0), 1.0);
   EXPECT_LT(blended.duration_s(), stopping.duration_s());
+}
+
+// --- What binds: the reports and the plot's speed panel. ---
+
+TEST(TimeOptimal, ReportsWhatBindsAndTheSpeedUnderTheMaximumVelocityCurve) {
+  const Program program = Plan(Square(true, {{"type", "optimal"}}));
+  const json report = PlanReportJson(program);
+  EXPECT_NEAR(report["plan_bytes_per_s"].get<double>(), program.blob.size() / program.duration_s(), 1e-9);
+  const json& move = report["moves"][0];
+  EXPECT_EQ(move["profile"]["type"], "optimal");
+  EXPECT_FALSE(move["optimal"]["closed_form"].get<bool>());
+  for (int a = 0; a < 2; ++a) {
+    // The square's straight sides run at a_max: acceleration binds, and the jerk is reported.
+    EXPECT_NEAR(move["axes"][a]["max_acceleration"].get<double>(), 3000, 3000 * 0.002);
+    EXPECT_GT(move["axes"][a]["max_jerk"].get<double>(), 0);
+  }
+  const json summary = SimSummaryJson(program);
+  EXPECT_EQ(summary["move_list"][0]["duration_s"], program.moves[0].duration_s());
+  EXPECT_GT(summary["axes"][0]["max_jerk"].get<double>(), 0);
+
+  const std::vector<PathSpeedPoint> speed = PathSpeedOverTime(program);
+  ASSERT_GT(speed.size(), 100u);
+  double touching = 0;
+  for (std::size_t k = 0; k < speed.size(); ++k) {
+    EXPECT_LE(speed[k].v, speed[k].v_limit * 1.0001 + 1e-9) << "point " << k;
+    if (k > 0) {
+      EXPECT_GE(speed[k].t_s, speed[k - 1].t_s) << "point " << k;
+    }
+    touching = std::max(touching, speed[k].v / std::max(speed[k].v_limit, 1e-9));
+  }
+  EXPECT_GT(touching, 0.99);  // somewhere the velocity limit binds
+  EXPECT_EQ(MakeSimProgram(program).path_speed.size(), speed.size());
 }
 
 // --- Bad input. ---
