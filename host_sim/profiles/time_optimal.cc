@@ -290,6 +290,53 @@ std::vector<std::size_t> FittingCuts(const std::vector<Node>& nodes, const std::
   return best;
 }
 
+// Time spent on each coarse interval, and what the fine solution spends on the same stretch.
+std::vector<double> IntervalLoss(const std::vector<Node>& nodes, const std::vector<double>& fine_time,
+                                 const std::vector<std::size_t>& cuts, const std::vector<double>& x) {
+  std::vector<double> loss(cuts.size() - 1);
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double dt = 2 * (nodes[cuts[k + 1]].s - nodes[cuts[k]].s) / (std::sqrt(x[k]) + std::sqrt(x[k + 1]));
+    loss[k] = dt - (fine_time[cuts[k + 1]] - fine_time[cuts[k]]);
+  }
+  return loss;
+}
+
+// Improves the coarse cuts while the piece budget stays: split the interval that loses most
+// time against the fine solution, give up the cut between the two that lose least, keep the
+// exchange while the whole duration shrinks (at most kExchanges times).
+void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fine_x, int axes, const PathLimits& limits,
+                  std::vector<std::size_t>* cuts, std::vector<double>* coarse) {
+  constexpr int kExchanges = 32;
+  std::vector<double> fine_time(nodes.size(), 0.0);
+  for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+    fine_time[k + 1] = fine_time[k] + 2 * (nodes[k + 1].s - nodes[k].s) / (std::sqrt(fine_x[k]) + std::sqrt(fine_x[k + 1]));
+  }
+  double best = Duration(nodes, *cuts, *coarse);
+  for (int round = 0; round < kExchanges && cuts->size() > 3; ++round) {
+    const std::vector<double> loss = IntervalLoss(nodes, fine_time, *cuts, *coarse);
+    std::size_t worst = loss.size();
+    for (std::size_t k = 0; k < loss.size(); ++k) {
+      if ((*cuts)[k + 1] - (*cuts)[k] >= 2 && (worst == loss.size() || loss[k] > loss[worst])) worst = k;
+    }
+    std::size_t spare = 0;  // the interior cut, not a stop, with the least loss on either side
+    for (std::size_t j = 1; j + 1 < cuts->size(); ++j) {
+      if (nodes[(*cuts)[j]].stop || j == worst || j == worst + 1) continue;
+      if (spare == 0 || loss[j - 1] + loss[j] < loss[spare - 1] + loss[spare]) spare = j;
+    }
+    if (worst == loss.size() || spare == 0) return;
+    std::vector<std::size_t> trial = *cuts;
+    trial.push_back(((*cuts)[worst] + (*cuts)[worst + 1]) / 2);
+    trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(spare));
+    std::sort(trial.begin(), trial.end());
+    std::vector<double> x = SolveIntervals(nodes, trial, axes, limits);
+    const double t = Duration(nodes, trial, x);
+    if (!(t < best)) return;
+    best = t;
+    *cuts = std::move(trial);
+    *coarse = std::move(x);
+  }
+}
+
 // The constant-acceleration pieces through (s, x) at the cuts, normalized for Profile.
 Profile PiecesProfile(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, const std::vector<double>& x,
                       double length, double* duration) {
@@ -440,8 +487,9 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
     fine = t;
     if (change < options.grid_tolerance) break;
   }
-  const std::vector<std::size_t> cuts = FittingCuts(nodes, x, options.max_pieces);
-  const std::vector<double> coarse = SolveIntervals(nodes, cuts, axes, limits);
+  std::vector<std::size_t> cuts = FittingCuts(nodes, x, options.max_pieces);
+  std::vector<double> coarse = SolveIntervals(nodes, cuts, axes, limits);
+  ExchangeCuts(nodes, x, axes, limits, &cuts, &coarse);
   double duration = 0;
   TimeOptimalPlan plan{PiecesProfile(nodes, cuts, coarse, length, &duration)};
   plan.duration_s = duration;

@@ -72,7 +72,9 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 // * The grid's solution is merged into at most max_pieces pieces: breakpoints where x stops
 //   being nearly linear, then the same analysis on those coarse intervals with every fine grid
 //   point as a constraint, so the merged profile still obeys the limits everywhere the fine one
-//   was checked (it is slower: duration_s >= grid_duration_s).
+//   was checked (it is slower: duration_s >= grid_duration_s); then up to 32 exchanges of cuts
+//   (split the interval that loses most time, drop the cut whose neighbours lose least) while the
+//   duration shrinks.
 // Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path,
 // and for j_max on a path that is not a straight line (jerk limits on curves are not built yet).
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
