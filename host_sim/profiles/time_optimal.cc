@@ -303,16 +303,21 @@ std::vector<double> IntervalLoss(const std::vector<Node>& nodes, const std::vect
 
 // Improves the coarse cuts while the piece budget stays: split the interval that loses most
 // time against the fine solution, give up the cut between the two that lose least, keep the
-// exchange while the whole duration shrinks (at most kExchanges times).
+// exchange while the whole duration shrinks (at most kExchanges times, on grids of at most
+// kExchangeMaxNodes points).
 void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fine_x, int axes, const PathLimits& limits,
                   std::vector<std::size_t>* cuts, std::vector<double>* coarse) {
-  constexpr int kExchanges = 32;
+  constexpr std::size_t kExchanges = 32;
+  // A coarse interval's polygon may gain a vertex per row, so one solve grows with the square
+  // of the points per interval: fine grids are left as merged.
+  constexpr std::size_t kExchangeMaxNodes = 10000;
+  const std::size_t rounds = nodes.size() <= kExchangeMaxNodes ? kExchanges : 0;
   std::vector<double> fine_time(nodes.size(), 0.0);
   for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
     fine_time[k + 1] = fine_time[k] + 2 * (nodes[k + 1].s - nodes[k].s) / (std::sqrt(fine_x[k]) + std::sqrt(fine_x[k + 1]));
   }
   double best = Duration(nodes, *cuts, *coarse);
-  for (int round = 0; round < kExchanges && cuts->size() > 3; ++round) {
+  for (std::size_t round = 0; round < rounds && cuts->size() > 3; ++round) {
     const std::vector<double> loss = IntervalLoss(nodes, fine_time, *cuts, *coarse);
     std::size_t worst = loss.size();
     for (std::size_t k = 0; k < loss.size(); ++k) {

@@ -73,6 +73,7 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   being nearly linear, then the same analysis on those coarse intervals with every fine grid
 //   point as a constraint, so the merged profile still obeys the limits everywhere the fine one
 //   was checked (it is slower: duration_s >= grid_duration_s); then up to 32 exchanges of cuts
+//   (on grids of at most 10000 points: the exchanges' cost grows fast with the grid)
 //   (split the interval that loses most time, drop the cut whose neighbours lose least) while the
 //   duration shrinks.
 // Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path,
