@@ -10,7 +10,7 @@
 set(glidepath_host_stage_deps
   "fakes:"
   "geometry:"
-  "profiles:"
+  "profiles:arclength geometry"
   "scenario:geometry profiles"
   "arclength:geometry"
   "reference:arclength geometry profiles"

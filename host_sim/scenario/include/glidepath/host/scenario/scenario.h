@@ -20,6 +20,7 @@ struct AxisSpec {
   double counts_per_unit = 1;  // > 0
   std::optional<double> min, max;      // position range in units
   std::optional<double> v_max, a_max;  // > 0, units/s and units/s^2
+  std::optional<double> j_max;         // > 0, units/s^3: "optimal" moves keep the axis's jerk within it
   std::string pointer;                 // "/axes/N", for messages
 };
 
@@ -29,6 +30,7 @@ struct MoveSpec {
   ProfileSpec profile;       // from ParseProfile (profile stage), "fit" included
   double dwell_s = 0;      // >= 0
   std::optional<double> trigger_pulse_s;  // >= 0: a pulse at the start of the dwell
+  std::optional<double> blend;            // > 0, units: round the path's corners within this (BlendCorners)
   std::string pointer;                    // "/moves/N"
 };
 
