@@ -18,6 +18,7 @@
 #include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/drivers/input_error.h"
+#include "load_scenario.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
@@ -53,7 +54,7 @@ std::vector<Path> Paths(const Scenario& scenario) {
 }  // namespace
 
 int RunPlan(const PlanArgs& args) {
-  const Scenario scenario = ReadScenarioFile(args.scenario);
+  const Scenario scenario = LoadScenario(args.scenario, args.tick_hz);
   const Program program = PlanScenario(scenario, Options(args));
   OutputDir out(args.out_dir);
   WritePlanFiles(out, program);
@@ -65,7 +66,7 @@ int RunPlan(const PlanArgs& args) {
 }
 
 int RunSim(const PlanArgs& args) {
-  const Scenario scenario = ReadScenarioFile(args.scenario);
+  const Scenario scenario = LoadScenario(args.scenario, args.tick_hz);
   OutputDir out(args.out_dir);
   PlanOptions options = Options(args);
   SetpointsCsvWriter csv(out.Open("setpoints.csv"), AxisNames(scenario), options.tick_hz.value_or(scenario.tick_hz));
@@ -152,8 +153,10 @@ int RunCompare(const std::string& scenario_file, bool json) {
   return 0;
 }
 
-int RunDemo(const std::string& out_dir) {
-  const std::string scenario = std::string(GLIDEPATH_EXAMPLES_DIR) + "/camera_slider.json";
+namespace {
+
+int DemoOne(const std::string& example, const std::string& out_dir) {
+  const std::string scenario = std::string(GLIDEPATH_EXAMPLES_DIR) + "/" + example;
   std::printf("glidepath demo: simulating %s\n", scenario.c_str());
   PlanArgs args;
   args.scenario = scenario;
@@ -162,6 +165,15 @@ int RunDemo(const std::string& out_dir) {
   std::printf("outputs in %s; the plot: %s\n", std::filesystem::absolute(out_dir).string().c_str(),
               (std::filesystem::absolute(out_dir) / "plot.svg").string().c_str());
   return status;
+}
+
+}  // namespace
+
+// The move-shoot-move slider, then the same slider keyframed (in DIR/keyframes).
+int RunDemo(const std::string& out_dir) {
+  const int status = DemoOne("camera_slider.json", out_dir);
+  if (status != 0) return status;
+  return DemoOne("camera_slider_keyframes.json", (std::filesystem::path(out_dir) / "keyframes").string());
 }
 
 }  // namespace glidepath::host::cli

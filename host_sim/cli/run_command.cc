@@ -15,6 +15,7 @@
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/host/sim/sim_rig.h"
 #include "glidepath/host/sim/simulation.h"
+#include "load_scenario.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
@@ -28,7 +29,7 @@ constexpr uint64_t kStopAllowanceSeconds = 60;
 
 int RunRun(const RunArgs& args) {
   const drivers::DriverChoice choice = drivers::ParseDriverFlag(args.driver);
-  const Scenario scenario = ReadScenarioFile(args.scenario);
+  const Scenario scenario = LoadScenario(args.scenario, args.tick_hz);
   PlanOptions options;
   options.tick_hz = args.tick_hz;
   const Program program = PlanScenario(scenario, options);

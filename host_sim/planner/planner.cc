@@ -317,6 +317,8 @@ class Planner {
                           " s into the move)";
     if (!v.where.empty()) message += " " + v.where;
     message += (v.quantity == "position" ? " is beyond " : " exceeds ") + limit_name + " " + Number(v.limit) + " " + unit;
+    const std::vector<Keyframe>& keyframes = scenario_.moves[move.index].keyframes;
+    if (!keyframes.empty()) throw KeyframeLimitError(program_.file, move.pointer, keyframes, v.tick, message);
     if (v.quantity == "position") {
       Fail(move.pointer + "/path", message);
     }

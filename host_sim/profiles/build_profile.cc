@@ -14,7 +14,7 @@ Profile BuildProfile(const ProfileSpec& spec, double length) {
     case ProfileType::kAccel:
       return Profile::Accel(spec.t1, spec.t2, spec.duration_s);
     case ProfileType::kTable:
-      return Profile::Table(spec.points, spec.duration_s);
+      return Profile::Table(spec.points, spec.duration_s, spec.rest_points);
     case ProfileType::kTrapezoid:
       return Profile::Trapezoid(length, spec.v_max, spec.a_max);
     case ProfileType::kScurve:

@@ -5,7 +5,8 @@
 
 namespace glidepath::host {
 
-std::vector<double> FritschCarlsonSlopes(const std::vector<TablePoint>& points) {
+std::vector<double> FritschCarlsonSlopes(const std::vector<TablePoint>& points,
+                                         const std::vector<size_t>& rest_points) {
   const size_t n = points.size();
   std::vector<double> slopes(n, 0.0);
   if (n < 2) return slopes;
@@ -18,6 +19,9 @@ std::vector<double> FritschCarlsonSlopes(const std::vector<TablePoint>& points) 
   for (size_t k = 1; k + 1 < n; ++k) {
     // A flat neighbour forces a flat knot, or the cubic would overshoot into it.
     slopes[k] = (secant[k - 1] == 0 || secant[k] == 0) ? 0.0 : 0.5 * (secant[k - 1] + secant[k]);
+  }
+  for (const size_t k : rest_points) {
+    if (k < n) slopes[k] = 0;
   }
   for (size_t k = 0; k + 1 < n; ++k) {
     if (secant[k] == 0) {

@@ -168,7 +168,8 @@ Profile Profile::Accel(double t1, double t2, double duration_s) {
   return Profile(ProfileType::kAccel, duration_s, 0, 0, std::move(pieces));
 }
 
-Profile Profile::Table(const std::vector<TablePoint>& points_in, double duration_s) {
+Profile Profile::Table(const std::vector<TablePoint>& points_in, double duration_s,
+                       const std::vector<size_t>& rest_points) {
   RequireDuration(duration_s);
   if (const auto problem = FindTableProblem(points_in)) {
     throw std::invalid_argument(problem->message);
@@ -177,7 +178,7 @@ Profile Profile::Table(const std::vector<TablePoint>& points_in, double duration
   // core's curve by its slope times half a step. kMinTableStep keeps the knots in order.
   std::vector<TablePoint> points = points_in;
   for (TablePoint& p : points) p.tau = std::round(p.tau * kTauGrid) / kTauGrid;
-  const std::vector<double> m = FritschCarlsonSlopes(points);
+  const std::vector<double> m = FritschCarlsonSlopes(points, rest_points);
   std::vector<ReferencePiece> pieces;
   for (size_t k = 0; k + 1 < points.size(); ++k) {
     const double t0 = points[k].tau, t1 = points[k + 1].tau;

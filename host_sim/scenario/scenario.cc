@@ -48,12 +48,22 @@ AxisSpec ReadAxis(const json& value, const std::string& file, const std::string&
   return axis;
 }
 
-MoveSpec ReadMove(const json& value, const std::string& file, const std::string& pointer, int axes) {
-  const JsonFields fields(value, file, pointer, {"path", "profile", "dwell_s", "trigger_pulse_s"});
+MoveSpec ReadMove(const json& value, const std::string& file, const std::string& pointer, int axes,
+                  uint32_t tick_hz) {
+  const JsonFields fields(value, file, pointer, {"path", "profile", "keyframes", "dwell_s", "trigger_pulse_s"});
   MoveSpec move;
   move.pointer = pointer;
-  move.path = ParsePath(fields.Get("path"), file, fields.PointerOf("path"), axes);
-  move.profile = ParseProfile(fields.Get("profile"), file, fields.PointerOf("profile"));
+  if (fields.Has("keyframes")) {
+    if (fields.Has("profile")) fields.Fail("profile", "a move with keyframes has no profile: the keyframes time it");
+    KeyframedMove keyframed = ParseKeyframes(fields.Get("keyframes"), fields.Has("path") ? &fields.Get("path") : nullptr,
+                                             file, pointer, axes, tick_hz);
+    move.path = std::move(keyframed.path);
+    move.profile = std::move(keyframed.profile);
+    move.keyframes = std::move(keyframed.frames);
+  } else {
+    move.path = ParsePath(fields.Get("path"), file, fields.PointerOf("path"), axes);
+    move.profile = ParseProfile(fields.Get("profile"), file, fields.PointerOf("profile"));
+  }
   move.dwell_s = fields.OptionalNonNegativeNumber("dwell_s").value_or(0.0);
   move.trigger_pulse_s = fields.OptionalNonNegativeNumber("trigger_pulse_s");
   return move;
@@ -95,7 +105,7 @@ uint32_t CheckTickHz(double hz, const std::string& file, const std::string& poin
   return static_cast<uint32_t>(hz);
 }
 
-Scenario ParseScenario(const std::string& text, const std::string& file) {
+Scenario ParseScenario(const std::string& text, const std::string& file, std::optional<uint32_t> tick_hz) {
   const json root = ParseJsonText(text, file);
   const JsonFields fields(root, file, "",
                           {"description", "tick_hz", "tolerance_counts", "axes", "moves", "faults", "sim"});
@@ -103,6 +113,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
   scenario.file = file;
   scenario.description = fields.OptionalString("description");
   scenario.tick_hz = CheckTickHz(fields.Number("tick_hz"), file, "/tick_hz");
+  if (tick_hz) scenario.tick_hz = *tick_hz;
   scenario.tolerance_counts = fields.OptionalPositiveNumber("tolerance_counts").value_or(0.25);
   if (scenario.tolerance_counts > 1e6) fields.Fail("tolerance_counts", "must be at most 1e6 counts");
 
@@ -123,7 +134,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
   if (moves.empty()) fields.Fail("moves", "must list at least one move");
   const int axis_count = static_cast<int>(scenario.axes.size());
   for (std::size_t i = 0; i < moves.size(); ++i) {
-    scenario.moves.push_back(ReadMove(moves[i], file, PointerAppend("/moves", i), axis_count));
+    scenario.moves.push_back(ReadMove(moves[i], file, PointerAppend("/moves", i), axis_count, scenario.tick_hz));
     if (i > 0) CheckJoin(scenario, i);
   }
 
@@ -138,6 +149,8 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
   return scenario;
 }
 
-Scenario ReadScenarioFile(const std::string& file) { return ParseScenario(ReadTextFile(file), file); }
+Scenario ReadScenarioFile(const std::string& file, std::optional<uint32_t> tick_hz) {
+  return ParseScenario(ReadTextFile(file), file, tick_hz);
+}
 
 }  // namespace glidepath::host

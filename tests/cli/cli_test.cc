@@ -90,7 +90,8 @@ TEST(Cli, PlanAndSimWriteTheirFiles) {
   EXPECT_GT(json::parse(run.out)["total"].get<double>(), 180.0);
 }
 
-// `./toolchain/dev demo` is `glidepath demo`: the camera slider's summary, then where the plot is.
+// `./toolchain/dev demo` is `glidepath demo`: the camera slider's summary and where the plot is, then
+// the keyframed slider's.
 TEST(Cli, DemoPrintsTheSummaryAndWhereThePlotIs) {
   const fs::path dir = fs::absolute(Work() / "demo");
   fs::remove_all(dir);
@@ -101,11 +102,16 @@ TEST(Cli, DemoPrintsTheSummaryAndWhereThePlotIs) {
   EXPECT_NE(run.out.find("5 moves, 3 axes, 15001 ticks at 1000 Hz"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("sim: completed 15001 ticks"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("trigger pulses: 5 "), std::string::npos) << run.out;
-  const std::string plot_line = "the plot: " + (dir / "plot.svg").string() + "\n";
+  EXPECT_NE(run.out.find("the plot: " + (dir / "plot.svg").string() + "\n"), std::string::npos) << run.out;
+  EXPECT_TRUE(fs::is_regular_file(dir / "plot.svg"));
+  // Then the same slider keyframed, in DIR/keyframes, its plot last.
+  EXPECT_NE(run.out.find("camera_slider_keyframes.json"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("1 moves, 3 axes, 13001 ticks at 1000 Hz"), std::string::npos) << run.out;
+  const std::string plot_line = "the plot: " + (dir / "keyframes" / "plot.svg").string() + "\n";
   EXPECT_TRUE(run.out.size() >= plot_line.size() &&
               run.out.compare(run.out.size() - plot_line.size(), plot_line.size(), plot_line) == 0)
       << run.out;
-  EXPECT_TRUE(fs::is_regular_file(dir / "plot.svg"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "keyframes" / "plot.svg"));
   EXPECT_EQ(run.err, "");
 }
 

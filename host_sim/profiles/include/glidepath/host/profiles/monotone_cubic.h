@@ -11,6 +11,9 @@ namespace glidepath::host {
 // of the neighbouring secants (one-sided at the ends), zero beside a flat interval, then scaled
 // into Fritsch and Carlson's circle alpha^2 + beta^2 <= 9 on every interval, which makes each
 // Hermite cubic non-decreasing. The interpolant is C1; its second derivative jumps at the knots.
-std::vector<double> FritschCarlsonSlopes(const std::vector<TablePoint>& points);
+// The points listed in `rest_points` get slope 0 before the scaling (which only shrinks slopes,
+// so they stay 0 and the interpolant stays monotone): keyframes start, end and hold at rest.
+std::vector<double> FritschCarlsonSlopes(const std::vector<TablePoint>& points,
+                                         const std::vector<size_t>& rest_points = {});
 
 }  // namespace glidepath::host

@@ -48,8 +48,10 @@ class Profile {
   // [t2, 1]; 0 <= t1 <= t2 <= 1.
   static Profile Accel(double t1, double t2, double duration_s);
   // The monotone cubic (Fritsch-Carlson) through the points, whose tau are first rounded to the
-  // core's 2^-30 grid (by at most 2^-31); FindTableProblem must find no problem with them.
-  static Profile Table(const std::vector<TablePoint>& points, double duration_s);
+  // core's 2^-30 grid (by at most 2^-31); FindTableProblem must find no problem with them. The
+  // points indexed by `rest_points` get ds/dtau = 0 (FritschCarlsonSlopes).
+  static Profile Table(const std::vector<TablePoint>& points, double duration_s,
+                       const std::vector<size_t>& rest_points = {});
   // The shortest rest-to-rest move of `length` path units with |v| <= v_max and |a| <= a_max
   // (a triangle when short); its duration follows. length >= 0 (0 gives duration 0).
   static Profile Trapezoid(double length, double v_max, double a_max);

@@ -21,6 +21,7 @@ struct ProfileSpec {
   double k1 = 0, k2 = 0;           // ease: 0 <= k1 <= k2 <= 1
   double t1 = 0, t2 = 0;           // accel: 0 <= t1 <= t2 <= 1
   std::vector<TablePoint> points;  // table: 2..kMaxProfilePieces+1 points, (0,0) .. (1,1)
+  std::vector<size_t> rest_points;  // table: indices of points where ds/dtau = 0 (keyframes)
   double v_max = 0;                // trapezoid, scurve: > 0, path units/s
   double a_max = 0;                // trapezoid, scurve: > 0, path units/s^2
   double j_max = 0;                // scurve: > 0, path units/s^3

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glidepath/host/geometry/path.h"
+#include "glidepath/host/keyframes/keyframes.h"
 #include "glidepath/host/profiles/profile_spec.h"
 
 namespace glidepath::host {
@@ -27,6 +28,7 @@ struct AxisSpec {
 struct MoveSpec {
   std::optional<Path> path;  // from ParsePath (geometry stage); always set after parsing
   ProfileSpec profile;       // from ParseProfile (profile stage), "fit" included
+  std::vector<Keyframe> keyframes;  // a keyframed move's (path and profile made from them); else empty
   double dwell_s = 0;      // >= 0
   std::optional<double> trigger_pulse_s;  // >= 0: a pulse at the start of the dwell
   std::string pointer;                    // "/moves/N"
@@ -53,10 +55,14 @@ inline constexpr uint32_t kMaxTickHz = 1000000;
 // Parses a scenario. Throws InputError(file, pointer, message) for anything wrong: syntax,
 // unknown keys, missing or mistyped values, values outside their domain, a path or profile that
 // ParsePath or ParseProfile refuses, and a move that does not start where the one before it
-// ends (within 1e-9 of the coordinates' magnitude).
-Scenario ParseScenario(const std::string& text, const std::string& file);
+// ends (within 1e-9 of the coordinates' magnitude). A move may give "keyframes" (and "path" as
+// "catmull-rom" or "linear") instead of "path" and "profile": ParseKeyframes, timed at the
+// scenario's tick_hz or at `tick_hz` when given, which then becomes the scenario's (the CLI's
+// --tick-hz: keyframes fall on ticks of the rate that runs them).
+Scenario ParseScenario(const std::string& text, const std::string& file,
+                       std::optional<uint32_t> tick_hz = std::nullopt);
 // Reads and parses the file.
-Scenario ReadScenarioFile(const std::string& file);
+Scenario ReadScenarioFile(const std::string& file, std::optional<uint32_t> tick_hz = std::nullopt);
 
 // Checks an override of the tick rate (the CLI's --tick-hz). Throws InputError naming `origin`.
 uint32_t CheckTickHz(double hz, const std::string& file, const std::string& pointer);
