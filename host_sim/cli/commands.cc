@@ -54,8 +54,10 @@ std::vector<Path> Paths(const Scenario& scenario) {
 }  // namespace
 
 int RunPlan(const PlanArgs& args) {
-  const Scenario scenario = LoadScenario(args.scenario, args.tick_hz);
-  const Program program = PlanScenario(scenario, Options(args));
+  std::vector<std::string> notes;
+  const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
+  Program program = PlanScenario(scenario, Options(args));
+  program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
   OutputDir out(args.out_dir);
   WritePlanFiles(out, program);
   out.Commit();
@@ -66,12 +68,14 @@ int RunPlan(const PlanArgs& args) {
 }
 
 int RunSim(const PlanArgs& args) {
-  const Scenario scenario = LoadScenario(args.scenario, args.tick_hz);
+  std::vector<std::string> notes;
+  const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
   OutputDir out(args.out_dir);
   PlanOptions options = Options(args);
   SetpointsCsvWriter csv(out.Open("setpoints.csv"), AxisNames(scenario), options.tick_hz.value_or(scenario.tick_hz));
   options.observer = &csv;
-  const Program program = PlanScenario(scenario, options);
+  Program program = PlanScenario(scenario, options);
+  program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
   csv.Finish();
 
   // The plan through the fake machine: its "sim" settings and scripted "faults" are read (and

@@ -9,6 +9,7 @@ namespace glidepath::host::cli {
 
 struct PlanArgs {
   std::string scenario;
+  std::string machine;  // --machine, for a G-code program
   std::string out_dir;
   std::optional<uint32_t> tick_hz;
   bool realtime = false;  // sim: pace the ticks on the host clock and report the jitter

@@ -1,10 +1,48 @@
-// LoadScenario: one place where a command's input file becomes a Scenario.
+// LoadScenario: one place where a command's input file becomes a Scenario; `glidepath import`.
 #include "load_scenario.h"
+
+#include <cstdio>
+
+#include "glidepath/drivers/input_error.h"
+#include "glidepath/host/gcode/gcode_scenario.h"
+#include "glidepath/host/gcode/machine.h"
+#include "glidepath/host/scenario/json_input.h"
 
 namespace glidepath::host::cli {
 
-Scenario LoadScenario(const std::string& file, std::optional<uint32_t> tick_hz) {
-  return ReadScenarioFile(file, tick_hz);
+namespace {
+
+void RequireMachine(const std::string& file, const std::string& machine) {
+  if (machine.empty()) throw InputError(file, "", "a G-code program needs --machine MACHINE.json");
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
+                      std::vector<std::string>* notes) {
+  if (!IsGcodeFile(file)) {
+    if (!machine.empty()) throw InputError("--machine", "", "is for G-code programs (.ngc .nc .gcode .g .tap), not " + file);
+    return ReadScenarioFile(file, tick_hz);
+  }
+  RequireMachine(file, machine);
+  GcodeScenario program = ReadGcodeScenario(file, ReadMachineFile(machine, tick_hz), false);
+  if (notes) *notes = program.notes;
+  return std::move(program.scenario);
+}
+
+int RunImport(const std::string& program, const std::string& machine_file) {
+  if (!IsGcodeFile(program)) throw InputError(program, "", "import reads G-code programs (.ngc .nc .gcode .g .tap)");
+  RequireMachine(program, machine_file);
+  const Machine machine = ReadMachineFile(machine_file, std::nullopt);
+  const GcodeScenario read = ReadGcodeScenario(program, machine, true);
+  // The machine file's own keys, then the moves: a scenario that plans as the program does.
+  nlohmann::json scenario = ParseJsonText(ReadTextFile(machine_file), machine_file);
+  scenario.erase("gcode");
+  scenario["description"] = "imported from " + program;
+  scenario["moves"] = read.moves_json;
+  std::printf("%s\n", scenario.dump(2).c_str());
+  for (const std::string& note : read.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+  return 0;
 }
 
 }  // namespace glidepath::host::cli

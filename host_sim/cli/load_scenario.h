@@ -1,16 +1,23 @@
-// The program a command runs, from a scenario JSON file (or, later in this file's life, G-code).
+// The program a command runs: a scenario JSON file, or a G-code program on a machine file.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "glidepath/host/scenario/scenario.h"
 
 namespace glidepath::host::cli {
 
-// Reads the scenario in `file`, at the --tick-hz override when given (keyframes fall on the
-// ticks of the rate that runs them). Throws InputError for bad input.
-Scenario LoadScenario(const std::string& file, std::optional<uint32_t> tick_hz);
+// Reads `file`, at the --tick-hz override when given (keyframes fall on the ticks of the rate
+// that runs them): a G-code program (IsGcodeFile) on the machine file `machine`, which it needs,
+// or else a scenario, which takes no machine. The G-code reader's notes go to *notes. Throws
+// InputError for bad input.
+Scenario LoadScenario(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
+                      std::vector<std::string>* notes = nullptr);
+
+// `glidepath import PROGRAM --machine MACHINE.json`: prints the equivalent scenario JSON.
+int RunImport(const std::string& program, const std::string& machine);
 
 }  // namespace glidepath::host::cli

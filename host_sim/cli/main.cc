@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "commands.h"
+#include "load_scenario.h"
 #include "glidepath/drivers/input_error.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "run_command.h"
@@ -26,11 +27,13 @@ int Main(int argc, char** argv) {
   plan->add_option("scenario", plan_args.scenario, "scenario JSON file")->required();
   plan->add_option("-o,--output", plan_args.out_dir, "output directory")->required();
   CLI::Option* plan_hz_option = plan->add_option("--tick-hz", plan_hz, "override the scenario's tick_hz");
+  plan->add_option("--machine", plan_args.machine, "machine file for a G-code PROGRAM (.ngc .nc .gcode .g .tap)");
 
   CLI::App* sim = app.add_subcommand("sim", "plan, certify, stream SCENARIO through fake devices: DIR/setpoints.csv, summary.json, trace.csv, plot.svg");
   sim->add_option("scenario", sim_args.scenario, "scenario JSON file")->required();
   sim->add_option("-o,--output", sim_args.out_dir, "output directory")->required();
   CLI::Option* sim_hz_option = sim->add_option("--tick-hz", sim_hz, "override the scenario's tick_hz");
+  sim->add_option("--machine", sim_args.machine, "machine file for a G-code PROGRAM (.ngc .nc .gcode .g .tap)");
   sim->add_flag("--realtime", sim_args.realtime, "pace the ticks on the host clock and report the tick jitter");
 
   CLI::App* stream = app.add_subcommand("stream", "stream a plan.bin through the core: DIR/setpoints.csv, summary.json");
@@ -50,6 +53,12 @@ int Main(int argc, char** argv) {
   run->add_option("scenario", run_args.scenario, "scenario JSON file")->required();
   run->add_option("--driver", run_args.driver, "sim (the fakes, the default), modbus:MAPFILE or gpio:MAPFILE");
   CLI::Option* run_hz_option = run->add_option("--tick-hz", run_hz, "override the scenario's tick_hz");
+  run->add_option("--machine", run_args.machine, "machine file for a G-code PROGRAM (.ngc .nc .gcode .g .tap)");
+
+  std::string import_program, import_machine;
+  CLI::App* import = app.add_subcommand("import", "print the scenario JSON equivalent to a G-code PROGRAM on MACHINE");
+  import->add_option("program", import_program, "G-code program (.ngc .nc .gcode .g .tap)")->required();
+  import->add_option("--machine", import_machine, "machine file: a scenario without moves")->required();
 
   CLI::App* demo = app.add_subcommand("demo", "simulate the camera-slider example and say where the outputs are");
   demo->add_option("-o,--output", demo_out, "output directory (default: ./glidepath-demo)");
@@ -75,6 +84,7 @@ int Main(int argc, char** argv) {
     if (*compare) return cli::RunCompare(compare_file, compare_json);
     if (*demo) return cli::RunDemo(demo_out);
     if (*run) return cli::RunRun(run_args);
+    if (*import) return cli::RunImport(import_program, import_machine);
   } catch (const glidepath::InputError& e) {  // scenario, plan blob, flag, driver map, missing chip
     std::fprintf(stderr, "glidepath: error: %s\n", e.what());
     return kBadInput;

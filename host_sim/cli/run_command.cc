@@ -29,7 +29,7 @@ constexpr uint64_t kStopAllowanceSeconds = 60;
 
 int RunRun(const RunArgs& args) {
   const drivers::DriverChoice choice = drivers::ParseDriverFlag(args.driver);
-  const Scenario scenario = LoadScenario(args.scenario, args.tick_hz);
+  const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz);
   PlanOptions options;
   options.tick_hz = args.tick_hz;
   const Program program = PlanScenario(scenario, options);

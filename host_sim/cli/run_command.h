@@ -9,6 +9,7 @@ namespace glidepath::host::cli {
 
 struct RunArgs {
   std::string scenario;
+  std::string machine;  // --machine, for a G-code program
   std::string driver = "sim";  // sim | modbus:MAPFILE | gpio:MAPFILE
   std::optional<uint32_t> tick_hz;
 };

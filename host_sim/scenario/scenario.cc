@@ -105,10 +105,10 @@ uint32_t CheckTickHz(double hz, const std::string& file, const std::string& poin
   return static_cast<uint32_t>(hz);
 }
 
-Scenario ParseScenario(const std::string& text, const std::string& file, std::optional<uint32_t> tick_hz) {
-  const json root = ParseJsonText(text, file);
-  const JsonFields fields(root, file, "",
-                          {"description", "tick_hz", "tolerance_counts", "axes", "moves", "faults", "sim"});
+namespace {
+
+// Everything of a scenario but its moves, from fields that allow those keys.
+Scenario ReadHead(const JsonFields& fields, const std::string& file, std::optional<uint32_t> tick_hz) {
   Scenario scenario;
   scenario.file = file;
   scenario.description = fields.OptionalString("description");
@@ -129,15 +129,6 @@ Scenario ParseScenario(const std::string& text, const std::string& file, std::op
       throw InputError(file, PointerAppend(pointer, "name"), "duplicate axis name \"" + scenario.axes.back().name + "\"");
     }
   }
-
-  const json& moves = fields.Array("moves");
-  if (moves.empty()) fields.Fail("moves", "must list at least one move");
-  const int axis_count = static_cast<int>(scenario.axes.size());
-  for (std::size_t i = 0; i < moves.size(); ++i) {
-    scenario.moves.push_back(ReadMove(moves[i], file, PointerAppend("/moves", i), axis_count, scenario.tick_hz));
-    if (i > 0) CheckJoin(scenario, i);
-  }
-
   if (fields.Has("faults")) {
     if (!fields.Get("faults").is_array()) fields.Fail("faults", "expected an array");
     scenario.faults = fields.Get("faults");
@@ -147,6 +138,43 @@ Scenario ParseScenario(const std::string& text, const std::string& file, std::op
     scenario.sim = fields.Get("sim");
   }
   return scenario;
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& text, const std::string& file, std::optional<uint32_t> tick_hz) {
+  const json root = ParseJsonText(text, file);
+  const JsonFields fields(root, file, "",
+                          {"description", "tick_hz", "tolerance_counts", "axes", "moves", "faults", "sim"});
+  Scenario scenario = ReadHead(fields, file, tick_hz);
+  const json& moves = fields.Array("moves");
+  if (moves.empty()) fields.Fail("moves", "must list at least one move");
+  const int axis_count = static_cast<int>(scenario.axes.size());
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    scenario.moves.push_back(ReadMove(moves[i], file, PointerAppend("/moves", i), axis_count, scenario.tick_hz));
+    if (i > 0) CheckJoin(scenario, i);
+  }
+  return scenario;
+}
+
+Scenario ParseMachineScenario(const std::string& text, const std::string& file, std::optional<uint32_t> tick_hz,
+                              std::optional<nlohmann::json>* gcode) {
+  const json root = ParseJsonText(text, file);
+  const JsonFields fields(root, file, "",
+                          {"description", "tick_hz", "tolerance_counts", "axes", "gcode", "faults", "sim"});
+  Scenario scenario = ReadHead(fields, file, tick_hz);
+  if (fields.Has("gcode")) *gcode = fields.Get("gcode");
+  return scenario;
+}
+
+MoveSpec ParseMove(const nlohmann::json& value, const std::string& file, const std::string& pointer,
+                   int axis_count, uint32_t tick_hz) {
+  return ReadMove(value, file, pointer, axis_count, tick_hz);
+}
+
+void AppendMove(Scenario& scenario, MoveSpec move) {
+  scenario.moves.push_back(std::move(move));
+  if (scenario.moves.size() > 1) CheckJoin(scenario, scenario.moves.size() - 1);
 }
 
 Scenario ReadScenarioFile(const std::string& file, std::optional<uint32_t> tick_hz) {

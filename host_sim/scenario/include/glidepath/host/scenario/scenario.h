@@ -61,6 +61,15 @@ inline constexpr uint32_t kMaxTickHz = 1000000;
 // --tick-hz: keyframes fall on ticks of the rate that runs them).
 Scenario ParseScenario(const std::string& text, const std::string& file,
                        std::optional<uint32_t> tick_hz = std::nullopt);
+// A machine file for G-code: a scenario without "moves" (refused as an unknown key), with one
+// more optional top-level object, "gcode", returned raw in *gcode for the G-code stage to read.
+Scenario ParseMachineScenario(const std::string& text, const std::string& file, std::optional<uint32_t> tick_hz,
+                              std::optional<nlohmann::json>* gcode);
+// One object of a scenario's "moves", read as ParseScenario reads it (pointer "/moves/N").
+MoveSpec ParseMove(const nlohmann::json& value, const std::string& file, const std::string& pointer,
+                   int axis_count, uint32_t tick_hz);
+// Appends a move, which must start where the last one ends (InputError at its path otherwise).
+void AppendMove(Scenario& scenario, MoveSpec move);
 // Reads and parses the file.
 Scenario ReadScenarioFile(const std::string& file, std::optional<uint32_t> tick_hz = std::nullopt);
 
