@@ -241,4 +241,45 @@ TEST(Cli, RefusesCorruptPlanBlobs) {
   }
 }
 
+// G-code through the binary: plan and sim on a machine file, import's scenario plans the same,
+// and a bad program is one FILE:LINE:COLUMN line with exit 2 and no files.
+TEST(Cli, GcodeProgramsPlanSimAndImportOnAMachine) {
+  const fs::path machine = Write("xyz.json", R"({"tick_hz": 1000, "axes": [
+    {"name": "X", "unit": "in", "counts_per_unit": 10000, "min": -10, "max": 10, "v_max": 8, "a_max": 30},
+    {"name": "Y", "unit": "in", "counts_per_unit": 10000, "min": -10, "max": 10, "v_max": 8, "a_max": 30}]})");
+  const fs::path program = Write("part.ngc", "%\nG20 G90 (inches)\nG1 X1 F120\nG3 X2 Y1 R1 M3 S100\nM240\nM30\n%\n");
+  const fs::path out = Work() / "gcode_plan";
+  fs::remove_all(out);
+  const CliRun plan = Glidepath("plan " + program.string() + " --machine " + machine.string() + " -o " + out.string());
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  EXPECT_NE(plan.out.find("2 moves, 2 axes"), std::string::npos) << plan.out;
+  const json report = json::parse(Slurp(out / "report.json"));
+  EXPECT_NE(report["notes"].dump().find("M3 M4 M5 ignored"), std::string::npos) << report["notes"];
+  const fs::path sim_out = Work() / "gcode_sim";
+  fs::remove_all(sim_out);
+  const CliRun sim = Glidepath("sim " + program.string() + " --machine " + machine.string() + " -o " + sim_out.string());
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  EXPECT_NE(sim.out.find("trigger pulses: 1 "), std::string::npos) << sim.out;
+
+  const CliRun imported = Glidepath("import " + program.string() + " --machine " + machine.string());
+  ASSERT_EQ(imported.status, 0) << imported.err;
+  const fs::path scenario = Write("imported.json", imported.out);
+  const fs::path again = Work() / "gcode_again";
+  fs::remove_all(again);
+  const CliRun replan = Glidepath("plan " + scenario.string() + " -o " + again.string());
+  ASSERT_EQ(replan.status, 0) << replan.err;
+  EXPECT_EQ(Slurp(again / "plan.bin"), Slurp(out / "plan.bin"));
+
+  const fs::path bad = Write("bad.ngc", "G20\nG1 X1 F10\nG1 X1 #3\n");
+  const fs::path bad_out = Work() / "gcode_bad";
+  fs::remove_all(bad_out);
+  const CliRun refused = Glidepath("sim " + bad.string() + " --machine " + machine.string() + " -o " + bad_out.string());
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_EQ(refused.err, "glidepath: error: " + bad.string() + ":3:7: parameters (#) are not supported\n");
+  EXPECT_FALSE(fs::exists(bad_out));
+  const CliRun no_machine = Glidepath("plan " + program.string() + " -o " + bad_out.string());
+  EXPECT_EQ(no_machine.status, 2);
+  EXPECT_NE(no_machine.err.find("needs --machine"), std::string::npos) << no_machine.err;
+}
+
 }  // namespace
