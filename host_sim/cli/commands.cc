@@ -21,6 +21,7 @@
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/common/input_error.h"
 #include "glidepath/common/input_file.h"
+#include "load_scenario.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
@@ -95,8 +96,10 @@ bool OutputChoice::Wants(const std::string& name) const {
 }
 
 int RunPlan(const PlanArgs& args) {
-  const Scenario scenario = ReadScenarioFile(args.scenario);
-  const Program program = PlanScenario(scenario, Options(args));
+  std::vector<std::string> notes;
+  const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
+  Program program = PlanScenario(scenario, Options(args));
+  program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
   OutputDir out(args.out_dir);
   WritePlanFiles(out, program);
   out.Commit();
@@ -111,7 +114,8 @@ int RunSim(const PlanArgs& args) {
   // A signal: under --realtime the loop stops the fakes under control; in virtual time it ends
   // the run, and the uncommitted temporaries go with `out` (exit 130, 143).
   const SignalCounter& signals = InstallStopSignals();
-  const Scenario scenario = ReadScenarioFile(args.scenario);
+  std::vector<std::string> notes;
+  const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
   OutputDir out(args.out_dir);
   PlanOptions options = Options(args);
   std::optional<SetpointsCsvWriter> csv;
@@ -119,7 +123,8 @@ int RunSim(const PlanArgs& args) {
     csv.emplace(out.Open("setpoints.csv"), AxisNames(scenario), options.tick_hz.value_or(scenario.tick_hz));
     options.observer = &*csv;
   }
-  const Program program = PlanScenario(scenario, options);
+  Program program = PlanScenario(scenario, options);
+  program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
   if (csv) csv->Finish();
 
   // The plan through the fake machine: its "sim" settings and scripted "faults" are read (and
@@ -228,8 +233,10 @@ int RunCompare(const std::string& scenario_file, bool json) {
   return 0;
 }
 
-int RunDemo(const std::string& out_dir) {
-  const std::string scenario = std::string(GLIDEPATH_EXAMPLES_DIR) + "/camera_slider.json";
+namespace {
+
+int DemoOne(const std::string& example, const std::string& out_dir) {
+  const std::string scenario = std::string(GLIDEPATH_EXAMPLES_DIR) + "/" + example;
   std::printf("glidepath demo: simulating %s\n", scenario.c_str());
   PlanArgs args;
   args.scenario = scenario;
@@ -238,6 +245,15 @@ int RunDemo(const std::string& out_dir) {
   std::printf("outputs in %s; the plot: %s\n", std::filesystem::absolute(out_dir).string().c_str(),
               (std::filesystem::absolute(out_dir) / "plot.svg").string().c_str());
   return status;
+}
+
+}  // namespace
+
+// The move-shoot-move slider, then the same slider keyframed (in DIR/keyframes).
+int RunDemo(const std::string& out_dir) {
+  const int status = DemoOne("camera_slider.json", out_dir);
+  if (status != 0) return status;
+  return DemoOne("camera_slider_keyframes.json", (std::filesystem::path(out_dir) / "keyframes").string());
 }
 
 }  // namespace glidepath::host::cli

@@ -16,13 +16,14 @@
 #include "glidepath/host/sim/sim_rig.h"
 #include "glidepath/host/sim/simulation.h"
 #include "rig_machine.h"
+#include "load_scenario.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
 
 int RunRun(const RunArgs& args) {
   const drivers::DriverChoice choice = drivers::ParseDriverFlag(args.driver);
-  const Scenario scenario = ReadScenarioFile(args.scenario);
+  const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz);
   PlanOptions options;
   options.tick_hz = args.tick_hz;
   const Program program = PlanScenario(scenario, options);

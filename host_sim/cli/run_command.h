@@ -9,6 +9,7 @@ namespace glidepath::host::cli {
 
 struct RunArgs {
   std::string scenario;
+  std::string machine;  // --machine, for a G-code program
   std::string driver = "sim";  // sim | modbus:MAPFILE | gpio:MAPFILE
   std::optional<uint32_t> tick_hz;
   uint32_t max_late_ms = 20;  // a tick later than this after its deadline stops the run; 0: off

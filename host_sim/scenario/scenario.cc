@@ -49,16 +49,26 @@ AxisSpec ReadAxis(const json& value, const std::string& file, const std::string&
   return axis;
 }
 
-MoveSpec ReadMove(const json& value, const std::string& file, const std::string& pointer, int axes) {
-  const JsonFields fields(value, file, pointer, {"path", "profile", "dwell_s", "trigger_pulse_s", "blend"});
+MoveSpec ReadMove(const json& value, const std::string& file, const std::string& pointer, int axes,
+                  uint32_t tick_hz) {
+  const JsonFields fields(value, file, pointer, {"path", "profile", "keyframes", "dwell_s", "trigger_pulse_s", "blend"});
   MoveSpec move;
   move.pointer = pointer;
-  move.path = ParsePath(fields.Get("path"), file, fields.PointerOf("path"), axes);
-  if (move.path->piece_count() > kMaxMovePieces) {  // the same limit for plan, sim, length, compare
-    fields.Fail("path", "has " + std::to_string(move.path->piece_count()) + " pieces; a move holds at most " +
-                            std::to_string(kMaxMovePieces));
+  if (fields.Has("keyframes")) {
+    if (fields.Has("profile")) fields.Fail("profile", "a move with keyframes has no profile: the keyframes time it");
+    KeyframedMove keyframed = ParseKeyframes(fields.Get("keyframes"), fields.Has("path") ? &fields.Get("path") : nullptr,
+                                             file, pointer, axes, tick_hz);
+    move.path = std::move(keyframed.path);
+    move.profile = std::move(keyframed.profile);
+    move.keyframes = std::move(keyframed.frames);
+  } else {
+    move.path = ParsePath(fields.Get("path"), file, fields.PointerOf("path"), axes);
+    move.profile = ParseProfile(fields.Get("profile"), file, fields.PointerOf("profile"));
   }
-  move.profile = ParseProfile(fields.Get("profile"), file, fields.PointerOf("profile"));
+  if (move.path->piece_count() > kMaxMovePieces) {  // the same limit for plan, sim, length, compare
+    fields.Fail(fields.Has("keyframes") ? "keyframes" : "path", "has " + std::to_string(move.path->piece_count()) +
+                                                                    " pieces; a move holds at most " + std::to_string(kMaxMovePieces));
+  }
   move.dwell_s = fields.OptionalNonNegativeNumber("dwell_s").value_or(0.0);
   move.trigger_pulse_s = fields.OptionalNonNegativeNumber("trigger_pulse_s");
   move.blend = fields.OptionalPositiveNumber("blend");
@@ -112,14 +122,15 @@ uint32_t CheckTickHz(double hz, const std::string& file, const std::string& poin
   return static_cast<uint32_t>(hz);
 }
 
-Scenario ParseScenario(const std::string& text, const std::string& file) {
-  const json root = ParseJsonText(text, file);
-  const JsonFields fields(root, file, "",
-                          {"description", "tick_hz", "tolerance_counts", "axes", "moves", "faults", "sim"});
+namespace {
+
+// Everything of a scenario but its moves, from fields that allow those keys.
+Scenario ReadHead(const JsonFields& fields, const std::string& file, std::optional<uint32_t> tick_hz) {
   Scenario scenario;
   scenario.file = file;
   scenario.description = fields.OptionalString("description");
   scenario.tick_hz = CheckTickHz(fields.Number("tick_hz"), file, "/tick_hz");
+  if (tick_hz) scenario.tick_hz = *tick_hz;
   scenario.tolerance_counts = fields.OptionalPositiveNumber("tolerance_counts").value_or(0.25);
   if (scenario.tolerance_counts > 1e6) fields.Fail("tolerance_counts", "must be at most 1e6 counts");
   // Below this the planner's tables (u to 2^-30 of a piece) could not meet it on a long piece, and
@@ -141,16 +152,6 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
       throw InputError(file, JsonPointerAppend(pointer, "name"), "duplicate axis name \"" + scenario.axes.back().name + "\"");
     }
   }
-
-  const json& moves = fields.Array("moves");
-  if (moves.empty()) fields.Fail("moves", "must list at least one move");
-  const int axis_count = static_cast<int>(scenario.axes.size());
-  for (std::size_t i = 0; i < moves.size(); ++i) {
-    scenario.moves.push_back(ReadMove(moves[i], file, JsonPointerAppend("/moves", i), axis_count));
-    if (i > 0) CheckJoin(scenario, i);
-    if (scenario.moves.back().profile.optimal) CheckOptimalLimits(scenario, i);
-  }
-
   if (fields.Has("faults")) {
     if (!fields.Get("faults").is_array()) fields.Fail("faults", "expected an array");
     scenario.faults = fields.Get("faults");
@@ -162,6 +163,47 @@ Scenario ParseScenario(const std::string& text, const std::string& file) {
   return scenario;
 }
 
-Scenario ReadScenarioFile(const std::string& file) { return ParseScenario(ReadTextFile(file), file); }
+}  // namespace
+
+Scenario ParseScenario(const std::string& text, const std::string& file, std::optional<uint32_t> tick_hz) {
+  const json root = ParseJsonText(text, file);
+  const JsonFields fields(root, file, "",
+                          {"description", "tick_hz", "tolerance_counts", "axes", "moves", "faults", "sim"});
+  Scenario scenario = ReadHead(fields, file, tick_hz);
+  const json& moves = fields.Array("moves");
+  if (moves.empty()) fields.Fail("moves", "must list at least one move");
+  const int axis_count = static_cast<int>(scenario.axes.size());
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    scenario.moves.push_back(ReadMove(moves[i], file, JsonPointerAppend("/moves", i), axis_count, scenario.tick_hz));
+    if (i > 0) CheckJoin(scenario, i);
+    if (scenario.moves.back().profile.optimal) CheckOptimalLimits(scenario, i);
+  }
+  return scenario;
+}
+
+Scenario ParseMachineScenario(const std::string& text, const std::string& file, std::optional<uint32_t> tick_hz,
+                              std::optional<nlohmann::json>* gcode) {
+  const json root = ParseJsonText(text, file);
+  const JsonFields fields(root, file, "",
+                          {"description", "tick_hz", "tolerance_counts", "axes", "gcode", "faults", "sim"});
+  Scenario scenario = ReadHead(fields, file, tick_hz);
+  if (fields.Has("gcode")) *gcode = fields.Get("gcode");
+  return scenario;
+}
+
+MoveSpec ParseMove(const nlohmann::json& value, const std::string& file, const std::string& pointer,
+                   int axis_count, uint32_t tick_hz) {
+  return ReadMove(value, file, pointer, axis_count, tick_hz);
+}
+
+void AppendMove(Scenario& scenario, MoveSpec move) {
+  scenario.moves.push_back(std::move(move));
+  if (scenario.moves.size() > 1) CheckJoin(scenario, scenario.moves.size() - 1);
+  if (scenario.moves.back().profile.optimal) CheckOptimalLimits(scenario, scenario.moves.size() - 1);
+}
+
+Scenario ReadScenarioFile(const std::string& file, std::optional<uint32_t> tick_hz) {
+  return ParseScenario(ReadTextFile(file), file, tick_hz);
+}
 
 }  // namespace glidepath::host

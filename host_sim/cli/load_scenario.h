@@ -1,0 +1,23 @@
+// The program a command runs: a scenario JSON file, or a G-code program on a machine file.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glidepath/host/scenario/scenario.h"
+
+namespace glidepath::host::cli {
+
+// Reads `file`, at the --tick-hz override when given (keyframes fall on the ticks of the rate
+// that runs them): a G-code program (IsGcodeFile) on the machine file `machine`, which it needs,
+// or else a scenario, which takes no machine. The G-code reader's notes go to *notes. Throws
+// InputError for bad input.
+Scenario LoadScenario(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
+                      std::vector<std::string>* notes = nullptr);
+
+// `glidepath import PROGRAM --machine MACHINE.json`: prints the equivalent scenario JSON.
+int RunImport(const std::string& program, const std::string& machine);
+
+}  // namespace glidepath::host::cli
