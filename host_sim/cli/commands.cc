@@ -30,8 +30,8 @@ namespace {
 
 void PrintSummary(const Program& program) {
   const Certification& c = program.certification;
-  std::printf("%zu moves, %zu axes, %llu ticks at %u Hz (%.6g s); plan %zu bytes; certified: max deviation %.4f counts (bound %.4f)\n",
-              program.moves.size(), program.axis_count(), static_cast<unsigned long long>(program.last_tick + 1),
+  std::printf("%zu %s, %zu axes, %llu ticks at %u Hz (%.6g s); plan %zu bytes; certified: max deviation %.4f counts (bound %.4f)\n",
+              program.moves.size(), program.moves.size() == 1 ? "move" : "moves", program.axis_count(), static_cast<unsigned long long>(program.last_tick + 1),
               program.tick_hz, program.duration_s(), program.blob.size(), c.max_deviation_counts, c.bound_counts);
   for (const std::string& note : program.notes) std::printf("note: %s\n", note.c_str());
 }

@@ -16,22 +16,6 @@ using nlohmann::json;
 
 namespace {
 
-// How much of a unit tangent each axis takes at most over the pieces (sampled at 17 points).
-std::vector<double> LargestDirectionShare(const std::vector<CubicPiece>& pieces, int axes) {
-  std::vector<double> share(axes, 0.0);
-  for (const CubicPiece& piece : pieces) {
-    for (int j = 0; j <= 16; ++j) {
-      const Point d = PieceDerivative(piece, axes, j / 16.0);
-      double norm = 0;
-      for (int a = 0; a < axes; ++a) norm += d[a] * d[a];
-      norm = std::sqrt(norm);
-      if (!(norm > 0)) continue;
-      for (int a = 0; a < axes; ++a) share[a] = std::max(share[a], std::fabs(d[a]) / norm);
-    }
-  }
-  return share;
-}
-
 json PieceJson(const CubicPiece& piece, int axes) {
   json a = json::array(), b = json::array(), c = json::array(), d = json::array();
   for (int i = 0; i < axes; ++i) {
@@ -49,17 +33,12 @@ json ScenarioMoveOf(const ToolpathMove& motion, const Machine& machine) {
   const int axes = machine.gcode.axis_count;
   json pieces = json::array();
   for (const CubicPiece& piece : motion.pieces) pieces.push_back(PieceJson(piece, axes));
-  const std::vector<double> share = LargestDirectionShare(motion.pieces, axes);
-  double v_path = motion.kind == ToolpathKind::kRapid ? INFINITY : motion.feed;
-  double a_path = INFINITY;
-  for (int a = 0; a < axes; ++a) {
-    if (!(share[a] > 0)) continue;
-    v_path = std::min(v_path, *machine.scenario.axes[a].v_max / share[a]);
-    a_path = std::min(a_path, *machine.scenario.axes[a].a_max / share[a]);
-  }
-  // Exact stop today (issue 13's `optimal` profile and "blend" go here, and only here).
-  return {{"path", {{"type", "cubic"}, {"pieces", pieces}}},
-          {"profile", {{"type", "trapezoid"}, {"v_max", v_path}, {"a_max", a_path}, {"fit", true}}}};
+  // The fastest feed the axes allow (issue 13), capped by F; a rapid only by the axes' limits.
+  json profile = {{"type", "optimal"}};
+  if (motion.kind == ToolpathKind::kFeed) profile["v_path"] = motion.feed;
+  json move = {{"path", {{"type", "cubic"}, {"pieces", pieces}}}, {"profile", profile}};
+  if (motion.blend) move["blend"] = *motion.blend;  // G64 [P]; G61 and G61.1 stop exactly
+  return move;
 }
 
 bool IsGcodeFile(const std::string& file) {

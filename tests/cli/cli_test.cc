@@ -106,7 +106,7 @@ TEST(Cli, DemoPrintsTheSummaryAndWhereThePlotIs) {
   EXPECT_TRUE(fs::is_regular_file(dir / "plot.svg"));
   // Then the same slider keyframed, in DIR/keyframes, its plot last.
   EXPECT_NE(run.out.find("camera_slider_keyframes.json"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("1 moves, 3 axes, 13001 ticks at 1000 Hz"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("1 move, 3 axes, 13001 ticks at 1000 Hz"), std::string::npos) << run.out;
   const std::string plot_line = "the plot: " + (dir / "keyframes" / "plot.svg").string() + "\n";
   EXPECT_TRUE(run.out.size() >= plot_line.size() &&
               run.out.compare(run.out.size() - plot_line.size(), plot_line.size(), plot_line) == 0)
@@ -265,7 +265,8 @@ TEST(Cli, GcodeProgramsPlanSimAndImportOnAMachine) {
   fs::remove_all(out);
   const CliRun plan = Glidepath("plan " + program.string() + " --machine " + machine.string() + " -o " + out.string());
   ASSERT_EQ(plan.status, 0) << plan.err;
-  EXPECT_NE(plan.out.find("2 moves, 2 axes"), std::string::npos) << plan.out;
+  // The line and the tangent arc flow into each other: one planned move (G64 is not needed there).
+  EXPECT_NE(plan.out.find("1 move, 2 axes"), std::string::npos) << plan.out;
   const json report = json::parse(Slurp(out / "report.json"));
   EXPECT_NE(report["notes"].dump().find("M3 M4 M5 ignored"), std::string::npos) << report["notes"];
   const fs::path sim_out = Work() / "gcode_sim";

@@ -64,7 +64,17 @@ TEST(GcodeScenario, QuickTestStyleProgramsReachTheirEndOnPathWithinLimits) {
         EXPECT_LE(move.max_acceleration[a], 30 * (1 + 1e-9)) << "move " << move.index;
       }
     }
-    EXPECT_EQ(read.move_lines.size(), program.moves.size());
+    // Every block's move is planned, alone or inside a flowing run of optimal moves (a run has
+    // no dwell inside it, so G4, M240 and M0 end one).
+    std::size_t covered = 0;
+    for (const PlannedMove& move : program.moves) covered += move.last_index - move.index + 1;
+    EXPECT_EQ(covered, read.move_lines.size());
+    if (t.name == std::string("arc-arc-convex.ngc")) {
+      EXPECT_EQ(program.moves.size(), 1u) << "G64 flows through the program";
+    }
+    if (t.name == std::string("dwell-photo-pause.ngc")) {
+      EXPECT_EQ(program.moves.size(), 3u) << "every dwell stops the flow";
+    }
   }
   // The photo stop: the dwell and the trigger pulse on the move before them; M0 a dwell of pause_s.
   const GcodeScenario photo = ReadGcodeScenario(WriteProgram("photo.ngc", tests.back().program), machine, true);
