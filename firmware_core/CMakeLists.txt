@@ -1,6 +1,20 @@
-# firmware_core: one static library from every stage folder (<stage>/include and <stage>/*.cc).
-add_library(glidepath_core STATIC)
-add_library(glidepath::core ALIAS glidepath_core)
+# firmware_core: one static library per stage folder (<stage>/include and <stage>/*.cc), each linking
+# only the stages it may use, so a wrong include does not compile; glidepath_core combines them.
+
+# The stage dependency table, the one place it is written (firmware_core/README.md shows it):
+# "stage:the stages it may include and link". It follows the #include lines and has no cycle.
+set(glidepath_core_stage_deps
+  "base:"
+  "devices:base"
+  "profile:base"
+  "arclength:base"
+  "curve:base"
+  "segment:base devices"
+  "segment_queue:base segment"
+  "interpolator:base devices segment segment_queue"
+  "plan:arclength base curve profile segment"
+  "planner:arclength base curve devices interpolator plan profile segment"
+)
 
 # The house rules, as compiler flags: warnings are errors; no exceptions, no RTTI.
 add_library(glidepath_core_rules INTERFACE)
@@ -9,11 +23,50 @@ target_compile_options(glidepath_core_rules INTERFACE
 
 file(GLOB stage_include_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/include)
+set(glidepath_core_stages "")
 foreach(include_dir IN LISTS stage_include_dirs)
   get_filename_component(stage_dir ${include_dir} DIRECTORY)
-  target_include_directories(glidepath_core PUBLIC ${include_dir})
+  get_filename_component(stage ${stage_dir} NAME)
   file(GLOB stage_sources CONFIGURE_DEPENDS ${stage_dir}/*.cc)
-  target_sources(glidepath_core PRIVATE ${stage_sources})
+  add_library(glidepath_core_${stage} STATIC ${stage_sources})
+  target_include_directories(glidepath_core_${stage} PUBLIC ${include_dir})
+  target_link_libraries(glidepath_core_${stage} PRIVATE glidepath_core_rules)
+  target_compile_features(glidepath_core_${stage} PUBLIC cxx_std_17)
+  list(APPEND glidepath_core_stages ${stage})
 endforeach()
-target_link_libraries(glidepath_core PRIVATE glidepath_core_rules)
+
+foreach(stage IN LISTS glidepath_core_stages)
+  set(found OFF)
+  foreach(entry IN LISTS glidepath_core_stage_deps)
+    string(REPLACE ":" ";" parts "${entry}")
+    list(GET parts 0 name)
+    if(name STREQUAL stage)
+      set(found ON)
+      list(LENGTH parts n)
+      if(n GREATER 1)
+        list(GET parts 1 deps)
+        string(REPLACE " " ";" deps "${deps}")
+        foreach(dep IN LISTS deps)
+          target_link_libraries(glidepath_core_${stage} PUBLIC glidepath_core_${dep})
+        endforeach()
+      endif()
+    endif()
+  endforeach()
+  if(NOT found)
+    # A new stage folder not yet in the table does not build: its dependencies must be written first.
+    message(FATAL_ERROR "firmware_core/${stage}: not in glidepath_core_stage_deps "
+                        "(firmware_core/CMakeLists.txt); write the stages it may use there")
+  endif()
+endforeach()
+
+# What everything else links: one archive, libglidepath_core.a, holding every stage's objects (the
+# objects the stage libraries built, not a second compile), so that the bare-metal images link one
+# archive and toolchain/size_report.sh measures it as before. It does not link the stage archives,
+# which would put each object on the link line twice.
+add_library(glidepath_core STATIC)
+add_library(glidepath::core ALIAS glidepath_core)
+foreach(stage IN LISTS glidepath_core_stages)
+  target_sources(glidepath_core PRIVATE $<TARGET_OBJECTS:glidepath_core_${stage}>)
+  target_include_directories(glidepath_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/include)
+endforeach()
 target_compile_features(glidepath_core PUBLIC cxx_std_17)
