@@ -7,3 +7,18 @@ add_test(NAME layering.scenario_cannot_include_a_driver_header
           ${CMAKE_CURRENT_SOURCE_DIR}/allowed.cc ${CMAKE_CURRENT_SOURCE_DIR}/forbidden.cc
           "$<JOIN:${scenario_includes},;>"
   COMMAND_EXPAND_LISTS)
+
+# The same for firmware_core (glidepath_core_<stage> and what it links, from the table in
+# firmware_core/CMakeLists.txt): base cannot include an interpolator header, and the interpolator
+# cannot include the plan stage's, while each compiles its own headers.
+function(glidepath_add_core_layering_test stage forbidden_stage)
+  set(includes "$<TARGET_PROPERTY:glidepath_core_${stage},INCLUDE_DIRECTORIES>")
+  add_test(NAME layering.core_${stage}_cannot_include_${forbidden_stage}_headers
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${CMAKE_CXX_COMPILER}
+            ${CMAKE_CURRENT_SOURCE_DIR}/core_${stage}_allowed.cc
+            ${CMAKE_CURRENT_SOURCE_DIR}/core_${stage}_forbidden.cc
+            "$<JOIN:${includes},;>"
+    COMMAND_EXPAND_LISTS)
+endfunction()
+glidepath_add_core_layering_test(base interpolator)
+glidepath_add_core_layering_test(interpolator plan)

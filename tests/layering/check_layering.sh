@@ -11,7 +11,7 @@ if ! "$cxx" "${flags[@]}" "$allowed"; then
   exit 1
 fi
 if errors="$("$cxx" "${flags[@]}" "$forbidden" 2>&1)"; then
-  echo "check_layering: $forbidden compiles: the stage can reach a driver header" >&2
+  echo "check_layering: $forbidden compiles: the stage can reach a header it may not use" >&2
   exit 1
 fi
 if ! grep -q "No such file or directory" <<<"$errors"; then
@@ -19,4 +19,4 @@ if ! grep -q "No such file or directory" <<<"$errors"; then
   echo "$errors" >&2
   exit 1
 fi
-echo "check_layering: the scenario stage sees its own headers and not the drivers'"
+echo "check_layering: the stage sees its own headers and not the forbidden one"
