@@ -20,6 +20,37 @@ endif()
 
 include(CTest)
 
+# glidepath_link_stages(PREFIX FOLDER STAGES TABLE): links each stage library PREFIX<stage> to the
+# stages its TABLE entry ("stage:dep dep ...") names, so a stage that includes another's header
+# without leave does not compile. A stage folder with no entry stops the configure: its
+# dependencies must be written first. One rule for firmware_core/ and host_sim/.
+function(glidepath_link_stages prefix folder stages table)
+  foreach(stage IN LISTS stages)
+    set(found OFF)
+    foreach(entry IN LISTS table)
+      string(REPLACE ":" ";" parts "${entry}")
+      list(GET parts 0 name)
+      if(NOT name STREQUAL stage)
+        continue()
+      endif()
+      set(found ON)
+      list(LENGTH parts n)
+      if(n GREATER 1)
+        list(GET parts 1 deps)
+        string(REPLACE " " ";" deps "${deps}")
+        foreach(dep IN LISTS deps)
+          target_link_libraries(${prefix}${stage} PUBLIC ${prefix}${dep})
+        endforeach()
+      endif()
+    endforeach()
+    if(NOT found)
+      message(FATAL_ERROR "${folder}/${stage}: not in the stage table of ${folder}/CMakeLists.txt; "
+                          "write the stages it may use there")
+    endif()
+  endforeach()
+endfunction()
+
+
 add_subdirectory(firmware_core)
 if(GLIDEPATH_BARE_METAL)
   add_subdirectory(toolchain/baremetal)

@@ -35,29 +35,7 @@ foreach(include_dir IN LISTS stage_include_dirs)
   list(APPEND glidepath_core_stages ${stage})
 endforeach()
 
-foreach(stage IN LISTS glidepath_core_stages)
-  set(found OFF)
-  foreach(entry IN LISTS glidepath_core_stage_deps)
-    string(REPLACE ":" ";" parts "${entry}")
-    list(GET parts 0 name)
-    if(name STREQUAL stage)
-      set(found ON)
-      list(LENGTH parts n)
-      if(n GREATER 1)
-        list(GET parts 1 deps)
-        string(REPLACE " " ";" deps "${deps}")
-        foreach(dep IN LISTS deps)
-          target_link_libraries(glidepath_core_${stage} PUBLIC glidepath_core_${dep})
-        endforeach()
-      endif()
-    endif()
-  endforeach()
-  if(NOT found)
-    # A new stage folder not yet in the table does not build: its dependencies must be written first.
-    message(FATAL_ERROR "firmware_core/${stage}: not in glidepath_core_stage_deps "
-                        "(firmware_core/CMakeLists.txt); write the stages it may use there")
-  endif()
-endforeach()
+glidepath_link_stages(glidepath_core_ firmware_core "${glidepath_core_stages}" "${glidepath_core_stage_deps}")
 
 # What everything else links: one archive, libglidepath_core.a, holding every stage's objects (the
 # objects the stage libraries built, not a second compile), so that the bare-metal images link one
