@@ -251,9 +251,11 @@ int DemoOne(const std::string& example, const std::string& out_dir) {
 
 // The move-shoot-move slider, then the same slider keyframed (in DIR/keyframes).
 int RunDemo(const std::string& out_dir) {
-  const int status = DemoOne("camera_slider.json", out_dir);
-  if (status != 0) return status;
-  return DemoOne("camera_slider_keyframes.json", (std::filesystem::path(out_dir) / "keyframes").string());
+  // The slider as moves and as keyframes, then a gantry at the fastest feed its axes allow.
+  int status = DemoOne("camera_slider.json", out_dir);
+  if (status == 0) status = DemoOne("camera_slider_keyframes.json", (std::filesystem::path(out_dir) / "keyframes").string());
+  if (status == 0) status = DemoOne("gantry_optimal_blend.json", (std::filesystem::path(out_dir) / "gantry").string());
+  return status;
 }
 
 }  // namespace glidepath::host::cli

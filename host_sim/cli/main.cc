@@ -120,7 +120,7 @@ int Main(int argc, char** argv) {
   import->add_option("program", import_program, "G-code program (.ngc .nc .gcode .g .tap)")->required();
   import->add_option("--machine", import_machine, "machine file: a scenario without moves")->required();
 
-  CLI::App* demo = app.add_subcommand("demo", "simulate the camera-slider example and say where the outputs are");
+  CLI::App* demo = app.add_subcommand("demo", "simulate the camera slider (moves, then keyframes) and the blended gantry; say where the outputs are");
   demo->add_option("-o,--output", demo_out, "output directory (default: ./glidepath-demo)");
 
   // A flag takes no value ("--realtime=2" is refused, not read as true).

@@ -107,11 +107,15 @@ TEST(Cli, DemoPrintsTheSummaryAndWhereThePlotIs) {
   // Then the same slider keyframed, in DIR/keyframes, its plot last.
   EXPECT_NE(run.out.find("camera_slider_keyframes.json"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("1 move, 3 axes, 13001 ticks at 1000 Hz"), std::string::npos) << run.out;
-  const std::string plot_line = "the plot: " + (dir / "keyframes" / "plot.svg").string() + "\n";
+  EXPECT_TRUE(fs::is_regular_file(dir / "keyframes" / "plot.svg"));
+  // Last, the gantry program (optimal feed with blends), in DIR/gantry, its plot last.
+  EXPECT_NE(run.out.find("gantry_optimal_blend.json"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("planned as one optimal chain"), std::string::npos) << run.out;
+  const std::string plot_line = "the plot: " + (dir / "gantry" / "plot.svg").string() + "\n";
   EXPECT_TRUE(run.out.size() >= plot_line.size() &&
               run.out.compare(run.out.size() - plot_line.size(), plot_line.size(), plot_line) == 0)
       << run.out;
-  EXPECT_TRUE(fs::is_regular_file(dir / "keyframes" / "plot.svg"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "gantry" / "plot.svg"));
   EXPECT_EQ(run.err, "");
 }
 
