@@ -85,7 +85,7 @@ json PlanReportJson(const Program& program) {
                   {"length", move.table->length()},
                   {"piece_lengths", pieces},
                   {"curve_pieces", move.curve.desc.piece_count},
-                  {"profile", {{"type", ProfileName(move)}, {"pieces", move.profile_desc.piece_count}}},
+                  {"profile", {{"type", ProfileName(move)}, {"pieces", move.profile_pieces.pieces.size()}}},
                   {"segments", move.segments},
                   {"segment_runs", runs},
                   {"table", TableJson(move)},

@@ -87,8 +87,8 @@ EncodedMove Encode(const PlannedMove& move) {
   e.curve = move.curve.coeffs;
   e.spans = move.compact.spans;
   e.entries = move.compact.entries;
-  e.profile_type = static_cast<ProfileType>(move.profile_desc.type);
-  e.profile_pieces.assign(move.profile_desc.pieces, move.profile_desc.pieces + move.profile_desc.piece_count);
+  e.profile_type = move.profile_pieces.type;
+  e.profile_pieces = move.profile_pieces.pieces;
   e.runs = move.runs;
   if (e.runs.empty()) {
     // Before segmentation: any valid cut, so that the move can be decoded for the sampler.
@@ -274,7 +274,7 @@ class Planner {
       Fail(spec.pointer + "/path", std::string("does not fit the core's count range: ") + e.what());
     }
     SnapStart(move);
-    move.profile_desc = EncodeProfile(*move.profile);
+    move.profile_pieces = EncodeProfilePieces(*move.profile);
     SetTicks(move, move.ticks);
     return move;
   }
@@ -296,9 +296,10 @@ class Planner {
     figures.closed_form = plan.closed_form;
     figures.curve = std::move(plan.curve);
     const double lost = plan.duration_s / plan.grid_duration_s - 1;
+    const std::size_t move_pieces = plan.profile.pieces().size();
     if (lost > 0.01) {
       program_.notes.push_back("move " + std::to_string(move.index) + ": its optimal profile is " + Number(100 * lost) +
-                               " % slower than the grid's optimum: " + std::to_string(kHostMaxProfilePieces) +
+                               " % slower than the grid's optimum: even " + std::to_string(move_pieces) +
                                " profile pieces cannot follow that many slow places");
     }
     move.optimal = std::move(figures);

@@ -62,23 +62,31 @@ ProfilePiece EncodePiece(const Profile& profile, const ReferencePiece& ref, int3
 
 }  // namespace
 
-ProfileDesc EncodeProfile(const Profile& profile) {
-  ProfileDesc desc{};
-  desc.type = static_cast<uint8_t>(profile.type());
-  size_t count = 0;
+EncodedProfile EncodeProfilePieces(const Profile& profile) {
+  EncodedProfile out;
+  out.type = profile.type();
   for (const ReferencePiece& ref : profile.pieces()) {
     const int32_t begin = QuantizeTau(ref.tau_begin);
     const int32_t end = QuantizeTau(ref.tau_end);
     if (end <= begin) continue;
-    if (count == kMaxProfilePieces) throw std::logic_error("a profile with too many pieces");
-    desc.pieces[count++] = EncodePiece(profile, ref, begin, end);
+    if (out.pieces.size() == kMaxPlanProfilePieces) throw std::logic_error("a profile with too many pieces");
+    out.pieces.push_back(EncodePiece(profile, ref, begin, end));
   }
-  desc.piece_count = static_cast<uint16_t>(count);
-  const Status status = desc.Validate();
+  const Status status = ValidateProfile(out.view());
   if (!status.ok()) {
     throw std::logic_error(std::string("an encoded ") + ProfileTypeName(profile.type()) +
                            " profile does not validate: " + status.name());
   }
+  return out;
+}
+
+ProfileDesc EncodeProfile(const Profile& profile) {
+  const EncodedProfile encoded = EncodeProfilePieces(profile);
+  if (encoded.pieces.size() > kMaxProfilePieces) throw std::logic_error("a profile with too many pieces for a ProfileDesc");
+  ProfileDesc desc{};
+  desc.type = static_cast<uint8_t>(encoded.type);
+  desc.piece_count = static_cast<uint16_t>(encoded.pieces.size());
+  std::copy(encoded.pieces.begin(), encoded.pieces.end(), desc.pieces);
   return desc;
 }
 

@@ -19,6 +19,10 @@ constexpr std::size_t kMinIntervalsPerPiece = 8;
 constexpr std::size_t kBaseIntervals = 2000;
 constexpr double kMaxTurnPerInterval = 0.01;  // radians
 constexpr std::size_t kCurvePoints = 1000;
+// The merge's first try: a profile this small is what most paths need (a few bends).
+constexpr std::size_t kCompactPieces = 64;
+// The finest merge tolerance tried (x within this fraction of the fine solution's).
+constexpr double kMinMergeTolerance = 1e-6;
 
 double Dot(const Point& a, const Point& b, int axes) {
   double sum = 0;
@@ -270,19 +274,24 @@ std::vector<std::size_t> MergeCuts(const std::vector<Node>& nodes, const std::ve
 }
 
 // The coarse cuts with the fewest pieces above max_pieces' reach: the smallest tolerance (by
-// bisection on its logarithm) whose cuts fit.
-std::vector<std::size_t> FittingCuts(const std::vector<Node>& nodes, const std::vector<double>& x, std::size_t max_pieces) {
-  std::vector<std::size_t> best = MergeCuts(nodes, x, 1e-6);
+// bisection on its logarithm) whose cuts fit, or the coarsest merge (tolerance 0.9) where even
+// that needs more pieces (many stops). *tolerance is set to the one used.
+std::vector<std::size_t> FittingCuts(const std::vector<Node>& nodes, const std::vector<double>& x, std::size_t max_pieces,
+                                     double* tolerance) {
+  *tolerance = kMinMergeTolerance;
+  std::vector<std::size_t> best = MergeCuts(nodes, x, kMinMergeTolerance);
   if (best.size() - 1 <= max_pieces) return best;
-  double lo = std::log(1e-6), hi = std::log(0.9);
+  double lo = std::log(kMinMergeTolerance), hi = std::log(0.9);
   best = MergeCuts(nodes, x, 0.9);
-  if (best.size() - 1 > max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
+  *tolerance = 0.9;
+  if (best.size() - 1 > max_pieces) return best;
   for (int it = 0; it < 40; ++it) {
     const double mid = 0.5 * (lo + hi);
     std::vector<std::size_t> cuts = MergeCuts(nodes, x, std::exp(mid));
     if (cuts.size() - 1 <= max_pieces) {
       best = std::move(cuts);
       hi = mid;
+      *tolerance = std::exp(mid);
     } else {
       lo = mid;
     }
@@ -339,6 +348,31 @@ void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fin
     best = t;
     *cuts = std::move(trial);
     *coarse = std::move(x);
+  }
+}
+
+// The fewest coarse pieces (within max_pieces) whose profile is within target_gap of the grid's
+// optimum `fine`: first the fewest that fit kCompactPieces (or the coarsest merge, with many
+// stops), improved by exchanges; while that
+// loses more than the target, the merge tolerance is halved (more pieces only where x bends).
+// The last try (the finest tolerance, or the piece cap) is kept even if it misses the target.
+void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, double fine, int axes,
+                const PathLimits& limits, const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
+                std::vector<double>* coarse) {
+  double tolerance = 0;
+  *cuts = FittingCuts(nodes, x, std::min(kCompactPieces, options.max_pieces), &tolerance);
+  if (cuts->size() - 1 > options.max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
+  *coarse = SolveIntervals(nodes, *cuts, axes, limits);
+  ExchangeCuts(nodes, x, axes, limits, cuts, coarse);
+  const auto within = [&](const std::vector<std::size_t>& c, const std::vector<double>& xc) {
+    return Duration(nodes, c, xc) <= fine * (1 + options.target_gap);
+  };
+  while (!within(*cuts, *coarse) && tolerance > kMinMergeTolerance) {
+    tolerance = std::max(kMinMergeTolerance, tolerance / 2);
+    std::vector<std::size_t> trial = MergeCuts(nodes, x, tolerance);
+    if (trial.size() - 1 > options.max_pieces) return;
+    *coarse = SolveIntervals(nodes, trial, axes, limits);
+    *cuts = std::move(trial);
   }
 }
 
@@ -492,9 +526,9 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
     fine = t;
     if (change < options.grid_tolerance) break;
   }
-  std::vector<std::size_t> cuts = FittingCuts(nodes, x, options.max_pieces);
-  std::vector<double> coarse = SolveIntervals(nodes, cuts, axes, limits);
-  ExchangeCuts(nodes, x, axes, limits, &cuts, &coarse);
+  std::vector<std::size_t> cuts;
+  std::vector<double> coarse;
+  MergeToGap(nodes, x, fine, axes, limits, options, &cuts, &coarse);
   double duration = 0;
   TimeOptimalPlan plan{PiecesProfile(nodes, cuts, coarse, length, &duration)};
   plan.duration_s = duration;

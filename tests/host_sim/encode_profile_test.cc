@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 #include "glidepath/host/profiles/profile.h"
@@ -43,6 +44,42 @@ TEST(EncodeProfile, KeepsTypeAndPieces) {
     points.push_back({t, t * t});
   }
   EXPECT_EQ(EncodeProfile(Profile::Table(points, 1)).piece_count, kMaxProfilePieces);
+}
+
+// A computed profile (what "optimal" gives) of far more pieces than a ProfileDesc holds: every
+// piece encoded, the result validates and runs s = tau^2 to within 2^-24; only the
+// fixed-capacity descriptor refuses it.
+TEST(EncodeProfile, ComputedProfilesOfAnyPieceCountUpToThePlanFormats) {
+  constexpr int kPieces = 1000;
+  std::vector<ReferencePiece> pieces;
+  for (int k = 0; k < kPieces; ++k) {
+    ReferencePiece p;
+    p.tau_begin = static_cast<double>(k) / kPieces;
+    p.tau_end = k + 1 == kPieces ? 1.0 : static_cast<double>(k + 1) / kPieces;
+    p.shape = ReferenceShape::kPolynomial;
+    p.anchor = p.tau_begin;
+    p.c[0] = p.tau_begin * p.tau_begin;
+    p.c[1] = 2 * p.tau_begin;
+    p.c[2] = 1;
+    pieces.push_back(p);
+  }
+  const Profile profile = Profile::Computed(std::move(pieces), 1.0, 1.0);
+  const EncodedProfile encoded = EncodeProfilePieces(profile);
+  ASSERT_EQ(encoded.pieces.size(), static_cast<size_t>(kPieces));
+  EXPECT_EQ(encoded.type, ProfileType::kTable);
+  ASSERT_TRUE(ValidateProfile(encoded.view()).ok());
+  for (int32_t raw = 0; raw <= kTauOne; raw += 1 << 14) {
+    const double tau = raw / static_cast<double>(kTauOne);
+    const double s = EvaluateProfile(encoded.view(), UnitQ2_30::FromRaw(raw)).s.raw() / static_cast<double>(kTauOne);
+    ASSERT_NEAR(s, tau * tau, 1.0 / (1 << 24)) << "tau raw " << raw;
+  }
+  EXPECT_THROW(EncodeProfile(profile), std::logic_error);
+  // What fits a descriptor encodes to the same pieces either way.
+  const Profile scurve = Profile::Scurve(20, 2, 1, 1);
+  const ProfileDesc desc = EncodeProfile(scurve);
+  const EncodedProfile same = EncodeProfilePieces(scurve);
+  ASSERT_EQ(same.pieces.size(), desc.piece_count);
+  EXPECT_EQ(std::memcmp(same.pieces.data(), desc.pieces, same.pieces.size() * sizeof(ProfilePiece)), 0);
 }
 
 // The fixed-point s never decreases from one tau to the next, on a dense grid.

@@ -154,26 +154,28 @@ std::vector<Case> CurvedCases() {
   return cases;
 }
 
-// With pieces enough for the grid (the core's u16 piece count), the profile is within 1 % of the
-// reference; merged into the host's cap it is slower, never faster, than the grid's optimum.
+// Unmerged (a piece per grid interval the solution bends in), the profile is within 1 % of the
+// reference; merged to the target gap, it is never faster than the grid's optimum, within
+// target_gap of it and so within 1 % of the reference, and it spends at most half the pieces.
 TEST(TimeOptimal, CurvedPathsAreWithinOnePercentOfAnIndependentFineGrid) {
   for (const Case& c : CurvedCases()) {
     const ArcLengthTable table(c.path);
     TimeOptimalOptions unmerged;
-    unmerged.max_pieces = 65535;
+    unmerged.target_gap = 0;
     const TimeOptimalPlan plan = PlanTimeOptimal(c.path, table, c.limits, unmerged);
-    const TimeOptimalPlan capped = PlanTimeOptimal(c.path, table, c.limits);
+    const TimeOptimalPlan merged = PlanTimeOptimal(c.path, table, c.limits);
     const double reference = ReferenceDuration(c.path, c.limits, 400.0);
     const double gap = plan.duration_s / reference - 1;
-    std::printf("%-20s grid %6zu: %5zu pieces %.6f s (gap %+.3f %%), %2zu pieces %.6f s (gap %+.3f %%); reference %.6f s\n",
+    std::printf("%-20s grid %6zu: %5zu pieces %.6f s (gap %+.3f %%), %4zu pieces %.6f s (gap %+.3f %%); reference %.6f s\n",
                 c.name, plan.grid_intervals, plan.profile.pieces().size(), plan.duration_s, 100 * gap,
-                capped.profile.pieces().size(), capped.duration_s, 100 * (capped.duration_s / reference - 1), reference);
+                merged.profile.pieces().size(), merged.duration_s, 100 * (merged.duration_s / reference - 1), reference);
     EXPECT_FALSE(plan.closed_form) << c.name;
     EXPECT_LT(std::fabs(gap), 0.01) << c.name;
     EXPECT_LT(std::fabs(plan.grid_duration_s / reference - 1), 0.005) << c.name;
-    EXPECT_LE(capped.profile.pieces().size(), kHostMaxProfilePieces) << c.name;
-    EXPECT_GE(capped.duration_s, capped.grid_duration_s * (1 - 1e-12)) << c.name;
-    EXPECT_LT(capped.duration_s / reference - 1, 0.05) << c.name;
+    EXPECT_GE(merged.duration_s, merged.grid_duration_s * (1 - 1e-12)) << c.name;
+    EXPECT_LE(merged.duration_s, merged.grid_duration_s * (1 + TimeOptimalOptions{}.target_gap)) << c.name;
+    EXPECT_LT(std::fabs(merged.duration_s / reference - 1), 0.01) << c.name;
+    EXPECT_LE(merged.profile.pieces().size(), plan.profile.pieces().size() / 2) << c.name;
   }
 }
 
@@ -206,6 +208,7 @@ TEST(TimeOptimal, StraightLineIsTheTrapezoidOfTheBindingLimit) {
 }
 
 TEST(TimeOptimal, EveryTickStaysWithinTheAxisLimits) {
+  std::size_t most_pieces = 0;
   for (const Case& c : CurvedCases()) {
     json axes = json::array();
     const char* names[] = {"x", "y", "z"};
@@ -232,7 +235,13 @@ TEST(TimeOptimal, EveryTickStaysWithinTheAxisLimits) {
     }
     EXPECT_EQ(move.ticks, static_cast<uint32_t>(std::ceil(move.profile->duration_s() * 1000)));
     EXPECT_LE(program.certification.max_deviation_counts, program.certification.bound_counts);
+    // What the plan runs (its pieces in plan.bin, certified tick by tick) is within 1 % of the
+    // reference, whole ticks included.
+    EXPECT_LT(std::fabs(move.ticks / 1000.0 / ReferenceDuration(c.path, c.limits, 400.0) - 1), 0.01) << c.name;
+    EXPECT_EQ(move.profile_pieces.pieces.size(), move.profile->pieces().size()) << c.name;
+    most_pieces = std::max(most_pieces, move.profile_pieces.pieces.size());
   }
+  EXPECT_GT(most_pieces, kMaxProfilePieces);  // beyond what the core once held per move
 }
 
 // --- Jerk limits. ---

@@ -10,6 +10,7 @@
 #include "glidepath/host/arclength/arc_length_table.h"
 #include "glidepath/host/arclength/compact_table.h"
 #include "glidepath/host/geometry/path.h"
+#include "glidepath/host/profiles/encode_profile.h"
 #include "glidepath/host/profiles/profile.h"
 #include "glidepath/host/profiles/time_optimal.h"
 #include "glidepath/host/reference/reference_move.h"
@@ -54,7 +55,7 @@ struct PlannedMove {
   CoreCurve curve;
   CompactArcTable compact;
   double table_tolerance_counts = 0;
-  ProfileDesc profile_desc{};
+  EncodedProfile profile_pieces;
   std::vector<PlanRun> runs;
   uint64_t segments = 0;
 

@@ -14,9 +14,9 @@
 
 namespace glidepath::host {
 
-// The most profile pieces the host gives one move: the core's capacity. The one constant to
-// change when the core holds more.
-inline constexpr std::size_t kHostMaxProfilePieces = kMaxProfilePieces;
+// The most profile pieces the host gives one move: what a plan's move can carry (the core reads
+// them in place).
+inline constexpr std::size_t kHostMaxProfilePieces = kMaxPlanProfilePieces;
 
 // The limits an optimal move obeys: per axis (path units), and along the path.
 struct PathLimits {
@@ -47,6 +47,9 @@ struct TimeOptimalPlan {
 
 struct TimeOptimalOptions {
   std::size_t max_pieces = kHostMaxProfilePieces;
+  // The merged profile may be this much slower than the grid's optimum (a fraction), and no more
+  // pieces are spent than it takes.
+  double target_gap = 0.0025;
   // The grid is refined (doubled) until its duration changes by less than this fraction.
   double grid_tolerance = 5e-4;
   std::size_t max_grid_intervals = std::size_t{1} << 19;
@@ -69,13 +72,15 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   piece, with at least 8 intervals per piece and at most 0.01 rad of turning per interval, and
 //   is doubled until the duration converges (grid_tolerance). The limits are checked at both
 //   ends of every interval, scaled by kOptimalLimitMargin.
-// * The grid's solution is merged into at most max_pieces pieces: breakpoints where x stops
-//   being nearly linear, then the same analysis on those coarse intervals with every fine grid
-//   point as a constraint, so the merged profile still obeys the limits everywhere the fine one
-//   was checked (it is slower: duration_s >= grid_duration_s); then up to 32 exchanges of cuts
-//   (on grids of at most 10000 points: the exchanges' cost grows fast with the grid)
-//   (split the interval that loses most time, drop the cut whose neighbours lose least) while the
-//   duration shrinks.
+// * The grid's solution is merged into as few pieces as keep it within target_gap of the grid's
+//   optimum (never more than max_pieces): breakpoints where x stops being nearly linear, then the
+//   same analysis on those coarse intervals with every fine grid point as a constraint, so the
+//   merged profile still obeys the limits everywhere the fine one was checked (it is slower:
+//   duration_s >= grid_duration_s). The first try is the fewest pieces up to 64, improved by up
+//   to 32 exchanges of cuts (split the interval that loses most time, drop the cut whose
+//   neighbours lose least, while the duration shrinks; on grids of at most 10000 points, as the
+//   exchanges' cost grows fast with the grid); while it misses the target, the merge tolerance is
+//   halved (down to 1e-6), which adds pieces only where x bends.
 // Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path,
 // and for j_max on a path that is not a straight line (jerk limits on curves are not built yet).
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
