@@ -23,6 +23,9 @@ constexpr std::size_t kCurvePoints = 1000;
 constexpr std::size_t kCompactPieces = 64;
 // The finest merge tolerance tried (x within this fraction of the fine solution's).
 constexpr double kMinMergeTolerance = 1e-6;
+// Each further merge try is a coarse solve (costly on fine grids), so it aims at this share of
+// the target gap, scaling the tolerance by the time lost, rather than stepping slowly.
+constexpr double kMergeAim = 0.5;
 
 double Dot(const Point& a, const Point& b, int axes) {
   double sum = 0;
@@ -354,7 +357,8 @@ void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fin
 // The fewest coarse pieces (within max_pieces) whose profile is within target_gap of the grid's
 // optimum `fine`: first the fewest that fit kCompactPieces (or the coarsest merge, with many
 // stops), improved by exchanges; while that
-// loses more than the target, the merge tolerance is halved (more pieces only where x bends).
+// loses more than the target, the merge tolerance shrinks in proportion to the time lost, aiming
+// at half the target (more pieces only where x bends).
 // The last try (the finest tolerance, or the piece cap) is kept even if it misses the target.
 void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, double fine, int axes,
                 const PathLimits& limits, const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
@@ -364,11 +368,10 @@ void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, do
   if (cuts->size() - 1 > options.max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
   *coarse = SolveIntervals(nodes, *cuts, axes, limits);
   ExchangeCuts(nodes, x, axes, limits, cuts, coarse);
-  const auto within = [&](const std::vector<std::size_t>& c, const std::vector<double>& xc) {
-    return Duration(nodes, c, xc) <= fine * (1 + options.target_gap);
-  };
-  while (!within(*cuts, *coarse) && tolerance > kMinMergeTolerance) {
-    tolerance = std::max(kMinMergeTolerance, tolerance / 2);
+  const auto gap = [&] { return Duration(nodes, *cuts, *coarse) / fine - 1; };
+  for (double lost = gap(); lost > options.target_gap && tolerance > kMinMergeTolerance; lost = gap()) {
+    // The time lost grows about linearly with the tolerance: aim below the target at once.
+    tolerance = std::max(kMinMergeTolerance, tolerance * std::min(0.5, kMergeAim * options.target_gap / lost));
     std::vector<std::size_t> trial = MergeCuts(nodes, x, tolerance);
     if (trial.size() - 1 > options.max_pieces) return;
     *coarse = SolveIntervals(nodes, trial, axes, limits);

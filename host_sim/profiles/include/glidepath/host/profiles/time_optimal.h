@@ -80,7 +80,8 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   to 32 exchanges of cuts (split the interval that loses most time, drop the cut whose
 //   neighbours lose least, while the duration shrinks; on grids of at most 10000 points, as the
 //   exchanges' cost grows fast with the grid); while it misses the target, the merge tolerance is
-//   halved (down to 1e-6), which adds pieces only where x bends.
+//   scaled down by the time lost, aiming at half the target (to 1e-6 at the finest): more pieces
+//   only where x bends.
 // Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path,
 // and for j_max on a path that is not a straight line (jerk limits on curves are not built yet).
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
