@@ -34,8 +34,11 @@ constexpr int kTableRefinements = 5;
 // How often a "fit" move may be lengthened after the estimate, by 1% or more each time.
 constexpr int kFitRetries = 100;
 // The look-ahead window of a flowing run of "optimal" moves, in path pieces (before blending,
-// which at most doubles them; the core's move holds kHostMaxPieces).
+// which at most doubles them; the core's move holds kHostMaxPieces), and in corners (each a slow
+// place of the profile; the profile's pieces no longer bound them, the time to plan does:
+// optimal_bench's 100 segments plan in the same time and motion with 64 as with 8).
 constexpr std::size_t kFlowWindowPieces = 2048;
+constexpr std::size_t kFlowWindowCorners = 64;
 
 // The messages' one number format, under this file's short name.
 std::string Number(double v) { return MessageNumber(v); }
@@ -183,15 +186,15 @@ class Planner {
   }
 
   // The last move of the flowing run that starts at `first`: a bounded window of at most
-  // kFlowWindowPieces path pieces and an eighth of a profile's pieces in corners (so that the
-  // merged profile stays near the optimum). The run comes to rest at the window's end.
+  // kFlowWindowPieces path pieces and kFlowWindowCorners corners. The run comes to rest at the
+  // window's end.
   std::size_t RunEnd(std::size_t first) const {
     std::size_t last = first;
     std::size_t pieces = scenario_.moves[first].path->piece_count(), corners = Corners(first);
     while (FlowsOn(last)) {
       const std::size_t more = scenario_.moves[last + 1].path->piece_count();
       const std::size_t more_corners = Corners(last + 1);
-      if (pieces + more > kFlowWindowPieces || corners + more_corners > kHostMaxProfilePieces / 8) break;
+      if (pieces + more > kFlowWindowPieces || corners + more_corners > kFlowWindowCorners) break;
       pieces += more;
       corners += more_corners;
       ++last;

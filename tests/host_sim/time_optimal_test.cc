@@ -324,6 +324,21 @@ double SlowestNear(const PlannedMove& move, const Point& at, double within) {
   return slowest;
 }
 
+// A zigzag of 40 blended one-segment moves (39 corners) flows as one window: the corners once
+// capped a window at 8 (a profile held 64 pieces); the window now holds 64.
+TEST(TimeOptimal, AFlowingWindowHoldsMoreCornersThanSixtyFourPiecesAllowed) {
+  json moves = json::array();
+  for (int k = 0; k < 40; ++k) {
+    const json path = {{"type", "polyline"}, {"points", {{2.0 * k, k % 2 ? 1.0 : 0.0}, {2.0 * (k + 1), k % 2 ? 0.0 : 1.0}}}};
+    moves.push_back({{"path", path}, {"profile", {{"type", "optimal"}}}, {"blend", 0.1}});
+  }
+  const json scenario = {{"tick_hz", 1000}, {"axes", {Axis("x", 300, 3000), Axis("y", 300, 3000)}}, {"moves", moves}};
+  const Program program = Plan(scenario);
+  ASSERT_EQ(program.moves.size(), 1u);
+  EXPECT_EQ(program.moves[0].last_index, 39u);
+  EXPECT_LE(program.certification.max_deviation_counts, program.certification.bound_counts);
+}
+
 TEST(TimeOptimal, ConsecutiveMovesFlowThroughTangentAndBlendedJunctions) {
   const json line = {{"type", "polyline"}, {"points", {{0, 0}, {100, 0}}}};
   const json arc = {{"type", "bezier"}, {"points", {{100, 0}, {127.614, 0}, {150, 22.386}, {150, 50}}}};
