@@ -34,8 +34,11 @@ constexpr int kTableRefinements = 5;
 // How often a "fit" move may be lengthened after the estimate, by 1% or more each time.
 constexpr int kFitRetries = 100;
 // The look-ahead window of a flowing run of "optimal" moves, in path pieces (before blending,
-// which at most doubles them; the core's move holds kHostMaxPieces).
+// which at most doubles them; the core's move holds kHostMaxPieces), and in corners (each a slow
+// place of the profile; the profile's pieces no longer bound them, the time to plan does:
+// optimal_bench's 100 segments plan in the same time and motion with 64 as with 8).
 constexpr std::size_t kFlowWindowPieces = 2048;
+constexpr std::size_t kFlowWindowCorners = 64;
 
 // The messages' one number format, under this file's short name.
 std::string Number(double v) { return MessageNumber(v); }
@@ -87,8 +90,8 @@ EncodedMove Encode(const PlannedMove& move) {
   e.curve = move.curve.coeffs;
   e.spans = move.compact.spans;
   e.entries = move.compact.entries;
-  e.profile_type = static_cast<ProfileType>(move.profile_desc.type);
-  e.profile_pieces.assign(move.profile_desc.pieces, move.profile_desc.pieces + move.profile_desc.piece_count);
+  e.profile_type = move.profile_pieces.type;
+  e.profile_pieces = move.profile_pieces.pieces;
   e.runs = move.runs;
   if (e.runs.empty()) {
     // Before segmentation: any valid cut, so that the move can be decoded for the sampler.
@@ -183,15 +186,15 @@ class Planner {
   }
 
   // The last move of the flowing run that starts at `first`: a bounded window of at most
-  // kFlowWindowPieces path pieces and an eighth of a profile's pieces in corners (so that the
-  // merged profile stays near the optimum). The run comes to rest at the window's end.
+  // kFlowWindowPieces path pieces and kFlowWindowCorners corners. The run comes to rest at the
+  // window's end.
   std::size_t RunEnd(std::size_t first) const {
     std::size_t last = first;
     std::size_t pieces = scenario_.moves[first].path->piece_count(), corners = Corners(first);
     while (FlowsOn(last)) {
       const std::size_t more = scenario_.moves[last + 1].path->piece_count();
       const std::size_t more_corners = Corners(last + 1);
-      if (pieces + more > kFlowWindowPieces || corners + more_corners > kHostMaxProfilePieces / 8) break;
+      if (pieces + more > kFlowWindowPieces || corners + more_corners > kFlowWindowCorners) break;
       pieces += more;
       corners += more_corners;
       ++last;
@@ -274,7 +277,7 @@ class Planner {
       Fail(spec.pointer + "/path", std::string("does not fit the core's count range: ") + e.what());
     }
     SnapStart(move);
-    move.profile_desc = EncodeProfile(*move.profile);
+    move.profile_pieces = EncodeProfilePieces(*move.profile);
     SetTicks(move, move.ticks);
     return move;
   }
@@ -296,9 +299,10 @@ class Planner {
     figures.closed_form = plan.closed_form;
     figures.curve = std::move(plan.curve);
     const double lost = plan.duration_s / plan.grid_duration_s - 1;
+    const std::size_t move_pieces = plan.profile.pieces().size();
     if (lost > 0.01) {
       program_.notes.push_back("move " + std::to_string(move.index) + ": its optimal profile is " + Number(100 * lost) +
-                               " % slower than the grid's optimum: " + std::to_string(kHostMaxProfilePieces) +
+                               " % slower than the grid's optimum: even " + std::to_string(move_pieces) +
                                " profile pieces cannot follow that many slow places");
     }
     move.optimal = std::move(figures);
