@@ -8,6 +8,13 @@ if(CMAKE_CROSSCOMPILING OR NOT GLIDEPATH_BENCHMARKS)
 endif()
 find_package(benchmark REQUIRED)
 
+# glidepath_add_bench(NAME LIBRARY): NAME.cc as a benchmark program linking LIBRARY.
+function(glidepath_add_bench name library)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${library} benchmark::benchmark)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
 # modbus_bench: setpoint writes per second, Modbus TCP on loopback, against the tests' fake drive.
 if(TARGET glidepath_modbus)
   add_executable(modbus_bench modbus_bench.cc)
@@ -16,24 +23,16 @@ endif()
 
 # interpolator_bench: Interpolator::Tick() for 1, 3, 6 and 8 axes beside direct Horner evaluation
 # in double; its --probe mode is what toolchain/callgrind_tick.sh counts.
-add_executable(interpolator_bench interpolator_bench.cc)
-target_link_libraries(interpolator_bench PRIVATE glidepath::core benchmark::benchmark)
-target_compile_options(interpolator_bench PRIVATE -Wall -Wextra -Werror)
+glidepath_add_bench(interpolator_bench glidepath::core)
 
 # pipeline_bench: plan blob -> planner stage -> queue -> interpolator in axis-ticks/s, beside
 # direct C(u(L s(tau))) in double per tick, and the host's plan + certify; --write-one-hour FILE.
-add_executable(pipeline_bench pipeline_bench.cc)
-target_link_libraries(pipeline_bench PRIVATE glidepath::host benchmark::benchmark)
-target_compile_options(pipeline_bench PRIVATE -Wall -Wextra -Werror)
+glidepath_add_bench(pipeline_bench glidepath::host)
 
 # csv_bench: setpoints.csv and trace.csv rows per second (integer formatting) beside the
 # per-row to_chars(double) baseline; trace.csv with --trace-every 1 and 10.
-add_executable(csv_bench csv_bench.cc)
-target_link_libraries(csv_bench PRIVATE glidepath::host benchmark::benchmark)
-target_compile_options(csv_bench PRIVATE -Wall -Wextra -Werror)
+glidepath_add_bench(csv_bench glidepath::host)
 
 # optimal_bench: planning chains of short "optimal" segments with blends (per segment, per
 # second of motion, peak RSS).
-add_executable(optimal_bench optimal_bench.cc)
-target_link_libraries(optimal_bench PRIVATE glidepath::host benchmark::benchmark)
-target_compile_options(optimal_bench PRIVATE -Wall -Wextra -Werror)
+glidepath_add_bench(optimal_bench glidepath::host)
