@@ -12,14 +12,9 @@
 
 namespace glidepath::host {
 
-// THE conversion of one rapid or feed toolpath move into a scenario move object ("path" and
-// "profile"): the pieces as a "cubic" path, and today an exact stop (every block starts and ends
-// at rest, as G61 does) with a "trapezoid" profile whose v_max is the feed (a rapid's: the axes'
-// limits alone) and whose v_max and a_max along the path are capped so that no axis exceeds its
-// own on a straight move, with "fit" stretching the move where curvature needs it. The blend
-// tolerance the move carries is not used yet: with the `optimal` profile and "blend" of the
-// continuous planner this function alone changes (the profile becomes
-// {"type": "optimal", "v_path": feed} and the move gains "blend": tolerance).
+// THE conversion of one rapid or feed toolpath move into a scenario move object: the pieces as
+// a "cubic" path, the profile {"type": "optimal"} with the feed as "v_path" (a rapid: the axes'
+// limits alone), and "blend": the tolerance of G64 [P] (none under G61 and G61.1: an exact stop).
 nlohmann::json ScenarioMoveOf(const ToolpathMove& motion, const Machine& machine);
 
 struct GcodeScenario {
