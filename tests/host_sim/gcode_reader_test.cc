@@ -244,6 +244,11 @@ long MaxResidentKb() {
 }
 
 TEST(GcodeReader, AMillionBlocksStreamInMemoryThatDoesNotGrow) {
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan keeps freed blocks resident in its quarantine (256 MB by default), so peak RSS grows
+  // whatever the reader holds; the release and aarch64 builds check the bound.
+  GTEST_SKIP() << "peak RSS means nothing under AddressSanitizer";
+#endif
   GeneratedProgram source(1000000);
   std::istream in(&source);
   GcodeReader reader(in, "big.ngc", Xyz());
