@@ -24,6 +24,9 @@ glidepath_add_gtest(sim_cli_tests SOURCES sim_examples_test.cc sim_faults_test.c
 target_compile_definitions(sim_cli_tests PRIVATE GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 glidepath_add_gtest(realtime_cli_tests SOURCES realtime_test.cc one_loop_test.cc
   LIBS glidepath::host glidepath_cli_runner TIMEOUT 300)
+if(CMAKE_CROSSCOMPILING)
+  target_compile_definitions(realtime_cli_tests PRIVATE GLIDEPATH_TESTS_UNDER_EMULATION=1)
+endif()
 # Hostile runs, each with the child's peak RSS and wall time: endless and special files, huge
 # inputs, two runs into one directory, full disks and stdout, control characters, bad flags.
 glidepath_add_gtest(hostile_cli_tests SOURCES hostile_test.cc LIBS glidepath::host glidepath_cli_runner TIMEOUT 600)

@@ -110,6 +110,15 @@ fs::path SlowScenario(const fs::path& work) {
   })");
 }
 
+// Signals and lateness are about the process on the machine's own clock: under user-mode
+// emulation (the aarch64 build under qemu-aarch64) the signalled run printed nothing within 60 s.
+// They run natively, in the release and asan builds.
+#if defined(GLIDEPATH_TESTS_UNDER_EMULATION)
+#define GLIDEPATH_NATIVE_ONLY() GTEST_SKIP() << "signals and lateness run natively, not under qemu-user"
+#else
+#define GLIDEPATH_NATIVE_ONLY() static_cast<void>(0)
+#endif
+
 void ExpectSignalStop(int signal, const std::string& name) {
   const fs::path work = TestWorkDir("one_loop_test_work");
   BackgroundGlidepath run("run " + SlowScenario(work).string() + " --driver sim --max-late-ms 0", work);
@@ -123,11 +132,12 @@ void ExpectSignalStop(int signal, const std::string& name) {
   EXPECT_NE(ended.out.find("tick jitter: "), std::string::npos) << ended.out;
 }
 
-TEST(Signals, SigintDuringRunStopsUnderControlAndExitsThree) { ExpectSignalStop(SIGINT, "SIGINT"); }
-TEST(Signals, SigtermDuringRunStopsUnderControlAndExitsThree) { ExpectSignalStop(SIGTERM, "SIGTERM"); }
-TEST(Signals, SighupDuringRunStopsUnderControlAndExitsThree) { ExpectSignalStop(SIGHUP, "SIGHUP"); }
+TEST(Signals, SigintDuringRunStopsUnderControlAndExitsThree) { GLIDEPATH_NATIVE_ONLY(); ExpectSignalStop(SIGINT, "SIGINT"); }
+TEST(Signals, SigtermDuringRunStopsUnderControlAndExitsThree) { GLIDEPATH_NATIVE_ONLY(); ExpectSignalStop(SIGTERM, "SIGTERM"); }
+TEST(Signals, SighupDuringRunStopsUnderControlAndExitsThree) { GLIDEPATH_NATIVE_ONLY(); ExpectSignalStop(SIGHUP, "SIGHUP"); }
 
 TEST(Signals, ASecondSignalWhileStoppingHoldsAtOnce) {
+  GLIDEPATH_NATIVE_ONLY();
   const fs::path work = TestWorkDir("one_loop_test_work");
   BackgroundGlidepath run("run " + SlowScenario(work).string() + " --max-late-ms 0", work);
   ASSERT_TRUE(run.WaitForOutput("glidepath run: ", 60000));
@@ -143,6 +153,7 @@ TEST(Signals, ASecondSignalWhileStoppingHoldsAtOnce) {
 }
 
 TEST(Signals, SimRealtimeStopsUnderControlAndWritesItsFiles) {
+  GLIDEPATH_NATIVE_ONLY();
   const fs::path work = TestWorkDir("one_loop_test_work");
   const fs::path dir = work / "out";
   fs::remove_all(dir);
@@ -181,6 +192,7 @@ CliRun FrozenRun(const std::string& flags) {
 }
 
 TEST(Lateness, ATickLaterThanMaxLateMsStopsUnderControlAndExitsFive) {
+  GLIDEPATH_NATIVE_ONLY();
   const CliRun run = FrozenRun("");
   EXPECT_EQ(run.status, 5) << run.out << run.err;
   EXPECT_EQ(run.err.rfind("glidepath: failed: the runtime fell behind: tick ", 0), 0u) << run.err;
@@ -189,6 +201,7 @@ TEST(Lateness, ATickLaterThanMaxLateMsStopsUnderControlAndExitsFive) {
 }
 
 TEST(Lateness, MaxLateMsZeroCountsTheOverrunsAndCompletes) {
+  GLIDEPATH_NATIVE_ONLY();
   const CliRun run = FrozenRun(" --max-late-ms 0");
   EXPECT_EQ(run.status, 0) << run.out << run.err;
   unsigned long long overruns = 0;
@@ -225,8 +238,8 @@ void ExpectPlainSimInterrupted(int signal, int status) {
   EXPECT_TRUE(!fs::exists(dir) || fs::is_empty(dir)) << "files left in " << dir;
 }
 
-TEST(Signals, PlainSimRemovesItsTemporariesAndExits130OnSigint) { ExpectPlainSimInterrupted(SIGINT, 130); }
-TEST(Signals, PlainSimRemovesItsTemporariesAndExits143OnSigterm) { ExpectPlainSimInterrupted(SIGTERM, 143); }
+TEST(Signals, PlainSimRemovesItsTemporariesAndExits130OnSigint) { GLIDEPATH_NATIVE_ONLY(); ExpectPlainSimInterrupted(SIGINT, 130); }
+TEST(Signals, PlainSimRemovesItsTemporariesAndExits143OnSigterm) { GLIDEPATH_NATIVE_ONLY(); ExpectPlainSimInterrupted(SIGTERM, 143); }
 
 }  // namespace
 }  // namespace glidepath::cli_testing
