@@ -29,4 +29,8 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 # Hostile runs, each with the child's peak RSS and wall time: endless and special files, huge
 # inputs, two runs into one directory, full disks and stdout, control characters, bad flags.
-glidepath_add_gtest(hostile_cli_tests SOURCES hostile_test.cc LIBS glidepath::host glidepath_cli_runner TIMEOUT 600)
+# Native only: their wall-time and memory bounds are the machine's, and under qemu-user they
+# measure the emulator (a 64 MiB read alone ran past the 60 s bound under qemu-aarch64).
+if(NOT CMAKE_CROSSCOMPILING)
+  glidepath_add_gtest(hostile_cli_tests SOURCES hostile_test.cc LIBS glidepath::host glidepath_cli_runner TIMEOUT 600)
+endif()
