@@ -31,7 +31,8 @@ std::string EscapeControlCharacters(const std::string& text) {
 
 namespace {
 
-std::string Compose(const std::string& file, const std::string& pointer, const std::string& message) {
+std::string Compose(const std::string& file, const std::string& pointer,
+                    const std::string& message) {
   std::string out = EscapeControlCharacters(file);
   if (!pointer.empty()) out += ": " + EscapeControlCharacters(pointer);
   return out + ": " + message;

@@ -38,7 +38,8 @@ std::string ReadBounded(int fd, const std::string& path, std::size_t max_bytes) 
       if (errno == EINTR) continue;
       throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
     }
-    if (static_cast<std::size_t>(n) > max_bytes - bytes.size()) throw InputError(path, "", TooLarge(max_bytes));
+    if (static_cast<std::size_t>(n) > max_bytes - bytes.size())
+      throw InputError(path, "", TooLarge(max_bytes));
     bytes.append(chunk, static_cast<std::size_t>(n));
   }
 }
@@ -59,11 +60,14 @@ std::string ReadInputFile(const std::string& path, const InputFileRules& rules) 
   if (fd < 0) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
   const FdCloser closer{fd};
   struct stat info {};
-  if (::fstat(fd, &info) != 0) throw InputError(path, "", std::string("cannot stat: ") + std::strerror(errno));
+  if (::fstat(fd, &info) != 0)
+    throw InputError(path, "", std::string("cannot stat: ") + std::strerror(errno));
   if (!S_ISREG(info.st_mode)) {
-    throw InputError(path, "", std::string("is ") + FileKind(info.st_mode) + ", not a regular file");
+    throw InputError(path, "",
+                     std::string("is ") + FileKind(info.st_mode) + ", not a regular file");
   }
-  if (static_cast<unsigned long long>(info.st_size) > rules.max_bytes) throw InputError(path, "", TooLarge(rules.max_bytes));
+  if (static_cast<unsigned long long>(info.st_size) > rules.max_bytes)
+    throw InputError(path, "", TooLarge(rules.max_bytes));
   return ReadBounded(fd, path, rules.max_bytes);  // bounded again: the file may grow meanwhile
 }
 
@@ -83,8 +87,9 @@ std::string LineAndColumn(const std::string& text, std::size_t byte) {
 void RefuseNulBytes(const std::string& text, const std::string& file) {
   const std::size_t nul = text.find('\0');
   if (nul == std::string::npos) return;
-  throw InputError(file, "", "a NUL byte at " + LineAndColumn(text, nul) + " (byte " + std::to_string(nul) +
-                                 "): a text file has none");
+  throw InputError(file, "",
+                   "a NUL byte at " + LineAndColumn(text, nul) + " (byte " + std::to_string(nul) +
+                       "): a text file has none");
 }
 
 }  // namespace glidepath

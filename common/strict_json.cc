@@ -18,10 +18,10 @@ namespace {
 // Tracks where the SAX-style callback is, so that a duplicate key can be named by its pointer.
 struct Frame {
   bool is_array = false;
-  std::size_t next_index = 0;   // arrays: the index of the next element
-  std::string pointer;          // this container's pointer
-  std::string last_key;         // objects: the key whose value comes next
-  std::set<std::string> keys;   // objects: keys seen so far
+  std::size_t next_index = 0;  // arrays: the index of the next element
+  std::string pointer;         // this container's pointer
+  std::string last_key;        // objects: the key whose value comes next
+  std::set<std::string> keys;  // objects: keys seen so far
 };
 
 std::string ChildPointer(const Frame& parent) {
@@ -48,7 +48,8 @@ json ParseJsonText(const std::string& text, const std::string& file) {
   std::size_t values = 0;
   auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
     // Memory follows the values parsed, so the count is bounded as they come, not after.
-    const bool new_value = event == json::parse_event_t::value || event == json::parse_event_t::object_start ||
+    const bool new_value = event == json::parse_event_t::value ||
+                           event == json::parse_event_t::object_start ||
                            event == json::parse_event_t::array_start;
     if (new_value && ++values > kMaxJsonValues) {
       throw InputError(file, stack.empty() ? std::string() : ChildPointer(stack.back()),
@@ -98,13 +99,15 @@ json ParseJsonText(const std::string& text, const std::string& file) {
     const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
     // Named at the array or object being read when the text went wrong.
     const std::string where = stack.empty() ? std::string() : stack.back().pointer;
-    throw InputError(file, where, "invalid JSON at " + LineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
-                                   ": " + detail);
+    throw InputError(
+        file, where,
+        "invalid JSON at " + LineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1) + ": " + detail);
   } catch (const json::out_of_range& e) {
     // A number beyond a double's range ("1e400"): nlohmann gives no position, only the number.
     const std::string what = e.what();
     const std::size_t colon = what.find("] ");
-    throw InputError(file, "", "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
+    throw InputError(
+        file, "", "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
   }
   if (!duplicate_pointer.empty()) {
     throw InputError(file, duplicate_pointer, "duplicate key");
