@@ -72,44 +72,68 @@ Sample MakeSample(const CubicPiece& piece, int axes, double u, const PathLimits&
   return out;
 }
 
-// The largest turning rate |d2q/ds2| of a piece, sampled.
-double MaxCurvature(const CubicPiece& piece, int axes) {
+// How densely a piece's grid is sampled for its turning rate: in the parameter u, which crowds
+// the samples in arc length where the curve slows, as at a blend's sharp middle.
+constexpr int kTurnSamples = 32;
+
+// The grid points of one piece as (arc length, u), from its start to its end: spaced evenly in a
+// budget that grows by kBaseIntervals per path length and by 1 / kMaxTurnPerInterval per radian
+// turned (the larger of the two turning rates at each pair of neighbouring samples), so each
+// interval turns at most about kMaxTurnPerInterval and the grid is fine only where the path
+// bends (a grid uniform in arc length at the sharpest spot's spacing spent thousands of points
+// on each blend of a short-segment chain); at least kMinIntervalsPerPiece; times `refine`.
+std::vector<std::array<double, 2>> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p, std::size_t refine) {
+  const int axes = path.axis_count();
+  const CubicPiece& piece = path.piece(p);
   const PathLimits unlimited{};
-  double most = 0;
-  for (int k = 0; k <= 32; ++k) {
+  const double base_density = static_cast<double>(kBaseIntervals) / table.length();
+  double s_at[kTurnSamples + 1], budget[kTurnSamples + 1], turn_rate[kTurnSamples + 1];
+  for (int j = 0; j <= kTurnSamples; ++j) {
+    const double u = static_cast<double>(j) / kTurnSamples;
+    s_at[j] = j == 0 ? table.PieceStart(p) : j == kTurnSamples ? table.PieceStart(p + 1) : table.LengthTo(ChainParam{p, u});
     bool cusp = false;
-    const Sample s = MakeSample(piece, axes, k / 32.0, unlimited, &cusp);
-    if (!cusp) most = std::max(most, std::sqrt(Dot(s.curvature, s.curvature, axes)));
+    const Sample sample = MakeSample(piece, axes, u, unlimited, &cusp);
+    turn_rate[j] = cusp ? 0.0 : std::sqrt(Dot(sample.curvature, sample.curvature, axes));
   }
-  return most;
+  budget[0] = 0;
+  for (int j = 0; j < kTurnSamples; ++j) {
+    const double density = std::max(base_density, std::max(turn_rate[j], turn_rate[j + 1]) / kMaxTurnPerInterval);
+    budget[j + 1] = budget[j] + density * std::max(0.0, s_at[j + 1] - s_at[j]);
+  }
+  const std::size_t n = refine * std::max<std::size_t>(kMinIntervalsPerPiece, static_cast<std::size_t>(std::ceil(budget[kTurnSamples])));
+  std::vector<std::array<double, 2>> points(n + 1);
+  points[0] = {s_at[0], 0.0};
+  points[n] = {s_at[kTurnSamples], 1.0};
+  int j = 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    const double level = budget[kTurnSamples] * static_cast<double>(k) / static_cast<double>(n);
+    while (j + 1 < kTurnSamples && budget[j + 1] < level) ++j;
+    const double span = budget[j + 1] - budget[j];
+    const double f = span > 0 ? std::clamp((level - budget[j]) / span, 0.0, 1.0) : 0.0;
+    const double s = s_at[j] + f * (s_at[j + 1] - s_at[j]);
+    points[k] = {s, table.PieceParamAt(p, s)};
+  }
+  return points;
 }
 
-// Grid points uniform in arc length on each piece: about kBaseIntervals over the whole path, at
-// least kMinIntervalsPerPiece per piece, and fine enough to turn at most kMaxTurnPerInterval each;
-// all of it times `refine`.
+// The path's grid: each piece's points (PieceGrid), joins shared, a stop at both ends, at every
+// corner and at every cusp.
 std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits, std::size_t refine) {
   const int axes = path.axis_count();
-  const double length = table.length();
   std::vector<Node> nodes;
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
     const CubicPiece& piece = path.piece(p);
-    const double piece_length = table.PieceLength(p);
-    const double by_share = std::ceil(piece_length / length * static_cast<double>(kBaseIntervals));
-    const double by_turn = std::ceil(piece_length * MaxCurvature(piece, axes) / kMaxTurnPerInterval);
-    const std::size_t n =
-        refine * std::max<std::size_t>(kMinIntervalsPerPiece, static_cast<std::size_t>(std::max(by_share, by_turn)));
-    const double start = table.PieceStart(p);
-    for (std::size_t k = 0; k <= n; ++k) {
+    const std::vector<std::array<double, 2>> points = PieceGrid(path, table, p, refine);
+    for (std::size_t k = 0; k < points.size(); ++k) {
       bool cusp = false;
-      const double u = k == 0 ? 0.0 : (k == n ? 1.0 : table.PieceParamAt(p, start + piece_length * k / n));
-      const Sample sample = MakeSample(piece, axes, u, limits, &cusp);
+      const Sample sample = MakeSample(piece, axes, points[k][1], limits, &cusp);
       if (k == 0 && !nodes.empty()) {
         nodes.back().right = sample;
         nodes.back().stop = nodes.back().stop || cusp || IsCorner(path, p - 1);
         continue;
       }
       Node node;
-      node.s = k == n ? table.PieceStart(p + 1) : start + piece_length * k / n;
+      node.s = points[k][0];
       node.left = node.right = sample;
       node.stop = cusp;
       nodes.push_back(node);
@@ -154,43 +178,51 @@ void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t
   }
 }
 
-using Vertex = std::array<double, 2>;
+// The bounds that the rows put on y at a given x, and the slopes dy/dx of the rows that bind.
+struct YRange {
+  double hi, hi_slope, lo, lo_slope;
+};
 
-// Sutherland-Hodgman: the part of a convex polygon where a x + b y <= c.
-void Clip(std::vector<Vertex>& poly, const Row& row, std::vector<Vertex>& scratch) {
-  scratch.clear();
-  const std::size_t n = poly.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vertex& p = poly[k];
-    const Vertex& q = poly[(k + 1) % n];
-    const double fp = row.a * p[0] + row.b * p[1] - row.c;
-    const double fq = row.a * q[0] + row.b * q[1] - row.c;
-    if (fp <= 0) scratch.push_back(p);
-    if ((fp < 0 && fq > 0) || (fp > 0 && fq < 0)) {
-      const double t = fp / (fp - fq);
-      scratch.push_back({p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])});
+YRange RangeAt(const std::vector<Row>& rows, double x, double y_max) {
+  YRange r{y_max, 0.0, 0.0, 0.0};
+  for (const Row& row : rows) {
+    if (row.b > 0) {
+      const double y = (row.c - row.a * x) / row.b;
+      if (y < r.hi) r = {y, -row.a / row.b, r.lo, r.lo_slope};
+    } else if (row.b < 0) {
+      const double y = (row.c - row.a * x) / row.b;
+      if (y > r.lo) r = {r.hi, r.hi_slope, y, -row.a / row.b};
     }
   }
-  poly.swap(scratch);
+  return r;
 }
 
-// The largest x from which some y in [0, y_max] satisfies every row: a linear programme in two
-// variables, solved by clipping the box [0, x_box] x [0, y_max].
-double LargestControllable(const std::vector<Row>& rows, double x_box, double y_max) {
+// The largest x in [0, x_box] from which some y in [0, y_max] satisfies every row: a linear
+// programme in two variables. The room hi(x) - lo(x) left for y is concave and piecewise linear,
+// and x = 0 fits (every c >= 0), so Newton's method from x_box along the binding rows steps down
+// onto its largest root, each step one pass over the rows (clipping a polygon by every row cost
+// the square of the rows on a long coarse interval). Each row is loosened by 1e-13 of its size,
+// as rounding would otherwise refuse a tight but feasible corner.
+double LargestControllable(std::vector<Row>& rows, double x_box, double y_max) {
   if (!(x_box > 0)) return 0;
   const double scale = std::max(x_box, y_max);
-  std::vector<Vertex> poly = {{0, 0}, {x_box / scale, 0}, {x_box / scale, y_max / scale}, {0, y_max / scale}};
-  std::vector<Vertex> scratch;
-  for (const Row& r : rows) {
-    // In units of `scale`, normalized so that rounding is relative to the row.
-    const double a = r.a * scale, b = r.b * scale;
-    const double norm = std::max({std::fabs(a), std::fabs(b), std::fabs(r.c)});
-    Clip(poly, Row{a / norm, b / norm, r.c / norm + 1e-13}, scratch);
-    if (poly.empty()) return 0;
+  for (Row& row : rows) {
+    row.c += 1e-13 * std::max({std::fabs(row.a) * scale, std::fabs(row.b) * scale, std::fabs(row.c)});
+    if (row.b == 0 && row.a > 0) x_box = std::min(x_box, row.c / row.a);
   }
-  double most = 0;
-  for (const Vertex& v : poly) most = std::max(most, v[0]);
-  return std::min(most * scale, x_box);
+  double x = x_box;
+  for (int step = 0; step < 200; ++step) {
+    const YRange r = RangeAt(rows, x, y_max);
+    const double room = r.hi - r.lo;
+    if (room >= -1e-15 * scale) return x;
+    const double slope = r.hi_slope - r.lo_slope;
+    if (!(slope < 0)) return 0;  // narrower still toward x = 0: nothing fits
+    const double next = x - room / slope;
+    if (!(next < x)) return x;  // rounding: no further step
+    if (!(next > 0)) return 0;
+    x = next;
+  }
+  return x;
 }
 
 // The largest y in [0, y_max] that every row allows with x given (the lower bounds win if

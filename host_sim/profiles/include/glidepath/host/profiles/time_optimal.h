@@ -68,8 +68,10 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   backward pass computes on each grid point the largest x from which the rest of the path can
 //   still be followed to rest within the limits (a 2-variable linear programme per interval,
 //   solved exactly by clipping a polygon), then a forward pass accelerates as hard as those sets
-//   allow. Every corner of the path (IsCorner) is a stop. The grid is uniform in arc length per
-//   piece, with at least 8 intervals per piece and at most 0.01 rad of turning per interval, and
+//   allow (each interval's programme solved by Newton steps along its binding rows, linear in
+//   its rows). Every corner of the path (IsCorner) is a stop. The grid is spaced per piece by
+//   arc length and turning (about 2000 intervals over the path, at most about 0.01 rad of
+//   turning per interval, fine only where the path bends), at least 8 intervals per piece, and
 //   is doubled until the duration converges (grid_tolerance). The limits are checked at both
 //   ends of every interval, scaled by kOptimalLimitMargin.
 // * The grid's solution is merged into as few pieces as keep it within target_gap of the grid's
