@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "glidepath/host/arclength/gauss_legendre.h"
 #include "glidepath/host/geometry/corners.h"
 #include "glidepath/host/profiles/limited_motion.h"
 
@@ -75,44 +76,49 @@ Sample MakeSample(const CubicPiece& piece, int axes, double u, const PathLimits&
 // How densely a piece's grid is sampled for its turning rate: in the parameter u, which crowds
 // the samples in arc length where the curve slows, as at a blend's sharp middle.
 constexpr int kTurnSamples = 32;
+// The Gauss-Legendre points that measure the arc length of each grid interval.
+constexpr int kIntervalGaussPoints = 5;
 
 // The grid points of one piece as (arc length, u), from its start to its end: spaced evenly in a
 // budget that grows by kBaseIntervals per path length and by 1 / kMaxTurnPerInterval per radian
-// turned (the larger of the two turning rates at each pair of neighbouring samples), so each
-// interval turns at most about kMaxTurnPerInterval and the grid is fine only where the path
-// bends (a grid uniform in arc length at the sharpest spot's spacing spent thousands of points
-// on each blend of a short-segment chain); at least kMinIntervalsPerPiece; times `refine`.
+// turned (the larger of the two rates at each pair of neighbouring samples), so each interval
+// turns at most about kMaxTurnPerInterval and the grid is fine only where the path bends (a grid
+// uniform in arc length at the sharpest spot's spacing spent thousands of points on each blend of
+// a short-segment chain); at least kMinIntervalsPerPiece; times `refine`. The points are placed
+// in u and measured by Gauss-Legendre over each interval, scaled to the table's piece length
+// (inverting the arc length per point cost more than the rest of the grid).
 std::vector<std::array<double, 2>> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p, std::size_t refine) {
   const int axes = path.axis_count();
   const CubicPiece& piece = path.piece(p);
   const PathLimits unlimited{};
   const double base_density = static_cast<double>(kBaseIntervals) / table.length();
-  double s_at[kTurnSamples + 1], budget[kTurnSamples + 1], turn_rate[kTurnSamples + 1];
+  double per_u[kTurnSamples + 1], budget[kTurnSamples + 1];  // intervals per unit of u; their sum
   for (int j = 0; j <= kTurnSamples; ++j) {
     const double u = static_cast<double>(j) / kTurnSamples;
-    s_at[j] = j == 0 ? table.PieceStart(p) : j == kTurnSamples ? table.PieceStart(p + 1) : table.LengthTo(ChainParam{p, u});
     bool cusp = false;
     const Sample sample = MakeSample(piece, axes, u, unlimited, &cusp);
-    turn_rate[j] = cusp ? 0.0 : std::sqrt(Dot(sample.curvature, sample.curvature, axes));
+    const double turn_rate = cusp ? 0.0 : std::sqrt(Dot(sample.curvature, sample.curvature, axes));
+    per_u[j] = PieceSpeed(piece, axes, u) * std::max(base_density, turn_rate / kMaxTurnPerInterval);
   }
   budget[0] = 0;
-  for (int j = 0; j < kTurnSamples; ++j) {
-    const double density = std::max(base_density, std::max(turn_rate[j], turn_rate[j + 1]) / kMaxTurnPerInterval);
-    budget[j + 1] = budget[j] + density * std::max(0.0, s_at[j + 1] - s_at[j]);
-  }
+  for (int j = 0; j < kTurnSamples; ++j) budget[j + 1] = budget[j] + std::max(per_u[j], per_u[j + 1]) / kTurnSamples;
   const std::size_t n = refine * std::max<std::size_t>(kMinIntervalsPerPiece, static_cast<std::size_t>(std::ceil(budget[kTurnSamples])));
   std::vector<std::array<double, 2>> points(n + 1);
-  points[0] = {s_at[0], 0.0};
-  points[n] = {s_at[kTurnSamples], 1.0};
   int j = 0;
   for (std::size_t k = 1; k < n; ++k) {
     const double level = budget[kTurnSamples] * static_cast<double>(k) / static_cast<double>(n);
     while (j + 1 < kTurnSamples && budget[j + 1] < level) ++j;
     const double span = budget[j + 1] - budget[j];
     const double f = span > 0 ? std::clamp((level - budget[j]) / span, 0.0, 1.0) : 0.0;
-    const double s = s_at[j] + f * (s_at[j + 1] - s_at[j]);
-    points[k] = {s, table.PieceParamAt(p, s)};
+    points[k][1] = (j + f) / kTurnSamples;
   }
+  points[n][1] = 1.0;
+  const GaussRule& rule = GaussLegendreRule(kIntervalGaussPoints);
+  const auto speed = [&](double u) { return PieceSpeed(piece, axes, u); };
+  for (std::size_t k = 1; k <= n; ++k) points[k][0] = points[k - 1][0] + GaussIntegrate(rule, points[k - 1][1], points[k][1], speed);
+  const double start = table.PieceStart(p), scale = table.PieceLength(p) / points[n][0];
+  for (std::size_t k = 0; k < n; ++k) points[k][0] = start + points[k][0] * scale;
+  points[n][0] = table.PieceStart(p + 1);
   return points;
 }
 
