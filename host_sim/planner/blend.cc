@@ -67,6 +67,44 @@ Blend MakeBlend(const Path& path, const ArcLengthTable& table, std::size_t corne
   return out;
 }
 
+// The blend of corner k for the largest cut-back from `d` down (by 0.8 each try) whose bridge
+// passes within `tolerance` of the corner; *d is set to the one used.
+Blend FittingBlend(const Path& path, const ArcLengthTable& table, std::size_t k, double& d, double tolerance) {
+  const Point corner = path.piece(k + 1).d;
+  Blend blend;
+  for (int attempt = 0; attempt < 60; ++attempt, d *= 0.8) {
+    blend = MakeBlend(path, table, k, d);
+    if (DistanceToPiece(blend.bridge, path.axis_count(), corner) <= tolerance) break;
+  }
+  return blend;
+}
+
+// Blends at both ends of a piece that leave a sliver of it between them (less than a quarter of
+// the piece, but more than nothing) are cut back less, so that the rest is a third: a sliver
+// is crossed in a fraction of a tick at speed, which the core cannot sample (a chain of short
+// CAM segments met it every few thousand segments). A smaller cut-back stays within the
+// tolerance (the bridge moves toward the corner); the piece's other neighbour only gains.
+void ShrinkForNoSliver(const Path& path, const ArcLengthTable& table, const std::vector<double>& tolerances,
+                       const std::vector<bool>& blended, std::vector<double>& cut_back, std::vector<Blend>& blends) {
+  constexpr double kLeast = 0.25;
+  // A shrink can leave a sliver on the neighbour that had none (two halves): pass again.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t k = 1; k < blended.size(); ++k) {  // piece k, between corners k - 1 and k
+      if (!blended[k - 1] || !blended[k]) continue;
+      const double length = table.PieceLength(k);
+      const double rest = length - cut_back[k - 1] - cut_back[k];
+      if (!(rest > 1e-9 * length && rest < kLeast * length)) continue;
+      const double scale = (2.0 / 3.0) * length / (cut_back[k - 1] + cut_back[k]);  // a third left, clear of kLeast
+      for (const std::size_t corner : {k - 1, k}) {
+        cut_back[corner] *= scale;
+        blends[corner] = FittingBlend(path, table, corner, cut_back[corner], tolerances[corner]);
+      }
+      changed = true;
+    }
+  }
+}
+
 }  // namespace
 
 double DistanceToPiece(const CubicPiece& piece, int axes, const Point& point) {
@@ -109,18 +147,16 @@ Path BlendCorners(const Path& path, const std::vector<double>& tolerances) {
   const std::size_t n = path.piece_count();
   std::vector<Blend> blends(n > 0 ? n - 1 : 0);
   std::vector<bool> blended(blends.size(), false);
+  std::vector<double> cut_back(blends.size(), 0.0);
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const double theta = JoinAngle(path, k);
     const double tolerance = tolerances[k];
     if (tolerance == 0 || theta <= kCornerAngle || theta > kPi - 1e-6) continue;
-    double d = std::min({4 * tolerance / std::sin(theta / 2), table.PieceLength(k) / 2, table.PieceLength(k + 1) / 2});
-    const Point corner = path.piece(k + 1).d;
-    for (int attempt = 0; attempt < 60; ++attempt, d *= 0.8) {
-      blends[k] = MakeBlend(path, table, k, d);
-      if (DistanceToPiece(blends[k].bridge, axes, corner) <= tolerance) break;
-    }
+    cut_back[k] = std::min({4 * tolerance / std::sin(theta / 2), table.PieceLength(k) / 2, table.PieceLength(k + 1) / 2});
+    blends[k] = FittingBlend(path, table, k, cut_back[k], tolerance);
     blended[k] = true;
   }
+  ShrinkForNoSliver(path, table, tolerances, blended, cut_back, blends);
   std::vector<CubicPiece> pieces;
   for (std::size_t k = 0; k < n; ++k) {
     const double u0 = k > 0 && blended[k - 1] ? blends[k - 1].u_after : 0.0;

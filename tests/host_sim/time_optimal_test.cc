@@ -312,6 +312,22 @@ TEST(TimeOptimal, BlendsNeverReachPastTheMiddleOfShortSegments) {
   EXPECT_NEAR(table.PieceLength(4), 0.01, 1e-12);
 }
 
+// Blends at both ends of a piece that would leave a sliver of it (2 % here: two half-length
+// cut-backs from its 1 mm neighbours on a 1.02 mm piece) leave a third instead, still within the
+// tolerance of each corner: a sliver is crossed in a fraction of a tick, which the core cannot
+// sample (a chain of 10^4 short CAM segments was refused for one).
+TEST(TimeOptimal, BlendsLeaveNoSliverBetweenThem) {
+  const Path path = MakePolylinePath(2, {{0, 0}, {1, 0}, {1, 1.02}, {2, 1.02}});
+  const double tolerance = 1.0;
+  const Path blended = BlendCorners(path, tolerance);
+  ASSERT_EQ(blended.piece_count(), 5u);  // outer rest, bridge, middle rest, bridge, outer rest
+  const ArcLengthTable table(blended);
+  EXPECT_NEAR(table.PieceLength(2), 1.02 / 3, 1e-9);
+  EXPECT_LE(DistanceToPiece(blended.piece(1), 2, {1, 0}), tolerance);
+  EXPECT_LE(DistanceToPiece(blended.piece(3), 2, {1, 1.02}), tolerance);
+  for (std::size_t k = 0; k + 1 < blended.piece_count(); ++k) EXPECT_FALSE(IsCorner(blended, k)) << k;
+}
+
 // --- Flow from move to move. ---
 
 double SlowestNear(const PlannedMove& move, const Point& at, double within) {

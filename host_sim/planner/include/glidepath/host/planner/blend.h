@@ -17,7 +17,10 @@ namespace glidepath::host {
 // d sin(theta / 2) / 4 for a turn by theta; d is chosen so that the closest approach is at most
 // `tolerance` (checked on the curve itself, and d shrunk until it holds for curved neighbours),
 // and never more than half of either neighbouring piece, so blends at both ends of a short piece
-// never meet. A corner that turns back on itself (theta within 1e-6 of pi) is left as it is.
+// never meet; where the blends at both ends of a piece would leave less than a quarter of it
+// between them (but not nothing), both are cut back less so that a third remains (a sliver is
+// crossed in a fraction of a tick, which the core cannot sample). A corner that turns back on
+// itself (theta within 1e-6 of pi) is left as it is.
 // Throws std::invalid_argument unless tolerance is finite and > 0.
 Path BlendCorners(const Path& path, double tolerance);
 
