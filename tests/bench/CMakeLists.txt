@@ -34,5 +34,6 @@ glidepath_add_bench(pipeline_bench glidepath::host)
 glidepath_add_bench(csv_bench glidepath::host)
 
 # optimal_bench: planning chains of short "optimal" segments with blends (per segment, per
-# second of motion, peak RSS).
+# second of motion, each plan's peak RSS in a child process), beside the same chain stopping at
+# every corner; 10^6 segments only with GLIDEPATH_BENCH_MILLION=1.
 glidepath_add_bench(optimal_bench glidepath::host)

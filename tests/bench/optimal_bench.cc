@@ -1,11 +1,23 @@
 // optimal_bench: planning (and certifying) chains of short "optimal" segments with blends, per
-// segment and per second of motion, with the process's peak RSS.
-//   chains of 100 and 10^4 segments in random directions, 0.02 to 2 mm long, 3 axes
+// segment and per second of motion, with each plan's peak RSS, beside the same chain without
+// blends (the baseline: one optimal chain that stops at every corner, so the profile is the
+// closed-form-like bang-bang of each straight segment and the planner's other work shows).
+//   chains of 100 and 10^4 segments in random directions, 0.02 to 2 mm long, 3 axes; the chain of
+//   10^6 segments only with GLIDEPATH_BENCH_MILLION=1 (hours at today's speed)
+// Each plan runs in a child process (fork), so that its peak RSS is its own (wait4's rusage) and
+// not the largest of every case before it; the time is the child's CPU time (the benchmark's
+// manual time), which a machine shared with other work disturbs less than the wall clock.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <exception>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,8 +30,9 @@ namespace {
 using namespace glidepath::host;
 using nlohmann::json;
 
-// `segments` one-segment polyline moves, each "optimal" with a 0.01 mm blend; deterministic.
-std::string ChainScenario(int segments) {
+// `segments` one-segment polyline moves, each "optimal", with a 0.01 mm blend when `blended`
+// (else the chain stops at each corner); deterministic.
+std::string ChainScenario(int segments, bool blended) {
   uint64_t state = 424242;
   auto next = [&]() {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
@@ -31,9 +44,10 @@ std::string ChainScenario(int segments) {
     const double length = 0.02 + 1.98 * next();
     const double z = 2 * next() - 1, angle = 2 * M_PI * next(), r = std::sqrt(1 - z * z);
     const double to[3] = {at[0] + length * r * std::cos(angle), at[1] + length * r * std::sin(angle), at[2] + length * z};
-    moves.push_back({{"path", {{"type", "polyline"}, {"points", {{at[0], at[1], at[2]}, {to[0], to[1], to[2]}}}}},
-                     {"profile", {{"type", "optimal"}}},
-                     {"blend", 0.01}});
+    json move = {{"path", {{"type", "polyline"}, {"points", {{at[0], at[1], at[2]}, {to[0], to[1], to[2]}}}}},
+                 {"profile", {{"type", "optimal"}}}};
+    if (blended) move["blend"] = 0.01;
+    moves.push_back(move);
     for (int a = 0; a < 3; ++a) at[a] = to[a];
   }
   json axes = json::array();
@@ -43,29 +57,99 @@ std::string ChainScenario(int segments) {
   return json{{"tick_hz", 1000}, {"axes", axes}, {"moves", moves}}.dump();
 }
 
-double PeakRssMiB() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+double CpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-void BM_PlanOptimalChain(benchmark::State& state) {
+// What one plan in a child measured.
+struct ChildRun {
+  double cpu_s = -1;     // parsing and planning, the child's CPU time (-1: the child failed)
+  double motion_s = 0;   // the plan's duration
+  double peak_rss_mib = 0;
+};
+
+ChildRun PlanInChild(const std::string& text) {
+  int fds[2];
+  if (pipe(fds) != 0) return {};
+  const pid_t child = fork();
+  if (child == 0) {
+    close(fds[0]);
+    double figures[2] = {-1, 0};
+    try {
+      const double start = CpuSeconds();
+      const Program program = PlanScenario(ParseScenario(text, "chain.json"));
+      figures[0] = CpuSeconds() - start;
+      figures[1] = program.duration_s();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "optimal_bench: the plan failed: %s\n", e.what());
+    }
+    const ssize_t written = write(fds[1], figures, sizeof figures);
+    _exit(written == static_cast<ssize_t>(sizeof figures) ? 0 : 1);
+  }
+  close(fds[1]);
+  double figures[2] = {-1, 0};
+  const ssize_t got = child > 0 ? read(fds[0], figures, sizeof figures) : -1;
+  close(fds[0]);
+  int status = 0;
+  rusage usage{};
+  if (child > 0) wait4(child, &status, 0, &usage);
+  ChildRun run;
+  if (got == static_cast<ssize_t>(sizeof figures) && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    run.cpu_s = figures[0];
+    run.motion_s = figures[1];
+  }
+  run.peak_rss_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  if (WIFSIGNALED(status)) std::fprintf(stderr, "optimal_bench: the plan died of signal %d\n", WTERMSIG(status));
+  return run;
+}
+
+// Plans the chain once per iteration in a child; counters per segment and per second of motion.
+void PlanChain(benchmark::State& state, bool blended) {
   const int segments = static_cast<int>(state.range(0));
-  const std::string text = ChainScenario(segments);
-  double motion_s = 0;
+  const std::string text = ChainScenario(segments, blended);
+  ChildRun run;
+  double cpu_s = 0;
   for (auto _ : state) {
-    const Program program = PlanScenario(ParseScenario(text, "chain.json"));
-    motion_s = program.duration_s();
-    benchmark::DoNotOptimize(program.blob.data());
+    run = PlanInChild(text);
+    if (run.cpu_s < 0) {
+      state.SkipWithError("the plan failed");
+      return;
+    }
+    state.SetIterationTime(run.cpu_s);
+    cpu_s += run.cpu_s;
   }
   const double runs = static_cast<double>(state.iterations());
-  state.counters["segments_per_s"] = benchmark::Counter(segments * runs, benchmark::Counter::kIsRate);
-  state.counters["motion_s_per_s"] = benchmark::Counter(motion_s * runs, benchmark::Counter::kIsRate);
-  state.counters["motion_s"] = motion_s;
-  state.counters["peak_rss_MiB"] = PeakRssMiB();
+  state.counters["segments_per_s"] = segments * runs / cpu_s;
+  state.counters["us_per_segment"] = 1e6 * cpu_s / (segments * runs);
+  state.counters["motion_s"] = run.motion_s;
+  state.counters["motion_s_per_s"] = run.motion_s * runs / cpu_s;
+  state.counters["peak_rss_MiB"] = run.peak_rss_mib;
 }
-BENCHMARK(BM_PlanOptimalChain)->Arg(100)->Arg(10000)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The case: every junction blended, the chain flowing through them.
+void BM_PlanOptimalChain(benchmark::State& state) { PlanChain(state, true); }
+// The baseline: the same segments without blends, stopping at every corner.
+void BM_PlanStopAtCornersChain(benchmark::State& state) { PlanChain(state, false); }
+
+void Register(int segments) {
+  benchmark::RegisterBenchmark("BM_PlanStopAtCornersChain", BM_PlanStopAtCornersChain)
+      ->Arg(segments)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_PlanOptimalChain", BM_PlanOptimalChain)
+      ->Arg(segments)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+}
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  Register(100);
+  Register(10000);
+  const char* million = std::getenv("GLIDEPATH_BENCH_MILLION");
+  if (million != nullptr && std::string(million) == "1") Register(1000000);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
