@@ -18,7 +18,9 @@ SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& pl
                                 const SimRunSettings& settings, OutputDir& out) {
   SimRig rig(program, plants);
   std::optional<TraceCsvWriter> trace;
-  if (settings.trace) trace.emplace(out.Open("trace.csv"), program, settings.trace_every);
+  std::vector<bool> load_columns;
+  for (const AxisPlant& plant : plants.axes) load_columns.push_back(plant.resonance.has_value());
+  if (settings.trace) trace.emplace(out.Open("trace.csv"), program, settings.trace_every, load_columns);
   PlotRecorder recorder(program);
   ProgressLine progress = settings.progress ? ProgressLine::ForStderr(source.program_ticks())
                                             : ProgressLine(stderr, false, 0);
@@ -43,6 +45,25 @@ SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& pl
   if (settings.plot) out.WriteFile("plot.svg", RenderPlotSvg(settings.title, program, plants, result.report, recorder));
   return result;
 }
+
+namespace {
+
+// An axis's resonance and what it left after each move, in the axis's units (null: no tick to
+// watch, a move that flowed into the next).
+void AddResidualVibration(const SimAxis& axis, const ResonanceSettings& resonance, const AxisRunSummary& s,
+                          const SimReport& r, uint32_t tick_hz, nlohmann::json* out) {
+  auto units = [&](const std::optional<double>& counts) {
+    return counts ? nlohmann::json(*counts / axis.counts_per_unit) : nlohmann::json(nullptr);
+  };
+  nlohmann::json per_move = nlohmann::json::array();
+  for (const std::optional<double>& peak : s.residual_vibration_per_move) per_move.push_back(units(peak));
+  (*out)["resonance"] = {{"freq_hz", resonance.freq_hz}, {"damping", resonance.damping}};
+  (*out)["residual_vibration_per_move"] = per_move;
+  (*out)["residual_vibration"] = units(s.residual_vibration);
+  (*out)["residual_settle_s"] = static_cast<double>(r.settle_ticks) / tick_hz;
+}
+
+}  // namespace
 
 nlohmann::json SimResultJson(const SimProgram& program, const PlantConfig& plants,
                              const SimRunResult& result) {
@@ -69,6 +90,7 @@ nlohmann::json SimResultJson(const SimProgram& program, const PlantConfig& plant
       a["max_following_error"] = s.max_following_error / axis.counts_per_unit;
       a["drive_limit_ticks"] = s.saturated_ticks;
     }
+    if (plants.axes[i].resonance) AddResidualVibration(axis, *plants.axes[i].resonance, s, r, program.tick_hz, &a);
     axes[axis.name] = a;
   }
   j["axes"] = axes;

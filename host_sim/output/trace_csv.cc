@@ -1,6 +1,8 @@
 // TraceCsvWriter: rows formatted by csv_format.h into a buffer, flushed in large writes.
 #include "glidepath/host/output/trace_csv.h"
 
+#include <utility>
+
 #include "glidepath/host/output/csv_format.h"
 
 namespace glidepath::host {
@@ -9,11 +11,16 @@ namespace {
 constexpr size_t kFlushBytes = 1 << 16;
 }  // namespace
 
-TraceCsvWriter::TraceCsvWriter(std::ostream& out, const SimProgram& program, uint32_t every)
-    : out_(out), tick_hz_(program.tick_hz), every_(every == 0 ? 1 : every) {
+TraceCsvWriter::TraceCsvWriter(std::ostream& out, const SimProgram& program, uint32_t every,
+                               std::vector<bool> load_columns)
+    : out_(out), tick_hz_(program.tick_hz), every_(every == 0 ? 1 : every),
+      load_columns_(std::move(load_columns)) {
+  load_columns_.resize(program.axes.size(), false);
   buffer_ = "tick,time_s";
-  for (const SimAxis& axis : program.axes) {
-    for (const char* column : {"_setpoint", "_actual", "_error"}) buffer_ += "," + CsvHeaderCell(axis.name + column);
+  for (size_t i = 0; i < program.axes.size(); ++i) {
+    const std::string& name = program.axes[i].name;
+    for (const char* column : {"_setpoint", "_actual", "_error"}) buffer_ += "," + CsvHeaderCell(name + column);
+    if (load_columns_[i]) buffer_ += "," + CsvHeaderCell(name + "_load");
   }
   buffer_ += ",trigger,state\n";
 }
@@ -35,6 +42,10 @@ void TraceCsvWriter::Row(const TraceRow& row) {
     AppendMilli(buffer_, a.actual);
     buffer_ += ',';
     AppendMilli(buffer_, a.following_error);
+    if (load_columns_[i]) {
+      buffer_ += ',';
+      AppendMilli(buffer_, a.load);
+    }
   }
   buffer_ += row.trigger ? ",1," : ",0,";
   buffer_ += SourceStateName(row.state);

@@ -2,6 +2,7 @@
 #include "glidepath/host/sim/sim_rig.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "glidepath/base/assert.h"
 #include "glidepath/host/fakes/tick_time.h"
@@ -32,7 +33,40 @@ SimRig::SimRig(const SimProgram& program, const PlantConfig& plants)
     } else {
       axis.servo = std::make_unique<FakeServoDrive>(name, plants.axes[i].servo, tick_hz_);
     }
+    if (plants.axes[i].resonance) axis.load = std::make_unique<SpringLoad>(*plants.axes[i].resonance, tick_hz_);
   }
+}
+
+MotorState SimRig::Motor(size_t axis) const {
+  MotorState motor{position(axis), velocity(axis), acceleration(axis)};
+  if (const SpringLoad* load = axes_[axis].load.get()) {
+    motor.has_load = true;
+    motor.load_position = load->position();
+  }
+  return motor;
+}
+
+bool SimRig::has_loads() const {
+  return std::any_of(axes_.begin(), axes_.end(), [](const Axis& a) { return a.load != nullptr; });
+}
+
+Status SimRig::Finish() {
+  settle_ticks_ = 0;
+  for (const Axis& a : axes_) {
+    if (a.load) settle_ticks_ = std::max(settle_ticks_, ResonanceSettleTicks(a.load->settings(), tick_hz_));
+  }
+  // The ticks after the program: no setpoint arrives, so each drive holds its last target and
+  // a stepper takes no step; the loads ring down on their carriages.
+  for (uint64_t k = 0; k < settle_ticks_; ++k) {
+    for (Axis& a : axes_) {
+      if (a.servo) a.servo->AdvanceTick();
+      if (a.load) {
+        a.load->AdvanceTick(a.carriage());
+        a.settle_peak = std::max(a.settle_peak, std::fabs(a.load->deflection()));
+      }
+    }
+  }
+  return Status::Ok();
 }
 
 SetpointSink& SimRig::sink(size_t axis) {
@@ -88,6 +122,7 @@ void SimRig::PowerUp(size_t axis, int32_t position) {
     a.stepper->PowerUp(position);
     std::fill(a.history.begin(), a.history.end(), position);
   }
+  if (a.load) a.load->Reset(position);
 }
 
 void SimRig::AdvanceTick(uint64_t tick) {
@@ -107,13 +142,11 @@ void SimRig::AdvanceTick(uint64_t tick) {
       a.velocity = static_cast<double>(now - one) / window_s;
       a.acceleration = static_cast<double>(now - 2 * one + two) / (window_s * window_s);
     }
+    if (a.load) a.load->AdvanceTick(a.carriage());
   }
 }
 
-double SimRig::position(size_t axis) const {
-  const Axis& a = axes_[axis];
-  return a.servo ? a.servo->position() : static_cast<double>(a.stepper->position());
-}
+double SimRig::position(size_t axis) const { return axes_[axis].carriage(); }
 
 double SimRig::velocity(size_t axis) const {
   const Axis& a = axes_[axis];

@@ -12,6 +12,7 @@
 
 #include "glidepath/base/assert.h"
 #include "glidepath/host/planner/plan_encoding.h"
+#include "glidepath/host/sim/residual_vibration.h"
 #include "glidepath/host/sim/scripted_faults.h"
 
 namespace glidepath::host {
@@ -383,6 +384,8 @@ void Runner::RecordRow(uint64_t tick, const TickStatus& status) {
     a.actual_velocity = motor.velocity;
     a.actual_acceleration = motor.acceleration;
     a.following_error = a.setpoint - a.actual;
+    a.has_load = motor.has_load;
+    a.load = motor.load_position;
     if (!dead_[i]) {
       report_.axes[i].max_following_error =
           std::max(report_.axes[i].max_following_error, std::fabs(a.following_error));
@@ -527,13 +530,30 @@ SimReport RunLoop(const SimProgram& program, TickSource& source, TickClock& cloc
   return runner.Run();
 }
 
+std::optional<double> ResidualVibration(const SimProgram& program, const SimReport& report, size_t axis) {
+  const std::optional<double>& counts = report.axes.at(axis).residual_vibration;
+  if (!counts) return std::nullopt;
+  return *counts / program.axes.at(axis).counts_per_unit;
+}
+
 SimReport RunSimulation(const SimProgram& program, const std::vector<Fault>& faults,
                         TickSource& source, TickClock& clock, SimRig& rig,
                         const SimRunOptions& options) {
   ScriptedFaults machine(rig, faults, program, source);
   SimRunOptions with_starves = options;
   for (const Fault& f : faults) with_starves.extra_ticks += f.duration_ticks;
+  std::optional<ResidualVibrationMeter> meter;
+  if (rig.has_loads()) {
+    meter.emplace(program.axes.size());
+    with_starves.sinks.push_back(&*meter);
+  }
   SimReport report = RunLoop(program, source, clock, machine, with_starves);
+  if (meter) {
+    std::vector<double> settle_peaks(program.axes.size(), 0.0);
+    for (size_t i = 0; i < program.axes.size(); ++i) settle_peaks[i] = rig.settle_peak(i);
+    report.settle_ticks = rig.settle_ticks();
+    meter->Finish(settle_peaks, report.settle_ticks > 0, &report);
+  }
   // The fakes' own counts (RunLoop sees the wrapper, not the rig).
   for (size_t i = 0; i < program.axes.size(); ++i) {
     AxisRunSummary& summary = report.axes[i];

@@ -17,11 +17,14 @@ namespace glidepath::host {
 enum class LimitEnd : uint8_t { kMin, kMax };
 
 // What a scope on one motor shows, in counts, counts/s and counts/s^2 (a machine without
-// feedback reports the last setpoint it was sent, at rest).
+// feedback reports the last setpoint it was sent, at rest). A simulated axis with a resonance
+// also shows its load (the mass on the spring), in counts.
 struct MotorState {
   double position = 0.0;
   double velocity = 0.0;
   double acceleration = 0.0;
+  bool has_load = false;
+  double load_position = 0.0;
 };
 
 // Implemented by SimRig (the fakes), by the CLI's adapter of the drivers' HardwareRig (Modbus,

@@ -1,6 +1,7 @@
 // PlantConfig: the scenario's "sim" object, the fake devices' settings per axis.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 
 #include "glidepath/host/fakes/fake_stepper.h"
 #include "glidepath/host/fakes/servo_plant.h"
+#include "glidepath/host/fakes/spring_load.h"
 #include "glidepath/host/sim/sim_program.h"
 
 namespace glidepath::host {
@@ -17,6 +19,7 @@ struct AxisPlant {
   bool stepper = false;
   ServoSettings servo;      // for a servo axis
   StepperSettings stepper_settings;  // for a stepper axis
+  std::optional<ResonanceSettings> resonance;  // a load on a spring on the carriage (either kind)
 };
 
 struct PlantConfig {
@@ -29,7 +32,10 @@ struct PlantConfig {
 //              "following_error_limit": U},
 //    "stepper": {"max_step_hz": 100000},
 //    "stepper_axes": ["NAME", ...],
-//    "axes": {"NAME": {any key of "servo" or "stepper", for that axis alone}}}
+//    "axes": {"NAME": {any key of "servo" or "stepper", for that axis alone,
+//                      "resonance": {"freq_hz": F, "damping": Z}}}}
+// A resonance's freq_hz lies in [kMinResonanceHz, MaxResonanceHz(tick_hz)], its damping
+// (default 0.1) in [0, 1).
 // Throws InputError naming the file and the offending value's JSON pointer (under /sim).
 PlantConfig ParsePlantConfig(const nlohmann::json* sim, const std::string& file,
                              const SimProgram& program);

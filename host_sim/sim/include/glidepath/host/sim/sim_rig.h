@@ -12,6 +12,7 @@
 #include "glidepath/host/fakes/fake_gpio.h"
 #include "glidepath/host/fakes/fake_servo_drive.h"
 #include "glidepath/host/fakes/fake_stepper.h"
+#include "glidepath/host/fakes/spring_load.h"
 #include "glidepath/host/sim/machine.h"
 #include "glidepath/host/sim/plant_config.h"
 #include "glidepath/host/sim/sim_program.h"
@@ -22,7 +23,8 @@ namespace glidepath::host {
 // "enable.AXIS", and for a stepper axis "step.AXIS" and "dir.AXIS". The runtime loop sees the
 // Machine (per axis a SetpointSink, the lines as DigitalInput / DigitalOutput); the test side
 // reaches the fakes. A stepper axis is the core's own step generator (StepDirSink) on the fake
-// lines, with a FakeStepper listening to them.
+// lines, with a FakeStepper listening to them. An axis with a resonance carries a SpringLoad
+// on its motor (the servo's position, or the stepper's steps).
 class SimRig final : public Machine {
  public:
   SimRig(const SimProgram& program, const PlantConfig& plants);
@@ -40,8 +42,11 @@ class SimRig final : public Machine {
   Status SetTrigger(bool on) override { return trigger_->Set(on); }
   void EndTick(uint64_t tick) override { AdvanceTick(tick); }
   std::string AxisFailure(size_t axis) const override { return Failure(axis); }
-  MotorState Motor(size_t axis) const override { return {position(axis), velocity(axis), acceleration(axis)}; }
-  Status Finish() override { return Status::Ok(); }  // the motors follow on their own
+  MotorState Motor(size_t axis) const override;
+  // The motors follow on their own; where a load rings, the rig keeps watching it for the settle
+  // window (ResonanceSettleTicks of the slowest-decaying load) with every target held, and keeps
+  // each load's largest |deflection| over that window (settle_peak).
+  Status Finish() override;
   void Disable() override;
   std::string error() const override { return error_; }
 
@@ -60,6 +65,13 @@ class SimRig final : public Machine {
   // The axis's device failure (a faulted drive, a stalled stepper, a sink that refused), or "".
   std::string Failure(size_t axis) const;
 
+  // The load on the axis's carriage (nullptr: none), and what Finish saw of it: the largest
+  // |load - carriage| (counts) over the settle_ticks it watched (0 before Finish).
+  const SpringLoad* load(size_t axis) const { return axes_[axis].load.get(); }
+  bool has_loads() const;
+  double settle_peak(size_t axis) const { return axes_[axis].settle_peak; }
+  uint64_t settle_ticks() const { return settle_ticks_; }
+
   FakeGpioBank& gpio() { return gpio_; }
   FakeServoDrive* servo(size_t axis) { return axes_[axis].servo.get(); }
   FakeStepper* stepper(size_t axis) { return axes_[axis].stepper.get(); }
@@ -70,6 +82,11 @@ class SimRig final : public Machine {
     std::unique_ptr<FakeServoDrive> servo;
     std::unique_ptr<StepDirSink<1>> step_output;
     std::unique_ptr<FakeStepper> stepper;
+    std::unique_ptr<SpringLoad> load;
+    double settle_peak = 0.0;
+    double carriage() const {  // counts: the motor a load rides on
+      return servo ? servo->position() : static_cast<double>(stepper->position());
+    }
     FakeInputLine* limit_min = nullptr;
     FakeInputLine* limit_max = nullptr;
     FakeOutputLine* enable = nullptr;
@@ -88,6 +105,7 @@ class SimRig final : public Machine {
   std::vector<Axis> axes_;
   uint32_t tick_hz_;
   size_t window_;  // ticks in the stepper rate window (10 ms)
+  uint64_t settle_ticks_ = 0;
   std::vector<std::string> names_;
   std::string error_;
 };

@@ -85,6 +85,13 @@ struct AxisRunSummary {
   double peak_step_hz = 0.0;
   int64_t net_setpoint_change = 0;   // last setpoint - first, counts
   uint64_t setpoint_path_counts = 0; // sum over ticks of |setpoint change|
+  // An axis with a resonance (ResidualVibrationMeter): per planned move, the largest
+  // |load - motor| (counts) once its setpoint settled after the move's end, until the next move
+  // started (the last move: and the settle window watched after the program); nullopt for a
+  // move with no such tick (no dwell before the next move). The largest of them.
+  bool has_resonance = false;
+  std::vector<std::optional<double>> residual_vibration_per_move;
+  std::optional<double> residual_vibration;
 };
 
 struct SimReport {
@@ -102,7 +109,12 @@ struct SimReport {
   uint64_t streamed_ticks = 0;
   std::string streamed_fnv1a64;
   int signal = 0;               // the signal that ended the run (0: none)
+  uint64_t settle_ticks = 0;    // ticks the loads were watched after a completed program
 };
+
+// The axis's residual vibration in its units (the largest over the moves: what an input
+// shaper is judged by), or nullopt for an axis without a resonance or without a settled tick.
+std::optional<double> ResidualVibration(const SimProgram& program, const SimReport& report, size_t axis);
 
 struct SimRunOptions {
   std::vector<TraceSink*> sinks;

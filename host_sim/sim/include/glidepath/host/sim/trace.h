@@ -20,6 +20,8 @@ struct TraceAxis {
   double actual_velocity = 0.0;       // counts/s
   double actual_acceleration = 0.0;   // counts/s^2
   double following_error = 0.0;       // setpoint - actual
+  bool has_load = false;              // the axis has a resonance: a load on a spring on the motor
+  double load = 0.0;                  // counts, the load's position at the same instant
 };
 
 struct TraceRow {
