@@ -32,6 +32,8 @@ void PlotRecorder::Row(const TraceRow& row) {
     double& oldest = velocity_ring_[i * window_ + ticks_ % window_];
     values[i][kActualAcceleration] = ticks_ < window_ ? 0.0 : (a.actual_velocity - oldest) * hz / window_;
     oldest = a.actual_velocity;
+    values[i][kLoadPosition] = a.has_load ? a.load : a.actual;
+    values[i][kLoadDeflection] = a.has_load ? a.load - a.actual : 0.0;
     previous_feed_forward_[i] = a.feed_forward;
     final_setpoint_[i] = a.setpoint;
     final_actual_[i] = a.actual;

@@ -38,6 +38,8 @@ std::string RunHeadline(const SimProgram& program, const SimReport& report) {
 
 const char* kSetpointColor = "#1f77b4";
 const char* kActualColor = "#ff7f0e";
+const char* kLoadColor = "#2ca02c";
+const char* kLoadStyle = "stroke=\"#2ca02c\" stroke-width=\"1.2\" stroke-dasharray=\"1 2\"";
 const char* kDwellFill = "#e6e6e6";
 const char* kUnderrunFill = "#ffe0b2";
 const char* kStopFill = "#f8d0d0";
@@ -162,7 +164,8 @@ void DrawEvents(SvgBuilder& svg, const Frame& f, const SimReport& report, double
 
 
 void DrawTimePanel(SvgBuilder& svg, double ox, double oy, int panel_id, const PlotRecorder& rec,
-                   const SimProgram& program, const SimReport& report, size_t axis, int quantity) {
+                   const SimProgram& program, const SimReport& report, size_t axis, int quantity,
+                   bool has_load) {
   static const char* kQuantity[] = {"position", "velocity", "acceleration"};
   static const char* kSuffix[] = {"", "/s", "/s\u00b2"};
   const SimAxis& a = program.axes[axis];
@@ -211,6 +214,9 @@ void DrawTimePanel(SvgBuilder& svg, double ox, double oy, int panel_id, const Pl
                std::string("stroke=\"") + kActualColor + "\" stroke-width=\"1.6\" stroke-dasharray=\"5 3\"");
   DrawEnvelope(svg, f, rec, sp, scale, tick_s,
                std::string("stroke=\"") + kSetpointColor + "\" stroke-width=\"1.2\"");
+  if (has_load && quantity == 0) {
+    DrawEnvelope(svg, f, rec, axis * kPlotSeriesCount + kLoadPosition, scale, tick_s, kLoadStyle);
+  }
   if (limit > 0.0) {
     for (double sign : {1.0, -1.0}) {
       const double y = f.Y(sign * limit);
@@ -227,6 +233,40 @@ void DrawTimePanel(SvgBuilder& svg, double ox, double oy, int panel_id, const Pl
     svg.Text(f.x + f.w, oy + 18, note, kTickStyle, "end");
   }
   DrawFrameAndTicks(svg, f, "time (s)", unit);
+}
+
+// The load's swing on its spring (load - motor) against time, the whole width: the ringing
+// after each stop that residual_vibration measures.
+void DrawLoadPanel(SvgBuilder& svg, double oy, const PlotRecorder& rec, const SimProgram& program,
+                   const PlantConfig& plants, const SimReport& report, size_t axis) {
+  const SimAxis& a = program.axes[axis];
+  const double tick_s = 1.0 / program.tick_hz;
+  const size_t series = axis * kPlotSeriesCount + kLoadDeflection;
+  Frame f;
+  f.x = kPanelPadLeft;
+  f.y = oy + kPanelPadTop;
+  f.w = kWidth - kPanelPadLeft - kPanelPadRight;
+  f.h = kPanelInnerHeight;
+  f.x_lo = 0.0;
+  f.x_hi = std::max(tick_s, (rec.ticks() > 0 ? rec.ticks() - 1 : 0) * tick_s);
+  double lo = 0.0, hi = 0.0;
+  for (const auto& b : rec.buckets()) {
+    lo = std::min(lo, b.series[series].min / a.counts_per_unit);
+    hi = std::max(hi, b.series[series].max / a.counts_per_unit);
+  }
+  PadRange(&lo, &hi);
+  f.y_lo = lo;
+  f.y_hi = hi;
+  char title[160];
+  std::snprintf(title, sizeof title, "%s: load on its %.3g Hz mount, minus the carriage (%s)", a.name.c_str(),
+                plants.axes[axis].resonance->freq_hz, AxisUnitName(a).c_str());
+  svg.Text(kPanelPadLeft, oy + 18, title, kTitleStyle);
+  svg.BeginClip("clip_load" + std::to_string(axis), f.x, f.y, f.w, f.h);
+  DrawEvents(svg, f, report, tick_s, false);
+  DrawEnvelope(svg, f, rec, series, a.counts_per_unit, tick_s,
+               std::string("stroke=\"") + kLoadColor + "\" stroke-width=\"1.2\"");
+  svg.EndClip();
+  DrawFrameAndTicks(svg, f, "time (s)", AxisUnitName(a));
 }
 
 void DrawPath(SvgBuilder& svg, double ox, double oy, double ow, double oh, const PlotRecorder& rec,
@@ -332,7 +372,7 @@ void DrawSpeedPanel(SvgBuilder& svg, double oy, const SimProgram& program, const
   DrawFrameAndTicks(svg, f, "time (s)", "path speed");
 }
 
-void DrawLegend(SvgBuilder& svg, double x, double y) {
+void DrawLegend(SvgBuilder& svg, double x, double y, bool has_load) {
   auto swatch_band = [&](double at, const char* fill, const char* label) {
     svg.Rect(at, y - 10, 22, 12, std::string("fill=\"") + fill + "\" stroke=\"#bbbbbb\"");
     svg.Text(at + 28, y, label, kLabelStyle);
@@ -350,6 +390,10 @@ void DrawLegend(SvgBuilder& svg, double x, double y) {
   svg.Text(x + 568, y, "fault", kLabelStyle);
   svg.Line(x + 620, y - 10, x + 620, y + 2, std::string("stroke=\"") + kTriggerColor + "\" stroke-width=\"2\"");
   svg.Text(x + 628, y, "trigger pulse", kLabelStyle);
+  if (has_load) {
+    svg.Line(x + 730, y - 4, x + 756, y - 4, kLoadStyle);
+    svg.Text(x + 762, y, "load (on its spring)", kLabelStyle);
+  }
 }
 
 }  // namespace
@@ -358,26 +402,35 @@ std::string RenderPlotSvg(const std::string& title, const SimProgram& program,
                           const PlantConfig& plants, const SimReport& report,
                           const PlotRecorder& recorder) {
   const size_t axes = program.axes.size();
+  size_t loads = 0;  // axes with a resonance: a panel more each, under the axis's row
+  for (size_t i = 0; i < axes; ++i) loads += plants.axes[i].resonance ? 1 : 0;
   const bool has_path = axes >= 2;
   const double path_height = kPathOuterHeight;
   const bool has_speed = !program.path_speed.empty();
   const double speed_height = has_speed ? kPanelOuterHeight : 0.0;
-  const double height = kHeaderHeight + axes * kPanelOuterHeight + speed_height + path_height + 10;
+  const double rows_height = (axes + loads) * kPanelOuterHeight;
+  const double height = kHeaderHeight + rows_height + speed_height + path_height + 10;
   SvgBuilder svg(kWidth, height);
 
   svg.Text(16, 28, title, "font-size=\"18\" font-weight=\"bold\" fill=\"#111111\"");
   svg.Text(16, 50, report.message, "font-size=\"13\" fill=\"#333333\"");
-  DrawLegend(svg, 16, 80);
+  DrawLegend(svg, 16, 80, loads > 0);
 
   int panel = 0;
+  double row_y = kHeaderHeight;
   for (size_t i = 0; i < axes; ++i) {
+    const bool has_load = plants.axes[i].resonance.has_value();
     for (int q = 0; q < 3; ++q) {
-      DrawTimePanel(svg, q * kPanelOuterWidth, kHeaderHeight + i * kPanelOuterHeight, panel++, recorder,
-                    program, report, i, q);
+      DrawTimePanel(svg, q * kPanelOuterWidth, row_y, panel++, recorder, program, report, i, q, has_load);
+    }
+    row_y += kPanelOuterHeight;
+    if (has_load) {
+      DrawLoadPanel(svg, row_y, recorder, program, plants, report, i);
+      row_y += kPanelOuterHeight;
     }
   }
-  if (has_speed) DrawSpeedPanel(svg, kHeaderHeight + axes * kPanelOuterHeight, program, report);
-  const double bottom = kHeaderHeight + axes * kPanelOuterHeight + speed_height;
+  if (has_speed) DrawSpeedPanel(svg, kHeaderHeight + rows_height, program, report);
+  const double bottom = kHeaderHeight + rows_height + speed_height;
   double text_x = 16;
   if (has_path) {
     DrawPath(svg, 0, bottom, 2 * kPanelOuterWidth * 0.75, path_height, recorder, program, report);

@@ -19,6 +19,8 @@ enum PlotSeries : int {
   kActualVelocity,
   kSetpointAcceleration,  // its change per tick, counts/s^2
   kActualAcceleration,    // the change of the motor's velocity over the last 10 ms, per second
+  kLoadPosition,          // the load on the axis's resonance (the motor's position without one)
+  kLoadDeflection,        // load - motor (0 without a resonance)
   kPlotSeriesCount,
 };
 
