@@ -38,12 +38,18 @@ bool IsStepper(const json& scenario, const std::string& axis) {
   return std::find(steppers.begin(), steppers.end(), axis) != steppers.end();
 }
 
+bool HasResonance(const json& scenario, const std::string& axis) {
+  const json* sim = scenario.contains("sim") ? &scenario["sim"] : nullptr;
+  return sim && sim->contains("axes") && (*sim)["axes"].contains(axis) && (*sim)["axes"][axis].contains("resonance");
+}
+
 void ExpectLayouts(const json& scenario, const SimFiles& files) {
   std::vector<std::string> setpoints_header = {"tick", "time_s"}, trace_header = {"tick", "time_s"};
   for (const json& axis : scenario["axes"]) {
     const std::string name = axis["name"];
     setpoints_header.push_back(name);
     for (const char* column : {"_setpoint", "_actual", "_error"}) trace_header.push_back(name + column);
+    if (HasResonance(scenario, name)) trace_header.push_back(name + "_load");
   }
   trace_header.push_back("trigger");
   trace_header.push_back("state");
@@ -72,7 +78,7 @@ void ExpectServoAxis(const json& scenario, const SimFiles& files, std::size_t a,
   const json& figures = files.summary["sim"]["axes"][name];
   EXPECT_EQ(figures["kind"], "servo") << name;
   double largest = 0;
-  const std::size_t error_column = 2 + 3 * a + 2;
+  const std::size_t error_column = TraceSetpointColumn(files, a) + 2;
   for (std::size_t row = 0; row < files.trace.rows.size(); ++row) {
     const double setpoint = files.trace.Number(row, error_column - 2), actual = files.trace.Number(row, error_column - 1);
     const double error = files.trace.Number(row, error_column);
@@ -138,8 +144,21 @@ std::vector<fs::path> ExampleScenarios() {
   return examples;
 }
 
+std::size_t TraceSetpointColumn(const SimFiles& files, std::size_t axis) {
+  // Each axis's columns start with NAME_setpoint (NAME_load follows NAME_error for a resonance).
+  const std::string suffix = "_setpoint";
+  std::size_t seen = 0;
+  for (std::size_t i = 2; i < files.trace.header.size(); ++i) {
+    const std::string& cell = files.trace.header[i];
+    const bool setpoint = cell.size() > suffix.size() && cell.compare(cell.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (setpoint && seen++ == axis) return i;
+  }
+  ADD_FAILURE() << "trace.csv has no setpoint column for axis " << axis;
+  return 2;
+}
+
 long long TraceSetpoint(const SimFiles& files, std::size_t row, std::size_t axis) {
-  return files.trace.Integer(row, 2 + 3 * axis);
+  return files.trace.Integer(row, TraceSetpointColumn(files, axis));
 }
 
 std::vector<std::pair<long long, long long>> TriggerPulses(const SimFiles& files) {
@@ -155,6 +174,36 @@ std::vector<std::pair<long long, long long>> TriggerPulses(const SimFiles& files
   return pulses;
 }
 
+namespace {
+
+// An axis with a resonance: one residual per planned move (null or >= 0), the largest of them,
+// and the load's column in trace.csv within reach of the carriage.
+void ExpectResonanceAxis(const json& scenario, const SimFiles& files, std::size_t a) {
+  const std::string name = scenario["axes"][a]["name"];
+  const json& figures = files.summary["sim"]["axes"][name];
+  ASSERT_TRUE(figures.contains("residual_vibration_per_move")) << name;
+  const json& per_move = figures["residual_vibration_per_move"];
+  // One per planned move the run reached: all of them when it completed.
+  if (files.summary["sim"]["outcome"] == "completed") {
+    EXPECT_EQ(per_move.size(), files.summary["move_list"].size()) << name;
+  } else {
+    EXPECT_LE(per_move.size(), files.summary["move_list"].size()) << name;
+  }
+  double largest = -1.0;
+  for (const json& peak : per_move) {
+    if (peak.is_null()) continue;
+    EXPECT_GE(peak.get<double>(), 0.0) << name;
+    largest = std::max(largest, peak.get<double>());
+  }
+  if (largest >= 0.0) {
+    EXPECT_EQ(figures["residual_vibration"].get<double>(), largest) << name;
+  }
+  const std::size_t load = files.trace.Column(name + "_load");
+  EXPECT_EQ(load, TraceSetpointColumn(files, a) + 3) << name;
+}
+
+}  // namespace
+
 void ExpectConsistentSimFiles(const json& scenario, const SimFiles& files, std::size_t compare_ticks) {
   ExpectLayouts(scenario, files);
   if (::testing::Test::HasFatalFailure()) return;
@@ -166,6 +215,7 @@ void ExpectConsistentSimFiles(const json& scenario, const SimFiles& files, std::
     } else {
       ExpectServoAxis(scenario, files, a, compare_ticks);
     }
+    if (HasResonance(scenario, name)) ExpectResonanceAxis(scenario, files, a);
   }
   const std::size_t ticks = std::min({compare_ticks, files.trace.rows.size(), files.setpoints.rows.size()});
   for (std::size_t row = 0; row < ticks; ++row) {

@@ -26,7 +26,8 @@ SimFiles ReadSimFiles(const std::filesystem::path& dir);
 // The scenario's examples (host_sim/examples/*.json), sorted: a new example is tested as it lands.
 std::vector<std::filesystem::path> ExampleScenarios();
 
-// trace.csv's setpoint of `axis` (an index) on `row`.
+// trace.csv's column of the setpoint of `axis` (an index), and that setpoint on `row`.
+std::size_t TraceSetpointColumn(const SimFiles& files, std::size_t axis);
 long long TraceSetpoint(const SimFiles& files, std::size_t row, std::size_t axis);
 
 // The [first, last] ticks on which trace.csv has the camera trigger on.
