@@ -56,14 +56,14 @@ Status SimRig::Finish() {
     if (a.load) settle_ticks_ = std::max(settle_ticks_, ResonanceSettleTicks(a.load->settings(), tick_hz_));
   }
   // The ticks after the program: no setpoint arrives, so each drive holds its last target and
-  // a stepper takes no step; the loads ring down on their carriages.
+  // a stepper takes no step; the loads ring down on their carriages (a drive limit acting on a
+  // load's servo then still counts in its saturated ticks).
   for (uint64_t k = 0; k < settle_ticks_; ++k) {
     for (Axis& a : axes_) {
+      if (!a.load) continue;  // nothing of the others is reported after the program
       if (a.servo) a.servo->AdvanceTick();
-      if (a.load) {
-        a.load->AdvanceTick(a.carriage());
-        a.settle_peak = std::max(a.settle_peak, std::fabs(a.load->deflection()));
-      }
+      a.load->AdvanceTick(a.carriage());
+      a.settle_peak = std::max(a.settle_peak, std::fabs(a.load->deflection()));
     }
   }
   return Status::Ok();
