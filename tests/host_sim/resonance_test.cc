@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "glidepath/common/input_error.h"
 #include "glidepath/host/fakes/fake_clock.h"
 #include "glidepath/host/fakes/spring_load.h"
+#include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/sim/plant_config.h"
 #include "glidepath/host/sim/sampled_source.h"
 #include "glidepath/host/sim/simulation.h"
@@ -284,6 +287,34 @@ TEST(ResidualVibration, SameRunSameBits) {
       EXPECT_EQ(*a.report.axes[0].residual_vibration_per_move[m], *b.report.axes[0].residual_vibration_per_move[m]);
     }
   }
+}
+
+// The loads' bits, hashed: pinned, so that a machine (aarch64 under qemu, another compiler's
+// libm) that stepped the mode differently by one ulp anywhere would fail here.
+uint64_t LoadBitsHash(const LoadRun& run) {
+  Fnv1a64 hash;
+  auto add = [&](double value) {
+    uint64_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    uint8_t bytes[8];
+    for (int i = 0; i < 8; ++i) bytes[i] = static_cast<uint8_t>(bits >> (8 * i));
+    hash.Update(bytes, 8);
+  };
+  for (double load : run.loads) add(load);
+  for (const std::optional<double>& peak : run.report.axes[0].residual_vibration_per_move) add(peak.value_or(-1.0));
+  return hash.value();
+}
+
+TEST(ResidualVibration, TheSameBitsOnEveryMachine) {
+  const OneAxisProgram p = MakeProgram({{{0.05, 3000.0}, {0.05, -3000.0}}, {{0.04, -2000.0}, {0.04, 2000.0}}}, 0.3,
+                                       1000, 500.0, nullptr);
+  AxisPlant servo;
+  servo.resonance = ResonanceSettings{17.0, 0.03};
+  char text[2][24];
+  std::snprintf(text[0], sizeof text[0], "%016llx", static_cast<unsigned long long>(LoadBitsHash(Simulate(p, Stepper(17.0, 0.03)))));
+  std::snprintf(text[1], sizeof text[1], "%016llx", static_cast<unsigned long long>(LoadBitsHash(Simulate(p, servo))));
+  EXPECT_STREQ(text[0], "6553af38868aa37c");
+  EXPECT_STREQ(text[1], "cfba135309c2ab0b");
 }
 
 TEST(ResidualVibration, AMoveWithoutADwellBeforeTheNextHasNone) {
