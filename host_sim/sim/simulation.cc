@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "glidepath/base/assert.h"
+#include "glidepath/host/fakes/fake_clock.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/sim/residual_vibration.h"
 #include "glidepath/host/sim/scripted_faults.h"
@@ -528,6 +529,12 @@ SimReport RunLoop(const SimProgram& program, TickSource& source, TickClock& cloc
                   const SimRunOptions& options) {
   Runner runner(program, source, clock, machine, options);
   return runner.Run();
+}
+
+SimReport SimulateOnFakes(const SimProgram& program, const PlantConfig& plants, TickSource& source) {
+  FakeClock clock(program.tick_hz);
+  SimRig rig(program, plants);
+  return RunSimulation(program, {}, source, clock, rig, SimRunOptions{});
 }
 
 std::optional<double> ResidualVibration(const SimProgram& program, const SimReport& report, size_t axis) {

@@ -325,6 +325,12 @@ TEST(ResidualVibration, AMoveWithoutADwellBeforeTheNextHasNone) {
   const LoadRun run = Simulate(p, Stepper(20.0, 0.05));
   const AxisRunSummary& a = run.report.axes[0];
   ASSERT_EQ(a.residual_vibration_per_move.size(), 2u);
+  // The same through SimulateOnFakes (no sinks of its own: the meter still runs).
+  SampledSource source(1, p.samples, p.program.tick_hz, {1e9}, 64, p.moves);
+  PlantConfig plants;
+  plants.axes = {Stepper(20.0, 0.05)};
+  const SimReport quiet = SimulateOnFakes(p.program, plants, source);
+  EXPECT_EQ(quiet.axes[0].residual_vibration_per_move, a.residual_vibration_per_move);
   EXPECT_FALSE(a.residual_vibration_per_move[0].has_value());
   ASSERT_TRUE(a.residual_vibration_per_move[1].has_value());
   EXPECT_GT(*a.residual_vibration_per_move[1], 0.0);

@@ -112,6 +112,10 @@ struct SimReport {
   uint64_t settle_ticks = 0;    // ticks the loads were watched after a completed program
 };
 
+// `source` through the fakes of `plants` in virtual time, without faults or trace sinks: the
+// report alone (e.g. each axis's ResidualVibration, for comparing plans of one scenario).
+SimReport SimulateOnFakes(const SimProgram& program, const PlantConfig& plants, TickSource& source);
+
 // The axis's residual vibration in its units (the largest over the moves: what an input
 // shaper is judged by), or nullopt for an axis without a resonance or without a settled tick.
 std::optional<double> ResidualVibration(const SimProgram& program, const SimReport& report, size_t axis);
