@@ -13,7 +13,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxRadiansPerTick = kMaxServoSubsteps * 0.1;  // the servo loop's own ceiling
-constexpr int kTaylorTerms = 18;  // at norm <= 0.5 the remainder is below 0.5^19 / 19!: far below an ulp
+constexpr int kTaylorTerms =
+    18;  // at norm <= 0.5 the remainder is below 0.5^19 / 19!: far below an ulp
 
 using Matrix = double[2][2];
 
@@ -30,7 +31,8 @@ void Multiply(const Matrix a, const Matrix b, Matrix out) {
 // exp(m) for a 2x2 matrix: halve m until its norm is at most 0.5, sum the Taylor series, square
 // back. Only +, -, * and /, in a fixed order.
 void MatrixExponential(const Matrix m, Matrix out) {
-  const double norm = std::max(std::fabs(m[0][0]) + std::fabs(m[1][0]), std::fabs(m[0][1]) + std::fabs(m[1][1]));
+  const double norm =
+      std::max(std::fabs(m[0][0]) + std::fabs(m[1][0]), std::fabs(m[0][1]) + std::fabs(m[1][1]));
   int squarings = 0;
   double scale = 1.0;
   while (norm * scale > 0.5) {
@@ -65,14 +67,17 @@ uint64_t ResonanceSettleTicks(const ResonanceSettings& settings, uint32_t tick_h
   const double period_s = 1.0 / settings.freq_hz;
   const double w = 2.0 * kPi * settings.freq_hz;
   // ln(20): the envelope at 5 % of where it started.
-  const double decay_s = settings.damping > 0.0 ? 2.995732273553991 / (settings.damping * w) : 20.0 * period_s;
-  const double settle_s = std::min({std::clamp(decay_s, 2.0 * period_s, 20.0 * period_s), kMaxResonanceSettleS});
+  const double decay_s =
+      settings.damping > 0.0 ? 2.995732273553991 / (settings.damping * w) : 20.0 * period_s;
+  const double settle_s =
+      std::min({std::clamp(decay_s, 2.0 * period_s, 20.0 * period_s), kMaxResonanceSettleS});
   return static_cast<uint64_t>(std::ceil(settle_s * static_cast<double>(tick_hz)));
 }
 
 SpringLoad::SpringLoad(const ResonanceSettings& settings, uint32_t tick_hz) : settings_(settings) {
   GLIDEPATH_ASSERT(tick_hz > 0);
-  GLIDEPATH_ASSERT(settings.freq_hz >= kMinResonanceHz && settings.freq_hz <= MaxResonanceHz(tick_hz));
+  GLIDEPATH_ASSERT(settings.freq_hz >= kMinResonanceHz &&
+                   settings.freq_hz <= MaxResonanceHz(tick_hz));
   GLIDEPATH_ASSERT(settings.damping >= 0.0 && settings.damping < 1.0);
   tick_s_ = 1.0 / static_cast<double>(tick_hz);
   w_ = 2.0 * kPi * settings.freq_hz;

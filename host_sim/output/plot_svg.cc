@@ -162,7 +162,6 @@ void DrawEvents(SvgBuilder& svg, const Frame& f, const SimReport& report, double
   }
 }
 
-
 void DrawTimePanel(SvgBuilder& svg, double ox, double oy, int panel_id, const PlotRecorder& rec,
                    const SimProgram& program, const SimReport& report, size_t axis, int quantity,
                    bool has_load) {
@@ -258,8 +257,8 @@ void DrawLoadPanel(SvgBuilder& svg, double oy, const PlotRecorder& rec, const Si
   f.y_lo = lo;
   f.y_hi = hi;
   char title[160];
-  std::snprintf(title, sizeof title, "%s: load on its %.3g Hz mount, minus the carriage (%s)", a.name.c_str(),
-                plants.axes[axis].resonance->freq_hz, AxisUnitName(a).c_str());
+  std::snprintf(title, sizeof title, "%s: load on its %.3g Hz mount, minus the carriage (%s)",
+                a.name.c_str(), plants.axes[axis].resonance->freq_hz, AxisUnitName(a).c_str());
   svg.Text(kPanelPadLeft, oy + 18, title, kTitleStyle);
   svg.BeginClip("clip_load" + std::to_string(axis), f.x, f.y, f.w, f.h);
   DrawEvents(svg, f, report, tick_s, false);
@@ -421,7 +420,8 @@ std::string RenderPlotSvg(const std::string& title, const SimProgram& program,
   for (size_t i = 0; i < axes; ++i) {
     const bool has_load = plants.axes[i].resonance.has_value();
     for (int q = 0; q < 3; ++q) {
-      DrawTimePanel(svg, q * kPanelOuterWidth, row_y, panel++, recorder, program, report, i, q, has_load);
+      DrawTimePanel(svg, q * kPanelOuterWidth, row_y, panel++, recorder, program, report, i, q,
+                    has_load);
     }
     row_y += kPanelOuterHeight;
     if (has_load) {

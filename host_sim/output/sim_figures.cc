@@ -30,9 +30,10 @@ std::vector<std::string> SimFigureLines(const SimProgram& program, const PlantCo
       const ResonanceSettings& mode = *plants.axes[i].resonance;
       const std::optional<double> residual = ResidualVibration(program, report, i);
       char amount[96] = "none watched (no settled tick)";
-      if (residual) std::snprintf(amount, sizeof amount, "%.4g %s", *residual, AxisUnitName(a).c_str());
-      std::snprintf(line, sizeof line, "%s load (%.3g Hz, \u03b6 %.3g): residual vibration %s", a.name.c_str(),
-                    mode.freq_hz, mode.damping, amount);
+      if (residual)
+        std::snprintf(amount, sizeof amount, "%.4g %s", *residual, AxisUnitName(a).c_str());
+      std::snprintf(line, sizeof line, "%s load (%.3g Hz, \u03b6 %.3g): residual vibration %s",
+                    a.name.c_str(), mode.freq_hz, mode.damping, amount);
       lines.push_back(line);
     }
   }

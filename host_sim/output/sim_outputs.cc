@@ -20,7 +20,8 @@ SimRunResult RunSimulationToDir(const SimProgram& program, const PlantConfig& pl
   std::optional<TraceCsvWriter> trace;
   std::vector<bool> load_columns;
   for (const AxisPlant& plant : plants.axes) load_columns.push_back(plant.resonance.has_value());
-  if (settings.trace) trace.emplace(out.Open("trace.csv"), program, settings.trace_every, load_columns);
+  if (settings.trace)
+    trace.emplace(out.Open("trace.csv"), program, settings.trace_every, load_columns);
   PlotRecorder recorder(program);
   ProgressLine progress = settings.progress ? ProgressLine::ForStderr(source.program_ticks())
                                             : ProgressLine(stderr, false, 0);
@@ -50,13 +51,15 @@ namespace {
 
 // An axis's resonance and what it left after each move, in the axis's units (null: no tick to
 // watch, a move that flowed into the next).
-void AddResidualVibration(const SimAxis& axis, const ResonanceSettings& resonance, const AxisRunSummary& s,
-                          const SimReport& r, uint32_t tick_hz, nlohmann::json* out) {
+void AddResidualVibration(const SimAxis& axis, const ResonanceSettings& resonance,
+                          const AxisRunSummary& s, const SimReport& r, uint32_t tick_hz,
+                          nlohmann::json* out) {
   auto units = [&](const std::optional<double>& counts) {
     return counts ? nlohmann::json(*counts / axis.counts_per_unit) : nlohmann::json(nullptr);
   };
   nlohmann::json per_move = nlohmann::json::array();
-  for (const std::optional<double>& peak : s.residual_vibration_per_move) per_move.push_back(units(peak));
+  for (const std::optional<double>& peak : s.residual_vibration_per_move)
+    per_move.push_back(units(peak));
   (*out)["resonance"] = {{"freq_hz", resonance.freq_hz}, {"damping", resonance.damping}};
   (*out)["residual_vibration_per_move"] = per_move;
   (*out)["residual_vibration"] = units(s.residual_vibration);
@@ -90,7 +93,8 @@ nlohmann::json SimResultJson(const SimProgram& program, const PlantConfig& plant
       a["max_following_error"] = s.max_following_error / axis.counts_per_unit;
       a["drive_limit_ticks"] = s.saturated_ticks;
     }
-    if (plants.axes[i].resonance) AddResidualVibration(axis, *plants.axes[i].resonance, s, r, program.tick_hz, &a);
+    if (plants.axes[i].resonance)
+      AddResidualVibration(axis, *plants.axes[i].resonance, s, r, program.tick_hz, &a);
     axes[axis.name] = a;
   }
   j["axes"] = axes;

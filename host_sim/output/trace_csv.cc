@@ -13,13 +13,16 @@ constexpr size_t kFlushBytes = 1 << 16;
 
 TraceCsvWriter::TraceCsvWriter(std::ostream& out, const SimProgram& program, uint32_t every,
                                std::vector<bool> load_columns)
-    : out_(out), tick_hz_(program.tick_hz), every_(every == 0 ? 1 : every),
+    : out_(out),
+      tick_hz_(program.tick_hz),
+      every_(every == 0 ? 1 : every),
       load_columns_(std::move(load_columns)) {
   load_columns_.resize(program.axes.size(), false);
   buffer_ = "tick,time_s";
   for (size_t i = 0; i < program.axes.size(); ++i) {
     const std::string& name = program.axes[i].name;
-    for (const char* column : {"_setpoint", "_actual", "_error"}) buffer_ += "," + CsvHeaderCell(name + column);
+    for (const char* column : {"_setpoint", "_actual", "_error"})
+      buffer_ += "," + CsvHeaderCell(name + column);
     if (load_columns_[i]) buffer_ += "," + CsvHeaderCell(name + "_load");
   }
   buffer_ += ",trigger,state\n";

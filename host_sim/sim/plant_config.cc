@@ -39,19 +39,23 @@ void ApplyStepper(const JsonFields& fields, StepperSettings* stepper) {
 
 // A mount's mode: refused outside the range the spring load can be stepped and watched in.
 ResonanceSettings ParseResonance(const JsonFields& axis, uint32_t tick_hz) {
-  const JsonFields fields(axis.Get("resonance"), axis.file(), axis.PointerOf("resonance"), {"freq_hz", "damping"});
+  const JsonFields fields(axis.Get("resonance"), axis.file(), axis.PointerOf("resonance"),
+                          {"freq_hz", "damping"});
   ResonanceSettings resonance;
   resonance.freq_hz = fields.PositiveNumber("freq_hz");
   const double max_hz = MaxResonanceHz(tick_hz);
   if (resonance.freq_hz < kMinResonanceHz || resonance.freq_hz > max_hz) {
-    fields.Fail("freq_hz", "a resonance of " + MessageNumber(resonance.freq_hz) + " Hz is outside " +
-                               MessageNumber(kMinResonanceHz) + " .. " + MessageNumber(max_hz) + " Hz at " +
-                               std::to_string(tick_hz) + " Hz ticks (slower could not be watched ringing " +
-                               "within " + MessageNumber(kMaxResonanceSettleS) + " s; faster is more than " +
+    fields.Fail("freq_hz", "a resonance of " + MessageNumber(resonance.freq_hz) +
+                               " Hz is outside " + MessageNumber(kMinResonanceHz) + " .. " +
+                               MessageNumber(max_hz) + " Hz at " + std::to_string(tick_hz) +
+                               " Hz ticks (slower could not be watched ringing " + "within " +
+                               MessageNumber(kMaxResonanceSettleS) + " s; faster is more than " +
                                "the simulated drive's radians per tick)");
   }
   if (auto z = fields.OptionalNonNegativeNumber("damping")) {
-    if (!(*z < 1.0)) fields.Fail("damping", "a resonance's damping ratio must be in [0, 1), not " + MessageNumber(*z));
+    if (!(*z < 1.0))
+      fields.Fail("damping",
+                  "a resonance's damping ratio must be in [0, 1), not " + MessageNumber(*z));
     resonance.damping = *z;
   }
   return resonance;
@@ -59,8 +63,8 @@ ResonanceSettings ParseResonance(const JsonFields& axis, uint32_t tick_hz) {
 
 const std::initializer_list<const char*> kServoKeys = {"natural_hz", "damping", "v_limit", "a_limit",
                                                        "following_error_limit"};
-const std::initializer_list<const char*> kServoAxisKeys = {"natural_hz", "damping", "v_limit", "a_limit",
-                                                           "following_error_limit", "resonance"};
+const std::initializer_list<const char*> kServoAxisKeys = {
+    "natural_hz", "damping", "v_limit", "a_limit", "following_error_limit", "resonance"};
 const std::initializer_list<const char*> kStepperAxisKeys = {"max_step_hz", "resonance"};
 
 }  // namespace
@@ -102,13 +106,15 @@ PlantConfig ParsePlantConfig(const nlohmann::json* sim, const std::string& file,
       const int axis = program.AxisIndex(item.key());
       if (axis < 0) throw InputError(file, pointer, "no axis is named \"" + item.key() + "\"");
       AxisPlant& plant = config.axes[axis];
-      const JsonFields axis_fields(item.value(), file, pointer, plant.stepper ? kStepperAxisKeys : kServoAxisKeys);
+      const JsonFields axis_fields(item.value(), file, pointer,
+                                   plant.stepper ? kStepperAxisKeys : kServoAxisKeys);
       if (plant.stepper) {
         ApplyStepper(axis_fields, &plant.stepper_settings);
       } else {
         ApplyServo(axis_fields, program.axes[axis].counts_per_unit, program.tick_hz, &plant.servo);
       }
-      if (axis_fields.Has("resonance")) plant.resonance = ParseResonance(axis_fields, program.tick_hz);
+      if (axis_fields.Has("resonance"))
+        plant.resonance = ParseResonance(axis_fields, program.tick_hz);
     }
   }
   return config;

@@ -55,7 +55,8 @@ void ResidualVibrationMeter::Finish(const std::vector<double>& settle_peaks, boo
     summary.residual_vibration_per_move = a.per_move;
     summary.residual_vibration.reset();
     for (const std::optional<double>& peak : a.per_move) {
-      if (peak && (!summary.residual_vibration || *peak > *summary.residual_vibration)) summary.residual_vibration = peak;
+      if (peak && (!summary.residual_vibration || *peak > *summary.residual_vibration))
+        summary.residual_vibration = peak;
     }
   }
 }

@@ -33,7 +33,8 @@ SimRig::SimRig(const SimProgram& program, const PlantConfig& plants)
     } else {
       axis.servo = std::make_unique<FakeServoDrive>(name, plants.axes[i].servo, tick_hz_);
     }
-    if (plants.axes[i].resonance) axis.load = std::make_unique<SpringLoad>(*plants.axes[i].resonance, tick_hz_);
+    if (plants.axes[i].resonance)
+      axis.load = std::make_unique<SpringLoad>(*plants.axes[i].resonance, tick_hz_);
   }
 }
 
@@ -53,7 +54,8 @@ bool SimRig::has_loads() const {
 Status SimRig::Finish() {
   settle_ticks_ = 0;
   for (const Axis& a : axes_) {
-    if (a.load) settle_ticks_ = std::max(settle_ticks_, ResonanceSettleTicks(a.load->settings(), tick_hz_));
+    if (a.load)
+      settle_ticks_ = std::max(settle_ticks_, ResonanceSettleTicks(a.load->settings(), tick_hz_));
   }
   // The ticks after the program: no setpoint arrives, so each drive holds its last target and
   // a stepper takes no step; the loads ring down on their carriages (a drive limit acting on a

@@ -531,13 +531,15 @@ SimReport RunLoop(const SimProgram& program, TickSource& source, TickClock& cloc
   return runner.Run();
 }
 
-SimReport SimulateOnFakes(const SimProgram& program, const PlantConfig& plants, TickSource& source) {
+SimReport SimulateOnFakes(const SimProgram& program, const PlantConfig& plants,
+                          TickSource& source) {
   FakeClock clock(program.tick_hz);
   SimRig rig(program, plants);
   return RunSimulation(program, {}, source, clock, rig, SimRunOptions{});
 }
 
-std::optional<double> ResidualVibration(const SimProgram& program, const SimReport& report, size_t axis) {
+std::optional<double> ResidualVibration(const SimProgram& program, const SimReport& report,
+                                        size_t axis) {
   const std::optional<double>& counts = report.axes.at(axis).residual_vibration;
   if (!counts) return std::nullopt;
   return *counts / program.axes.at(axis).counts_per_unit;

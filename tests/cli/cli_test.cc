@@ -216,29 +216,33 @@ TEST(Cli, BadResonanceIsRefusedWithoutOutputs) {
     const fs::path file = Write("bad_resonance" + std::to_string(index) + ".json", scenario.dump());
     const fs::path dir = Work() / ("bad_resonance_out" + std::to_string(index++));
     fs::remove_all(dir);
-    ExpectRefused(Glidepath("sim " + file.string() + " -o " + dir.string()), file.string(), c.pointer, dir,
-                  c.resonance.dump());
+    ExpectRefused(Glidepath("sim " + file.string() + " -o " + dir.string()), file.string(),
+                  c.pointer, dir, c.resonance.dump());
   }
 }
 
 TEST(Cli, AResonanceAddsTheLoadToSummaryTraceAndPlot) {
   json scenario = BaseScenario();
   scenario["sim"] = {{"stepper_axes", {"y"}},
-                     {"axes", {{"x", {{"resonance", {{"freq_hz", 20}, {"damping", 0.05}}}}},
-                               {"y", {{"resonance", {{"freq_hz", 12}}}}}}}};
+                     {"axes",
+                      {{"x", {{"resonance", {{"freq_hz", 20}, {"damping", 0.05}}}}},
+                       {"y", {{"resonance", {{"freq_hz", 12}}}}}}}};
   const fs::path file = Write("resonance.json", scenario.dump());
   const fs::path dir = Work() / "resonance_out";
   fs::remove_all(dir);
   const CliRun run = Glidepath("sim " + file.string() + " -o " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
-  EXPECT_NE(run.out.find("x load (20 Hz, \u03b6 0.05): residual vibration "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("x load (20 Hz, \u03b6 0.05): residual vibration "), std::string::npos)
+      << run.out;
   const json axes = json::parse(Slurp(dir / "summary.json"))["sim"]["axes"];
   for (const char* name : {"x", "y"}) {
     SCOPED_TRACE(name);
     const json& a = axes[name];
-    ASSERT_EQ(a["residual_vibration_per_move"].size(), 2u);  // the first from its dwell, the last after the end
+    ASSERT_EQ(a["residual_vibration_per_move"].size(),
+              2u);  // the first from its dwell, the last after the end
     double largest = 0.0;
-    for (const json& peak : a["residual_vibration_per_move"]) largest = std::max(largest, peak.get<double>());
+    for (const json& peak : a["residual_vibration_per_move"])
+      largest = std::max(largest, peak.get<double>());
     EXPECT_GT(largest, 0.0);
     EXPECT_EQ(a["residual_vibration"].get<double>(), largest);
     EXPECT_GT(a["residual_settle_s"].get<double>(), 0.0);
@@ -247,7 +251,9 @@ TEST(Cli, AResonanceAddsTheLoadToSummaryTraceAndPlot) {
   std::istringstream trace(Slurp(dir / "trace.csv"));
   std::string header;
   std::getline(trace, header);
-  EXPECT_EQ(header, "tick,time_s,x_setpoint,x_actual,x_error,x_load,y_setpoint,y_actual,y_error,y_load,trigger,state");
+  EXPECT_EQ(header,
+            "tick,time_s,x_setpoint,x_actual,x_error,x_load,y_setpoint,y_actual,y_error,y_load,"
+            "trigger,state");
   const std::string plot = Slurp(dir / "plot.svg");
   EXPECT_NE(plot.find("x: load on its 20 Hz mount, minus the carriage (mm)"), std::string::npos);
   EXPECT_NE(plot.find("load (on its spring)"), std::string::npos);
@@ -259,8 +265,10 @@ TEST(Cli, AResonanceAddsTheLoadToSummaryTraceAndPlot) {
   ASSERT_EQ(Glidepath("sim " + base.string() + " -o " + plain.string()).status, 0);
   std::istringstream plain_trace(Slurp(plain / "trace.csv"));
   std::getline(plain_trace, header);
-  EXPECT_EQ(header, "tick,time_s,x_setpoint,x_actual,x_error,y_setpoint,y_actual,y_error,trigger,state");
-  EXPECT_FALSE(json::parse(Slurp(plain / "summary.json"))["sim"]["axes"]["x"].contains("residual_vibration"));
+  EXPECT_EQ(header,
+            "tick,time_s,x_setpoint,x_actual,x_error,y_setpoint,y_actual,y_error,trigger,state");
+  EXPECT_FALSE(json::parse(Slurp(plain / "summary.json"))["sim"]["axes"]["x"].contains(
+      "residual_vibration"));
   EXPECT_EQ(Slurp(plain / "plot.svg").find("load"), std::string::npos);
 }
 

@@ -40,7 +40,8 @@ bool IsStepper(const json& scenario, const std::string& axis) {
 
 bool HasResonance(const json& scenario, const std::string& axis) {
   const json* sim = scenario.contains("sim") ? &scenario["sim"] : nullptr;
-  return sim && sim->contains("axes") && (*sim)["axes"].contains(axis) && (*sim)["axes"][axis].contains("resonance");
+  return sim && sim->contains("axes") && (*sim)["axes"].contains(axis) &&
+         (*sim)["axes"][axis].contains("resonance");
 }
 
 void ExpectLayouts(const json& scenario, const SimFiles& files) {
@@ -150,7 +151,8 @@ std::size_t TraceSetpointColumn(const SimFiles& files, std::size_t axis) {
   std::size_t seen = 0;
   for (std::size_t i = 2; i < files.trace.header.size(); ++i) {
     const std::string& cell = files.trace.header[i];
-    const bool setpoint = cell.size() > suffix.size() && cell.compare(cell.size() - suffix.size(), suffix.size(), suffix) == 0;
+    const bool setpoint = cell.size() > suffix.size() &&
+                          cell.compare(cell.size() - suffix.size(), suffix.size(), suffix) == 0;
     if (setpoint && seen++ == axis) return i;
   }
   ADD_FAILURE() << "trace.csv has no setpoint column for axis " << axis;

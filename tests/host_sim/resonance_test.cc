@@ -43,8 +43,8 @@ TEST(SpringLoad, FreeResponseIsTheClosedFormDampedOscillation) {
     uint32_t tick_hz;
   };
   // Slow and fast, undamped to well damped, and one near the ceiling (25 rad per tick).
-  for (const Mode m : {Mode{20, 0.05, 1000}, Mode{3, 0.0, 1000}, Mode{150, 0.5, 1000}, Mode{4000, 0.02, 1000},
-                       Mode{20, 0.9, 20000}}) {
+  for (const Mode m : {Mode{20, 0.05, 1000}, Mode{3, 0.0, 1000}, Mode{150, 0.5, 1000},
+                       Mode{4000, 0.02, 1000}, Mode{20, 0.9, 20000}}) {
     SCOPED_TRACE(std::to_string(m.freq_hz) + " Hz, zeta " + std::to_string(m.damping));
     SpringLoad load(ResonanceSettings{m.freq_hz, m.damping}, m.tick_hz);
     const double x0 = 5.0, v = 2000.0;  // counts, counts/s
@@ -70,7 +70,9 @@ TEST(SpringLoad, FreeResponseIsTheClosedFormDampedOscillation) {
       ASSERT_NEAR(load.deflection(), expected.z, 1e-9 * amplitude) << "tick " << k;
       ASSERT_NEAR(load.position(), x_stop + expected.z, 1e-9 * amplitude + 1e-12 * x_stop);
     }
-    EXPECT_GT(largest, 1e-3 * amplitude);  // it did ring (sampled at the ticks: 4 kHz is seen 1 tick in 4 periods)
+    EXPECT_GT(
+        largest,
+        1e-3 * amplitude);  // it did ring (sampled at the ticks: 4 kHz is seen 1 tick in 4 periods)
   }
 }
 
@@ -132,8 +134,9 @@ double PositionAt(const std::vector<Segment>& segments, double t) {
   return x + v * (t - at);
 }
 
-OneAxisProgram MakeProgram(const std::vector<std::vector<Phase>>& moves, double dwell_s, uint32_t tick_hz,
-                    double counts_per_unit, std::vector<Segment>* segments_out) {
+OneAxisProgram MakeProgram(const std::vector<std::vector<Phase>>& moves, double dwell_s,
+                           uint32_t tick_hz, double counts_per_unit,
+                           std::vector<Segment>* segments_out) {
   OneAxisProgram p;
   p.program.tick_hz = tick_hz;
   p.program.axes = {SimAxis{"x", "mm", counts_per_unit, std::nullopt, 1e6}};
@@ -148,7 +151,8 @@ OneAxisProgram MakeProgram(const std::vector<std::vector<Phase>>& moves, double 
       t += phase.duration_s;
     }
     segments.push_back({t, 0.0});
-    tick += static_cast<uint64_t>(std::llround((t - static_cast<double>(move.start_tick) / tick_hz) * tick_hz));
+    tick += static_cast<uint64_t>(
+        std::llround((t - static_cast<double>(move.start_tick) / tick_hz) * tick_hz));
     move.end_tick = tick;
     tick += static_cast<uint64_t>(std::llround(dwell_s * tick_hz));
     move.dwell_end_tick = tick;
@@ -197,8 +201,8 @@ AxisPlant Stepper(double freq_hz, double damping) {
 // acceleration, z'' + 2 zeta w z' + w^2 z = -x'', solved in closed form (cos, sin, exp) from
 // segment to segment, for a carriage that follows the program one tick late (a stepper's steps
 // are spread over the tick after the setpoint arrives).
-double AnalyticDeflection(const std::vector<Segment>& segments, double delay_s, double freq_hz, double zeta,
-                          double t) {
+double AnalyticDeflection(const std::vector<Segment>& segments, double delay_s, double freq_hz,
+                          double zeta, double t) {
   const double w = 2.0 * kPi * freq_hz, sigma = zeta * w, wd = w * std::sqrt(1.0 - zeta * zeta);
   double z = 0.0, rate = 0.0;
   for (size_t i = 0; i < segments.size(); ++i) {
@@ -234,10 +238,13 @@ TEST(ResidualVibration, TrapezoidMovesMatchTheAnalyticResponseOfTheMode) {
     // The row at tick k shows the load after k ticks; the dwell's rows, and after the last move
     // the settle window (from tick program_ticks + 1 on) too.
     double expected = 0.0;
-    const uint64_t last = m + 1 < 2 ? p.moves[m].dwell_end_tick : p.moves[m].dwell_end_tick + 1 + settle;
+    const uint64_t last =
+        m + 1 < 2 ? p.moves[m].dwell_end_tick : p.moves[m].dwell_end_tick + 1 + settle;
     for (uint64_t k = p.moves[m].end_tick + 1; k <= last; ++k) {
-      if (m == 1 && k == p.moves[m].dwell_end_tick + 1) continue;  // after the last row, before the window
-      expected = std::max(expected, std::fabs(AnalyticDeflection(segments, 1.0 / hz, f, zeta, k / double(hz))));
+      if (m == 1 && k == p.moves[m].dwell_end_tick + 1)
+        continue;  // after the last row, before the window
+      expected = std::max(
+          expected, std::fabs(AnalyticDeflection(segments, 1.0 / hz, f, zeta, k / double(hz))));
     }
     expected *= cpu;
     ASSERT_TRUE(a.residual_vibration_per_move[m].has_value());
@@ -245,7 +252,8 @@ TEST(ResidualVibration, TrapezoidMovesMatchTheAnalyticResponseOfTheMode) {
     EXPECT_GT(expected, 100.0);  // counts: a real ringing, far above the setpoints' rounding
     EXPECT_NEAR(*a.residual_vibration_per_move[m], expected, 0.01 * expected + 3.0);
   }
-  EXPECT_EQ(*a.residual_vibration, std::max(*a.residual_vibration_per_move[0], *a.residual_vibration_per_move[1]));
+  EXPECT_EQ(*a.residual_vibration,
+            std::max(*a.residual_vibration_per_move[0], *a.residual_vibration_per_move[1]));
   EXPECT_EQ(*ResidualVibration(p.program, run.report, 0), *a.residual_vibration / cpu);
 }
 
@@ -263,10 +271,12 @@ TEST(ResidualVibration, AMoveWhoseAccelerationLastsWholePeriodsRingsFarLess) {
   servo.resonance = ResonanceSettings{f, zeta};
   for (const AxisPlant& plant : {Stepper(f, zeta), servo}) {
     SCOPED_TRACE(plant.stepper ? "stepper" : "servo");
-    const LoadRun short_move = Simulate(MakeProgram(triangle(1.5 / f), 0.5, 1000, 1000.0, nullptr), plant);
-    const LoadRun whole_periods = Simulate(MakeProgram(triangle(2.0 / f), 0.5, 1000, 1000.0, nullptr), plant);
-    const double ringing = *ResidualVibration(MakeProgram(triangle(1.5 / f), 0.5, 1000, 1000.0, nullptr).program,
-                                              short_move.report, 0);
+    const LoadRun short_move =
+        Simulate(MakeProgram(triangle(1.5 / f), 0.5, 1000, 1000.0, nullptr), plant);
+    const LoadRun whole_periods =
+        Simulate(MakeProgram(triangle(2.0 / f), 0.5, 1000, 1000.0, nullptr), plant);
+    const double ringing = *ResidualVibration(
+        MakeProgram(triangle(1.5 / f), 0.5, 1000, 1000.0, nullptr).program, short_move.report, 0);
     const double calm = *whole_periods.report.axes[0].residual_vibration / 1000.0;
     EXPECT_GT(ringing, 0.5);  // mm: measurable
     EXPECT_LT(calm, 0.1 * ringing) << "short " << ringing << " mm, whole periods " << calm << " mm";
@@ -274,8 +284,9 @@ TEST(ResidualVibration, AMoveWhoseAccelerationLastsWholePeriodsRingsFarLess) {
 }
 
 TEST(ResidualVibration, SameRunSameBits) {
-  const OneAxisProgram p = MakeProgram({{{0.05, 3000.0}, {0.05, -3000.0}}, {{0.04, -2000.0}, {0.04, 2000.0}}}, 0.3, 1000,
-                                500.0, nullptr);
+  const OneAxisProgram p =
+      MakeProgram({{{0.05, 3000.0}, {0.05, -3000.0}}, {{0.04, -2000.0}, {0.04, 2000.0}}}, 0.3, 1000,
+                  500.0, nullptr);
   AxisPlant servo;
   servo.resonance = ResonanceSettings{17.0, 0.03};
   for (const AxisPlant& plant : {Stepper(17.0, 0.03), servo}) {
@@ -284,7 +295,8 @@ TEST(ResidualVibration, SameRunSameBits) {
     for (size_t k = 0; k < a.loads.size(); ++k) ASSERT_EQ(a.loads[k], b.loads[k]) << "tick " << k;
     ASSERT_EQ(a.report.axes[0].residual_vibration_per_move.size(), 2u);
     for (size_t m = 0; m < 2; ++m) {
-      EXPECT_EQ(*a.report.axes[0].residual_vibration_per_move[m], *b.report.axes[0].residual_vibration_per_move[m]);
+      EXPECT_EQ(*a.report.axes[0].residual_vibration_per_move[m],
+                *b.report.axes[0].residual_vibration_per_move[m]);
     }
   }
 }
@@ -301,18 +313,22 @@ uint64_t LoadBitsHash(const LoadRun& run) {
     hash.Update(bytes, 8);
   };
   for (double load : run.loads) add(load);
-  for (const std::optional<double>& peak : run.report.axes[0].residual_vibration_per_move) add(peak.value_or(-1.0));
+  for (const std::optional<double>& peak : run.report.axes[0].residual_vibration_per_move)
+    add(peak.value_or(-1.0));
   return hash.value();
 }
 
 TEST(ResidualVibration, TheSameBitsOnEveryMachine) {
-  const OneAxisProgram p = MakeProgram({{{0.05, 3000.0}, {0.05, -3000.0}}, {{0.04, -2000.0}, {0.04, 2000.0}}}, 0.3,
-                                       1000, 500.0, nullptr);
+  const OneAxisProgram p =
+      MakeProgram({{{0.05, 3000.0}, {0.05, -3000.0}}, {{0.04, -2000.0}, {0.04, 2000.0}}}, 0.3, 1000,
+                  500.0, nullptr);
   AxisPlant servo;
   servo.resonance = ResonanceSettings{17.0, 0.03};
   char text[2][24];
-  std::snprintf(text[0], sizeof text[0], "%016llx", static_cast<unsigned long long>(LoadBitsHash(Simulate(p, Stepper(17.0, 0.03)))));
-  std::snprintf(text[1], sizeof text[1], "%016llx", static_cast<unsigned long long>(LoadBitsHash(Simulate(p, servo))));
+  std::snprintf(text[0], sizeof text[0], "%016llx",
+                static_cast<unsigned long long>(LoadBitsHash(Simulate(p, Stepper(17.0, 0.03)))));
+  std::snprintf(text[1], sizeof text[1], "%016llx",
+                static_cast<unsigned long long>(LoadBitsHash(Simulate(p, servo))));
   EXPECT_STREQ(text[0], "6553af38868aa37c");
   EXPECT_STREQ(text[1], "cfba135309c2ab0b");
 }
@@ -320,8 +336,9 @@ TEST(ResidualVibration, TheSameBitsOnEveryMachine) {
 TEST(ResidualVibration, AMoveWithoutADwellBeforeTheNextHasNone) {
   // Two moves back to back: the first has no settled tick before the second starts (null); the
   // last is watched after the program.
-  const OneAxisProgram p = MakeProgram({{{0.05, 3000.0}, {0.05, -3000.0}}, {{0.05, -3000.0}, {0.05, 3000.0}}}, 0.0, 1000,
-                                500.0, nullptr);
+  const OneAxisProgram p =
+      MakeProgram({{{0.05, 3000.0}, {0.05, -3000.0}}, {{0.05, -3000.0}, {0.05, 3000.0}}}, 0.0, 1000,
+                  500.0, nullptr);
   const LoadRun run = Simulate(p, Stepper(20.0, 0.05));
   const AxisRunSummary& a = run.report.axes[0];
   ASSERT_EQ(a.residual_vibration_per_move.size(), 2u);
@@ -338,7 +355,8 @@ TEST(ResidualVibration, AMoveWithoutADwellBeforeTheNextHasNone) {
 }
 
 TEST(ResidualVibration, AxesWithoutAResonanceReportNone) {
-  const OneAxisProgram p = MakeProgram({{{0.05, 3000.0}, {0.05, -3000.0}}}, 0.2, 1000, 500.0, nullptr);
+  const OneAxisProgram p =
+      MakeProgram({{{0.05, 3000.0}, {0.05, -3000.0}}}, 0.2, 1000, 500.0, nullptr);
   const LoadRun run = Simulate(p, AxisPlant{});
   EXPECT_FALSE(run.report.axes[0].has_resonance);
   EXPECT_TRUE(run.report.axes[0].residual_vibration_per_move.empty());
@@ -351,7 +369,8 @@ TEST(ResidualVibration, AxesWithoutAResonanceReportNone) {
 SimProgram TwoAxes() {
   SimProgram program;
   program.tick_hz = 1000;
-  program.axes = {SimAxis{"slide", "mm", 80.0, 250.0, 1500.0}, SimAxis{"pan", "deg", 100.0, 90.0, 360.0}};
+  program.axes = {SimAxis{"slide", "mm", 80.0, 250.0, 1500.0},
+                  SimAxis{"pan", "deg", 100.0, 90.0, 360.0}};
   program.program_ticks = 1001;
   return program;
 }
@@ -384,30 +403,38 @@ TEST(PlantConfig, ResonanceIsReadPerAxisOnServosAndSteppers) {
 TEST(PlantConfig, BadResonanceNamesItsPointer) {
   std::string message;
   EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": 20}}})"), "/sim/axes/pan/resonance");
-  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {}}}})"), "/sim/axes/pan/resonance");  // freq_hz missing
-  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": 0}}}})"), "/sim/axes/pan/resonance/freq_hz");
-  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": -5}}}})"), "/sim/axes/pan/resonance/freq_hz");
+  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {}}}})"),
+            "/sim/axes/pan/resonance");  // freq_hz missing
+  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": 0}}}})"),
+            "/sim/axes/pan/resonance/freq_hz");
+  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": -5}}}})"),
+            "/sim/axes/pan/resonance/freq_hz");
   EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": "high"}}}})"),
             "/sim/axes/pan/resonance/freq_hz");
   EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": 1e12}}}})", &message),
             "/sim/axes/pan/resonance/freq_hz");
   EXPECT_NE(message.find("outside 0.2 .. 4074"), std::string::npos) << message;
-  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": 0.1}}}})"), "/sim/axes/pan/resonance/freq_hz");
-  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": 20, "damping": 1}}}})", &message),
+  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": 0.1}}}})"),
+            "/sim/axes/pan/resonance/freq_hz");
+  EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": 20, "damping": 1}}}})",
+                           &message),
             "/sim/axes/pan/resonance/damping");
   EXPECT_NE(message.find("[0, 1)"), std::string::npos) << message;
   EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": 20, "damping": -0.1}}}})"),
             "/sim/axes/pan/resonance/damping");
   EXPECT_EQ(ResonanceError(R"({"axes": {"pan": {"resonance": {"freq_hz": 20, "zeta": 0.1}}}})"),
             "/sim/axes/pan/resonance/zeta");
-  EXPECT_EQ(ResonanceError(R"({"stepper_axes": ["slide"], "axes": {"slide": {"resonance": {"freq_hz": 5000}}}})"),
-            "/sim/axes/slide/resonance/freq_hz");
+  EXPECT_EQ(
+      ResonanceError(
+          R"({"stepper_axes": ["slide"], "axes": {"slide": {"resonance": {"freq_hz": 5000}}}})"),
+      "/sim/axes/slide/resonance/freq_hz");
   // Only per axis: a mount's mode is one axis's.
   EXPECT_EQ(ResonanceError(R"({"servo": {"resonance": {"freq_hz": 20}}})"), "/sim/servo/resonance");
   // The ceiling scales with the tick rate: 5000 Hz is fine at 2 kHz ticks' ceiling of 8149 Hz.
   SimProgram fast = TwoAxes();
   fast.tick_hz = 2000;
-  const nlohmann::json ok = nlohmann::json::parse(R"({"axes": {"pan": {"resonance": {"freq_hz": 5000, "damping": 0}}}})");
+  const nlohmann::json ok =
+      nlohmann::json::parse(R"({"axes": {"pan": {"resonance": {"freq_hz": 5000, "damping": 0}}}})");
   EXPECT_EQ(ParsePlantConfig(&ok, "s.json", fast).axes[1].resonance->freq_hz, 5000.0);
 }
 

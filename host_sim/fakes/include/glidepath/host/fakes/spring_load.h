@@ -43,9 +43,9 @@ class SpringLoad {
   // One tick: the carriage went in a straight line to `carriage_end`.
   void AdvanceTick(double carriage_end);
 
-  double position() const { return carriage_ + z_; }    // the load, y
-  double deflection() const { return z_; }              // y - x
-  double deflection_rate() const { return w_ * zr_; }   // y' - x'
+  double position() const { return carriage_ + z_; }   // the load, y
+  double deflection() const { return z_; }             // y - x
+  double deflection_rate() const { return w_ * zr_; }  // y' - x'
   const ResonanceSettings& settings() const { return settings_; }
 
  private:

@@ -15,7 +15,7 @@ namespace glidepath::host {
 enum PlotSeries : int {
   kSetpointPosition,
   kActualPosition,
-  kSetpointVelocity,      // the feed-forward, counts/s
+  kSetpointVelocity,  // the feed-forward, counts/s
   kActualVelocity,
   kSetpointAcceleration,  // its change per tick, counts/s^2
   kActualAcceleration,    // the change of the motor's velocity over the last 10 ms, per second

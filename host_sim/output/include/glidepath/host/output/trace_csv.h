@@ -16,9 +16,9 @@ namespace glidepath::host {
 // Header `tick,time_s,` then per axis `NAME_setpoint,NAME_actual,NAME_error` (and `NAME_load`
 // for an axis whose `load_columns` entry is true: the load on its resonance), then
 // `trigger,state`. Setpoints are integer counts; actual position and following error are
-// counts with three decimals, and so is the load; time_s has six. Rows are formatted by integer arithmetic (not
-// printf), so that an hour's trace costs little and reads the same everywhere. With `every`
-// N > 1 only every N-th tick is written (tick % N == 0), and every tick whose state differs
+// counts with three decimals, and so is the load; time_s has six. Rows are formatted by integer
+// arithmetic (not printf), so that an hour's trace costs little and reads the same everywhere. With
+// `every` N > 1 only every N-th tick is written (tick % N == 0), and every tick whose state differs
 // from the tick before it (so that an underrun or a stop is never lost to the decimation).
 class TraceCsvWriter final : public TraceSink {
  public:

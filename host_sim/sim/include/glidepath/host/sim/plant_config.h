@@ -1,11 +1,10 @@
 // PlantConfig: the scenario's "sim" object, the fake devices' settings per axis.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "glidepath/host/fakes/fake_stepper.h"
 #include "glidepath/host/fakes/servo_plant.h"

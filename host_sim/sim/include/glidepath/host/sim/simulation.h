@@ -118,7 +118,8 @@ SimReport SimulateOnFakes(const SimProgram& program, const PlantConfig& plants, 
 
 // The axis's residual vibration in its units (the largest over the moves: what an input
 // shaper is judged by), or nullopt for an axis without a resonance or without a settled tick.
-std::optional<double> ResidualVibration(const SimProgram& program, const SimReport& report, size_t axis);
+std::optional<double> ResidualVibration(const SimProgram& program, const SimReport& report,
+                                        size_t axis);
 
 struct SimRunOptions {
   std::vector<TraceSink*> sinks;
