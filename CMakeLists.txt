@@ -18,7 +18,18 @@ else()
   set(GLIDEPATH_BARE_METAL OFF)
 endif()
 
-include(CTest)
+# Taken in by a firmware project (add_subdirectory or FetchContent), glidepath builds firmware_core
+# alone: glidepath::core, no host tools, no bare-metal examples, no tests of its own.
+if(PROJECT_IS_TOP_LEVEL)
+  set(core_only_default OFF)
+else()
+  set(core_only_default ON)
+endif()
+option(GLIDEPATH_CORE_ONLY "Build firmware_core alone (glidepath::core)" ${core_only_default})
+
+if(NOT GLIDEPATH_CORE_ONLY)
+  include(CTest)
+endif()
 
 # glidepath_link_stages(PREFIX FOLDER STAGES TABLE): links each stage library PREFIX<stage> to the
 # stages its TABLE entry ("stage:dep dep ...") names, so a stage that includes another's header
@@ -52,6 +63,9 @@ endfunction()
 
 
 add_subdirectory(firmware_core)
+if(GLIDEPATH_CORE_ONLY)
+  return()
+endif()
 if(GLIDEPATH_BARE_METAL)
   add_subdirectory(toolchain/baremetal)
 else()

@@ -202,3 +202,21 @@ else()
     endforeach()
   endforeach()
 endif()
+
+# The core as a library a firmware project takes in: out_of_tree/ (its own CMakeLists.txt) built
+# against the installed package (find_package(glidepath COMPONENTS core)) and, apart, against the
+# source tree (add_subdirectory, the core alone), then run with camera_slider's plan.h and
+# compared with glidepath sim's stream. Cortex-M4 only: one CPU proves the package.
+if(GLIDEPATH_HOST_GLIDEPATH AND BUILD_TESTING AND GLIDEPATH_QEMU_SYSTEM_ARM AND cpu STREQUAL "cortex-m4")
+  set(plan_dir ${CMAKE_CURRENT_BINARY_DIR}/plans/camera_slider)
+  foreach(mode package source)
+    set(test ${cpu}.installed_core.${mode}.plan_firmware_camera_slider.sim_hash)
+    add_test(NAME ${test}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_installed_core.sh --${mode} ${PROJECT_BINARY_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree_${mode} ${plan_dir}/plan ${plan_dir}/sim/summary.json
+              ${GLIDEPATH_QEMU_SYSTEM_ARM} ${mps2_machine} ${GLIDEPATH_QEMU_ICOUNT})
+    # The package test installs what the build made: it needs the plan firmware (and so the
+    # core and the plan) built, which ctest runs after.
+    set_tests_properties(${test} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
