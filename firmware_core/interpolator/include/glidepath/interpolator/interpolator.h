@@ -5,7 +5,6 @@
 #include <stdint.h>
 
 #include <atomic>
-#include <utility>
 
 #include "glidepath/base/assert.h"
 #include "glidepath/base/fixed.h"
@@ -83,8 +82,7 @@ class Interpolator {
     }
     axis_count_ = static_cast<int>(start.size());
     for (int i = 0; i < axis_count_; ++i) {
-      position_[i] = start[static_cast<size_t>(i)].raw() + kRoundingBias;
-      d1_[i] = d2_[i] = d3_[i] = 0;
+      axes_[i] = AxisState{start[static_cast<size_t>(i)].raw() + kRoundingBias, 0, 0, 0};
       producer_end_[i] = start[static_cast<size_t>(i)].raw();
     }
     remaining_ = 0;
@@ -106,12 +104,17 @@ class Interpolator {
   RunState Tick(Span<AxisSetpoint> out) {
     GLIDEPATH_ASSERT(out.size() == static_cast<size_t>(axis_count_));
     ++tick_count_;
-    if (remaining_ == 0 && !(state_ == RunState::kStopping ? NextStopPhase() : StartNext())) {
-      Hold(out.data());
-      return state_;
+    uint32_t left = remaining_;
+    if (left == 0) {
+      if (!(state_ == RunState::kStopping ? NextStopPhase() : StartNext())) {
+        Hold(out.data());
+        return state_;
+      }
+      left = remaining_;
     }
+    remaining_ = --left;
     // This tick gives the motion's last setpoint: report where that leaves us.
-    if (--remaining_ == 0) {
+    if (left == 0) {
       if (state_ == RunState::kStopping) {
         if (stop_left_ == 0) state_ = RunState::kStopped;
       } else if (last_) {
@@ -142,7 +145,7 @@ class Interpolator {
     uint64_t ticks = 0;
     for (int i = 0; i < n; ++i) {
       // The step just taken: D1 was advanced by the old D2, which is D2 - D3 now.
-      step[i] = moving ? d1_[i] - (d2_[i] - d3_[i]) : 0;
+      step[i] = moving ? axes_[i].d1 - (axes_[i].d2 - axes_[i].d3) : 0;
       const uint64_t m = Magnitude(step[i]);
       const uint64_t a = static_cast<uint64_t>(a_max[static_cast<size_t>(i)].raw());
       const uint64_t t = m == 0 ? 0 : a == 0 ? 1 : m / a + (m % a != 0 ? 1u : 0u);
@@ -173,9 +176,9 @@ class Interpolator {
     int64_t rest[kAxes];
     uint32_t first_phase = t;
     for (int i = 0; i < n; ++i) {
-      d1_[i] = plan[i].d1;
-      d2_[i] = plan[i].d2;
-      d3_[i] = 0;
+      axes_[i].d1 = plan[i].d1;
+      axes_[i].d2 = plan[i].d2;
+      axes_[i].d3 = 0;
       stop_switch_[i] = plan[i].switch_after;
       stop_slow_d2_[i] = plan[i].slow_d2;
       rest[i] = plan[i].rest;
@@ -207,7 +210,7 @@ class Interpolator {
   // Consumer: the exact position of axis i after the last tick, and the running segment's tag.
   PositionQ32_32 position(int axis) const {
     GLIDEPATH_ASSERT(axis >= 0 && axis < axis_count_);
-    return PositionQ32_32::FromRaw(position_[axis] - kRoundingBias);
+    return PositionQ32_32::FromRaw(axes_[axis].position - kRoundingBias);
   }
   uint32_t tag() const { return tag_; }
   int axis_count() const { return axis_count_; }
@@ -332,7 +335,9 @@ class Interpolator {
   // whose feed-forward fits). (Written with [v >= 0] rather than -[v < 0]: compilers turn the
   // latter into an arithmetic shift, which SSE2 lacks.)
   static constexpr int32_t RoundFeedForward(int64_t twice_step) {
-    const uint64_t v = static_cast<uint64_t>(twice_step) + ((uint64_t{1} << 16) - 1u) + NonNegative(twice_step);
+    // 2^16 - 1 + [v >= 0] written as 2^16 - [v < 0]: one subtract of the sign bit on ARMv7-M.
+    const uint64_t v = static_cast<uint64_t>(twice_step) +
+                       ((uint32_t{1} << 16) - static_cast<uint32_t>(static_cast<uint64_t>(twice_step) >> 63));
     return static_cast<int32_t>(static_cast<uint32_t>(v >> 17));
   }
 
@@ -343,46 +348,44 @@ class Interpolator {
     return static_cast<int32_t>(v);
   }
 
-  // The inner loop: three additions per axis, then rounding. Every value is loaded before any
-  // is stored and the arrays are marked unaliased (a GCC/Clang extension); with the axis count a
-  // constant, compilers unroll the loop and vectorize it where the target has 64-bit SIMD lanes.
-  template <int N, bool kSaturate>
+  // One axis's state: the biased position (kRoundingBias) and the three forward differences.
+  struct AxisState {
+    int64_t position;
+    int64_t d1;
+    int64_t d2;
+    int64_t d3;
+  };
+
+  // The inner loop: three additions per axis, then rounding, for axes 0 .. axis_count_ (at least
+  // one). Every value is loaded before any is stored, and the state and the output are marked
+  // unaliased (a GCC/Clang extension). One loop whatever the axis count, one copy per
+  // feed-forward kind: under -Os GCC keeps a loop even for a constant count, so a copy per count
+  // (2 x MaxAxes of them, as before) costs flash and gains nothing (measured under QEMU -icount,
+  // toolchain/README.md).
+  template <bool kSaturate>
   static RunState AdvanceAxes(Interpolator& self, AxisSetpoint* __restrict out) {
-    int64_t* __restrict position = self.position_;
-    int64_t* __restrict d1 = self.d1_;
-    int64_t* __restrict d2 = self.d2_;
-    const int64_t* __restrict d3 = self.d3_;
-    for (int i = 0; i < N; ++i) {
-      const int64_t p = position[i], step = d1[i], change = d2[i], jerk = d3[i];
+    AxisState* __restrict axis = self.axes_;
+    const AxisState* const end = axis + self.axis_count_;
+    do {
+      const int64_t p = axis->position, step = axis->d1, change = axis->d2, jerk = axis->d3;
       const int64_t next_position = p + step;
       const int64_t next_step = step + change;
-      position[i] = next_position;
-      d1[i] = next_step;
-      d2[i] = change + jerk;
-      out[i].position = RoundBiasedPosition(next_position);
-      out[i].velocity = VelocityQ16_16::FromRaw(kSaturate ? SaturatedFeedForward(step + next_step)
-                                                          : RoundFeedForward(step + next_step));
-    }
+      axis->position = next_position;
+      axis->d1 = next_step;
+      axis->d2 = change + jerk;
+      out->position = RoundBiasedPosition(next_position);
+      out->velocity = VelocityQ16_16::FromRaw(kSaturate ? SaturatedFeedForward(step + next_step)
+                                                        : RoundFeedForward(step + next_step));
+      ++axis;
+      ++out;
+    } while (axis != end);
     return self.state_;
   }
 
-  // One instance of the loop per axis count and feed-forward kind, picked when a motion starts:
-  // constant work per tick and no loop bookkeeping per axis.
+  // The loop for a motion, picked when it starts: constant work per tick.
   using AdvanceFn = RunState (*)(Interpolator&, AxisSetpoint*);
-  struct AdvanceTable {
-    AdvanceFn fast[kAxes];
-    AdvanceFn saturating[kAxes];
-  };
-  template <size_t... I>
-  static constexpr AdvanceTable MakeAdvanceTable(std::index_sequence<I...>) {
-    return AdvanceTable{{&AdvanceAxes<static_cast<int>(I) + 1, false>...},
-                        {&AdvanceAxes<static_cast<int>(I) + 1, true>...}};
-  }
-  static constexpr AdvanceTable kAdvance = MakeAdvanceTable(std::make_index_sequence<kAxes>{});
-
-  AdvanceFn PickAdvance(bool feed_forward_fits) const {
-    const size_t lanes = static_cast<size_t>(axis_count_ - 1);
-    return feed_forward_fits ? kAdvance.fast[lanes] : kAdvance.saturating[lanes];
+  static AdvanceFn PickAdvance(bool feed_forward_fits) {
+    return feed_forward_fits ? &AdvanceAxes<false> : &AdvanceAxes<true>;
   }
 
   // One axis's controlled stop: its differences at the start, when its fall changes (after that
@@ -450,7 +453,7 @@ class Interpolator {
     GLIDEPATH_ASSERT(stop_left_ > 0);
     uint32_t next = stop_elapsed_ + stop_left_;
     for (int i = 0; i < axis_count_; ++i) {
-      if (stop_switch_[i] == stop_elapsed_) d2_[i] = stop_slow_d2_[i];
+      if (stop_switch_[i] == stop_elapsed_) axes_[i].d2 = stop_slow_d2_[i];
       if (stop_switch_[i] > stop_elapsed_ && stop_switch_[i] < next) next = stop_switch_[i];
     }
     remaining_ = next - stop_elapsed_;
@@ -467,7 +470,7 @@ class Interpolator {
     if (state_ == RunState::kUnderrun) ++underrun_ticks_;
     const int n = axis_count_;
     for (int i = 0; i < n; ++i) {
-      out[i].position = RoundBiasedPosition(position_[i]);
+      out[i].position = RoundBiasedPosition(axes_[i].position);
       out[i].velocity = VelocityQ16_16::FromRaw(0);
     }
   }
@@ -493,9 +496,9 @@ class Interpolator {
   void Load(const Queued& queued) {
     const int n = axis_count_;
     for (int i = 0; i < n; ++i) {
-      d1_[i] = queued.d1[i];
-      d2_[i] = queued.d2[i];
-      d3_[i] = queued.d3[i];
+      axes_[i].d1 = queued.d1[i];
+      axes_[i].d2 = queued.d2[i];
+      axes_[i].d3 = queued.d3[i];
     }
     remaining_ = queued.ticks;
     last_ = queued.last;
@@ -527,12 +530,9 @@ class Interpolator {
     published_generation_.store(generation_, std::memory_order_release);
   }
 
-  // Consumer state. The forward-difference state is kept axis by axis in separate arrays, so
-  // that the inner loop walks four arrays in step.
-  int64_t position_[kAxes] = {};
-  int64_t d1_[kAxes] = {};
-  int64_t d2_[kAxes] = {};
-  int64_t d3_[kAxes] = {};
+  // Consumer state. Each axis's forward-difference state lies together, so that the inner loop
+  // walks one pointer (four double-word loads at fixed offsets on ARMv7-M).
+  AxisState axes_[kAxes] = {};
   uint32_t remaining_ = 0;  // ticks left in the running segment or stop phase
   // A spread stop's phases: ticks of the stop done at the current phase's end, ticks after it,
   // and per axis when its fall changes (ticks into the stop; 0: never) and to which d2.
