@@ -67,8 +67,10 @@ int64_t ArcIntervalTangent(int64_t du_ds, uint64_t interval_width) {
   return t.ToInt64Unchecked();
 }
 
-Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const ArcTableEntry> entries, int32_t s_raw) {
-  GLIDEPATH_ASSERT(entries.size() == static_cast<size_t>(span.interval_count) + 1);
+namespace {
+
+// The interval k of a span holding s_raw (in [s_begin, s_end]) and where in it, t in Q0.32.
+void IntervalOf(const ArcTableSpanDesc& span, int32_t s_raw, uint32_t* k_out, uint64_t* t_out) {
   GLIDEPATH_ASSERT(s_raw >= span.s_begin && s_raw <= span.s_end);
   const uint32_t n = span.interval_count;
   uint32_t k = n - 1;
@@ -82,7 +84,14 @@ Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const Arc
       t = q32 & (kOneQ32 - 1);
     }
   }
-  const HermiteCubic h = MakeHermite(entries[k], entries[k + 1], span.interval_width);
+  *k_out = k;
+  *t_out = t;
+}
+
+// The point at t of the interval between entries e0 and e1 of the span.
+Result<ArcPoint> PointInInterval(const ArcTableSpanDesc& span, const ArcTableEntry& e0, const ArcTableEntry& e1,
+                                 uint64_t t) {
+  const HermiteCubic h = MakeHermite(e0, e1, span.interval_width);
   ArcPoint point;
   point.piece = span.piece;
   point.u = UnitQ2_30::FromRaw(ToUnitRaw(HermiteValue(h, t)));
@@ -94,22 +103,49 @@ Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const Arc
   return point;
 }
 
-Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries, uint32_t piece_count) {
-  if (spans.empty()) return Status::CorruptData();
+// The spans and entries of a table as ValidateTable reads them, from decoded arrays.
+struct DecodedTable {
+  Span<const ArcTableSpanDesc> spans;
+  Span<const ArcTableEntry> entries;
+  uint32_t span_count() const { return static_cast<uint32_t>(spans.size()); }
+  uint64_t entry_count() const { return entries.size(); }
+  const ArcTableSpanDesc& span(uint32_t i) const { return spans[i]; }
+  const ArcTableEntry& entry(uint64_t i) const { return entries[static_cast<size_t>(i)]; }
+};
+
+}  // namespace
+
+Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const ArcTableEntry> entries, int32_t s_raw) {
+  GLIDEPATH_ASSERT(entries.size() == static_cast<size_t>(span.interval_count) + 1);
+  uint32_t k = 0;
+  uint64_t t = 0;
+  IntervalOf(span, s_raw, &k, &t);
+  return PointInInterval(span, entries[k], entries[k + 1], t);
+}
+
+namespace {
+
+// ValidateArcTable over any table that gives span_count(), span(i), entry_count(), entry(i).
+template <typename Table>
+Status ValidateTable(const Table& table, uint32_t piece_count) {
+  const uint32_t span_count = table.span_count();
+  const uint64_t entry_count = table.entry_count();
+  if (span_count == 0) return Status::CorruptData();
   uint64_t expected_entries = 0;
-  for (size_t i = 0; i < spans.size(); ++i) {
-    const ArcTableSpanDesc& span = spans[i];
+  ArcTableSpanDesc before{};
+  for (uint32_t i = 0; i < span_count; ++i) {
+    const ArcTableSpanDesc span = table.span(i);
     GLIDEPATH_TRY(span.Validate());
     if (span.first_entry != expected_entries) return Status::CorruptData();
     expected_entries += static_cast<uint64_t>(span.interval_count) + 1;
-    if (expected_entries > entries.size()) return Status::CorruptData();
+    if (expected_entries > entry_count) return Status::CorruptData();
     if (span.piece >= piece_count) return Status::CorruptData();
-    if (i == 0 ? span.s_begin != 0 : span.s_begin != spans[i - 1].s_end) return Status::CorruptData();
-    // expected_entries <= entries.size() above: every index below is in range.
-    for (size_t e = span.first_entry; e <= LastEntry(span); ++e) GLIDEPATH_TRY(entries[e].Validate());
-    for (size_t e = span.first_entry; e < LastEntry(span); ++e) {
-      const ArcTableEntry& e0 = entries[e];
-      const ArcTableEntry& e1 = entries[e + 1];
+    if (i == 0 ? span.s_begin != 0 : span.s_begin != before.s_end) return Status::CorruptData();
+    // expected_entries <= entry_count above: every index below is in range.
+    for (uint32_t e = span.first_entry; e <= LastEntry(span); ++e) GLIDEPATH_TRY(table.entry(e).Validate());
+    for (uint32_t e = span.first_entry; e < LastEntry(span); ++e) {
+      const ArcTableEntry e0 = table.entry(e);
+      const ArcTableEntry e1 = table.entry(e + 1);
       if (e1.u < e0.u) return Status::CorruptData();
       const int64_t bound = 3 * static_cast<int64_t>(e1.u - e0.u) * (int64_t{1} << kExtraBits);
       if (ArcIntervalTangent(e0.du_ds, span.interval_width) > bound ||
@@ -117,46 +153,69 @@ Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableE
         return Status::CorruptData();
       }
     }
-    const int32_t first_u = entries[span.first_entry].u;
-    if (i == 0) {
-      if (first_u != 0) return Status::CorruptData();
-      continue;
-    }
-    const ArcTableSpanDesc& before = spans[i - 1];
-    const int32_t last_u_before = entries[LastEntry(before)].u;
-    if (span.piece == before.piece) {
-      if (first_u != last_u_before) return Status::CorruptData();
-    } else if (span.piece < before.piece || last_u_before != kUnitOneRaw || first_u != 0) {
+    const int32_t first_u = table.entry(span.first_entry).u;
+    if (i > 0) {
+      const int32_t last_u_before = table.entry(LastEntry(before)).u;
+      if (span.piece == before.piece) {
+        if (first_u != last_u_before) return Status::CorruptData();
+      } else if (span.piece < before.piece || last_u_before != kUnitOneRaw || first_u != 0) {
+        return Status::CorruptData();
+      }
+    } else if (first_u != 0) {
       return Status::CorruptData();
     }
+    before = span;
   }
-  if (expected_entries != entries.size()) return Status::CorruptData();
-  const ArcTableSpanDesc& last = spans[spans.size() - 1];
-  if (last.s_end != kUnitOneRaw || entries[LastEntry(last)].u != kUnitOneRaw) return Status::CorruptData();
+  if (expected_entries != entry_count) return Status::CorruptData();
+  if (before.s_end != kUnitOneRaw || table.entry(LastEntry(before)).u != kUnitOneRaw) return Status::CorruptData();
   return Status::Ok();
+}
+
+}  // namespace
+
+Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries, uint32_t piece_count) {
+  return ValidateTable(DecodedTable{spans, entries}, piece_count);
 }
 
 Result<ArcTable> ArcTable::Create(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries,
                                   uint32_t piece_count) {
   GLIDEPATH_TRY(ValidateArcTable(spans, entries, piece_count));
+  if (spans.size() > UINT32_MAX || entries.size() > UINT32_MAX) return Status::CorruptData();
   ArcTable table;
   table.spans_ = spans;
   table.entries_ = entries;
+  table.span_count_ = static_cast<uint32_t>(spans.size());
+  table.entry_count_ = static_cast<uint32_t>(entries.size());
+  return table;
+}
+
+Result<ArcTable> ArcTable::OverRecords(Span<const uint8_t> span_records, Span<const uint8_t> entry_records,
+                                       uint32_t piece_count) {
+  if (span_records.size() % kArcSpanRecordBytes != 0 || entry_records.size() % kArcEntryRecordBytes != 0 ||
+      span_records.size() / kArcSpanRecordBytes > UINT32_MAX || entry_records.size() / kArcEntryRecordBytes > UINT32_MAX) {
+    return Status::CorruptData();
+  }
+  ArcTable table;
+  table.span_records_ = span_records.data();
+  table.entry_records_ = entry_records.data();
+  table.span_count_ = static_cast<uint32_t>(span_records.size() / kArcSpanRecordBytes);
+  table.entry_count_ = static_cast<uint32_t>(entry_records.size() / kArcEntryRecordBytes);
+  GLIDEPATH_TRY(ValidateTable(table, piece_count));
   return table;
 }
 
 uint32_t ArcTable::FindSpan(int32_t s_raw) const {
   // The first span whose end is at or after s: spans are contiguous and ascending.
-  size_t lo = 0, hi = spans_.size() - 1;
+  uint32_t lo = 0, hi = span_count_ - 1;
   while (lo < hi) {
-    const size_t mid = lo + (hi - lo) / 2;
-    if (spans_[mid].s_end < s_raw) {
+    const uint32_t mid = lo + (hi - lo) / 2;
+    if (span(mid).s_end < s_raw) {
       lo = mid + 1;
     } else {
       hi = mid;
     }
   }
-  return static_cast<uint32_t>(lo);
+  return lo;
 }
 
 Result<ArcPoint> ArcTable::Lookup(UnitQ2_30 s) const {
@@ -165,47 +224,55 @@ Result<ArcPoint> ArcTable::Lookup(UnitQ2_30 s) const {
 }
 
 Result<ArcPoint> ArcTable::Lookup(UnitQ2_30 s, uint32_t* span_hint) const {
-  GLIDEPATH_ASSERT(!spans_.empty() && span_hint != nullptr);
+  GLIDEPATH_ASSERT(span_count_ > 0 && span_hint != nullptr);
   const int32_t x = s.raw();
   if (x < 0 || x > kUnitOneRaw) return Status::InvalidArgument();
-  const auto contains = [&](uint32_t i) { return i < spans_.size() && spans_[i].s_begin <= x && x <= spans_[i].s_end; };
+  const auto contains = [&](uint32_t i) {
+    if (i >= span_count_) return false;
+    const ArcTableSpanDesc candidate = span(i);
+    return candidate.s_begin <= x && x <= candidate.s_end;
+  };
   uint32_t i = *span_hint;
   if (!contains(i)) i = contains(i + 1) ? i + 1 : FindSpan(x);
   *span_hint = i;
-  return InterpolateArcSpan(spans_[i], SpanEntries(spans_[i]), x);
+  const ArcTableSpanDesc found = span(i);
+  uint32_t k = 0;
+  uint64_t t = 0;
+  IntervalOf(found, x, &k, &t);
+  return PointInInterval(found, entry(found.first_entry + k), entry(found.first_entry + k + 1), t);
 }
 
 Result<UnitQ2_30> ArcTable::ArcLengthAt(uint32_t piece, UnitQ2_30 u) const {
-  GLIDEPATH_ASSERT(!spans_.empty());
+  GLIDEPATH_ASSERT(span_count_ > 0);
   const int32_t x = u.raw();
   if (x < 0 || x > kUnitOneRaw) return Status::InvalidArgument();
   // The first span past (piece, u) in the order of (piece, last u).
-  size_t lo = 0, hi = spans_.size();
+  uint32_t lo = 0, hi = span_count_;
   while (lo < hi) {
-    const size_t mid = lo + (hi - lo) / 2;
-    const ArcTableSpanDesc& span = spans_[mid];
-    const bool before = span.piece < piece || (span.piece == piece && entries_[LastEntry(span)].u < x);
+    const uint32_t mid = lo + (hi - lo) / 2;
+    const ArcTableSpanDesc candidate = span(mid);
+    const bool before = candidate.piece < piece || (candidate.piece == piece && entry(LastEntry(candidate)).u < x);
     if (before) {
       lo = mid + 1;
     } else {
       hi = mid;
     }
   }
-  if (lo == spans_.size() || spans_[lo].piece != piece) return Status::OutOfRange();
-  const ArcTableSpanDesc& span = spans_[lo];
-  const Span<const ArcTableEntry> e = SpanEntries(span);
-  if (e[0].u > x) return Status::OutOfRange();  // only a skipped piece can leave such a gap
-  // The interval k with e[k].u <= u <= e[k + 1].u.
-  size_t a = 0, b = span.interval_count;
+  if (lo == span_count_ || span(lo).piece != piece) return Status::OutOfRange();
+  const ArcTableSpanDesc found = span(lo);
+  const uint32_t first = found.first_entry;
+  if (entry(first).u > x) return Status::OutOfRange();  // only a skipped piece can leave such a gap
+  // The interval a with entry a's u <= u <= entry a + 1's (counted from the span's first).
+  uint32_t a = 0, b = found.interval_count;
   while (b - a > 1) {
-    const size_t mid = a + (b - a) / 2;
-    if (e[mid].u <= x) {
+    const uint32_t mid = a + (b - a) / 2;
+    if (entry(first + mid).u <= x) {
       a = mid;
     } else {
       b = mid;
     }
   }
-  const HermiteCubic h = MakeHermite(e[a], e[a + 1], span.interval_width);
+  const HermiteCubic h = MakeHermite(entry(first + a), entry(first + a + 1), found.interval_width);
   const int64_t target = static_cast<int64_t>(x) * (int64_t{1} << kExtraBits);
   // The largest t with u(t) <= target; u(t) is monotone (the Fritsch-Carlson bound).
   uint64_t t_lo = 0, t_hi = kOneQ32;
@@ -223,9 +290,9 @@ Result<UnitQ2_30> ArcTable::ArcLengthAt(uint32_t piece, UnitQ2_30 u) const {
   }
   // s = s_begin + (k + t) * width, width in Q0.62: Q.32 * Q.62 >> 64 gives Q2.30.
   const uint64_t intervals_q32 = (static_cast<uint64_t>(a) << 32) + t_lo;
-  const Int128 offset = ShiftRightRound(MulU64(intervals_q32, span.interval_width), 64);
-  int64_t s = span.s_begin + offset.ToInt64Unchecked();
-  if (s > span.s_end) s = span.s_end;
+  const Int128 offset = ShiftRightRound(MulU64(intervals_q32, found.interval_width), 64);
+  int64_t s = found.s_begin + offset.ToInt64Unchecked();
+  if (s > found.s_end) s = found.s_end;
   return UnitQ2_30::FromRaw(static_cast<int32_t>(s));
 }
 

@@ -21,29 +21,9 @@ Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uin
   return status;
 }
 
-Status ReadCurveRecord(ByteReader& r, CurveCoeffs* out) {
-  GLIDEPATH_TRY(r.ReadI64(&out->a));
-  GLIDEPATH_TRY(r.ReadI64(&out->b));
-  GLIDEPATH_TRY(r.ReadI64(&out->c));
-  return r.ReadI64(&out->d);
-}
-
-Status ReadSpanRecord(ByteReader& r, ArcTableSpanDesc* out) {
-  GLIDEPATH_TRY(r.ReadU32(&out->piece));
-  GLIDEPATH_TRY(r.ReadU32(&out->first_entry));
-  GLIDEPATH_TRY(r.ReadU32(&out->interval_count));
-  GLIDEPATH_TRY(r.ReadI32(&out->s_begin));
-  GLIDEPATH_TRY(r.ReadI32(&out->s_end));
-  GLIDEPATH_TRY(r.ReadU32(&out->reserved));
-  GLIDEPATH_TRY(r.ReadU64(&out->index_scale));
-  return r.ReadU64(&out->interval_width);
-}
-
-Status ReadEntryRecord(ByteReader& r, ArcTableEntry* out) {
-  GLIDEPATH_TRY(r.ReadI32(&out->u));
-  GLIDEPATH_TRY(r.ReadU32(&out->reserved));
-  return r.ReadI64(&out->du_ds);
-}
+static_assert(kPlanCurveRecordBytes == kCurveRecordBytes && kPlanSpanRecordBytes == kArcSpanRecordBytes &&
+                  kPlanEntryRecordBytes == kArcEntryRecordBytes,
+              "the plan's record sizes are the curve's and the table's");
 
 Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
   ByteReader r(blob);
@@ -131,13 +111,6 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   GLIDEPATH_TRY(r.ReadU32(&reserved32));
   if (reserved32 != 0) return header_error(44);
   h.axis_count = axis_count;
-  const Status full = Status::Full();
-  if (h.max_pieces > scratch.piece_capacity() ||
-      static_cast<uint64_t>(h.max_pieces) * axis_count > scratch.coeff_storage_.size()) {
-    return Fail(error, full, PlanField::kCapacity, 0, 0, 32);
-  }
-  if (h.max_spans > scratch.span_capacity()) return Fail(error, full, PlanField::kCapacity, 0, 0, 36);
-  if (h.max_entries > scratch.entry_capacity()) return Fail(error, full, PlanField::kCapacity, 0, 0, 40);
 
   for (uint32_t i = 0; i < axis_count; ++i) {
     const size_t at = r.position();
@@ -180,7 +153,7 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
     ticks += static_cast<uint64_t>(scratch.ticks()) + scratch.dwell_ticks();
     const uint32_t pieces = scratch.curve().piece_count();
     const uint32_t spans = scratch.table().span_count();
-    const uint32_t entries = static_cast<uint32_t>(scratch.table().entries().size());
+    const uint32_t entries = scratch.table().entry_count();
     if (pieces > max_pieces) max_pieces = pieces;
     if (spans > max_spans) max_spans = spans;
     if (entries > max_entries) max_entries = entries;
@@ -253,18 +226,13 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
                              : reserved32 != 0                  ? 36
                                                                 : 0;
   if (bad_field != 0) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
-  if (pieces > out.piece_capacity() || uint64_t{pieces} * axes > out.coeff_storage_.size() ||
-      spans > out.span_capacity() || entries > out.entry_capacity()) {
-    return Fail(error, Status::Full(), PlanField::kCapacity, index, 0, offset);
-  }
 
-  // Curve records, then the view that validates them, then the joins between its pieces.
+  // Curve and table records stay in the blob: views over them, checked where they lie, then the
+  // joins between the curve's pieces.
   const size_t curve_at = r.position();
-  const uint32_t records = pieces * axes;
-  for (uint32_t i = 0; i < records; ++i) {
-    if (!ReadCurveRecord(r, &out.coeff_storage_[i]).ok()) return Fail(error, corrupt, PlanField::kCurve, index, i, curve_at);
-  }
-  const Result<Curve> curve = Curve::Create(CurveDesc{pieces, axes}, Span<const CurveCoeffs>(out.coeff_storage_.data(), records));
+  const size_t curve_bytes = size_t{pieces} * axes * kPlanCurveRecordBytes;
+  if (!r.Skip(curve_bytes).ok()) return Fail(error, corrupt, PlanField::kCurve, index, 0, curve_at);
+  const Result<Curve> curve = Curve::OverRecords(CurveDesc{pieces, axes}, blob_.subspan(curve_at, curve_bytes));
   if (!curve.ok()) return Fail(error, corrupt, PlanField::kCurve, index, 0, curve_at);
   for (uint32_t p = 0; p + 1 < pieces; ++p) {
     for (uint32_t a = 0; a < axes; ++a) {
@@ -275,15 +243,11 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   }
 
   const size_t table_at = r.position();
-  for (uint32_t i = 0; i < spans; ++i) {
-    if (!ReadSpanRecord(r, &out.span_storage_[i]).ok()) return Fail(error, corrupt, PlanField::kTable, index, i, table_at);
-  }
-  for (uint32_t i = 0; i < entries; ++i) {
-    if (!ReadEntryRecord(r, &out.entry_storage_[i]).ok()) return Fail(error, corrupt, PlanField::kTable, index, i, table_at);
-  }
-  const Result<ArcTable> table =
-      ArcTable::Create(Span<const ArcTableSpanDesc>(out.span_storage_.data(), spans),
-                       Span<const ArcTableEntry>(out.entry_storage_.data(), entries), pieces);
+  const size_t span_bytes = size_t{spans} * kPlanSpanRecordBytes;
+  const size_t entry_bytes = size_t{entries} * kPlanEntryRecordBytes;
+  if (!r.Skip(span_bytes + entry_bytes).ok()) return Fail(error, corrupt, PlanField::kTable, index, 0, table_at);
+  const Result<ArcTable> table = ArcTable::OverRecords(blob_.subspan(table_at, span_bytes),
+                                                       blob_.subspan(table_at + span_bytes, entry_bytes), pieces);
   if (!table.ok()) return Fail(error, corrupt, PlanField::kTable, index, 0, table_at);
 
   // The profile stays in the blob: a view over its records, checked where they lie.

@@ -103,7 +103,7 @@ EncodedMove Encode(const PlannedMove& move) {
 }
 
 // The host's decoding buffer, for the sampler during segmentation.
-using HostMoveBuffer = MoveBuffer<kHostMaxPieces, kHostMaxSpans, kHostMaxEntries>;
+using HostMoveBuffer = MoveStorage;
 
 class Planner {
  public:

@@ -1,4 +1,4 @@
-// Stream: PlanRunner on the heap (its buffers are large), errors named for the CLI.
+// Stream: PlanRunner on the heap (its queue is large), errors named for the CLI.
 #include "glidepath/host/planner/stream.h"
 
 #include <stdexcept>
@@ -45,7 +45,7 @@ std::string PlanErrorMessage(const PlanError& error) {
     case PlanField::kVersion: what = "unsupported plan version"; break;
     case PlanField::kHeader: what = "invalid header field"; break;
     case PlanField::kChecksum: what = "CRC-32 mismatch: the plan is corrupt"; break;
-    case PlanField::kCapacity: what = "the plan needs more room than the runtime's buffers hold"; break;
+    case PlanField::kCapacity: what = "the plan has more axes than the runtime holds"; break;
     case PlanField::kAxis: what = "invalid axis record"; break;
     case PlanField::kMoveRecord: what = "invalid move record (sizes, ticks or reserved fields)"; break;
     case PlanField::kCurve: what = "invalid curve records (range, or pieces that do not meet)"; break;
@@ -61,7 +61,7 @@ std::string PlanErrorMessage(const PlanError& error) {
 
 Stream::Stream(std::vector<uint8_t> blob, const std::string& file)
     // Default-initialized (new T, not make_unique<T>()): value-initialization would zero its
-    // megabytes of buffers, which PlanReader fills before use anyway.
+    // queue, which the planner stage fills before use anyway.
     : blob_(std::move(blob)), runner_(new HostPlanRunner) {
   PlanError error;
   const Status loaded = runner_->Load(Span<const uint8_t>(blob_.data(), blob_.size()), &error);

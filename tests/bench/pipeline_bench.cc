@@ -62,7 +62,7 @@ const Program& BenchProgram() {
   return *program;
 }
 
-using BenchRunner = PlanRunner<6, 32, 64, 256, 4096>;
+using BenchRunner = PlanRunner<6, 32>;
 
 // The core pipeline: load (validate) the blob, then per tick plan ahead and interpolate.
 void BM_CorePipeline(benchmark::State& state) {

@@ -108,7 +108,7 @@ std::vector<uint8_t> StraightPlan() {
 
 TEST(PlanRunner, StreamsAHandWrittenPlan) {
   const std::vector<uint8_t> blob = StraightPlan();
-  PlanRunner<1, 4, 1, 1, 2> runner;
+  PlanRunner<1, 4> runner;
   PlanError error;
   ASSERT_TRUE(runner.Load(Span<const uint8_t>(blob.data(), blob.size()), &error).ok()) << PlanFieldName(error.field);
   EXPECT_EQ(runner.last_tick(), 110u);
@@ -131,16 +131,18 @@ TEST(PlanRunner, StreamsAHandWrittenPlan) {
   EXPECT_EQ(runner.PlanStep(), Status::Empty());
 }
 
-TEST(PlanRunner, RefusesWhatDoesNotFit) {
-  // A header that asks for three table entries, resealed: more than the buffer's two.
+TEST(PlanRunner, RefusesAHeaderItsMovesContradict) {
+  // A header that claims three table entries in its largest move, resealed: the records are read
+  // in place, so no buffer limits it, but the moves have two.
   std::vector<uint8_t> blob = StraightPlan();
   blob[40] = 3;
   const uint32_t crc = Crc32::Of(Span<const uint8_t>(blob.data(), blob.size() - 4));
   for (size_t i = 0; i < 4; ++i) blob[blob.size() - 4 + i] = static_cast<uint8_t>(crc >> (8 * i));
-  PlanRunner<1, 4, 1, 1, 2> runner;
+  PlanRunner<1, 4> runner;
   PlanError error;
-  EXPECT_EQ(runner.Load(Span<const uint8_t>(blob.data(), blob.size()), &error), Status::Full());
-  EXPECT_EQ(error.field, PlanField::kCapacity);
+  EXPECT_EQ(runner.Load(Span<const uint8_t>(blob.data(), blob.size()), &error), Status::CorruptData());
+  EXPECT_EQ(error.field, PlanField::kTotals);
+  EXPECT_EQ(error.byte_offset, 40u);
   blob[blob.size() - 1] ^= 1;
   EXPECT_EQ(runner.Load(Span<const uint8_t>(blob.data(), blob.size()), &error), Status::CorruptData());
   EXPECT_EQ(error.field, PlanField::kChecksum);

@@ -77,8 +77,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   const Span<const uint8_t> bytes(blob.data(), blob.size());
   // Host-like capacities, and the smallest firmware build (most plans: kFull).
-  static auto* host = new glidepath::PlanRunner<8, 16, 64, 64, 1024>();
-  static auto* firmware = new glidepath::PlanRunner<2, 4, 1, 1, 2>();
+  static auto* host = new glidepath::PlanRunner<8, 16>();
+  static auto* firmware = new glidepath::PlanRunner<2, 4>();
   LoadAndStream(*host, bytes);
   LoadAndStream(*firmware, bytes);
   return 0;

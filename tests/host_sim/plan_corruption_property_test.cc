@@ -18,7 +18,7 @@
 namespace glidepath::host {
 namespace {
 
-using Runner = PlanRunner<8, 8, 8, 16, 256>;
+using Runner = PlanRunner<8, 8>;
 
 // Hand-built valid plans that differ in what they exercise: dwell and trigger, axis limits, many runs,
 // eight axes, one tick at the edge of the position range.

@@ -24,7 +24,7 @@ constexpr std::size_t kMove0 = kPlanHeaderBytes + 2 * kPlanAxisBytes;
 
 // Opens with host-sized buffers; returns the status and fills *error.
 Status OpenBlob(const std::vector<uint8_t>& blob, PlanError* error) {
-  static auto* scratch = new MoveBuffer<64, 64, 256>();
+  static auto* scratch = new MoveStorage();
   PlanReader reader;
   return reader.Open(Span<const uint8_t>(blob.data(), blob.size()), *scratch, error);
 }
@@ -147,8 +147,9 @@ TEST(PlanBlob, HeaderErrorsNameTheirByteAndThePlannersLimits) {
       {"max pieces wrong", 32, 4, 2, PlanField::kTotals, 32},
       {"max spans wrong", 36, 4, 2, PlanField::kTotals, 36},
       {"max entries wrong", 40, 4, 3, PlanField::kTotals, 40},
-      {"max spans beyond the buffer", 36, 4, 1000, PlanField::kCapacity, 36},
-      {"max entries beyond the buffer", 40, 4, 100000, PlanField::kCapacity, 40},
+      // No buffer to exceed (the records are read in place): only the moves contradict these.
+      {"max spans 1000", 36, 4, 1000, PlanField::kTotals, 36},
+      {"max entries 100000", 40, 4, 100000, PlanField::kTotals, 40},
       {"move ticks 2^31", kMove0 + 4, 4, uint64_t{1} << 31, PlanField::kMoveRecord, kMove0 + 4},
       {"move dwell 2^31", kMove0 + 8, 4, uint64_t{1} << 31, PlanField::kMoveRecord, kMove0 + 8},
       {"trigger beyond dwell", kMove0 + 12, 4, 11, PlanField::kMoveRecord, kMove0 + 12},
@@ -177,13 +178,16 @@ TEST(PlanBlob, HeaderErrorsNameTheirByteAndThePlannersLimits) {
   EXPECT_EQ(error.byte_offset, 12u);
 }
 
-TEST(PlanBlob, SmallBuffersSayFull) {
+TEST(PlanBlob, TooFewAxesSayFull) {
   const std::vector<uint8_t> blob = EncodePlan(testing::TwoMovePlan());
-  // A firmware-sized runner: one piece, one span, but a table needs two entries... and more.
-  PlanRunner<2, 4, 1, 1, 2> fits;
+  // The smallest runner for two axes takes any plan of two (its records stay in the blob).
+  PlanRunner<2, 4> fits;
   EXPECT_TRUE(fits.Load(Span<const uint8_t>(blob.data(), blob.size())).ok());
-  PlanRunner<1, 4, 1, 1, 2> too_few_axes;
-  EXPECT_EQ(too_few_axes.Load(Span<const uint8_t>(blob.data(), blob.size())), Status::Full());
+  PlanRunner<1, 4> too_few_axes;
+  PlanError error;
+  EXPECT_EQ(too_few_axes.Load(Span<const uint8_t>(blob.data(), blob.size()), &error), Status::Full());
+  EXPECT_EQ(error.field, PlanField::kCapacity);
+  EXPECT_EQ(error.byte_offset, 20u);
 }
 
 TEST(PlanBlob, RandomDamageNeverCrashes) {
@@ -231,8 +235,8 @@ TEST(PlanBlob, ProfilesOfAnyPieceCountAreReadInPlace) {
     table.moves[0].profile_type = ProfileType::kTable;
     table.moves[0].profile_pieces = LinearTablePieces(count);
     const std::vector<uint8_t> blob = EncodePlan(table);
-    // A firmware-sized runner (one curve piece, one span, two entries): the profile takes no RAM.
-    PlanRunner<2, 4, 1, 1, 2> small;
+    // The smallest runner for two axes: the profile, like every record, takes no RAM.
+    PlanRunner<2, 4> small;
     ASSERT_EQ(small.Load(Span<const uint8_t>(blob.data(), blob.size())), Status::Ok()) << count;
     Stream expected(EncodePlan(constant), "constant.bin");
     std::vector<AxisSetpoint> want, got(2);

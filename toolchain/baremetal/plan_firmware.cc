@@ -16,7 +16,7 @@
 #include "fnv1a64.h"
 #include "periodic_tick.h"
 #include "plan.h"           // glidepath_plan[], glidepath_plan_size: the build's plan for this image
-#include "plan_capacity.h"  // kPlanAxes, kPlanMaxPieces, ...: its header's sizes
+#include "plan_capacity.h"  // kPlanAxes: its header's axis count
 #include "semihosting.h"
 #if defined(GLIDEPATH_PLAN_COST)
 #include "instruction_counter.h"
@@ -31,19 +31,14 @@ namespace {
 using namespace glidepath;
 using namespace glidepath::baremetal;
 
-constexpr uint32_t AtLeast(uint32_t value, uint32_t floor) { return value < floor ? floor : value; }
-
-// The runner's capacities: exactly what this plan needs (plan_capacity.h, made from its header),
-// so that the RAM figure is this plan's. A firmware meant to load many plans would size for the
-// largest; Load() refuses any plan beyond them, and validates the header itself.
+// The runner's capacities: the plan's axis count (plan_capacity.h, made from its header) and the
+// queue; its RAM does not depend on the plan otherwise (every record is read in the blob). A
+// firmware meant to load many plans would size for the most axes; Load() refuses more.
 constexpr int kAxes = kPlanAxes;
 static_assert(kAxes >= 1 && kAxes <= static_cast<int>(kMaxPlanAxes), "plan_capacity.h: axis count must be 1..8");
 constexpr uint32_t kQueueSegments = 8;
-constexpr uint32_t kMaxPieces = AtLeast(kPlanMaxPieces, 1);
-constexpr uint32_t kMaxSpans = AtLeast(kPlanMaxSpans, 1);
-constexpr uint32_t kMaxEntries = AtLeast(kPlanMaxEntries, 2);
 
-using Runner = PlanRunner<kAxes, kQueueSegments, kMaxPieces, kMaxSpans, kMaxEntries>;
+using Runner = PlanRunner<kAxes, kQueueSegments>;
 Runner g_runner;
 
 #if defined(GLIDEPATH_PLAN_COST)

@@ -9,7 +9,7 @@
 #include "glidepath/base/status.h"
 #include "glidepath/planner/plan_runner.h"
 #include "plan.h"           // glidepath_plan[], glidepath_plan_size
-#include "plan_capacity.h"  // kPlanAxes, kPlanMaxPieces, ...
+#include "plan_capacity.h"  // kPlanAxes: the plan's axis count
 #include "semihosting.h"
 
 namespace {
@@ -17,9 +17,7 @@ namespace {
 using namespace glidepath;
 using namespace glidepath::baremetal;
 
-constexpr uint32_t AtLeast(uint32_t value, uint32_t floor) { return value < floor ? floor : value; }
-
-PlanRunner<kPlanAxes, 8, AtLeast(kPlanMaxPieces, 1), AtLeast(kPlanMaxSpans, 1), AtLeast(kPlanMaxEntries, 2)> g_runner;
+PlanRunner<kPlanAxes, 8> g_runner;
 AxisSetpoint g_out[static_cast<size_t>(kPlanAxes)];
 
 int Fail(const char* what, Status status) {

@@ -45,7 +45,8 @@ Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const Arc
 //                 start at u = 0
 Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries, uint32_t piece_count);
 
-// The table of one move. The view borrows the records; they must outlive it.
+// The table of one move, either decoded in RAM or the plan's records read where they lie (flash,
+// any alignment), decoded one at a time. The view borrows them; they must outlive it.
 class ArcTable {
  public:
   constexpr ArcTable() = default;
@@ -53,10 +54,23 @@ class ArcTable {
   // Returns: ok; kCorruptData as ValidateArcTable.
   static Result<ArcTable> Create(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries,
                                  uint32_t piece_count);
+  // The same over the plan's records (kArcSpanRecordBytes and kArcEntryRecordBytes each).
+  // Returns: ok; kCorruptData as ValidateArcTable, or a size that is not a whole number of records.
+  static Result<ArcTable> OverRecords(Span<const uint8_t> span_records, Span<const uint8_t> entry_records,
+                                      uint32_t piece_count);
 
-  uint32_t span_count() const { return static_cast<uint32_t>(spans_.size()); }
-  Span<const ArcTableSpanDesc> spans() const { return spans_; }
-  Span<const ArcTableEntry> entries() const { return entries_; }
+  uint32_t span_count() const { return span_count_; }
+  uint32_t entry_count() const { return entry_count_; }
+  // Span i and entry i (below span_count() and entry_count(), asserted), decoded.
+  ArcTableSpanDesc span(uint32_t i) const {
+    GLIDEPATH_ASSERT(i < span_count_);
+    return span_records_ != nullptr ? DecodeArcSpanRecord(span_records_ + size_t{i} * kArcSpanRecordBytes) : spans_[i];
+  }
+  ArcTableEntry entry(uint32_t i) const {
+    GLIDEPATH_ASSERT(i < entry_count_);
+    return entry_records_ != nullptr ? DecodeArcEntryRecord(entry_records_ + size_t{i} * kArcEntryRecordBytes)
+                                     : entries_[i];
+  }
 
   // The piece, u and du/ds at normalized arc length s. The span is found by binary search over
   // the spans; the entry inside it by one multiplication.
@@ -77,12 +91,13 @@ class ArcTable {
 
  private:
   uint32_t FindSpan(int32_t s_raw) const;
-  Span<const ArcTableEntry> SpanEntries(const ArcTableSpanDesc& span) const {
-    return entries_.subspan(span.first_entry, static_cast<size_t>(span.interval_count) + 1);
-  }
 
-  Span<const ArcTableSpanDesc> spans_;
+  Span<const ArcTableSpanDesc> spans_;       // decoded records, or
   Span<const ArcTableEntry> entries_;
+  const uint8_t* span_records_ = nullptr;    // the plan's records
+  const uint8_t* entry_records_ = nullptr;
+  uint32_t span_count_ = 0;
+  uint32_t entry_count_ = 0;
 };
 
 }  // namespace glidepath

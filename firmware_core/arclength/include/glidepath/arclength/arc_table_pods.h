@@ -1,8 +1,10 @@
 // The plan's records of a move's compact arc-length table: spans of entries uniform in arc length.
 #pragma once
 
+#include <stddef.h>
 #include <stdint.h>
 
+#include "glidepath/base/byte_reader.h"
 #include "glidepath/base/fixed.h"
 #include "glidepath/base/status.h"
 
@@ -67,5 +69,18 @@ struct ArcTableSpanDesc {
   Status Validate() const;
 };
 static_assert(sizeof(ArcTableSpanDesc) == 40, "ArcTableSpanDesc is a 40-byte plan record");
+
+// The records as the plan stores them, little-endian, in the order of the fields above: a span
+// in 40 bytes, an entry in 16.
+inline constexpr size_t kArcSpanRecordBytes = 40;
+inline constexpr size_t kArcEntryRecordBytes = 16;
+inline ArcTableSpanDesc DecodeArcSpanRecord(const uint8_t* record) {
+  return ArcTableSpanDesc{LoadU32LE(record),      LoadU32LE(record + 4),  LoadU32LE(record + 8),
+                          LoadI32LE(record + 12), LoadI32LE(record + 16), LoadU32LE(record + 20),
+                          LoadU64LE(record + 24), LoadU64LE(record + 32)};
+}
+inline ArcTableEntry DecodeArcEntryRecord(const uint8_t* record) {
+  return ArcTableEntry{LoadI32LE(record), LoadU32LE(record + 4), LoadI64LE(record + 8)};
+}
 
 }  // namespace glidepath

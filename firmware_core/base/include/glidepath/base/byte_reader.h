@@ -50,4 +50,14 @@ class ByteReader {
   size_t position_ = 0;
 };
 
+// Little-endian loads at any alignment from bytes whose bounds the caller has checked (a record
+// that a view validated when it was created): no length check, no type punning.
+inline uint32_t LoadU32LE(const uint8_t* p) {
+  return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 | static_cast<uint32_t>(p[2]) << 16 |
+         static_cast<uint32_t>(p[3]) << 24;
+}
+inline int32_t LoadI32LE(const uint8_t* p) { return static_cast<int32_t>(LoadU32LE(p)); }
+inline uint64_t LoadU64LE(const uint8_t* p) { return uint64_t{LoadU32LE(p)} | uint64_t{LoadU32LE(p + 4)} << 32; }
+inline int64_t LoadI64LE(const uint8_t* p) { return static_cast<int64_t>(LoadU64LE(p)); }
+
 }  // namespace glidepath

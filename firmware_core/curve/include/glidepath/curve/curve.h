@@ -17,8 +17,9 @@ PositionQ32_32 EvaluatePosition(const CurveCoeffs& coeffs, UnitQ2_30 u);
 // dC/du = (3a u + 2b) u + c of one axis of a valid piece, in counts per unit u.
 CurveSlopeQ40_24 EvaluateDerivative(const CurveCoeffs& coeffs, UnitQ2_30 u);
 
-// The curve of one move: piece_count pieces of axis_count axes, coefficients piece-major. The
-// view borrows the records; they must outlive it.
+// The curve of one move: piece_count pieces of axis_count axes, coefficients piece-major, either
+// decoded in RAM or the plan's records read where they lie (flash, any alignment), decoded one
+// at a time. The view borrows them; they must outlive it.
 class Curve {
  public:
   constexpr Curve() = default;
@@ -29,12 +30,16 @@ class Curve {
   //   kCorruptData   desc fails CurveDesc::Validate, coeffs.size() != piece_count * axis_count,
   //                  or a record fails CurveCoeffs::Validate
   static Result<Curve> Create(CurveDesc desc, Span<const CurveCoeffs> coeffs);
+  // The same over the plan's records (kCurveRecordBytes each, piece-major).
+  // Returns: ok; kCorruptData as Create, or records.size() != piece_count * axis_count * 32.
+  static Result<Curve> OverRecords(CurveDesc desc, Span<const uint8_t> records);
 
   uint32_t piece_count() const { return desc_.piece_count; }
   uint32_t axis_count() const { return desc_.axis_count; }
-  const CurveCoeffs& coeffs(uint32_t piece, uint32_t axis) const {
+  CurveCoeffs coeffs(uint32_t piece, uint32_t axis) const {
     GLIDEPATH_ASSERT(piece < desc_.piece_count && axis < desc_.axis_count);
-    return coeffs_[static_cast<size_t>(piece) * desc_.axis_count + axis];
+    const size_t i = static_cast<size_t>(piece) * desc_.axis_count + axis;
+    return records_ != nullptr ? DecodeCurveRecord(records_ + i * kCurveRecordBytes) : coeffs_[i];
   }
 
   // C(u) of every axis of a piece into out[0 .. axis_count).
@@ -50,7 +55,8 @@ class Curve {
   Status CheckArguments(uint32_t piece, UnitQ2_30 u, size_t out_size) const;
 
   CurveDesc desc_{};
-  Span<const CurveCoeffs> coeffs_;
+  Span<const CurveCoeffs> coeffs_;   // decoded coefficients, or
+  const uint8_t* records_ = nullptr;  // the plan's records
 };
 
 }  // namespace glidepath

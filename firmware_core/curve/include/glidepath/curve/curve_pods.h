@@ -1,8 +1,10 @@
 // The plan's description of a move's curve: per piece and axis, power-basis cubic coefficients.
 #pragma once
 
+#include <stddef.h>
 #include <stdint.h>
 
+#include "glidepath/base/byte_reader.h"
 #include "glidepath/base/fixed.h"
 #include "glidepath/base/status.h"
 
@@ -51,5 +53,11 @@ struct CurveDesc {
   Status Validate() const;
 };
 static_assert(sizeof(CurveDesc) == 8, "CurveDesc is an 8-byte plan record");
+
+// A CurveCoeffs as the plan stores it: a, b, c, d as little-endian int64, 32 bytes.
+inline constexpr size_t kCurveRecordBytes = 32;
+inline CurveCoeffs DecodeCurveRecord(const uint8_t* record) {
+  return CurveCoeffs{LoadI64LE(record), LoadI64LE(record + 8), LoadI64LE(record + 16), LoadI64LE(record + 24)};
+}
 
 }  // namespace glidepath

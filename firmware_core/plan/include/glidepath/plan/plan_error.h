@@ -15,7 +15,7 @@ enum class PlanField : uint8_t {
   kVersion,
   kHeader,        // header bytes, reserved fields, axis or move count, tick rate
   kChecksum,
-  kCapacity,      // a move needs more room than the decoding buffers have (kFull)
+  kCapacity,      // the plan needs more than the runtime's capacities (axes: kFull)
   kAxis,          // an axis record
   kMoveRecord,    // a move's framing: sizes, counts, ticks, trigger, reserved fields
   kCurve,         // curve records, or pieces that do not meet

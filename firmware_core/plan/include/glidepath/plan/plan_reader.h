@@ -20,13 +20,12 @@ class PlanReader {
   PlanReader() = default;
 
   // Checks the whole blob: size, magic, version, header, CRC-32, axis records, then every move
-  // decoded into `scratch` (every record through its own Validate, the joins between pieces
-  // and between moves, the runs), and finally the header's totals and maxima. On failure the
-  // reader stays closed and `error` (when given) says where.
+  // read into `scratch` (every record through its own Validate where it lies, the joins between
+  // pieces and between moves, the runs), and finally the header's totals and maxima. On failure
+  // the reader stays closed and `error` (when given) says where.
   // Returns:
   //   kOk
   //   kCorruptData  anything wrong with the blob
-  //   kFull         a move needs more pieces, spans or entries than `scratch` holds
   [[nodiscard]] Status Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanError* error = nullptr);
 
   bool is_open() const { return open_; }
@@ -42,12 +41,11 @@ class PlanReader {
   // The index of the move NextMove() decodes next.
   uint32_t next_move() const { return next_move_; }
 
-  // Decodes the next move into `out` (validated again: a buffer may be smaller than the one Open
-  // used, and RAM is not flash). Costs time proportional to the move's record, not the plan's.
+  // Reads the next move into `out` (its views over the blob, validated again: flash is not
+  // trusted to stay as Open saw it). Costs time proportional to the move's record, not the plan's.
   // Returns:
   //   kOk
   //   kEmpty        every move has been read
-  //   kFull         the move does not fit `out`
   //   kCorruptData  only if the blob changed since Open
   //   kInvalidArgument  the reader is not open
   [[nodiscard]] Status NextMove(MoveStorage& out, PlanError* error = nullptr);

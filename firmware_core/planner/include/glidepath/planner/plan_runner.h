@@ -25,14 +25,15 @@ struct TickInfo {
 };
 
 // Everything a firmware needs to run a plan from flash, in fixed storage: the reader, one move's
-// buffer (MoveBuffer<MaxPieces, MaxSpans, MaxEntries, MaxAxes>), the planner stage and the
-// interpolator with its queue of QueueCapacity segments.
+// views (MoveStorage: the curve, table and profile records stay in the blob, read where they
+// lie), the planner stage and the interpolator with its queue of QueueCapacity segments. Its RAM
+// depends on MaxAxes and QueueCapacity only, whatever the plan.
 //
 // Contexts: Load() before anything runs; PlanStep()/Fill() in the main loop (the producer);
 // Tick() in the tick interrupt (the consumer). The setpoints depend only on the plan and the tick
 // index, never on when PlanStep() ran, as long as it keeps the queue from running dry (an
 // underrun holds position and is counted by the interpolator).
-template <int MaxAxes, uint32_t QueueCapacity, uint32_t MaxPieces, uint32_t MaxSpans, uint32_t MaxEntries>
+template <int MaxAxes, uint32_t QueueCapacity>
 class PlanRunner {
   static_assert(MaxAxes >= 1 && MaxAxes <= static_cast<int>(kMaxPlanAxes), "MaxAxes must be 1..8");
 
@@ -44,16 +45,20 @@ class PlanRunner {
   PlanRunner(const PlanRunner&) = delete;
   PlanRunner& operator=(const PlanRunner&) = delete;
 
-  // Validates the whole plan, decodes its first move and puts every axis at the start.
-  // Returns: the codes of PlanReader::Open (kCorruptData, kFull), with `error` saying where;
-  // kInvalidArgument when the plan has more axes than MaxAxes; kOverflow when the first move's
+  // Validates the whole plan, reads its first move and puts every axis at the start.
+  // Returns: the codes of PlanReader::Open (kCorruptData), with `error` saying where; kFull when
+  // the plan has more axes than MaxAxes (`error`: kCapacity at the header's axis count, byte 20);
+  // kOverflow when the first move's
   // start cannot be sampled (SegmentPlanner::Start) and kOutOfRange when the start lies beyond
   // the interpolator's range, both for plans that pass validation but no certifier would write
   // (`error` then untouched).
   [[nodiscard]] Status Load(Span<const uint8_t> blob, PlanError* error = nullptr) {
     loaded_ = false;
     GLIDEPATH_TRY(reader_.Open(blob, move_, error));
-    if (reader_.header().axis_count > static_cast<uint32_t>(MaxAxes)) return Status::InvalidArgument();
+    if (reader_.header().axis_count > static_cast<uint32_t>(MaxAxes)) {
+      if (error != nullptr) *error = PlanError{Status::Full(), PlanField::kCapacity, 0, 0, 20};
+      return Status::Full();
+    }
     GLIDEPATH_TRY(planner_.Start(reader_, move_));
     PositionQ32_32 start[kMaxPlanAxes];
     for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.start(a);
@@ -143,7 +148,7 @@ class PlanRunner {
 
  private:
   PlanReader reader_;
-  MoveBuffer<MaxPieces, MaxSpans, MaxEntries, static_cast<uint32_t>(MaxAxes)> move_;
+  MoveStorage move_;
   SegmentPlanner<MaxAxes> planner_;
   InterpolatorType interpolator_;
   SegmentType pending_{};

@@ -20,7 +20,7 @@ inline constexpr uint32_t kHostMaxPieces = 8192;
 inline constexpr uint32_t kHostMaxSpans = 16384;
 inline constexpr uint32_t kHostMaxEntries = uint32_t{1} << 18;
 
-using HostPlanRunner = PlanRunner<kHostMaxAxes, kHostQueueCapacity, kHostMaxPieces, kHostMaxSpans, kHostMaxEntries>;
+using HostPlanRunner = PlanRunner<kHostMaxAxes, kHostQueueCapacity>;
 
 // The JSON-pointer-like place of a plan error ("/header/version", "/moves/3/table"), and a
 // message for it.
