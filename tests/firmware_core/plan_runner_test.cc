@@ -131,6 +131,14 @@ TEST(PlanRunner, StreamsAHandWrittenPlan) {
   EXPECT_EQ(runner.PlanStep(), Status::Empty());
 }
 
+// Every record stays in the blob: one move's RAM is its views and ends, far below one move's
+// records (a six-axis curve piece alone is 192 bytes, a table entry 16), and the runner's size
+// does not depend on the plan at all (it has no capacity for pieces, spans or entries).
+TEST(PlanRunner, KeepsNoMoveRecordsInRam) {
+  EXPECT_LE(sizeof(MoveStorage), 384u);
+  EXPECT_LE(sizeof(PlanRunner<6, 8>) - sizeof(PlanRunner<6, 8>::InterpolatorType), 1536u);
+}
+
 TEST(PlanRunner, RefusesAHeaderItsMovesContradict) {
   // A header that claims three table entries in its largest move, resealed: the records are read
   // in place, so no buffer limits it, but the moves have two.
