@@ -290,6 +290,7 @@ class Planner {
       limits.a_max[a] = program_.axes[a].a_max.value_or(0.0);
       limits.j_max[a] = program_.axes[a].j_max.value_or(0.0);
     }
+    limits.tick_s = 1.0 / program_.tick_hz;
     limits.v_path = spec.profile.v_path;
     TimeOptimalPlan plan = PlanTimeOptimal(*move.path, *move.table, limits);
     OptimalFigures figures;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "glidepath/host/geometry/corners.h"
+#include "glidepath/host/profiles/jerk_limited.h"
 #include "glidepath/host/profiles/limited_motion.h"
 
 namespace glidepath::host {
@@ -102,7 +103,11 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
     for (std::size_t k = 0; k <= n; ++k) {
       bool cusp = false;
       const double u = k == 0 ? 0.0 : (k == n ? 1.0 : table.PieceParamAt(p, start + piece_length * k / n));
-      const Sample sample = MakeSample(piece, axes, u, limits, &cusp);
+      Sample sample = MakeSample(piece, axes, u, limits, &cusp);
+      if (limits.speed_cap) {
+        const double cap = limits.speed_cap(k == n ? table.PieceStart(p + 1) : start + piece_length * k / n);
+        sample.x_velocity = std::min(sample.x_velocity, cap * cap);
+      }
       if (k == 0 && !nodes.empty()) {
         nodes.back().right = sample;
         nodes.back().stop = nodes.back().stop || cusp || IsCorner(path, p - 1);
@@ -509,9 +514,7 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
     return plan;
   }
   for (int i = 0; i < axes; ++i) {
-    if (limits.j_max[i] > 0) {
-      throw std::invalid_argument("j_max is honoured on straight optimal moves only; this path is curved (not built yet)");
-    }
+    if (limits.j_max[i] > 0) return PlanJerkLimited(path, table, limits, options);
   }
   std::size_t refine = 1;
   std::vector<Node> nodes = BuildGrid(path, table, limits, refine);

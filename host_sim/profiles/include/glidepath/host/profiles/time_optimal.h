@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -22,8 +23,11 @@ inline constexpr std::size_t kHostMaxProfilePieces = kMaxPlanProfilePieces;
 struct PathLimits {
   double v_max[kMaxAxes] = {};  // > 0 for every axis of the path
   double a_max[kMaxAxes] = {};  // > 0 for every axis of the path
-  double j_max[kMaxAxes] = {};  // > 0 to limit the axis's jerk (straight lines only), 0 for none
+  double j_max[kMaxAxes] = {};  // > 0 to limit the axis's jerk (PlanJerkLimited on curves), 0 for none
   double v_path = std::numeric_limits<double>::infinity();  // the feed rate cap, > 0
+  double tick_s = 0;  // with j_max on a curve: the tick period, within which a curvature step is taken
+  // Optional: a path-speed cap at arc length s (PlanJerkLimited's, where the geometry's jerk binds).
+  std::function<double(double s)> speed_cap;
 };
 
 // Path speed at one place: what the limits alone allow there (the maximum-velocity curve) and
@@ -42,6 +46,7 @@ struct TimeOptimalPlan {
   double grid_change = 0;      // |T(N) - T(N/2)| / T(N) of the last grid refinement
   std::size_t grid_intervals = 0;
   bool closed_form = false;         // a straight line: the trapezoid with the binding limit
+  double jerk_free_duration_s = 0;  // with j_max on a curve: the optimum without it (a lower bound)
   std::vector<SpeedCurvePoint> curve;  // at most ~1000 points, ascending s
 };
 
@@ -82,8 +87,8 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   exchanges' cost grows fast with the grid); while it misses the target, the merge tolerance is
 //   scaled down by the time lost, aiming at half the target (to 1e-6 at the finest): more pieces
 //   only where x bends.
-// Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path,
-// and for j_max on a path that is not a straight line (jerk limits on curves are not built yet).
+// * With j_max on a path that is not a straight line: PlanJerkLimited (jerk_limited.h).
+// Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path.
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
                                 const TimeOptimalOptions& options = {});
 
