@@ -98,7 +98,7 @@ bool OutputChoice::Wants(const std::string& name) const {
 int RunPlan(const PlanArgs& args) {
   std::vector<std::string> notes;
   const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
-  Program program = PlanScenario(scenario, Options(args));
+  Program program = PlanLoaded(scenario, Options(args));
   program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
   OutputDir out(args.out_dir);
   WritePlanFiles(out, program);
@@ -123,7 +123,7 @@ int RunSim(const PlanArgs& args) {
     csv.emplace(out.Open("setpoints.csv"), AxisNames(scenario), options.tick_hz.value_or(scenario.tick_hz));
     options.observer = &*csv;
   }
-  Program program = PlanScenario(scenario, options);
+  Program program = PlanLoaded(scenario, options);
   program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
   if (csv) csv->Finish();
 

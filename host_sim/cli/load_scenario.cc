@@ -30,6 +30,14 @@ Scenario LoadScenario(const std::string& file, const std::string& machine, std::
   return std::move(program.scenario);
 }
 
+Program PlanLoaded(const Scenario& scenario, const PlanOptions& options) {
+  try {
+    return PlanScenario(scenario, options);
+  } catch (const InputError& e) {
+    throw AtMoveSource(scenario, e);
+  }
+}
+
 int RunImport(const std::string& program, const std::string& machine_file) {
   if (!IsGcodeFile(program)) throw InputError(program, "", "import reads G-code programs (.ngc .nc .gcode .g .tap)");
   RequireMachine(program, machine_file);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "glidepath/host/planner/program.h"
 #include "glidepath/host/scenario/scenario.h"
 
 namespace glidepath::host::cli {
@@ -16,6 +17,10 @@ namespace glidepath::host::cli {
 // InputError for bad input.
 Scenario LoadScenario(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
                       std::vector<std::string>* notes = nullptr);
+
+// PlanScenario, where an error at a G-code program's move names the block that made it
+// (FILE:LINE:COLUMN, AtMoveSource) rather than its /moves/N.
+Program PlanLoaded(const Scenario& scenario, const PlanOptions& options);
 
 // `glidepath import PROGRAM --machine MACHINE.json`: prints the equivalent scenario JSON.
 int RunImport(const std::string& program, const std::string& machine);

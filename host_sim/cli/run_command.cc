@@ -26,7 +26,7 @@ int RunRun(const RunArgs& args) {
   const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz);
   PlanOptions options;
   options.tick_hz = args.tick_hz;
-  const Program program = PlanScenario(scenario, options);
+  const Program program = PlanLoaded(scenario, options);
   const std::vector<std::string> names = AxisNames(scenario);
 
   // Everything that can refuse (the fakes' settings, the driver's map and devices) comes

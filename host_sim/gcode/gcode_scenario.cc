@@ -94,7 +94,7 @@ class Assembler {
     } catch (const InputError& e) {
       GcodeFail(file_, line_, column_, e.message());
     }
-    out_.move_lines.push_back(line_);
+    out_.scenario.move_sources.push_back({line_, column_});
     if (keep_json_) out_.moves_json.push_back(pending_);
     pending_ = json();
   }

@@ -2,6 +2,7 @@
 #include "glidepath/host/scenario/scenario.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -200,6 +201,25 @@ void AppendMove(Scenario& scenario, MoveSpec move) {
   scenario.moves.push_back(std::move(move));
   if (scenario.moves.size() > 1) CheckJoin(scenario, scenario.moves.size() - 1);
   if (scenario.moves.back().profile.optimal) CheckOptimalLimits(scenario, scenario.moves.size() - 1);
+}
+
+InputError AtMoveSource(const Scenario& scenario, const InputError& error) {
+  static const std::string kMoves = "/moves/";
+  const std::string& pointer = error.pointer();
+  if (scenario.move_sources.empty() || error.file() != scenario.file || pointer.compare(0, kMoves.size(), kMoves) != 0) {
+    return error;
+  }
+  std::size_t index = 0, at = kMoves.size();
+  for (; at < pointer.size() && std::isdigit(static_cast<unsigned char>(pointer[at])); ++at) {
+    index = index * 10 + static_cast<std::size_t>(pointer[at] - '0');
+    if (index >= scenario.move_sources.size()) return error;
+  }
+  if (at == kMoves.size() || (at < pointer.size() && pointer[at] != '/')) return error;
+  const SourcePosition& source = scenario.move_sources[index];
+  // What of the move was wrong (its dwell_s, its profile), as the scenario would have named it.
+  const std::string what = at < pointer.size() ? pointer.substr(at + 1) + ": " : "";
+  return InputError(scenario.file + ":" + std::to_string(source.line) + ":" + std::to_string(source.column), "",
+                    what + error.message());
 }
 
 Scenario ReadScenarioFile(const std::string& file, std::optional<uint32_t> tick_hz) {

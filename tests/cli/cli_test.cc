@@ -300,4 +300,34 @@ TEST(Cli, GcodeProgramsPlanSimAndImportOnAMachine) {
   EXPECT_NE(no_machine.err.find("needs --machine"), std::string::npos) << no_machine.err;
 }
 
+// j_max in a G-code machine file: import prints it, plan keeps every axis within it; a planner
+// error at a block (here a dwell too long for the tick counter) names FILE:LINE:COLUMN, exit 2.
+TEST(Cli, GcodeMachineJerkLimitsAndPlannerErrorsAtTheirBlock) {
+  const fs::path machine = Write("xyz_jerk.json", R"({"tick_hz": 1000, "axes": [
+    {"name": "X", "unit": "in", "counts_per_unit": 10000, "v_max": 8, "a_max": 30, "j_max": 1000},
+    {"name": "Y", "unit": "in", "counts_per_unit": 10000, "v_max": 8, "a_max": 30, "j_max": 1000}]})");
+  const fs::path program = Write("jerk.ngc", "G20 G90 G64 P0.001\nG1 X1 F300\nG2 X2 Y-1 I0 J-1\nG1 Y0\nM2\n");
+  const CliRun imported = Glidepath("import " + program.string() + " --machine " + machine.string());
+  ASSERT_EQ(imported.status, 0) << imported.err;
+  const json scenario = json::parse(imported.out);
+  for (const json& axis : scenario["axes"]) EXPECT_EQ(axis["j_max"], 1000) << axis;
+  const fs::path out = Work() / "gcode_jerk";
+  fs::remove_all(out);
+  const CliRun plan = Glidepath("plan " + program.string() + " --machine " + machine.string() + " -o " + out.string());
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  const json report = json::parse(Slurp(out / "report.json"));
+  for (const json& move : report["moves"]) {
+    for (const json& axis : move["axes"]) EXPECT_LE(axis["max_jerk"].get<double>(), 1000 * 1.001) << axis;
+  }
+
+  const fs::path bad = Write("long_dwell.ngc", "G20 G90\nG1 X1 F300\n  G2 X2 Y-1 I0 J-1\nG4 P10000000\nG1 X3\nM2\n");
+  const fs::path bad_out = Work() / "gcode_long_dwell";
+  fs::remove_all(bad_out);
+  const CliRun refused = Glidepath("plan " + bad.string() + " --machine " + machine.string() + " -o " + bad_out.string());
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_EQ(refused.err.rfind("glidepath: error: " + bad.string() + ":3:3: dwell_s: ", 0), 0u) << refused.err;
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  EXPECT_FALSE(fs::exists(bad_out));
+}
+
 }  // namespace

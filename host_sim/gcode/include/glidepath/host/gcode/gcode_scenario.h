@@ -18,9 +18,8 @@ namespace glidepath::host {
 nlohmann::json ScenarioMoveOf(const ToolpathMove& motion, const Machine& machine);
 
 struct GcodeScenario {
-  Scenario scenario;               // the machine's, with the program's moves
+  Scenario scenario;               // the machine's, with the program's moves (and their blocks: move_sources)
   std::vector<std::string> notes;  // the reader's, and what the conversion dropped
-  std::vector<int> move_lines;     // the program line of each scenario move
   nlohmann::json moves_json;       // the scenario's "moves" (kept when asked: `glidepath import`)
 };
 

@@ -36,6 +36,12 @@ struct MoveSpec {
   std::string pointer;                    // "/moves/N"
 };
 
+// Where a move came from in a G-code program: its block's line and column (1-based).
+struct SourcePosition {
+  int line = 0;
+  int column = 0;
+};
+
 struct Scenario {
   std::string file;  // as given; every InputError names it
   std::optional<std::string> description;
@@ -46,6 +52,8 @@ struct Scenario {
   // Read by the simulator (host_sim/sim), kept raw here: only their kind is checked.
   std::optional<nlohmann::json> faults;  // an array
   std::optional<nlohmann::json> sim;     // an object
+  // Read from G-code: each move's block (AtMoveSource); empty for a scenario file.
+  std::vector<SourcePosition> move_sources;
 };
 
 // The most axes a scenario may have: the core's compile-time default.
@@ -72,6 +80,11 @@ MoveSpec ParseMove(const nlohmann::json& value, const std::string& file, const s
                    int axis_count, uint32_t tick_hz);
 // Appends a move, which must start where the last one ends (InputError at its path otherwise).
 void AppendMove(Scenario& scenario, MoveSpec move);
+// An error at "/moves/N..." of a scenario read from G-code, named instead by the block that made
+// move N: InputError("FILE:LINE:COLUMN", "", "KEY: message") (KEY the rest of the pointer, e.g.
+// dwell_s, when there is one), as the G-code reader's own errors are.
+// Any other error is returned as it is.
+InputError AtMoveSource(const Scenario& scenario, const InputError& error);
 // Reads and parses the file.
 Scenario ReadScenarioFile(const std::string& file, std::optional<uint32_t> tick_hz = std::nullopt);
 
