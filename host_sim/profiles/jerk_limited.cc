@@ -33,6 +33,7 @@ double Dot(const Point& a, const Point& b, int axes) {
 
 // A G1 join where q'' steps: the axis acceleration steps by step_i v^2 as the motion passes.
 struct CurvatureStep {
+  std::size_t piece = 0;  // the join at the start of this piece
   double s = 0;
   Point step{};
   double v_cap = kInf;  // the first step's path-speed cap there
@@ -46,6 +47,7 @@ std::vector<CurvatureStep> CurvatureSteps(const Path& path, const ArcLengthTable
     const ArcDerivatives left = ArcDerivativesAt(path.piece(p), axes, 1.0);
     const ArcDerivatives right = ArcDerivativesAt(path.piece(p + 1), axes, 0.0);
     CurvatureStep c;
+    c.piece = p + 1;
     c.s = table.PieceStart(p + 1);
     double x = kInf;
     for (int i = 0; i < axes; ++i) {
@@ -344,10 +346,8 @@ class LimitCheck {
         auto it = std::upper_bound(pieces.begin(), pieces.end(), t, [](double x, const ReferencePiece& p) { return x < p.tau_begin; });
         const ReferencePiece& piece = it == pieces.begin() ? pieces.front() : *(it - 1);
         const PathMotion m = MotionAt(piece, t, T, L);
-        for (const std::size_t side : {std::size_t{0}, std::size_t{1}}) {
-          const ChainParam at = table_.ParamAt(c.s);
-          const std::size_t p = side == 0 ? (at.u == 0 && at.piece > 0 ? at.piece - 1 : at.piece) : at.piece;
-          const ArcDerivatives g = ArcDerivativesAt(path_.piece(p), axes_, side == 0 && p != at.piece ? 1.0 : at.u);
+        for (const bool after : {false, true}) {
+          const ArcDerivatives g = ArcDerivativesAt(path_.piece(after ? c.piece : c.piece - 1), axes_, after ? 0.0 : 1.0);
           Point vel{}, acc{}, j{};
           AxisMotion(g, axes_, m.v, m.a, m.j, &vel, &acc, &j);
           if (std::isfinite(j[i])) jerk = std::max(jerk, std::fabs(j[i]));
