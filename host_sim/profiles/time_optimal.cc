@@ -9,6 +9,7 @@
 
 #include "glidepath/host/arclength/gauss_legendre.h"
 #include "glidepath/host/geometry/corners.h"
+#include "glidepath/host/profiles/jerk_limited.h"
 #include "glidepath/host/profiles/limited_motion.h"
 
 namespace glidepath::host {
@@ -132,7 +133,11 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
     const std::vector<std::array<double, 2>> points = PieceGrid(path, table, p, refine);
     for (std::size_t k = 0; k < points.size(); ++k) {
       bool cusp = false;
-      const Sample sample = MakeSample(piece, axes, points[k][1], limits, &cusp);
+      Sample sample = MakeSample(piece, axes, points[k][1], limits, &cusp);
+      if (limits.speed_cap) {
+        const double cap = limits.speed_cap(points[k][0]);
+        sample.x_velocity = std::min(sample.x_velocity, cap * cap);
+      }
       if (k == 0 && !nodes.empty()) {
         nodes.back().right = sample;
         nodes.back().stop = nodes.back().stop || cusp || IsCorner(path, p - 1);
@@ -547,9 +552,7 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
     return plan;
   }
   for (int i = 0; i < axes; ++i) {
-    if (limits.j_max[i] > 0) {
-      throw std::invalid_argument("j_max is honoured on straight optimal moves only; this path is curved (not built yet)");
-    }
+    if (limits.j_max[i] > 0) return PlanJerkLimited(path, table, limits, options);
   }
   std::size_t refine = 1;
   std::vector<Node> nodes = BuildGrid(path, table, limits, refine);
