@@ -2,11 +2,39 @@
 #include "glidepath/planner/move_sampler.h"
 
 #include "glidepath/arclength/arc_table.h"
+#include "glidepath/base/result.h"
 #include "glidepath/base/wide.h"
 #include "glidepath/curve/curve.h"
 #include "glidepath/profile/evaluate_profile.h"
 
 namespace glidepath {
+
+namespace {
+
+// du per tick as an int64 with as many fraction bits as fit: Q62 (below 2 units of u per tick,
+// every move that crosses a piece in half a tick or more), and fewer only when a tiny piece
+// passes within one tick (a 1e-3 unit piece of a 1444 unit chain: 72 per tick needs Q56).
+// Never fewer than kMinFractionBits, so that the velocity's shift 24 + f - 32 is not negative.
+struct DuPerTick {
+  int64_t raw;
+  int fraction_bits;
+};
+
+constexpr int kMostFractionBits = 62;
+constexpr int kMinFractionBits = 8;
+
+// Returns:
+//   the rate with the most fraction bits that fit (62 whenever du per tick is below 2)
+//   kOverflow  du per tick is 2^55 or more (a piece crossed 2^55 times in one tick)
+Result<DuPerTick> NarrowDuPerTick(Int128 du_per_tick_q64) {
+  for (int bits = kMostFractionBits; bits >= kMinFractionBits; --bits) {
+    const Int128 narrowed = ShiftRightRound(du_per_tick_q64, 64 - bits);
+    if (narrowed.FitsInt64()) return DuPerTick{narrowed.ToInt64Unchecked(), bits};
+  }
+  return Status::Overflow();
+}
+
+}  // namespace
 
 void MoveSampler::Start(const MoveStorage& move, uint32_t axis_count) {
   GLIDEPATH_ASSERT(axis_count >= 1 && axis_count <= kMaxPlanAxes && axis_count == move.curve().axis_count());
@@ -31,14 +59,13 @@ Status MoveSampler::Sample(uint32_t j, MovePoint* out) {
   CurveSlopeQ40_24 slope[kMaxPlanAxes];
   GLIDEPATH_TRY(curve.Derivative(point->piece, point->u, Span<CurveSlopeQ40_24>(slope, axis_count_)));
 
-  // du per tick = du/ds * ds/dtau / K: Q32 * Q32 = Q64, divided by K, kept as Q62 (so below 2).
-  const Int128 du_dtau = MulS64(point->du_ds.raw(), profile.ds_dtau.raw());
-  const Int128 du_per_tick = ShiftRightRound(DivRound(du_dtau, k), 2);
-  if (!du_per_tick.FitsInt64()) return Status::Overflow();
-  const int64_t rate = du_per_tick.ToInt64Unchecked();
-  // counts per tick = dC/du (Q24) * du per tick (Q62), to Q32: drop 54 bits.
+  // du per tick = du/ds * ds/dtau / K: Q32 * Q32 = Q64, divided by K.
+  const Int128 du_per_tick_q64 = DivRound(MulS64(point->du_ds.raw(), profile.ds_dtau.raw()), k);
+  const Result<DuPerTick> rate = NarrowDuPerTick(du_per_tick_q64);
+  if (!rate.ok()) return rate.status();
+  // counts per tick = dC/du (Q24) * du per tick (Q fraction_bits), to Q32.
   for (uint32_t a = 0; a < axis_count_; ++a) {
-    const Int128 v = ShiftRightRound(MulS64(slope[a].raw(), rate), 24 + 62 - 32);
+    const Int128 v = ShiftRightRound(MulS64(slope[a].raw(), rate->raw), 24 + rate->fraction_bits - 32);
     if (!v.FitsInt64()) return Status::Overflow();
     out->velocity[a] = VelocityQ32_32::FromRaw(v.ToInt64Unchecked());
   }

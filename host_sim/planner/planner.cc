@@ -472,10 +472,9 @@ class Planner {
 
   [[noreturn]] void Uncertifiable(const PlannedMove& move, const CoreMiss& miss) const {
     if (miss.core_refusal != nullptr) {
-      Fail(move.pointer + "/path", "the core cannot sample the move at its tick " + std::to_string(miss.tick) + " (" +
-                                       miss.core_refusal +
-                                       "): a piece of the path is crossed in less than half a tick, or a speed is "
-                                       "beyond the core's velocity format; lengthen the move or join its shortest pieces");
+      Fail(move.pointer, "the core cannot sample the move at its tick " + std::to_string(miss.tick) + " (" +
+                             miss.core_refusal +
+                             "): a speed beyond the core's velocity format (2^31 counts per tick); lengthen the move");
     }
     Fail(move.pointer, "cannot certify: at the move's tick " + std::to_string(miss.tick) + " the core's fixed point puts axis \"" +
                            program_.axes[miss.axis].name + "\" " + Number(miss.error_counts) +

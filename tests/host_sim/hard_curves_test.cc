@@ -1,4 +1,5 @@
-// Hard curves: what the planner cannot tabulate it refuses quickly and clearly (a bounded search).
+// Hard curves: near-cusps plan; what the planner cannot tabulate or the core cannot sample it
+// refuses quickly and clearly (a bounded search, no futile refinement).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -59,39 +60,25 @@ TEST(HardCurves, NearCuspsPlanLikeTheExactCusp) {
   }
 }
 
-// A straight chain of pieces 1e-3, 3e-3, 1e-2 .. 1e3 units long (1444.444 in all), in `duration_s`.
-json GeometricChain(double counts_per_unit, double duration_s) {
-  json points = json::array({{0, 0}});
-  double x = 0;
-  for (double length = 1e-3; length <= 1e3 * 1.0001; length *= 10) {
-    for (double step : {length, 3 * length}) {
-      if (step > 1e3 * 1.0001) break;
-      x += step;
-      points.push_back({x, 0});
-    }
-  }
-  json axes = json::array();
-  for (const char* name : {"x", "y"}) axes.push_back({{"name", name}, {"counts_per_unit", counts_per_unit}});
-  return {{"tick_hz", 1000},
-          {"axes", axes},
-          {"moves", {{{"path", {{"type", "polyline"}, {"points", points}}},
-                      {"profile", {{"type", "constant"}, {"duration_s", duration_s}}}}}}};
-}
-
-TEST(HardCurves, APieceCrossedInUnderHalfATickIsNamedNotRetabulated) {
-  // The 1e-3 piece passes in 1/72 of a tick at 20 s: the core's du per tick (below 2) overflows.
-  // This used to retabulate five times and then blame the table ("split the piece").
-  for (const double counts_per_unit : {1000.0, 10000.0}) {
-    try {
-      PlanScenario(ParseScenario(GeometricChain(counts_per_unit, 20).dump(), "chain.json"));
-      FAIL() << "planned";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.pointer(), "/moves/0/path");
-      EXPECT_NE(e.message().find("the core cannot sample the move at its tick 0 (overflow): a piece of the path is "
-                                 "crossed in less than half a tick"),
-                std::string::npos)
-          << e.message();
-    }
+TEST(HardCurves, ASpeedBeyondTheCoresVelocityFormatIsNamedNotRetabulated) {
+  // 2e9 counts in two ticks with a steep table: about 5e9 counts per tick at tau = 1/2, past the
+  // core's 2^31. A finer table cannot help, so this is said at once. (A tiny piece crossed within
+  // one tick used to be refused here too; it now plans: tests/cli/hard_curves_cli_test.cc.)
+  const json scenario = {
+      {"tick_hz", 1000},
+      {"axes", {{{"name", "x"}, {"counts_per_unit", 1}}}},
+      {"moves",
+       {{{"path", {{"type", "polyline"}, {"points", {{0}, {2e9}}}}},
+         {"profile", {{"type", "table"}, {"points", {{0, 0}, {0.4, 0}, {0.6, 1}, {1, 1}}}, {"duration_s", 0.002}}}}}}};
+  try {
+    PlanScenario(ParseScenario(scenario.dump(), "fast.json"));
+    FAIL() << "planned";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.pointer(), "/moves/0");
+    EXPECT_NE(e.message().find("the core cannot sample the move at its tick 1 (overflow): a speed beyond the core's "
+                               "velocity format (2^31 counts per tick)"),
+              std::string::npos)
+        << e.message();
   }
 }
 
