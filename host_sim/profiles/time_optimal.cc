@@ -517,12 +517,17 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
   std::vector<Node> nodes = BuildGrid(path, table, limits, refine);
   std::vector<double> x = SolveIntervals(nodes, AllCuts(nodes.size()), axes, limits);
   double fine = Duration(nodes, AllCuts(nodes.size()), x);
+  // Said at once: merging a grid without motion took minutes on 2^19 intervals, to this end.
+  if (!std::isfinite(fine)) throw std::invalid_argument("the limits allow no motion along this path");
   double change = 1;
   while (nodes.size() * 2 <= options.max_grid_intervals) {
     refine *= 2;
     std::vector<Node> finer = BuildGrid(path, table, limits, refine);
     std::vector<double> xf = SolveIntervals(finer, AllCuts(finer.size()), axes, limits);
     const double t = Duration(finer, AllCuts(finer.size()), xf);
+    // A finer grid that finds no way through (an interval at rest at both ends, next to a cusp:
+    // the 3-D cusp) would only be refined on to 2^19 intervals: keep the last grid that moves.
+    if (!std::isfinite(t)) break;
     change = std::fabs(fine - t) / t;
     nodes = std::move(finer);
     x = std::move(xf);

@@ -278,4 +278,41 @@ TEST(HostileRuns, OutputsAndTraceEveryChooseWhatIsWritten) {
   EXPECT_EQ(trace.find("\n11,"), std::string::npos);
 }
 
+// An exact cusp in 3-D at u = 1/2, (t^2, t^3, 2 t^3) with t = u - 1/2 in cubic form, with `profile`.
+json ThreeDCusp(double counts_per_unit, const json& profile) {
+  json axes = json::array();
+  for (const char* name : {"x", "y", "z"}) {
+    axes.push_back({{"name", name}, {"counts_per_unit", counts_per_unit}, {"v_max", 1}, {"a_max", 10}});
+  }
+  const json piece = {{"a", {0, 1, 2}}, {"b", {1, -1.5, -3}}, {"c", {-1, 0.75, 1.5}}, {"d", {0.25, -0.125, -0.25}}};
+  return {{"tick_hz", 1000},
+          {"axes", axes},
+          {"moves", {{{"path", {{"type", "cubic"}, {"pieces", {piece}}}}, {"profile", profile}}}}};
+}
+
+// Every refinement loop ends in seconds: `sim` of the 3-D cusp at 1e8 counts per unit ran over
+// five minutes (the arc table's span halving), and an `optimal` move over it ran 4 to 5 minutes
+// at any resolution (its grid refined to 2^19 intervals on a grid without motion, then merged).
+TEST(HostileRuns, RefinementOverACuspEndsInSeconds) {
+  const json ease = {{"type", "ease"}, {"k1", 0.2}, {"k2", 0.8}, {"duration_s", 5}};
+  const json optimal = {{"type", "optimal"}};
+  const fs::path out = Work() / "cusp_out";
+  for (const json& profile : {ease, optimal}) {
+    const std::string type = profile["type"];
+    fs::remove_all(out);
+    const fs::path sharp = Write("cusp_1e8_" + type + ".json", ThreeDCusp(1e8, profile).dump());
+    ExpectQuickRefusal(Measured("sim " + sharp.string() + " -o " + out.string()), sharp.string() + ": /moves/0/path: ",
+                       "samples to tabulate", "sim of the 3-D cusp at 1e8 counts per unit, " + type);
+    EXPECT_TRUE(EmptyOrMissing(out));
+  }
+  for (const double counts_per_unit : {1e3, 1e7}) {
+    const fs::path file = Write("cusp_optimal.json", ThreeDCusp(counts_per_unit, optimal).dump());
+    fs::remove_all(out);
+    const MeasuredRun run = Measured("sim " + file.string() + " -o " + out.string() + " --outputs summary");
+    EXPECT_EQ(run.status, 0) << counts_per_unit << ": " << run.err;
+    EXPECT_LT(run.wall_s, kRefusalSeconds) << counts_per_unit;
+    EXPECT_NE(run.out.find("certified"), std::string::npos) << run.out;
+  }
+}
+
 }  // namespace
