@@ -22,7 +22,9 @@ struct InputFileRules {
 // for a file that does not exist or cannot be opened (with strerror), anything but a regular
 // file (a directory, a FIFO, a device such as /dev/zero: refused before a byte is read, and
 // without blocking on a FIFO that has no writer), and a file or stream longer than
-// rules.max_bytes (refused after reading at most max_bytes + 1 bytes).
+// rules.max_bytes (a regular file by its size before a byte is read, "is N bytes, larger than the
+// limit of M bytes"; standard input, or a file that grows while read, after reading at most
+// max_bytes + 64 KiB).
 std::string ReadInputFile(const std::string& path, const InputFileRules& rules = {});
 
 // "line L, column C" (both from 1) of a byte offset into `text`, for messages about text.
