@@ -57,64 +57,23 @@ double NowSeconds() {
 
 }  // namespace
 
-StartedRun StartGlidepath(const std::string& args, const fs::path& work, const std::string& shell_prefix) {
-  fs::create_directories(work);
-  // The files first, so that a redirection in `args` (">/dev/full") wins over them.
-  const std::string command = shell_prefix + "exec " + GLIDEPATH_CLI + " >" + (work / "stdout.txt").string() + " 2>" +
-                              (work / "stderr.txt").string() + " " + args;
-  StartedRun run;
-  run.work = work;
-  run.started_s = NowSeconds();
-  run.pid = ::fork();
-  if (run.pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return run;
-}
-
-MeasuredRun WaitGlidepath(const StartedRun& started, double timeout_s) {
-  MeasuredRun run;
-  int raw = 0;
-  struct rusage usage {};
-  bool killed = false;
-  for (;;) {
-    const pid_t done = ::wait4(started.pid, &raw, killed ? 0 : WNOHANG, &usage);
-    if (done == started.pid) break;
-    if (!killed && NowSeconds() - started.started_s > timeout_s) {
-      ::kill(started.pid, SIGKILL);
-      killed = true;
-      continue;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  run.wall_s = NowSeconds() - started.started_s;
-  run.peak_rss_kib = usage.ru_maxrss;  // Linux: KiB
-  run.status = killed ? kCliTimedOut : WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  run.out = Slurp(started.work / "stdout.txt");
-  run.err = Slurp(started.work / "stderr.txt");
-  return run;
-}
-
-MeasuredRun RunGlidepathMeasured(const std::string& args, const fs::path& work, double timeout_s) {
-  return WaitGlidepath(StartGlidepath(args, work), timeout_s);
-}
-
-BackgroundGlidepath::BackgroundGlidepath(const std::string& args, const fs::path& work)
+BackgroundGlidepath::BackgroundGlidepath(const std::string& args, const fs::path& work, const std::string& shell_prefix)
     : out_(work / "stdout.txt"), err_(work / "stderr.txt") {
   fs::create_directories(work);
-  const std::string command = std::string("exec ") + GLIDEPATH_CLI + " " + args + " >" + out_.string() + " 2>" + err_.string();
-  pid_ = fork();
+  // The files first, so that a redirection in `args` (">/dev/full") wins over them.
+  const std::string command = shell_prefix + "exec " + GLIDEPATH_CLI + " >" + out_.string() + " 2>" + err_.string() + " " + args;
+  started_s_ = NowSeconds();
+  pid_ = ::fork();
   if (pid_ == 0) {
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
   }
 }
 
 BackgroundGlidepath::~BackgroundGlidepath() {
   if (pid_ <= 0) return;
-  kill(pid_, SIGKILL);
-  waitpid(pid_, nullptr, 0);
+  ::kill(pid_, SIGKILL);
+  ::waitpid(pid_, nullptr, 0);
 }
 
 bool BackgroundGlidepath::WaitForOutput(const std::string& text, int timeout_ms) {
@@ -131,32 +90,37 @@ bool BackgroundGlidepath::WaitForOutput(const std::string& text, int timeout_ms)
 }
 
 void BackgroundGlidepath::Signal(int signal) {
-  if (pid_ > 0) kill(pid_, signal);
+  if (pid_ > 0) ::kill(pid_, signal);
 }
 
-CliRun BackgroundGlidepath::Wait() {
-  CliRun run;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kCliTimeoutSeconds);
+MeasuredRun BackgroundGlidepath::Wait(double timeout_s) {
+  MeasuredRun run;
   int raw = 0;
+  struct rusage usage {};
+  bool killed = false;
   while (pid_ > 0) {
-    const int done = waitpid(pid_, &raw, WNOHANG);
-    if (done == pid_) {
-      run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-      pid_ = -1;
-      break;
-    }
-    if (std::chrono::steady_clock::now() >= deadline) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-      pid_ = -1;
-      run.status = kCliTimedOut;
-      break;
+    const pid_t done = ::wait4(pid_, &raw, killed ? 0 : WNOHANG, &usage);
+    if (done == pid_) break;
+    if (!killed && NowSeconds() - started_s_ > timeout_s) {
+      ::kill(pid_, SIGKILL);
+      killed = true;
+      continue;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (pid_ > 0) {
+    run.wall_s = NowSeconds() - started_s_;
+    run.peak_rss_kib = usage.ru_maxrss;  // Linux: KiB
+    run.status = killed ? kCliTimedOut : WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    pid_ = -1;
   }
   run.out = Slurp(out_);
   run.err = Slurp(err_);
   return run;
+}
+
+MeasuredRun RunGlidepathMeasured(const std::string& args, const fs::path& work, double timeout_s) {
+  return BackgroundGlidepath(args, work).Wait(timeout_s);
 }
 
 }  // namespace glidepath::cli_testing

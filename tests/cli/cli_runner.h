@@ -35,25 +35,14 @@ struct MeasuredRun : CliRun {
   long peak_rss_kib = 0;
 };
 
-// A started run: StartGlidepath returns at once (the binary runs `exec`ed by sh, its output in
-// files under `work`), so that a test can act while it runs (start a second run, send a
-// signal); WaitGlidepath waits for it, killing it (status kCliTimedOut) after timeout_s.
-struct StartedRun {
-  int pid = -1;
-  std::filesystem::path work;
-  double started_s = 0;
-};
-// `shell_prefix` runs in the shell first ("ulimit -f 2048; "), and the binary inherits it.
-StartedRun StartGlidepath(const std::string& args, const std::filesystem::path& work, const std::string& shell_prefix = "");
-MeasuredRun WaitGlidepath(const StartedRun& run, double timeout_s);
-// Both in one.
-MeasuredRun RunGlidepathMeasured(const std::string& args, const std::filesystem::path& work, double timeout_s);
-
-// `glidepath ARGS` started in the background as a child of the test (the shell execs it, so
-// signals reach the binary), its stdout and stderr in files under `work`; for the signal tests.
+// `glidepath ARGS` started in the background as a child of the test, `exec`ed by sh (so signals
+// reach the binary and the rusage is its own), its stdout and stderr in files under `work`: for
+// two runs at once, signals, or a run measured. `shell_prefix` runs in the shell first
+// ("ulimit -f 2048; "), and the binary inherits it; a redirection in ARGS (">/dev/full") wins
+// over the files.
 class BackgroundGlidepath {
  public:
-  BackgroundGlidepath(const std::string& args, const std::filesystem::path& work);
+  BackgroundGlidepath(const std::string& args, const std::filesystem::path& work, const std::string& shell_prefix = "");
   ~BackgroundGlidepath();  // kills the child if it still runs
   BackgroundGlidepath(const BackgroundGlidepath&) = delete;
   BackgroundGlidepath& operator=(const BackgroundGlidepath&) = delete;
@@ -61,12 +50,17 @@ class BackgroundGlidepath {
   // Waits until stdout holds `text`; false after `timeout_ms` or when the child ended first.
   bool WaitForOutput(const std::string& text, int timeout_ms);
   void Signal(int signal);
-  // Waits for the end (killed after kCliTimeoutSeconds: kCliTimedOut).
-  CliRun Wait();
+  // Waits for the end, killing the child after `timeout_s` from its start (status kCliTimedOut);
+  // with its peak RSS and wall time.
+  MeasuredRun Wait(double timeout_s = kCliTimeoutSeconds);
 
  private:
   int pid_ = -1;
   std::filesystem::path out_, err_;
+  double started_s_ = 0;
 };
+
+// Started and waited for at once.
+MeasuredRun RunGlidepathMeasured(const std::string& args, const std::filesystem::path& work, double timeout_s);
 
 }  // namespace glidepath::cli_testing

@@ -113,14 +113,14 @@ TEST(HostileRuns, TwoRunsIntoOneDirectoryTheSecondIsRefused) {
   const fs::path scenario = Write("long.json", Scenario(60, 10000).dump());
   const fs::path out = Work() / "shared";
   fs::remove_all(out);
-  const StartedRun first = StartGlidepath("sim " + scenario.string() + " -o " + out.string() + " --outputs setpoints,summary",
-                                          Work() / "first");
+  BackgroundGlidepath first("sim " + scenario.string() + " -o " + out.string() + " --outputs setpoints,summary",
+                            Work() / "first");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!fs::exists(out / ".glidepath.lock") && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   const MeasuredRun second = RunGlidepathMeasured("sim " + scenario.string() + " -o " + out.string(), Work() / "second", 120);
-  const MeasuredRun done = WaitGlidepath(first, 240);
+  const MeasuredRun done = first.Wait(240);
   ASSERT_EQ(done.status, 0) << done.err;
   ExpectQuickRefusal(second, out.string() + ": ", "in use by another glidepath run", "the second run");
   const json summary = json::parse(Slurp(out / "summary.json"));
@@ -183,9 +183,9 @@ TEST(HostileRuns, AWriteFailureNamesTheFileAndTheReason) {
   const fs::path scenario = Write("long.json", Scenario(20, 10000).dump());
   const fs::path out = Work() / "full";
   fs::remove_all(out);
-  const MeasuredRun run = WaitGlidepath(
-      StartGlidepath("sim " + scenario.string() + " -o " + out.string() + " --outputs trace,summary", Work(), "ulimit -f 2048; "),
-      120);
+  const MeasuredRun run =
+      BackgroundGlidepath("sim " + scenario.string() + " -o " + out.string() + " --outputs trace,summary", Work(), "ulimit -f 2048; ")
+          .Wait(120);
   ExpectQuickRefusal(run, (out / "trace.csv").string() + ": ", "cannot write: File too large", "trace.csv past ulimit -f");
   EXPECT_TRUE(EmptyOrMissing(out));
 }
