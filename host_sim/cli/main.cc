@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -43,6 +44,10 @@ uint32_t TickHzFlag(const std::string& text) {
   using glidepath::host::kMinTickHz;
   return WholeNumberFlag(text, "--tick-hz", kMinTickHz, kMaxTickHz);
 }
+
+// The lateness bound in milliseconds, in decimal digits like --tick-hz (0: off; every value of
+// its uint32 accepted, but no "0x10", "+5" or "1e1").
+uint32_t MaxLateMsFlag(const std::string& text) { return WholeNumberFlag(text, "--max-late-ms", 0, UINT32_MAX); }
 
 // The subcommand a parse error belongs to, for the error line: "glidepath sim" says "sim".
 std::string ParsedCommand(const CLI::App& app) {
@@ -89,7 +94,8 @@ int Main(int argc, char** argv) {
   sim->add_option("--outputs", sim_args.outputs, "the files to write, e.g. summary,plot (default: setpoints,summary,trace,plot,plan)");
   std::string trace_every;
   CLI::Option* trace_every_option = sim->add_option("--trace-every", trace_every, "write every N-th tick to trace.csv (and every change of state)");
-  sim->add_option("--max-late-ms", sim_args.max_late_ms,
+  std::string sim_late;
+  CLI::Option* sim_late_option = sim->add_option("--max-late-ms", sim_late,
                   "with --realtime: a tick this late stops the run under control, exit 5 (default 20; 0: off)");
 
   CLI::App* stream = app.add_subcommand("stream", "stream a plan.bin through the core: DIR/setpoints.csv, summary.json");
@@ -110,7 +116,8 @@ int Main(int argc, char** argv) {
   run->add_option("scenario", run_args.scenario, "scenario JSON file")->required();
   run->add_option("--driver", run_args.driver, "sim (the fakes, the default), modbus:MAPFILE or gpio:MAPFILE");
   CLI::Option* run_hz_option = run->add_option("--tick-hz", run_hz, "override the scenario's tick_hz");
-  run->add_option("--max-late-ms", run_args.max_late_ms,
+  std::string run_late;
+  CLI::Option* run_late_option = run->add_option("--max-late-ms", run_late,
                   "a tick this late stops the run under control, exit 5 (default 20; 0: off)");
 
   run->add_option("--machine", run_args.machine, "machine file for a G-code PROGRAM (.ngc .nc .gcode .g .tap)");
@@ -151,6 +158,8 @@ int Main(int argc, char** argv) {
     if (*plan_hz_option) plan_args.tick_hz = TickHzFlag(plan_hz);
     if (*sim_hz_option) sim_args.tick_hz = TickHzFlag(sim_hz);
     if (*run_hz_option) run_args.tick_hz = TickHzFlag(run_hz);
+    if (*sim_late_option) sim_args.max_late_ms = MaxLateMsFlag(sim_late);
+    if (*run_late_option) run_args.max_late_ms = MaxLateMsFlag(run_late);
     if (*trace_every_option) sim_args.trace_every = WholeNumberFlag(trace_every, "--trace-every", 1, 1000000000);
     if (*plan) return cli::RunPlan(plan_args);
     if (*sim) return cli::RunSim(sim_args);

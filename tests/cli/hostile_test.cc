@@ -237,6 +237,21 @@ TEST(HostileRuns, CommandLineMistakesFollowTheErrorForm) {
   EXPECT_TRUE(EmptyOrMissing(out));
 }
 
+// --max-late-ms reads decimal digits only, as --tick-hz does (CLI11 took "0x10" as 16 and "+5" as 5).
+TEST(HostileRuns, MaxLateMsRefusesHexAndSignsLikeTickHz) {
+  const fs::path scenario = Write("good.json", Scenario(1).dump());
+  const fs::path out = Work() / "late";
+  fs::remove_all(out);
+  for (const char* text : {"0x10", "+5", "-5", "1e1", "5.5", "4294967296"}) {
+    const std::string quoted = std::string("\"") + text + "\" is not a whole number from 0 to 4294967295";
+    ExpectQuickRefusal(Measured("run " + scenario.string() + " --max-late-ms " + text), "--max-late-ms: ", quoted,
+                       std::string("run --max-late-ms ") + text);
+    ExpectQuickRefusal(Measured("sim " + scenario.string() + " -o " + out.string() + " --realtime --max-late-ms " + text),
+                       "--max-late-ms: ", quoted, std::string("sim --realtime --max-late-ms ") + text);
+  }
+  EXPECT_TRUE(EmptyOrMissing(out));
+}
+
 // Exit 1 means a bug: paths a method cannot measure are the input's problem (exit 2).
 TEST(HostileRuns, InputProblemsAreNeverInternalErrors) {
   const json axes = json::array({{{"name", "x"}, {"counts_per_unit", 1000}}, {{"name", "y"}, {"counts_per_unit", 1000}},
