@@ -1,5 +1,6 @@
 // ParseJsonText: JSON text to a value, strictly: a duplicate key, deep nesting or a syntax error
-// is an InputError naming where it is. Every reader of outside JSON (scenarios, driver maps) uses it.
+// is an InputError naming where it is. Every reader of outside JSON (scenarios, driver maps)
+// uses it.
 #pragma once
 
 #include <cstddef>
@@ -21,11 +22,11 @@ inline constexpr std::size_t kMaxJsonArrayElements = 3 * 8192 + 1;
 inline constexpr std::size_t kMaxJsonValues = std::size_t{1} << 22;
 
 // Parses JSON text. Throws InputError naming a NUL byte's line and column; at the pointer of the
-// first array longer than kMaxJsonArrayElements and of the value past kMaxJsonValues; at the pointer of a key that appears twice in one object
-// (nlohmann would silently keep the last), of the first array or object nested deeper than
-// kMaxJsonDepth, and, for a syntax error, of the innermost array or object the parser was in
-// ("" at the top), saying the line and column; a number too large for a double is a syntax
-// error too ("" and the number).
+// first array longer than kMaxJsonArrayElements and of the value past kMaxJsonValues; at the
+// pointer of a key that appears twice in one object (nlohmann would silently keep the last), of
+// the first array or object nested deeper than kMaxJsonDepth, and, for a syntax error, of the
+// innermost array or object the parser was in ("" at the top), saying the line and column; a
+// number too large for a double is a syntax error too ("" and the number).
 nlohmann::json ParseJsonText(const std::string& text, const std::string& file);
 
 }  // namespace glidepath

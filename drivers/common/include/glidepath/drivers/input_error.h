@@ -1,4 +1,5 @@
-// InputError for the drivers' code: the one error type lives below host_sim and drivers, in common/.
+// InputError for the drivers' code: the one error type lives below host_sim and drivers, in
+// common/.
 #pragma once
 
 #include "glidepath/common/input_error.h"

@@ -11,7 +11,8 @@
 
 namespace glidepath::drivers {
 
-// Reads and parses a map file. Throws InputError(path, "", ...) when it cannot be read or is not JSON.
+// Reads and parses a map file. Throws InputError(path, "", ...) when it cannot be read or is not
+// JSON.
 nlohmann::json LoadMapFile(const std::string& path);
 // Parses a map's text strictly (ParseJsonText): InputError for a syntax error, a key given twice
 // (at its pointer) or nesting deeper than kMaxJsonDepth.
