@@ -68,7 +68,8 @@ std::string ReadInputFile(const std::string& path, const InputFileRules& rules) 
   }
   // Refused by its size before a byte is read (a sparse 64 GiB file costs nothing to refuse).
   if (static_cast<unsigned long long>(info.st_size) > rules.max_bytes) {
-    throw InputError(path, "", "is " + std::to_string(info.st_size) + " bytes, " + TooLarge(rules.max_bytes));
+    throw InputError(path, "",
+                     "is " + std::to_string(info.st_size) + " bytes, " + TooLarge(rules.max_bytes));
   }
   return ReadBounded(fd, path, rules.max_bytes);  // bounded again: the file may grow meanwhile
 }

@@ -65,7 +65,8 @@ Status MoveSampler::Sample(uint32_t j, MovePoint* out) {
   if (!rate.ok()) return rate.status();
   // counts per tick = dC/du (Q24) * du per tick (Q fraction_bits), to Q32.
   for (uint32_t a = 0; a < axis_count_; ++a) {
-    const Int128 v = ShiftRightRound(MulS64(slope[a].raw(), rate->raw), 24 + rate->fraction_bits - 32);
+    const Int128 v =
+        ShiftRightRound(MulS64(slope[a].raw(), rate->raw), 24 + rate->fraction_bits - 32);
     if (!v.FitsInt64()) return Status::Overflow();
     out->velocity[a] = VelocityQ32_32::FromRaw(v.ToInt64Unchecked());
   }

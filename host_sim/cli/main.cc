@@ -47,7 +47,9 @@ uint32_t TickHzFlag(const std::string& text) {
 
 // The lateness bound in milliseconds, in decimal digits like --tick-hz (0: off; every value of
 // its uint32 accepted, but no "0x10", "+5" or "1e1").
-uint32_t MaxLateMsFlag(const std::string& text) { return WholeNumberFlag(text, "--max-late-ms", 0, UINT32_MAX); }
+uint32_t MaxLateMsFlag(const std::string& text) {
+  return WholeNumberFlag(text, "--max-late-ms", 0, UINT32_MAX);
+}
 
 // The subcommand a parse error belongs to, for the error line: "glidepath sim" says "sim".
 std::string ParsedCommand(const CLI::App& app) {
@@ -95,8 +97,9 @@ int Main(int argc, char** argv) {
   std::string trace_every;
   CLI::Option* trace_every_option = sim->add_option("--trace-every", trace_every, "write every N-th tick to trace.csv (and every change of state)");
   std::string sim_late;
-  CLI::Option* sim_late_option = sim->add_option("--max-late-ms", sim_late,
-                  "with --realtime: a tick this late stops the run under control, exit 5 (default 20; 0: off)");
+  CLI::Option* sim_late_option = sim->add_option(
+      "--max-late-ms", sim_late,
+      "with --realtime: a tick this late stops the run under control, exit 5 (default 20; 0: off)");
 
   CLI::App* stream = app.add_subcommand("stream", "stream a plan.bin through the core: DIR/setpoints.csv, summary.json");
   stream->add_option("plan", stream_plan, "plan.bin written by `glidepath plan`")->required();
@@ -117,8 +120,9 @@ int Main(int argc, char** argv) {
   run->add_option("--driver", run_args.driver, "sim (the fakes, the default), modbus:MAPFILE or gpio:MAPFILE");
   CLI::Option* run_hz_option = run->add_option("--tick-hz", run_hz, "override the scenario's tick_hz");
   std::string run_late;
-  CLI::Option* run_late_option = run->add_option("--max-late-ms", run_late,
-                  "a tick this late stops the run under control, exit 5 (default 20; 0: off)");
+  CLI::Option* run_late_option =
+      run->add_option("--max-late-ms", run_late,
+                      "a tick this late stops the run under control, exit 5 (default 20; 0: off)");
 
   run->add_option("--machine", run_args.machine, "machine file for a G-code PROGRAM (.ngc .nc .gcode .g .tap)");
 

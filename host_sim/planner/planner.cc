@@ -472,9 +472,10 @@ class Planner {
 
   [[noreturn]] void Uncertifiable(const PlannedMove& move, const CoreMiss& miss) const {
     if (miss.core_refusal != nullptr) {
-      Fail(move.pointer, "the core cannot sample the move at its tick " + std::to_string(miss.tick) + " (" +
-                             miss.core_refusal +
-                             "): a speed beyond the core's velocity format (2^31 counts per tick); lengthen the move");
+      Fail(move.pointer, "the core cannot sample the move at its tick " +
+                             std::to_string(miss.tick) + " (" + miss.core_refusal +
+                             "): a speed beyond the core's velocity format (2^31 counts per tick); "
+                             "lengthen the move");
     }
     Fail(move.pointer, "cannot certify: at the move's tick " + std::to_string(miss.tick) + " the core's fixed point puts axis \"" +
                            program_.axes[miss.axis].name + "\" " + Number(miss.error_counts) +

@@ -518,7 +518,9 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
   std::vector<double> x = SolveIntervals(nodes, AllCuts(nodes.size()), axes, limits);
   double fine = Duration(nodes, AllCuts(nodes.size()), x);
   // Said at once: merging a grid without motion took minutes on 2^19 intervals, to this end.
-  if (!std::isfinite(fine)) throw std::invalid_argument("the limits allow no motion along this path");
+  if (!std::isfinite(fine)) {
+    throw std::invalid_argument("the limits allow no motion along this path");
+  }
   double change = 1;
   while (nodes.size() * 2 <= options.max_grid_intervals) {
     refine *= 2;

@@ -57,11 +57,13 @@ double NowSeconds() {
 
 }  // namespace
 
-BackgroundGlidepath::BackgroundGlidepath(const std::string& args, const fs::path& work, const std::string& shell_prefix)
+BackgroundGlidepath::BackgroundGlidepath(const std::string& args, const fs::path& work,
+                                         const std::string& shell_prefix)
     : out_(work / "stdout.txt"), err_(work / "stderr.txt") {
   fs::create_directories(work);
   // The files first, so that a redirection in `args` (">/dev/full") wins over them.
-  const std::string command = shell_prefix + "exec " + GLIDEPATH_CLI + " >" + out_.string() + " 2>" + err_.string() + " " + args;
+  const std::string command = shell_prefix + "exec " + GLIDEPATH_CLI + " >" + out_.string() +
+                              " 2>" + err_.string() + " " + args;
   started_s_ = NowSeconds();
   pid_ = ::fork();
   if (pid_ == 0) {

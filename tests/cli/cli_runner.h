@@ -42,7 +42,8 @@ struct MeasuredRun : CliRun {
 // over the files.
 class BackgroundGlidepath {
  public:
-  BackgroundGlidepath(const std::string& args, const std::filesystem::path& work, const std::string& shell_prefix = "");
+  BackgroundGlidepath(const std::string& args, const std::filesystem::path& work,
+                      const std::string& shell_prefix = "");
   ~BackgroundGlidepath();  // kills the child if it still runs
   BackgroundGlidepath(const BackgroundGlidepath&) = delete;
   BackgroundGlidepath& operator=(const BackgroundGlidepath&) = delete;
@@ -61,6 +62,7 @@ class BackgroundGlidepath {
 };
 
 // Started and waited for at once.
-MeasuredRun RunGlidepathMeasured(const std::string& args, const std::filesystem::path& work, double timeout_s);
+MeasuredRun RunGlidepathMeasured(const std::string& args, const std::filesystem::path& work,
+                                 double timeout_s);
 
 }  // namespace glidepath::cli_testing

@@ -4,11 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
 
@@ -22,7 +21,8 @@ fs::path Work() { return TestWorkDir("hard_curves_cli_work"); }
 
 json TwoAxes(double counts_per_unit) {
   json axes = json::array();
-  for (const char* name : {"x", "y"}) axes.push_back({{"name", name}, {"counts_per_unit", counts_per_unit}});
+  for (const char* name : {"x", "y"})
+    axes.push_back({{"name", name}, {"counts_per_unit", counts_per_unit}});
   return axes;
 }
 
@@ -34,7 +34,9 @@ void ExpectCertified(const json& scenario, const std::string& name) {
   const CliRun run = RunGlidepath("plan " + file.string() + " -o " + dir.string(), Work());
   ASSERT_EQ(run.status, 0) << name << ": " << run.err;
   const json certified = json::parse(Slurp(dir / "report.json"))["certified"];
-  EXPECT_LE(certified["max_deviation_counts"].get<double>(), certified["bound_counts"].get<double>()) << name;
+  EXPECT_LE(certified["max_deviation_counts"].get<double>(),
+            certified["bound_counts"].get<double>())
+      << name;
   EXPECT_EQ(certified["ticks_checked"], json::parse(Slurp(dir / "report.json"))["ticks"]) << name;
 }
 
@@ -50,15 +52,17 @@ std::vector<double> GeometricChainX() {
 }
 
 // The chain at constant speed in `duration_s`, its tiny pieces first (or last when `reversed`).
-json GeometricChain(double counts_per_unit, double duration_s, bool reversed, uint32_t tick_hz = 1000) {
+json GeometricChain(double counts_per_unit, double duration_s, bool reversed,
+                    uint32_t tick_hz = 1000) {
   const std::vector<double> x = GeometricChainX();
   json points = json::array();
   for (const double xi : x) points.push_back({reversed ? x.back() - xi : xi, 0});
   if (reversed) std::reverse(points.begin(), points.end());
   return {{"tick_hz", tick_hz},
           {"axes", TwoAxes(counts_per_unit)},
-          {"moves", {{{"path", {{"type", "polyline"}, {"points", points}}},
-                      {"profile", {{"type", "constant"}, {"duration_s", duration_s}}}}}}};
+          {"moves",
+           {{{"path", {{"type", "polyline"}, {"points", points}}},
+             {"profile", {{"type", "constant"}, {"duration_s", duration_s}}}}}}};
 }
 
 TEST(HardCurvesCli, AChainFromAThousandthToAThousandUnitsPlansAtEveryResolution) {
@@ -67,7 +71,8 @@ TEST(HardCurvesCli, AChainFromAThousandthToAThousandUnitsPlansAtEveryResolution)
   // "crossed in less than half a tick"). Each piece alone planned.
   for (const double counts_per_unit : {1000.0, 2000.0, 5000.0, 10000.0}) {
     for (const bool reversed : {false, true}) {
-      const std::string name = "chain_" + std::to_string(static_cast<int>(counts_per_unit)) + (reversed ? "_reversed" : "");
+      const std::string name = "chain_" + std::to_string(static_cast<int>(counts_per_unit)) +
+                               (reversed ? "_reversed" : "");
       ExpectCertified(GeometricChain(counts_per_unit, 20, reversed), name);
     }
   }
@@ -75,10 +80,12 @@ TEST(HardCurvesCli, AChainFromAThousandthToAThousandUnitsPlansAtEveryResolution)
 
 TEST(HardCurvesCli, AChainCrossedInSeventySixTicksSimulatesToItsEnd) {
   // 50 Hz, 1.5 s: about 19,000 units of the piece parameter per tick at the start (a Q48 rate).
-  const fs::path file = WriteText(Work() / "fast_chain.json", GeometricChain(10000, 1.5, false, 50).dump());
+  const fs::path file =
+      WriteText(Work() / "fast_chain.json", GeometricChain(10000, 1.5, false, 50).dump());
   const fs::path dir = Work() / "fast_chain";
   fs::remove_all(dir);
-  const CliRun run = RunGlidepath("sim " + file.string() + " -o " + dir.string() + " --outputs setpoints,summary", Work());
+  const CliRun run = RunGlidepath(
+      "sim " + file.string() + " -o " + dir.string() + " --outputs setpoints,summary", Work());
   ASSERT_EQ(run.status, 0) << run.err;
   const json summary = json::parse(Slurp(dir / "summary.json"));
   EXPECT_EQ(summary["ticks"], 76);
@@ -93,8 +100,9 @@ TEST(HardCurvesCli, AChainCrossedInSeventySixTicksSimulatesToItsEnd) {
 json BezierCusp(double counts_per_unit, double lift) {
   return {{"tick_hz", 1000},
           {"axes", TwoAxes(counts_per_unit)},
-          {"moves", {{{"path", {{"type", "bezier"}, {"points", {{0, 0}, {1, 1}, {0, 1 + lift}, {1, 0}}}}},
-                      {"profile", {{"type", "ease"}, {"k1", 0.2}, {"k2", 0.8}, {"duration_s", 5}}}}}}};
+          {"moves",
+           {{{"path", {{"type", "bezier"}, {"points", {{0, 0}, {1, 1}, {0, 1 + lift}, {1, 0}}}}},
+             {"profile", {{"type", "ease"}, {"k1", 0.2}, {"k2", 0.8}, {"duration_s", 5}}}}}}};
 }
 
 TEST(HardCurvesCli, NearCuspsPlanLikeTheExactCuspFrom1e5To1e6CountsPerUnit) {

@@ -113,8 +113,9 @@ TEST(HostileRuns, TwoRunsIntoOneDirectoryTheSecondIsRefused) {
   const fs::path scenario = Write("long.json", Scenario(60, 10000).dump());
   const fs::path out = Work() / "shared";
   fs::remove_all(out);
-  BackgroundGlidepath first("sim " + scenario.string() + " -o " + out.string() + " --outputs setpoints,summary",
-                            Work() / "first");
+  BackgroundGlidepath first(
+      "sim " + scenario.string() + " -o " + out.string() + " --outputs setpoints,summary",
+      Work() / "first");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!fs::exists(out / ".glidepath.lock") && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -183,9 +184,10 @@ TEST(HostileRuns, AWriteFailureNamesTheFileAndTheReason) {
   const fs::path scenario = Write("long.json", Scenario(20, 10000).dump());
   const fs::path out = Work() / "full";
   fs::remove_all(out);
-  const MeasuredRun run =
-      BackgroundGlidepath("sim " + scenario.string() + " -o " + out.string() + " --outputs trace,summary", Work(), "ulimit -f 2048; ")
-          .Wait(120);
+  const MeasuredRun run = BackgroundGlidepath("sim " + scenario.string() + " -o " + out.string() +
+                                                  " --outputs trace,summary",
+                                              Work(), "ulimit -f 2048; ")
+                              .Wait(120);
   ExpectQuickRefusal(run, (out / "trace.csv").string() + ": ", "cannot write: File too large", "trace.csv past ulimit -f");
   EXPECT_TRUE(EmptyOrMissing(out));
 }
@@ -237,17 +239,20 @@ TEST(HostileRuns, CommandLineMistakesFollowTheErrorForm) {
   EXPECT_TRUE(EmptyOrMissing(out));
 }
 
-// --max-late-ms reads decimal digits only, as --tick-hz does (CLI11 took "0x10" as 16 and "+5" as 5).
+// --max-late-ms reads decimal digits only, as --tick-hz does (CLI11 read "0x10" as 16, "+5" as 5).
 TEST(HostileRuns, MaxLateMsRefusesHexAndSignsLikeTickHz) {
   const fs::path scenario = Write("good.json", Scenario(1).dump());
   const fs::path out = Work() / "late";
   fs::remove_all(out);
   for (const char* text : {"0x10", "+5", "-5", "1e1", "5.5", "4294967296"}) {
-    const std::string quoted = std::string("\"") + text + "\" is not a whole number from 0 to 4294967295";
-    ExpectQuickRefusal(Measured("run " + scenario.string() + " --max-late-ms " + text), "--max-late-ms: ", quoted,
-                       std::string("run --max-late-ms ") + text);
-    ExpectQuickRefusal(Measured("sim " + scenario.string() + " -o " + out.string() + " --realtime --max-late-ms " + text),
-                       "--max-late-ms: ", quoted, std::string("sim --realtime --max-late-ms ") + text);
+    const std::string quoted =
+        std::string("\"") + text + "\" is not a whole number from 0 to 4294967295";
+    ExpectQuickRefusal(Measured("run " + scenario.string() + " --max-late-ms " + text),
+                       "--max-late-ms: ", quoted, std::string("run --max-late-ms ") + text);
+    ExpectQuickRefusal(Measured("sim " + scenario.string() + " -o " + out.string() +
+                                " --realtime --max-late-ms " + text),
+                       "--max-late-ms: ", quoted,
+                       std::string("sim --realtime --max-late-ms ") + text);
   }
   EXPECT_TRUE(EmptyOrMissing(out));
 }
@@ -293,13 +298,16 @@ TEST(HostileRuns, OutputsAndTraceEveryChooseWhatIsWritten) {
   EXPECT_EQ(trace.find("\n11,"), std::string::npos);
 }
 
-// An exact cusp in 3-D at u = 1/2, (t^2, t^3, 2 t^3) with t = u - 1/2 in cubic form, with `profile`.
+// An exact cusp in 3-D at u = 1/2, (t^2, t^3, 2 t^3) with t = u - 1/2 in cubic form, with
+// `profile`.
 json ThreeDCusp(double counts_per_unit, const json& profile) {
   json axes = json::array();
   for (const char* name : {"x", "y", "z"}) {
-    axes.push_back({{"name", name}, {"counts_per_unit", counts_per_unit}, {"v_max", 1}, {"a_max", 10}});
+    axes.push_back(
+        {{"name", name}, {"counts_per_unit", counts_per_unit}, {"v_max", 1}, {"a_max", 10}});
   }
-  const json piece = {{"a", {0, 1, 2}}, {"b", {1, -1.5, -3}}, {"c", {-1, 0.75, 1.5}}, {"d", {0.25, -0.125, -0.25}}};
+  const json piece = {
+      {"a", {0, 1, 2}}, {"b", {1, -1.5, -3}}, {"c", {-1, 0.75, 1.5}}, {"d", {0.25, -0.125, -0.25}}};
   return {{"tick_hz", 1000},
           {"axes", axes},
           {"moves", {{{"path", {{"type", "cubic"}, {"pieces", {piece}}}}, {"profile", profile}}}}};
@@ -316,14 +324,16 @@ TEST(HostileRuns, RefinementOverACuspEndsInSeconds) {
     const std::string type = profile["type"];
     fs::remove_all(out);
     const fs::path sharp = Write("cusp_1e8_" + type + ".json", ThreeDCusp(1e8, profile).dump());
-    ExpectQuickRefusal(Measured("sim " + sharp.string() + " -o " + out.string()), sharp.string() + ": /moves/0/path: ",
-                       "samples to tabulate", "sim of the 3-D cusp at 1e8 counts per unit, " + type);
+    ExpectQuickRefusal(Measured("sim " + sharp.string() + " -o " + out.string()),
+                       sharp.string() + ": /moves/0/path: ", "samples to tabulate",
+                       "sim of the 3-D cusp at 1e8 counts per unit, " + type);
     EXPECT_TRUE(EmptyOrMissing(out));
   }
   for (const double counts_per_unit : {1e3, 1e7}) {
     const fs::path file = Write("cusp_optimal.json", ThreeDCusp(counts_per_unit, optimal).dump());
     fs::remove_all(out);
-    const MeasuredRun run = Measured("sim " + file.string() + " -o " + out.string() + " --outputs summary");
+    const MeasuredRun run =
+        Measured("sim " + file.string() + " -o " + out.string() + " --outputs summary");
     EXPECT_EQ(run.status, 0) << counts_per_unit << ": " << run.err;
     EXPECT_LT(run.wall_s, kRefusalSeconds) << counts_per_unit;
     EXPECT_NE(run.out.find("certified"), std::string::npos) << run.out;

@@ -64,20 +64,24 @@ TEST(HardCurves, ASpeedBeyondTheCoresVelocityFormatIsNamedNotRetabulated) {
   // 2e9 counts in two ticks with a steep table: about 5e9 counts per tick at tau = 1/2, past the
   // core's 2^31. A finer table cannot help, so this is said at once. (A tiny piece crossed within
   // one tick used to be refused here too; it now plans: tests/cli/hard_curves_cli_test.cc.)
-  const json scenario = {
-      {"tick_hz", 1000},
-      {"axes", {{{"name", "x"}, {"counts_per_unit", 1}}}},
-      {"moves",
-       {{{"path", {{"type", "polyline"}, {"points", {{0}, {2e9}}}}},
-         {"profile", {{"type", "table"}, {"points", {{0, 0}, {0.4, 0}, {0.6, 1}, {1, 1}}}, {"duration_s", 0.002}}}}}}};
+  const json scenario = {{"tick_hz", 1000},
+                         {"axes", {{{"name", "x"}, {"counts_per_unit", 1}}}},
+                         {"moves",
+                          {{{"path", {{"type", "polyline"}, {"points", {{0}, {2e9}}}}},
+                            {"profile",
+                             {{"type", "table"},
+                              {"points", {{0, 0}, {0.4, 0}, {0.6, 1}, {1, 1}}},
+                              {"duration_s", 0.002}}}}}}};
   try {
     PlanScenario(ParseScenario(scenario.dump(), "fast.json"));
     FAIL() << "planned";
   } catch (const InputError& e) {
     EXPECT_EQ(e.pointer(), "/moves/0");
-    EXPECT_NE(e.message().find("the core cannot sample the move at its tick 1 (overflow): a speed beyond the core's "
-                               "velocity format (2^31 counts per tick)"),
-              std::string::npos)
+    EXPECT_NE(
+        e.message().find(
+            "the core cannot sample the move at its tick 1 (overflow): a speed beyond the core's "
+            "velocity format (2^31 counts per tick)"),
+        std::string::npos)
         << e.message();
   }
 }

@@ -52,7 +52,8 @@ TEST(InputFile, RefusesFilesPastTheLimit) {
   std::ofstream(file) << "01234567890";
   InputFileRules rules;
   rules.max_bytes = 10;
-  EXPECT_EQ(ErrorOf(file.string(), rules), file.string() + ": is 11 bytes, larger than the limit of 10 bytes");
+  EXPECT_EQ(ErrorOf(file.string(), rules),
+            file.string() + ": is 11 bytes, larger than the limit of 10 bytes");
   rules.max_bytes = 11;
   EXPECT_EQ(ReadInputFile(file.string(), rules), "01234567890");
 }
@@ -63,7 +64,8 @@ TEST(InputFile, RefusesAnOversizedFileByItsSizeBeforeReadingIt) {
   const fs::path file = Dir() / "sparse_64GiB.json";
   { std::ofstream(file) << "{}"; }
   fs::resize_file(file, std::uintmax_t{64} << 30);
-  EXPECT_EQ(ErrorOf(file.string()), file.string() + ": is 68719476736 bytes, larger than the limit of 67108864 bytes");
+  EXPECT_EQ(ErrorOf(file.string()),
+            file.string() + ": is 68719476736 bytes, larger than the limit of 67108864 bytes");
   fs::remove(file);
 }
 
