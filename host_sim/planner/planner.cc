@@ -10,6 +10,7 @@
 #include "glidepath/host/planner/move_pass.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
+#include "glidepath/host/planner/shaped_program.h"
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/host/profiles/build_profile.h"
 #include "glidepath/host/profiles/encode_profile.h"
@@ -499,6 +500,7 @@ class Planner {
 }  // namespace
 
 Program PlanScenario(const Scenario& scenario, const PlanOptions& options) {
+  RefuseShapedPlan(scenario);
   Planner planner(scenario, options);
   return planner.Run();
 }

@@ -28,9 +28,31 @@ bool IsPlainName(const std::string& name) {
   return true;
 }
 
+// "shaper": {"type", "freq_hz", "damping_ratio"}.
+ShaperSpec ReadShaper(const json& value, const std::string& file, const std::string& pointer) {
+  const JsonFields fields(value, file, pointer, {"type", "freq_hz", "damping_ratio"});
+  ShaperSpec shaper;
+  const std::string type = fields.String("type");
+  const std::optional<ShaperType> known = ShaperTypeFromName(type);
+  if (!known) fields.Fail("type", "unknown shaper type \"" + type + "\"; expected one of " + ShaperTypeList());
+  shaper.type = *known;
+  shaper.freq_hz = fields.PositiveNumber("freq_hz");
+  if (const std::optional<double> damping = fields.OptionalNumber("damping_ratio")) {
+    if (!(*damping >= 0 && *damping < 1)) fields.Fail("damping_ratio", "must be in [0, 1), got " + MessageNumber(*damping));
+    shaper.damping_ratio = *damping;
+  }
+  // A bound on what a shaper adds to the program, so that its ticks stay countable.
+  const double lasts_s = MakeShaper(shaper).duration_s();
+  if (lasts_s > kMaxShaperDurationS) {
+    fields.Fail("freq_hz", "the shaper would last " + MessageNumber(lasts_s) + " s; at most " +
+                               MessageNumber(kMaxShaperDurationS) + " s");
+  }
+  return shaper;
+}
+
 AxisSpec ReadAxis(const json& value, const std::string& file, const std::string& pointer) {
   const JsonFields fields(value, file, pointer,
-                          {"name", "unit", "counts_per_unit", "min", "max", "v_max", "a_max", "j_max"});
+                          {"name", "unit", "counts_per_unit", "min", "max", "v_max", "a_max", "j_max", "shaper"});
   AxisSpec axis;
   axis.pointer = pointer;
   axis.name = fields.String("name");
@@ -46,6 +68,7 @@ AxisSpec ReadAxis(const json& value, const std::string& file, const std::string&
   axis.v_max = fields.OptionalPositiveNumber("v_max");
   axis.a_max = fields.OptionalPositiveNumber("a_max");
   axis.j_max = fields.OptionalPositiveNumber("j_max");
+  if (fields.Has("shaper")) axis.shaper = ReadShaper(fields.Get("shaper"), file, fields.PointerOf("shaper"));
   return axis;
 }
 
@@ -109,6 +132,30 @@ void CheckOptimalLimits(const Scenario& scenario, std::size_t i) {
                            std::to_string(i) + " needs on every axis");
     }
   }
+}
+
+// A trigger pulse fires once the shaped motion is at rest: T_n of the slowest-settling shaper
+// after the move's end, and it must end within the dwell.
+void CheckTriggerSettles(const Scenario& scenario, std::size_t i) {
+  const MoveSpec& move = scenario.moves[i];
+  if (!move.trigger_pulse_s) return;
+  const AxisSpec* slowest = nullptr;
+  double settle_s = 0;
+  for (const AxisSpec& axis : scenario.axes) {
+    if (!axis.shaper) continue;
+    const double lasts_s = MakeShaper(*axis.shaper).duration_s();
+    if (lasts_s > settle_s) {
+      settle_s = lasts_s;
+      slowest = &axis;
+    }
+  }
+  if (slowest == nullptr || move.dwell_s >= settle_s + *move.trigger_pulse_s) return;
+  throw InputError(scenario.file, JsonPointerAppend(move.pointer, "dwell_s"),
+                   "move " + std::to_string(i) + "'s dwell of " + MessageNumber(move.dwell_s) +
+                       " s cannot hold its trigger pulse at rest: axis \"" + slowest->name + "\"'s " +
+                       ShaperTypeName(slowest->shaper->type) + " shaper settles " + MessageNumber(settle_s) +
+                       " s after the move, so the dwell needs at least " + MessageNumber(settle_s + *move.trigger_pulse_s) +
+                       " s (that and the pulse of " + MessageNumber(*move.trigger_pulse_s) + " s)");
 }
 
 }  // namespace
@@ -177,6 +224,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file, std::op
     scenario.moves.push_back(ReadMove(moves[i], file, JsonPointerAppend("/moves", i), axis_count, scenario.tick_hz));
     if (i > 0) CheckJoin(scenario, i);
     if (scenario.moves.back().profile.optimal) CheckOptimalLimits(scenario, i);
+    CheckTriggerSettles(scenario, i);
   }
   return scenario;
 }

@@ -182,6 +182,36 @@ TEST(Cli, RefusesBadScenarios) {
                 "--tick-hz 0");
 }
 
+// An axis's "shaper": each bad value at its pointer, a trigger pulse that the shaped motion would
+// not let settle at its move's dwell_s, and (until plan.bin carries shaped motion) any shaper at
+// its key rather than planned without it; exit 2, nothing written.
+TEST(Cli, RefusesBadShapers) {
+  struct Case {
+    json shaper;
+    const char* pointer;
+  };
+  const Case cases[] = {
+      {{{"type", "zvv"}, {"freq_hz", 20}}, "/axes/0/shaper/type"},
+      {{{"freq_hz", 20}}, "/axes/0/shaper"},
+      {{{"type", "zv"}, {"freq_hz", 0}}, "/axes/0/shaper/freq_hz"},
+      {{{"type", "ei"}, {"freq_hz", -3}}, "/axes/0/shaper/freq_hz"},
+      {{{"type", "zvd"}, {"freq_hz", 20}, {"damping_ratio", 1}}, "/axes/0/shaper/damping_ratio"},
+      {{{"type", "mzv"}, {"freq_hz", 20}, {"damping_ratio", -0.01}}, "/axes/0/shaper/damping_ratio"},
+      {{{"type", "zv"}, {"freq_hz", 1}}, "/moves/0/dwell_s"},  // settles 0.5025 s after move 0: 0.5 s of dwell is short
+      {{{"type", "2hump_ei"}, {"freq_hz", 20}}, "/axes/0/shaper"},  // valid, but not planned yet
+  };
+  int index = 0;
+  for (const Case& c : cases) {
+    json scenario = BaseScenario();
+    scenario["axes"][0]["shaper"] = c.shaper;
+    const fs::path file = Write("bad_shaper" + std::to_string(index) + ".json", scenario.dump());
+    const fs::path dir = Work() / ("bad_shaper_out" + std::to_string(index));
+    fs::remove_all(dir);
+    const char* command = index++ % 2 ? "sim " : "plan ";
+    ExpectRefused(Glidepath(command + file.string() + " -o " + dir.string()), file.string(), c.pointer, dir, c.shaper.dump());
+  }
+}
+
 TEST(Cli, TooStiffASimulatedServoIsRefusedNotRunToNaN) {
   // natural_hz 1e12 used to run to the end: trace.csv "nan", plot.svg "-nan", exit 0.
   json scenario = BaseScenario();

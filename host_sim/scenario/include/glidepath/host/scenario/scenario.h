@@ -11,6 +11,7 @@
 #include "glidepath/host/geometry/path.h"
 #include "glidepath/host/keyframes/keyframes.h"
 #include "glidepath/host/profiles/profile_spec.h"
+#include "glidepath/host/shaping/shaper.h"
 
 namespace glidepath::host {
 
@@ -22,6 +23,7 @@ struct AxisSpec {
   std::optional<double> min, max;      // position range in units
   std::optional<double> v_max, a_max;  // > 0, units/s and units/s^2
   std::optional<double> j_max;         // > 0, units/s^3: "optimal" moves keep the axis's jerk within it
+  std::optional<ShaperSpec> shaper;    // "shaper": the input shaper of the axis's reference
   std::string pointer;                 // "/axes/N", for messages
 };
 
