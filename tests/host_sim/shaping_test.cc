@@ -11,6 +11,7 @@
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/shaped_program.h"
 #include "glidepath/host/scenario/scenario.h"
+#include "glidepath/host/shaping/shaped_fit.h"
 #include "glidepath/host/shaping/shaped_reference.h"
 #include "glidepath/host/shaping/shaper.h"
 
@@ -171,6 +172,61 @@ TEST(ShapedReference, IsTheImpulseSumOfTheProgramOnCurvedMoves) {
     EXPECT_EQ(shaped.figures[2].added_duration_s, 0.0);
     EXPECT_EQ(shaped.figures[2].peak_acceleration_shaped, shaped.figures[2].peak_acceleration);
   }
+}
+
+// The core's own Hermite segments, fitted to the shaped reference: every rounded setpoint within
+// 0.5 + tolerance_counts of sum A_i x(t - T_i) / sum A_i computed here, for each shaper type.
+TEST(ShapedFit, TheCoresSegmentsFollowTheImpulseSumOnCurvedMoves) {
+  const Program program = PlanScenario(ParseScenario(kCurvedScenario, "curved.json"));
+  const double bound = 0.5 + program.tolerance_counts;
+  for (const ShaperType type : kShaperTypes) {
+    const std::vector<std::optional<ShaperSpec>> specs = {ShaperSpec{type, 18, 0.1}, ShaperSpec{type, 31, 0.0}, std::nullopt};
+    const ShapedProgram shaped = ShapeProgram(program, specs);
+    const std::vector<ShapedAxisFit> fits = FitShapedReference(*shaped.reference, program.counts_per_unit, bound);
+    ASSERT_EQ(fits.size(), 3u);
+    for (std::size_t a = 0; a < 3; ++a) {
+      const ShapedAxisFit& fit = fits[a];
+      const std::optional<Shaper> shaper = specs[a] ? std::optional<Shaper>(MakeShaper(*specs[a])) : std::nullopt;
+      uint64_t tick = 0;
+      PositionQ32_32 at = fit.start;
+      ASSERT_EQ(fit.knots.size(), fit.segments.size());
+      for (const AxisCubic& segment : fit.segments) {
+        ASSERT_EQ(segment.start_position().raw(), at.raw()) << "segments chain exactly";
+        for (uint32_t k = 1; k <= segment.ticks(); ++k) {
+          const double t = static_cast<double>(tick + k);
+          double expected = 0;
+          if (shaper) {
+            for (std::size_t i = 0; i < shaper->amplitudes.size(); ++i) {
+              expected += shaper->amplitudes[i] * ProgramPositionAt(program, t - shaper->times_s[i] * program.tick_hz)[a];
+            }
+            expected /= shaper->AmplitudeSum();
+          } else {
+            expected = ProgramPositionAt(program, t)[a];
+          }
+          ASSERT_LE(std::fabs(segment.SetpointAt(k).value() - expected * program.counts_per_unit[a]), bound + 1e-3)
+              << ShaperTypeName(type) << " axis " << a << " tick " << tick + k;
+        }
+        tick += segment.ticks();
+        at = segment.end_position();
+      }
+      EXPECT_EQ(tick, shaped.reference->last_tick());
+      EXPECT_EQ(fit.segments.back().SetpointAt(fit.segments.back().ticks()).value(), 0) << "back at the start";
+      EXPECT_LE(fit.max_deviation_counts, bound);
+      // Not one segment per tick: the fit uses the segments' length where the motion allows.
+      EXPECT_LT(fit.segments.size() * 8, tick) << ShaperTypeName(type) << " axis " << a;
+    }
+    // Deterministic: the same knots bit for bit.
+    const std::vector<ShapedAxisFit> again = FitShapedReference(*shaped.reference, program.counts_per_unit, bound);
+    for (std::size_t a = 0; a < 3; ++a) {
+      ASSERT_EQ(again[a].knots.size(), fits[a].knots.size());
+      for (std::size_t i = 0; i < fits[a].knots.size(); ++i) {
+        EXPECT_EQ(again[a].knots[i].position.raw(), fits[a].knots[i].position.raw());
+        EXPECT_EQ(again[a].knots[i].velocity.raw(), fits[a].knots[i].velocity.raw());
+      }
+    }
+  }
+  EXPECT_THROW(FitShapedReference(*ShapeProgram(program, {std::nullopt, std::nullopt, std::nullopt}).reference,
+                                  {100, 100}, 0.75), std::invalid_argument);
 }
 
 // The peak |y - x_end| of a load on a spring (base excitation, y'' = w^2 (x - y) + 2 zeta w
