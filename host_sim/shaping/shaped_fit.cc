@@ -25,55 +25,45 @@ struct AxisSamples {
   std::vector<double> velocity;
 };
 
-// The segment from `from` over ticks k0 .. k0 + n to the knot there, if every tick fits.
-bool TryFit(const AxisSamples& s, PositionQ32_32 from, VelocityQ32_32 from_velocity, std::size_t k0, uint32_t n,
-            double bound, ShapedAxisFit& fit) {
-  const ShapedKnot knot{n, PositionQ32_32::FromRaw(ToRaw(s.position[k0 + n])),
-                        VelocityQ32_32::FromRaw(ToRaw(s.velocity[k0 + n]))};
-  const Result<AxisCubic> cubic = AxisCubic::FromHermite(from, from_velocity, knot.position, knot.velocity, n);
-  if (!cubic.ok()) return false;
+// One axis's candidate segment over ticks k0 .. k0 + n, and how far it strays.
+struct Candidate {
+  ShapedKnot knot;
+  AxisCubic cubic;
   double worst = 0, worst_unrounded = 0;
+};
+
+// The segment from `from` to the knot at k0 + n, if every tick it covers is within the bound.
+bool TryAxis(const AxisSamples& s, PositionQ32_32 from, VelocityQ32_32 from_velocity, std::size_t k0, uint32_t n,
+             double bound, Candidate* out) {
+  out->knot = {n, PositionQ32_32::FromRaw(ToRaw(s.position[k0 + n])), VelocityQ32_32::FromRaw(ToRaw(s.velocity[k0 + n]))};
+  const Result<AxisCubic> cubic = AxisCubic::FromHermite(from, from_velocity, out->knot.position, out->knot.velocity, n);
+  if (!cubic.ok()) return false;
+  out->cubic = *cubic;
+  out->worst = out->worst_unrounded = 0;
   ForwardDifferenceState state = cubic->StartState();
   for (uint32_t k = 1; k <= n; ++k) {
     state.Step();
-    const double exact = static_cast<double>(state.position) / kQ32Scale;
-    const double setpoint = static_cast<double>(cubic->SetpointAt(k).value());
     const double reference = s.position[k0 + k];
-    worst = std::max(worst, std::fabs(setpoint - reference));
-    worst_unrounded = std::max(worst_unrounded, std::fabs(exact - reference));
-    if (worst > bound) return false;
+    const double setpoint = static_cast<double>(cubic->SetpointAt(k).value());
+    out->worst = std::max(out->worst, std::fabs(setpoint - reference));
+    out->worst_unrounded = std::max(out->worst_unrounded, std::fabs(static_cast<double>(state.position) / kQ32Scale - reference));
+    if (out->worst > bound) return false;
   }
-  fit.knots.push_back(knot);
-  fit.segments.push_back(*cubic);
-  fit.max_deviation_counts = std::max(fit.max_deviation_counts, worst);
-  fit.max_unrounded_deviation_counts = std::max(fit.max_unrounded_deviation_counts, worst_unrounded);
   return true;
 }
 
-ShapedAxisFit FitAxis(const AxisSamples& s, double bound) {
-  ShapedAxisFit fit;
-  fit.start = PositionQ32_32::FromRaw(ToRaw(s.position[0]));
-  fit.start_velocity = VelocityQ32_32::FromRaw(ToRaw(s.velocity[0]));
-  const std::size_t last = s.position.size() - 1;
-  PositionQ32_32 from = fit.start;
-  VelocityQ32_32 from_velocity = fit.start_velocity;
-  for (std::size_t k0 = 0; k0 < last;) {
-    uint32_t n = static_cast<uint32_t>(std::min<std::size_t>(kMaxShapedSegmentTicks, last - k0));
-    while (!TryFit(s, from, from_velocity, k0, n, bound, fit)) {
-      if (n == 1) throw std::logic_error("shaped fit: a one-tick segment missed the reference");
-      n /= 2;
-    }
-    from = fit.segments.back().end_position();
-    from_velocity = fit.knots.back().velocity;
-    k0 += n;
+void AppendRun(std::vector<PlanRun>& runs, uint32_t ticks) {
+  if (!runs.empty() && runs.back().segment_ticks == ticks) {
+    ++runs.back().count;
+  } else {
+    runs.push_back({ticks, 1});
   }
-  return fit;
 }
 
 }  // namespace
 
-std::vector<ShapedAxisFit> FitShapedReference(const ShapedReference& reference,
-                                              const std::vector<double>& counts_per_unit, double bound_counts) {
+ShapedFit FitShapedReference(const ShapedReference& reference, const std::vector<double>& counts_per_unit,
+                             double bound_counts) {
   const std::size_t axes = reference.timeline().axis_count();
   if (counts_per_unit.size() != axes || !(bound_counts >= 0.5)) {
     throw std::invalid_argument("FitShapedReference: one counts_per_unit per axis and a bound of at least 0.5");
@@ -87,9 +77,39 @@ std::vector<ShapedAxisFit> FitShapedReference(const ShapedReference& reference,
       samples[a].velocity.push_back(state.velocity[a] * counts_per_unit[a] * per_tick);
     }
   }
-  std::vector<ShapedAxisFit> fits;
-  for (std::size_t a = 0; a < axes; ++a) fits.push_back(FitAxis(samples[a], bound_counts));
-  return fits;
+  ShapedFit fit;
+  fit.ticks = reference.last_tick();
+  fit.axes.resize(axes);
+  for (std::size_t a = 0; a < axes; ++a) {
+    fit.axes[a].start = PositionQ32_32::FromRaw(ToRaw(samples[a].position[0]));
+    fit.axes[a].start_velocity = VelocityQ32_32::FromRaw(ToRaw(samples[a].velocity[0]));
+  }
+  std::vector<Candidate> candidates(axes);
+  for (std::size_t k0 = 0; k0 < fit.ticks;) {
+    uint32_t n = static_cast<uint32_t>(std::min<uint64_t>(kMaxShapedSegmentTicks, fit.ticks - k0));
+    for (;;) {
+      bool fits = true;
+      for (std::size_t a = 0; a < axes && fits; ++a) {
+        const ShapedAxisFit& axis = fit.axes[a];
+        const PositionQ32_32 from = axis.segments.empty() ? axis.start : axis.segments.back().end_position();
+        const VelocityQ32_32 from_velocity = axis.knots.empty() ? axis.start_velocity : axis.knots.back().velocity;
+        fits = TryAxis(samples[a], from, from_velocity, k0, n, bound_counts, &candidates[a]);
+      }
+      if (fits) break;
+      if (n == 1) throw std::logic_error("shaped fit: a one-tick segment missed the reference");
+      n /= 2;
+    }
+    for (std::size_t a = 0; a < axes; ++a) {
+      ShapedAxisFit& axis = fit.axes[a];
+      axis.knots.push_back(candidates[a].knot);
+      axis.segments.push_back(candidates[a].cubic);
+      axis.max_deviation_counts = std::max(axis.max_deviation_counts, candidates[a].worst);
+      axis.max_unrounded_deviation_counts = std::max(axis.max_unrounded_deviation_counts, candidates[a].worst_unrounded);
+    }
+    AppendRun(fit.runs, n);
+    k0 += n;
+  }
+  return fit;
 }
 
 }  // namespace glidepath::host

@@ -182,16 +182,22 @@ TEST(ShapedFit, TheCoresSegmentsFollowTheImpulseSumOnCurvedMoves) {
   for (const ShaperType type : kShaperTypes) {
     const std::vector<std::optional<ShaperSpec>> specs = {ShaperSpec{type, 18, 0.1}, ShaperSpec{type, 31, 0.0}, std::nullopt};
     const ShapedProgram shaped = ShapeProgram(program, specs);
-    const std::vector<ShapedAxisFit> fits = FitShapedReference(*shaped.reference, program.counts_per_unit, bound);
+    const ShapedFit fitted = FitShapedReference(*shaped.reference, program.counts_per_unit, bound);
+    const std::vector<ShapedAxisFit>& fits = fitted.axes;
     ASSERT_EQ(fits.size(), 3u);
+    uint64_t run_ticks = 0;
+    for (const PlanRun& run : fitted.runs) run_ticks += uint64_t{run.segment_ticks} * run.count;
+    EXPECT_EQ(run_ticks, shaped.reference->last_tick()) << "the runs cover the shaped program";
     for (std::size_t a = 0; a < 3; ++a) {
       const ShapedAxisFit& fit = fits[a];
       const std::optional<Shaper> shaper = specs[a] ? std::optional<Shaper>(MakeShaper(*specs[a])) : std::nullopt;
       uint64_t tick = 0;
       PositionQ32_32 at = fit.start;
       ASSERT_EQ(fit.knots.size(), fit.segments.size());
-      for (const AxisCubic& segment : fit.segments) {
+      for (std::size_t i = 0; i < fit.segments.size(); ++i) {
+        const AxisCubic& segment = fit.segments[i];
         ASSERT_EQ(segment.start_position().raw(), at.raw()) << "segments chain exactly";
+        ASSERT_EQ(segment.ticks(), fits[0].segments[i].ticks()) << "every axis on the same segment boundaries";
         for (uint32_t k = 1; k <= segment.ticks(); ++k) {
           const double t = static_cast<double>(tick + k);
           double expected = 0;
@@ -216,7 +222,7 @@ TEST(ShapedFit, TheCoresSegmentsFollowTheImpulseSumOnCurvedMoves) {
       EXPECT_LT(fit.segments.size() * 8, tick) << ShaperTypeName(type) << " axis " << a;
     }
     // Deterministic: the same knots bit for bit.
-    const std::vector<ShapedAxisFit> again = FitShapedReference(*shaped.reference, program.counts_per_unit, bound);
+    const std::vector<ShapedAxisFit> again = FitShapedReference(*shaped.reference, program.counts_per_unit, bound).axes;
     for (std::size_t a = 0; a < 3; ++a) {
       ASSERT_EQ(again[a].knots.size(), fits[a].knots.size());
       for (std::size_t i = 0; i < fits[a].knots.size(); ++i) {

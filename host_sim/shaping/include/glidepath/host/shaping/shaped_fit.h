@@ -6,6 +6,7 @@
 
 #include "glidepath/base/fixed.h"
 #include "glidepath/host/shaping/shaped_reference.h"
+#include "glidepath/plan/plan_format.h"
 #include "glidepath/segment/axis_cubic.h"
 
 namespace glidepath::host {
@@ -32,14 +33,22 @@ struct ShapedAxisFit {
   double max_unrounded_deviation_counts = 0;  // the segments' exact positions against it
 };
 
+// The whole shaped program as the core runs it: segments of the same length on every axis (the
+// core's Segment), their lengths as the plan's runs, and each axis's knots and cubics.
+struct ShapedFit {
+  std::vector<PlanRun> runs;  // sum of segment_ticks x count == ticks
+  uint64_t ticks = 0;         // the shaped program's last tick
+  std::vector<ShapedAxisFit> axes;
+};
+
 // Fits every axis of `reference` over ticks 0 .. last_tick() (counts = units x counts_per_unit[a]):
 // from each knot, the longest segment (kMaxShapedSegmentTicks, halved until it fits) whose rounded
-// setpoint is within bound_counts (0.5 + tolerance) of the reference at every tick it covers. A
-// one-tick segment always fits (its end is the reference to 2^-32 counts), so the fit never fails
-// for a reference within the count range.
+// setpoints are within bound_counts (0.5 + tolerance) of the reference at every tick it covers on
+// every axis. A one-tick segment always fits (its end is the reference to 2^-32 counts), so the
+// fit cannot fail for a reference within the count range.
 // Throws std::invalid_argument for a counts_per_unit list of the wrong size or a bound below 0.5,
 // std::range_error where the reference leaves the core's position range.
-std::vector<ShapedAxisFit> FitShapedReference(const ShapedReference& reference,
-                                              const std::vector<double>& counts_per_unit, double bound_counts);
+ShapedFit FitShapedReference(const ShapedReference& reference, const std::vector<double>& counts_per_unit,
+                             double bound_counts);
 
 }  // namespace glidepath::host
