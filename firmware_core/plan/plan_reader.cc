@@ -3,23 +3,12 @@
 
 #include "glidepath/base/byte_reader.h"
 #include "glidepath/plan/crc32.h"
+#include "plan_reader_fail.h"
 #include "glidepath/segment/axis_cubic.h"
 
 namespace glidepath {
 
 namespace {
-
-// Records the failure (when asked) and passes the status on.
-Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index, size_t offset) {
-  if (error != nullptr) {
-    error->status = status;
-    error->field = field;
-    error->move = move;
-    error->index = index;
-    error->byte_offset = static_cast<uint32_t>(offset);
-  }
-  return status;
-}
 
 Status ReadCurveRecord(ByteReader& r, CurveCoeffs* out) {
   GLIDEPATH_TRY(r.ReadI64(&out->a));
@@ -75,6 +64,7 @@ const char* PlanFieldName(PlanField field) {
     case PlanField::kRuns: return "runs";
     case PlanField::kJoin: return "join";
     case PlanField::kTotals: return "totals";
+    case PlanField::kSegments: return "segments";
   }
   return "unknown";
 }
@@ -222,19 +212,40 @@ Status PlanReader::ReadRun(const MoveStorage& move, uint32_t run, PlanRun* out) 
   return ReadRunAt(blob_, move.runs_offset_ + static_cast<size_t>(run) * kPlanRunBytes, out);
 }
 
+Status PlanReader::CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index, uint64_t* segments,
+                             PlanError* error) const {
+  const Status corrupt = Status::CorruptData();
+  uint64_t run_ticks = 0, run_segments = 0;
+  for (uint32_t i = 0; i < count; ++i) {
+    PlanRun run;
+    if (!ReadRunAt(blob_, runs_at + static_cast<size_t>(i) * kPlanRunBytes, &run).ok()) {
+      return Fail(error, corrupt, PlanField::kRuns, index, i, runs_at);
+    }
+    run_ticks += uint64_t{run.segment_ticks} * run.count;
+    run_segments += run.count;
+    if (run_ticks > ticks) return Fail(error, corrupt, PlanField::kRuns, index, i, runs_at);
+  }
+  if (run_ticks != ticks) return Fail(error, corrupt, PlanField::kRuns, index, count, runs_at);
+  *segments = run_segments;
+  return Status::Ok();
+}
+
 Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes,
                               PlanError* error) const {
   const Status corrupt = Status::CorruptData();
   ByteReader r(blob_);
   if (!r.Seek(offset).ok()) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
-  uint32_t bytes = 0, ticks = 0, dwell = 0, trigger = 0, pieces = 0, spans = 0, entries = 0, runs = 0, reserved32 = 0;
-  uint8_t profile_type = 0, reserved8 = 0;
-  uint16_t profile_pieces = 0;
-  const bool framed = r.ReadU32(&bytes).ok() && r.ReadU32(&ticks).ok() && r.ReadU32(&dwell).ok() &&
-                      r.ReadU32(&trigger).ok() && r.ReadU32(&pieces).ok() && r.ReadU32(&spans).ok() &&
-                      r.ReadU32(&entries).ok() && r.ReadU32(&runs).ok() && r.ReadU8(&profile_type).ok() &&
-                      r.ReadU8(&reserved8).ok() && r.ReadU16(&profile_pieces).ok() && r.ReadU32(&reserved32).ok();
+  MoveFrame f;
+  const bool framed = r.ReadU32(&f.bytes).ok() && r.ReadU32(&f.ticks).ok() && r.ReadU32(&f.dwell).ok() &&
+                      r.ReadU32(&f.trigger).ok() && r.ReadU32(&f.pieces).ok() && r.ReadU32(&f.spans).ok() &&
+                      r.ReadU32(&f.entries).ok() && r.ReadU32(&f.runs).ok() && r.ReadU8(&f.profile_type).ok() &&
+                      r.ReadU8(&f.kind).ok() && r.ReadU16(&f.profile_pieces).ok() && r.ReadU32(&f.reserved).ok();
   if (!framed) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  if (f.kind == kPlanMoveKindSegments) return DecodeSegmentsMove(offset, index, f, out, record_bytes, error);
+  const uint32_t bytes = f.bytes, ticks = f.ticks, dwell = f.dwell, trigger = f.trigger, pieces = f.pieces,
+                 spans = f.spans, entries = f.entries, runs = f.runs, reserved32 = f.reserved;
+  const uint8_t profile_type = f.profile_type, reserved8 = f.kind;
+  const uint16_t profile_pieces = f.profile_pieces;
   const uint32_t axes = header_.axis_count;
   // The size the counts imply, in 64 bits so that no count can wrap it.
   const uint64_t implied = kPlanMoveHeaderBytes + uint64_t{pieces} * axes * kPlanCurveRecordBytes +
@@ -296,16 +307,8 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
 
   // Runs stay in the blob; here they are only checked to add up to the move's ticks.
   const size_t runs_at = r.position();
-  uint64_t run_ticks = 0;
-  for (uint32_t i = 0; i < runs; ++i) {
-    PlanRun run;
-    if (!ReadRunAt(blob_, runs_at + static_cast<size_t>(i) * kPlanRunBytes, &run).ok()) {
-      return Fail(error, corrupt, PlanField::kRuns, index, i, runs_at);
-    }
-    run_ticks += uint64_t{run.segment_ticks} * run.count;
-    if (run_ticks > ticks) return Fail(error, corrupt, PlanField::kRuns, index, i, runs_at);
-  }
-  if (run_ticks != ticks) return Fail(error, corrupt, PlanField::kRuns, index, runs, runs_at);
+  uint64_t segments = 0;
+  GLIDEPATH_TRY(CheckRuns(runs_at, runs, ticks, index, &segments, error));
 
   out.index_ = index;
   out.ticks_ = ticks;
@@ -313,6 +316,9 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   out.trigger_ticks_ = trigger;
   out.run_count_ = runs;
   out.runs_offset_ = runs_at;
+  out.kind_ = PlanMoveKind::kCurve;
+  out.segment_count_ = 0;
+  out.knots_offset_ = 0;
   out.curve_ = *curve;
   out.profile_ = profile;
   out.table_ = *table;

@@ -34,7 +34,43 @@ uint32_t Checked32(uint64_t v, const char* what) {
   return static_cast<uint32_t>(v);
 }
 
+void WriteRuns(ByteWriter& w, const std::vector<PlanRun>& runs) {
+  for (const PlanRun& run : runs) {
+    w.U32(run.segment_ticks);
+    w.U32(run.count);
+  }
+}
+
+// A segments move (plan_format.h): the frame, the runs, the knots.
+void WriteSegmentsMove(ByteWriter& w, const EncodedMove& move, uint32_t axis_count) {
+  uint64_t segments = 0;
+  for (const PlanRun& run : move.runs) segments += run.count;
+  if (move.piece_count != 0 || !move.curve.empty() || !move.spans.empty() || !move.entries.empty() ||
+      !move.profile_pieces.empty() || move.knots.size() != (segments + 1) * axis_count) {
+    throw std::logic_error("plan: a segments move has knots for (its segments + 1) x axis count and nothing else");
+  }
+  const uint64_t bytes = kPlanMoveHeaderBytes + move.runs.size() * kPlanRunBytes + move.knots.size() * kPlanKnotBytes;
+  w.U32(Checked32(bytes, "bytes in a move"));
+  w.U32(move.ticks);
+  w.U32(move.dwell_ticks);
+  w.U32(move.trigger_ticks);
+  w.U32(Checked32(segments, "segments"));
+  w.U32(0);
+  w.U32(0);
+  w.U32(Checked32(move.runs.size(), "segment runs"));
+  w.U8(0);
+  w.U8(kPlanMoveKindSegments);
+  w.U16(0);
+  w.U32(0);
+  WriteRuns(w, move.runs);
+  for (const PlanKnot& knot : move.knots) {
+    w.I64(knot.position.raw());
+    w.I64(knot.velocity.raw());
+  }
+}
+
 void WriteMove(ByteWriter& w, const EncodedMove& move, uint32_t axis_count) {
+  if (!move.knots.empty()) return WriteSegmentsMove(w, move, axis_count);
   if (move.curve.size() != static_cast<std::size_t>(move.piece_count) * axis_count) {
     throw std::logic_error("plan: curve records do not match piece_count * axis_count");
   }
@@ -82,10 +118,7 @@ void WriteMove(ByteWriter& w, const EncodedMove& move, uint32_t axis_count) {
     w.I64(p.inv_width);
     for (int64_t c : p.coeff) w.I64(c);
   }
-  for (const PlanRun& run : move.runs) {
-    w.U32(run.segment_ticks);
-    w.U32(run.count);
-  }
+  WriteRuns(w, move.runs);
 }
 
 }  // namespace

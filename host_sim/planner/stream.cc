@@ -32,6 +32,7 @@ std::string PlanErrorPointer(const PlanError& error) {
     case PlanField::kProfile:
     case PlanField::kRuns:
     case PlanField::kJoin:
+    case PlanField::kSegments:
       return "/moves/" + std::to_string(error.move) + "/" + PlanFieldName(error.field);
   }
   return "";
@@ -54,6 +55,9 @@ std::string PlanErrorMessage(const PlanError& error) {
     case PlanField::kRuns: what = "segment runs do not add up to the move's ticks"; break;
     case PlanField::kJoin: what = "the move does not start where the previous one ends"; break;
     case PlanField::kTotals: what = "header totals do not match the moves"; break;
+    case PlanField::kSegments:
+      what = "segment knot " + std::to_string(error.index) + " is beyond the format's position or velocity range";
+      break;
     case PlanField::kNone: what = "invalid plan"; break;
   }
   return what + " (" + error.status.name() + ", byte " + std::to_string(error.byte_offset) + ")";

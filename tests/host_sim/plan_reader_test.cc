@@ -152,7 +152,7 @@ TEST(PlanBlob, HeaderErrorsNameTheirByteAndThePlannersLimits) {
       {"move ticks 2^31", kMove0 + 4, 4, uint64_t{1} << 31, PlanField::kMoveRecord, kMove0 + 4},
       {"move dwell 2^31", kMove0 + 8, 4, uint64_t{1} << 31, PlanField::kMoveRecord, kMove0 + 8},
       {"trigger beyond dwell", kMove0 + 12, 4, 11, PlanField::kMoveRecord, kMove0 + 12},
-      {"move reserved byte", kMove0 + 33, 1, 1, PlanField::kMoveRecord, kMove0 + 33},
+      {"move kind unknown", kMove0 + 33, 1, 2, PlanField::kMoveRecord, kMove0 + 33},
       {"move reserved u32", kMove0 + 36, 4, 1, PlanField::kMoveRecord, kMove0 + 36},
   };
   for (const Case& c : cases) {

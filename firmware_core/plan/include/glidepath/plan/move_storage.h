@@ -34,6 +34,10 @@ class MoveStorage {
   // The profile's pieces are read where they lie in the blob, so their number costs no RAM.
   ProfileView profile() const { return profile_; }
   uint32_t run_count() const { return run_count_; }
+  // kCurve: curve, table and profile as above. kSegments: those are empty, and the motion is
+  // segment_count() fitted segments whose knots PlanReader::ReadKnot reads in the blob.
+  PlanMoveKind kind() const { return kind_; }
+  uint32_t segment_count() const { return segment_count_; }
   // Where the move starts and ends, exactly (C at piece 0, u = 0 and at the last piece, u = 1).
   PositionQ32_32 start(uint32_t axis) const {
     GLIDEPATH_ASSERT(axis < kMaxPlanAxes);
@@ -68,6 +72,9 @@ class MoveStorage {
   uint32_t trigger_ticks_ = 0;
   uint32_t run_count_ = 0;
   size_t runs_offset_ = 0;  // byte offset of the first run in the blob
+  PlanMoveKind kind_ = PlanMoveKind::kCurve;
+  uint32_t segment_count_ = 0;  // kSegments only
+  size_t knots_offset_ = 0;     // kSegments: byte offset of the start knots in the blob
   Curve curve_;
   ArcTable table_;
   ProfileView profile_;

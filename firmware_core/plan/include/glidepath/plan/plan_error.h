@@ -24,6 +24,7 @@ enum class PlanField : uint8_t {
   kRuns,          // segment runs
   kJoin,          // the move does not start where the one before it ends
   kTotals,        // header totals or maxima that the moves do not match
+  kSegments,      // a segments move's knots (plan_format.h)
 };
 
 // A stable lower-case name, used in messages and as a JSON-pointer-like token.

@@ -26,7 +26,7 @@ namespace glidepath {
 //     0  u32 record bytes (this header and everything up to the next record)
 //     4  u32 ticks K (>= 1)         8  u32 dwell ticks D        12 u32 trigger pulse ticks (<= D)
 //     16 u32 curve pieces P        20 u32 table spans S        24 u32 table entries E
-//     28 u32 segment runs R        32 u8 profile type          33 u8 0
+//     28 u32 segment runs R        32 u8 profile type          33 u8 move kind (0: curve)
 //     34 u16 profile pieces F      36 u32 0
 //     then P * axis count curve records (CurveCoeffs: i64 a, b, c, d; piece-major),
 //     S span records (ArcTableSpanDesc: u32 piece, first entry, intervals; i32 s begin, s end;
@@ -34,11 +34,24 @@ namespace glidepath {
 //     i64 du/ds), F profile pieces (ProfilePiece: i32 tau start, u8 shape, 3 x u8 0,
 //     i64 inverse width, 4 x i64 coefficients), R runs (u32 segment ticks, u32 repeat count):
 //     the move's ticks cut into Hermite segments, sum of ticks x count = K.
+//   a move whose kind byte (33) is 1 ("segments", kPlanMoveKindSegments) carries its motion as
+//   fitted time segments instead of a curve and a profile (a shaped program):
+//     0  u32 record bytes          4  u32 ticks K (>= 1)      8  u32 dwell ticks D
+//     12 u32 trigger ticks (<= D)  16 u32 segments N (>= 1)   20 u32 0     24 u32 0
+//     28 u32 segment runs R (>= 1) 32 u8 0    33 u8 1         34 u16 0     36 u32 0
+//     then R runs (as above: sum of ticks x count = K, sum of counts = N), then the start knot
+//     of every axis, then N x axis count knots (segment-major: segment i's end, axis by axis).
+//     A knot (kPlanKnotBytes) is i64 position (PositionQ32_32 raw counts, |raw| < kMaxPositionRaw)
+//     and i64 velocity (VelocityQ32_32 raw counts per tick, |raw| < kMaxStepRaw): segment i of
+//     axis a is AxisCubic::FromHermite from the previous segment's exact end (the start knot's
+//     position for i = 0) with the previous knot's velocity to knot i, over its run's ticks.
+//     The move starts at its start knots' positions and ends at its last knots' positions.
 //   u32 CRC-32 of every byte before it.
 //
 // Consistency the reader enforces beyond each record's own checks: each move's curve is
-// continuous (every piece ends exactly where the next starts) and starts exactly where the move
-// before it ends; the totals and maxima in the header match the moves.
+// continuous (every piece ends exactly where the next starts); every move (either kind) starts
+// exactly where the move before it ends; the totals and maxima in the header match the moves (a
+// segments move counts as 0 pieces, spans and entries).
 
 inline constexpr uint8_t kPlanMagic[4] = {'G', 'P', 'L', 'N'};
 inline constexpr uint16_t kPlanVersion = 1;
@@ -51,7 +64,12 @@ inline constexpr size_t kPlanSpanRecordBytes = 40;
 inline constexpr size_t kPlanEntryRecordBytes = 16;
 inline constexpr size_t kPlanProfilePieceBytes = kProfilePieceRecordBytes;
 inline constexpr size_t kPlanRunBytes = 8;
+inline constexpr size_t kPlanKnotBytes = 16;
 inline constexpr size_t kPlanChecksumBytes = 4;
+
+// The move kinds (byte 33 of a move record).
+enum class PlanMoveKind : uint8_t { kCurve = 0, kSegments = 1 };
+inline constexpr uint8_t kPlanMoveKindSegments = static_cast<uint8_t>(PlanMoveKind::kSegments);
 
 // The most axes a plan can carry.
 inline constexpr uint32_t kMaxPlanAxes = 8;
@@ -79,6 +97,12 @@ struct PlanAxis {
   int32_t max_counts = INT32_MAX;
   VelocityQ32_32 v_max;
   AccelQ32_32 a_max;
+};
+
+// One knot of a segments move: where a segment ends, and its velocity there.
+struct PlanKnot {
+  PositionQ32_32 position;  // counts
+  VelocityQ32_32 velocity;  // counts per tick
 };
 
 // One run of equal segments.

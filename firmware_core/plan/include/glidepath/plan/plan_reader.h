@@ -57,8 +57,29 @@ class PlanReader {
   // is not 1..kMaxSegmentTicks ticks or has a zero count (never for a blob that passed Open).
   [[nodiscard]] Status ReadRun(const MoveStorage& move, uint32_t run, PlanRun* out) const;
 
+  // Knot `knot` of axis `axis` of a segments move decoded from this reader, read in place in O(1):
+  // knot 0 is the move's start, knot i (1 .. segment_count()) the end of its segment i - 1.
+  // Returns: kOk; kInvalidArgument for a move that is not kSegments; kOutOfRange for a knot or
+  // axis past the move's; kCorruptData when the knot is beyond the format's bounds (never for a
+  // blob that passed Open).
+  [[nodiscard]] Status ReadKnot(const MoveStorage& move, uint32_t knot, uint32_t axis, PlanKnot* out) const;
+
  private:
+  // A move record's fixed header, as read.
+  struct MoveFrame {
+    uint32_t bytes = 0, ticks = 0, dwell = 0, trigger = 0, pieces = 0, spans = 0, entries = 0, runs = 0;
+    uint8_t profile_type = 0, kind = 0;
+    uint16_t profile_pieces = 0;
+    uint32_t reserved = 0;
+  };
+
   Status DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes, PlanError* error) const;
+  // The rest of a segments move (plan_reader_segments.cc), after its frame at `offset`.
+  Status DecodeSegmentsMove(size_t offset, uint32_t index, const MoveFrame& frame, MoveStorage& out,
+                            size_t* record_bytes, PlanError* error) const;
+  // Validates runs [0, count) at `runs_at` against `ticks`; *segments gets the sum of their counts.
+  Status CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index, uint64_t* segments,
+                   PlanError* error) const;
 
   Span<const uint8_t> blob_;
   bool open_ = false;

@@ -19,7 +19,8 @@ inline constexpr uint32_t kSegmentTagDwell = uint32_t{1} << 30;    // holding af
 inline constexpr uint32_t kSegmentTagMoveMask = (uint32_t{1} << 30) - 1;
 
 // Each call to Next() makes one segment: for a move, it samples the move at the segment's end
-// tick (MoveSampler: one profile evaluation, one table lookup, one curve evaluation) and builds
+// tick (MoveSampler: one profile evaluation, one table lookup, one curve evaluation; for a
+// segments move, the next knot read in the blob) and builds
 // every axis's cubic Hermite from the previous boundary to it; for a dwell, a hold. The segment
 // lengths are the plan's runs. Each segment starts exactly where the one before it ended
 // (AxisCubic::end_position), as the interpolator requires, and aims at the exactly sampled point,
@@ -33,7 +34,8 @@ class SegmentPlanner {
   // Rewinds `reader` (which must be open) and decodes its first move into `move`. Both must
   // outlive the planner's use.
   // Returns: kOk; kInvalidArgument when the reader is not open or has more axes than MaxAxes;
-  // the codes of PlanReader::NextMove; those of MoveSampler::Sample for the first move's start.
+  // the codes of PlanReader::NextMove; those of MoveSampler::Sample (PlanReader::ReadKnot for a
+  // segments move) for the first move's start.
   [[nodiscard]] Status Start(PlanReader& reader, MoveStorage& move) {
     if (!reader.is_open() || reader.header().axis_count > static_cast<uint32_t>(MaxAxes)) {
       return Status::InvalidArgument();
@@ -84,12 +86,27 @@ class SegmentPlanner {
     if (move_->index() == 0) {
       for (uint32_t a = 0; a < axis_count_; ++a) start_[a] = move_->start(a);
     }
-    sampler_.Start(*move_, axis_count_);
+    if (move_->kind() == PlanMoveKind::kCurve) sampler_.Start(*move_, axis_count_);
     j_ = 0;
+    knot_ = 0;
     run_ = 0;
     repeats_left_ = 0;
     phase_ = Phase::kMove;
-    return sampler_.Sample(0, &boundary_);
+    return Boundary(0, &boundary_);
+  }
+
+  // The move's exact point and velocity at its tick j, the end of its knot_-th segment: sampled
+  // on a curve move, read on a segments move.
+  // Returns: kOk; the codes of MoveSampler::Sample or PlanReader::ReadKnot.
+  Status Boundary(uint32_t j, MovePoint* out) {
+    if (move_->kind() == PlanMoveKind::kCurve) return sampler_.Sample(j, out);
+    for (uint32_t a = 0; a < axis_count_; ++a) {
+      PlanKnot knot;
+      GLIDEPATH_TRY(reader_->ReadKnot(*move_, knot_, a, &knot));
+      out->position[a] = knot.position;
+      out->velocity[a] = knot.velocity;
+    }
+    return Status::Ok();
   }
 
   bool IsFinalMove() const { return move_->index() + 1 == reader_->header().move_count; }
@@ -131,7 +148,8 @@ class SegmentPlanner {
     const uint32_t end_tick = j_ + run_ticks_;
     if (end_tick > move_->ticks() || end_tick < j_) return Status::CorruptData();
     MovePoint next;
-    GLIDEPATH_TRY(sampler_.Sample(end_tick, &next));
+    ++knot_;
+    GLIDEPATH_TRY(Boundary(end_tick, &next));
     for (uint32_t a = 0; a < axis_count_; ++a) {
       const Result<AxisCubic> cubic =
           AxisCubic::FromHermite(end_[a], boundary_.velocity[a], next.position[a], next.velocity[a], run_ticks_);
@@ -176,6 +194,7 @@ class SegmentPlanner {
   uint32_t axis_count_ = 0;
   Phase phase_ = Phase::kDone;
   uint32_t j_ = 0;             // the move's tick at the last boundary
+  uint32_t knot_ = 0;          // segments made in the move so far (a segments move's knot index)
   uint32_t run_ = 0;           // the next run to read
   uint32_t repeats_left_ = 0;  // segments left in the current run
   uint32_t run_ticks_ = 0;

@@ -12,7 +12,8 @@
 
 namespace glidepath::host {
 
-// One move, as the records the core reads.
+// One move, as the records the core reads: a curve move, or (knots not empty) a segments move,
+// whose curve, table and profile are empty.
 struct EncodedMove {
   uint32_t ticks = 0;
   uint32_t dwell_ticks = 0;
@@ -24,6 +25,9 @@ struct EncodedMove {
   ProfileType profile_type = ProfileType::kConstant;
   std::vector<ProfilePiece> profile_pieces;
   std::vector<PlanRun> runs;  // segment lengths; sum of segment_ticks * count == ticks
+  // A segments move: the start knot of every axis, then each segment's end knot, axis by axis
+  // ((sum of run counts + 1) x axis count of them).
+  std::vector<PlanKnot> knots;
 };
 
 struct PlanContents {

@@ -1,0 +1,95 @@
+// PlanReader for segments moves: the fitted-segment record's checks, and its knots read in place.
+#include "glidepath/base/byte_reader.h"
+#include "glidepath/plan/plan_reader.h"
+#include "glidepath/segment/axis_cubic.h"
+#include "plan_reader_fail.h"
+
+namespace glidepath {
+
+namespace {
+
+// Reads one knot at `offset`. Returns: kOk; kCorruptData when it lies past the blob or beyond the
+// format's bounds (a position of kMaxPositionRaw or more, a velocity of kMaxStepRaw or more).
+Status ReadKnotAt(Span<const uint8_t> blob, size_t offset, PlanKnot* out) {
+  ByteReader r(blob);
+  GLIDEPATH_TRY(r.Seek(offset));
+  int64_t position = 0, velocity = 0;
+  GLIDEPATH_TRY(r.ReadI64(&position));
+  GLIDEPATH_TRY(r.ReadI64(&velocity));
+  // Written as two comparisons each, so that INT64_MIN needs no negation.
+  if (position >= kMaxPositionRaw || position <= -kMaxPositionRaw) return Status::CorruptData();
+  if (velocity >= kMaxStepRaw || velocity <= -kMaxStepRaw) return Status::CorruptData();
+  out->position = PositionQ32_32::FromRaw(position);
+  out->velocity = VelocityQ32_32::FromRaw(velocity);
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveFrame& f, MoveStorage& out,
+                                      size_t* record_bytes, PlanError* error) const {
+  const Status corrupt = Status::CorruptData();
+  const uint32_t axes = header_.axis_count;
+  // The size the counts imply, in 64 bits so that no count can wrap it.
+  const uint64_t implied = kPlanMoveHeaderBytes + uint64_t{f.runs} * kPlanRunBytes +
+                           (uint64_t{f.pieces} + 1) * axes * kPlanKnotBytes;
+  if (implied != f.bytes || f.bytes > blob_.size() - offset) {
+    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  }
+  // The field that is wrong, by its byte in the record (field 16 is the segment count N).
+  const uint32_t bad_field = f.ticks < 1 || f.ticks > kMaxPlanTicks ? 4
+                             : f.dwell > kMaxPlanTicks              ? 8
+                             : f.trigger > f.dwell                  ? 12
+                             : f.pieces < 1                         ? 16
+                             : f.spans != 0                         ? 20
+                             : f.entries != 0                       ? 24
+                             : f.runs < 1                           ? 28
+                             : f.profile_type != 0                  ? 32
+                             : f.profile_pieces != 0                ? 34
+                             : f.reserved != 0                      ? 36
+                                                                    : 0;
+  if (bad_field != 0) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
+
+  const size_t runs_at = offset + kPlanMoveHeaderBytes;
+  uint64_t segments = 0;
+  GLIDEPATH_TRY(CheckRuns(runs_at, f.runs, f.ticks, index, &segments, error));
+  if (segments != f.pieces) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + 16);
+
+  // Every knot within the format's bounds, each error naming its own knot's byte.
+  const size_t knots_at = runs_at + size_t{f.runs} * kPlanRunBytes;
+  const uint64_t knots = (uint64_t{f.pieces} + 1) * axes;
+  for (uint64_t k = 0; k < knots; ++k) {
+    const size_t at = knots_at + static_cast<size_t>(k) * kPlanKnotBytes;
+    PlanKnot knot;
+    if (!ReadKnotAt(blob_, at, &knot).ok()) {
+      return Fail(error, corrupt, PlanField::kSegments, index, static_cast<uint32_t>(k), at);
+    }
+    const uint32_t axis = static_cast<uint32_t>(k % axes);
+    if (k < axes) out.start_[axis] = knot.position;
+    if (k + axes >= knots) out.end_[axis] = knot.position;
+  }
+
+  out.index_ = index;
+  out.ticks_ = f.ticks;
+  out.dwell_ticks_ = f.dwell;
+  out.trigger_ticks_ = f.trigger;
+  out.run_count_ = f.runs;
+  out.runs_offset_ = runs_at;
+  out.kind_ = PlanMoveKind::kSegments;
+  out.segment_count_ = f.pieces;
+  out.knots_offset_ = knots_at;
+  out.curve_ = Curve();
+  out.table_ = ArcTable();
+  out.profile_ = ProfileView();
+  *record_bytes = f.bytes;
+  return Status::Ok();
+}
+
+Status PlanReader::ReadKnot(const MoveStorage& move, uint32_t knot, uint32_t axis, PlanKnot* out) const {
+  if (move.kind() != PlanMoveKind::kSegments) return Status::InvalidArgument();
+  if (knot > move.segment_count() || axis >= header_.axis_count) return Status::OutOfRange();
+  const size_t at = move.knots_offset_ + (size_t{knot} * header_.axis_count + axis) * kPlanKnotBytes;
+  return ReadKnotAt(blob_, at, out);
+}
+
+}  // namespace glidepath
