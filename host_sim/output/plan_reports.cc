@@ -5,6 +5,7 @@
 
 #include "glidepath/profile/profile_desc.h"
 #include "glidepath/common/message_text.h"
+#include "glidepath/host/shaping/shaper.h"
 
 namespace glidepath::host {
 
@@ -63,6 +64,23 @@ json OptimalJson(const OptimalFigures& f) {
               {"grid_change", f.grid_change}};
 }
 
+// Per shaped axis: its shaper, the time it adds (T_n) and the peak acceleration without and with it.
+json ShapingJson(const Program& program) {
+  json axes = json::array();
+  for (std::size_t a = 0; a < program.axis_count(); ++a) {
+    const std::optional<ShaperSpec>& spec = program.axes[a].shaper;
+    if (!spec) continue;
+    const AxisShapingFigures& f = program.shaping.at(a);
+    axes.push_back({{"name", program.axes[a].name},
+                    {"shaper", {{"type", ShaperTypeName(spec->type)}, {"freq_hz", spec->freq_hz},
+                                {"damping_ratio", spec->damping_ratio}}},
+                    {"added_duration_s", f.added_duration_s},
+                    {"peak_acceleration", f.peak_acceleration},
+                    {"peak_acceleration_shaped", f.peak_acceleration_shaped}});
+  }
+  return axes;
+}
+
 }  // namespace
 
 json PlanReportJson(const Program& program) {
@@ -99,7 +117,7 @@ json PlanReportJson(const Program& program) {
   for (const AxisSpec& axis : program.axes) {
     axes.push_back({{"name", axis.name}, {"unit", axis.unit}, {"counts_per_unit", axis.counts_per_unit}});
   }
-  return json{{"format", "glidepath plan v1"},
+  json report = json{{"format", "glidepath plan v1"},
               {"plan_bytes", program.blob.size()},
               {"plan_bytes_per_s", program.duration_s() > 0 ? program.blob.size() / program.duration_s() : 0.0},
               {"tick_hz", program.tick_hz},
@@ -110,6 +128,8 @@ json PlanReportJson(const Program& program) {
               {"moves", moves},
               {"certified", CertificationJson(program)},
               {"notes", program.notes}};
+  if (!program.shaping.empty()) report["shaping"] = ShapingJson(program);
+  return report;
 }
 
 json SimSummaryJson(const Program& program) {

@@ -500,7 +500,9 @@ class Planner {
 }  // namespace
 
 Program PlanScenario(const Scenario& scenario, const PlanOptions& options) {
-  RefuseShapedPlan(scenario);
+  for (const AxisSpec& axis : scenario.axes) {
+    if (axis.shaper) return PlanWithShapers(scenario, ShapersOf(scenario), options);
+  }
   Planner planner(scenario, options);
   return planner.Run();
 }

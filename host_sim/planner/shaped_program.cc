@@ -3,8 +3,6 @@
 
 #include <stdexcept>
 
-#include "glidepath/common/input_error.h"
-#include "glidepath/common/message_text.h"
 
 namespace glidepath::host {
 
@@ -39,15 +37,6 @@ std::vector<std::optional<ShaperSpec>> ShapersOf(const Scenario& scenario) {
 Scenario WithoutShapers(Scenario scenario) {
   for (AxisSpec& axis : scenario.axes) axis.shaper.reset();
   return scenario;
-}
-
-void RefuseShapedPlan(const Scenario& scenario) {
-  for (const AxisSpec& axis : scenario.axes) {
-    if (!axis.shaper) continue;
-    throw InputError(scenario.file, JsonPointerAppend(axis.pointer, "shaper"),
-                     "axis \"" + axis.name + "\": shaped motion cannot be planned yet (plan.bin has no move kind "
-                     "for it); the shaped reference is evaluated by host_sim/shaping only");
-  }
 }
 
 }  // namespace glidepath::host

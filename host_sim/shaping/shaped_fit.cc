@@ -64,9 +64,20 @@ void AppendRun(std::vector<PlanRun>& runs, uint32_t ticks) {
 
 ShapedFit FitShapedReference(const ShapedReference& reference, const std::vector<double>& counts_per_unit,
                              double bound_counts) {
+  return FitShapedReference(reference, counts_per_unit, bound_counts, {ShapedPart{0, reference.last_tick()}});
+}
+
+ShapedFit FitShapedReference(const ShapedReference& reference, const std::vector<double>& counts_per_unit,
+                             double bound_counts, const std::vector<ShapedPart>& parts) {
   const std::size_t axes = reference.timeline().axis_count();
   if (counts_per_unit.size() != axes || !(bound_counts >= 0.5)) {
     throw std::invalid_argument("FitShapedReference: one counts_per_unit per axis and a bound of at least 0.5");
+  }
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    if (parts[p].last_tick <= parts[p].first_tick || parts[p].last_tick > reference.last_tick() ||
+        (p > 0 && parts[p].first_tick < parts[p - 1].last_tick)) {
+      throw std::invalid_argument("FitShapedReference: parts must be non-empty, in order and within the program");
+    }
   }
   const double per_tick = 1.0 / reference.timeline().tick_hz();
   std::vector<AxisSamples> samples(axes);
@@ -80,34 +91,42 @@ ShapedFit FitShapedReference(const ShapedReference& reference, const std::vector
   ShapedFit fit;
   fit.ticks = reference.last_tick();
   fit.axes.resize(axes);
+  const std::size_t first = parts.empty() ? 0 : parts.front().first_tick;
   for (std::size_t a = 0; a < axes; ++a) {
-    fit.axes[a].start = PositionQ32_32::FromRaw(ToRaw(samples[a].position[0]));
-    fit.axes[a].start_velocity = VelocityQ32_32::FromRaw(ToRaw(samples[a].velocity[0]));
+    fit.axes[a].start = PositionQ32_32::FromRaw(ToRaw(samples[a].position[first]));
+    fit.axes[a].start_velocity = VelocityQ32_32::FromRaw(ToRaw(samples[a].velocity[first]));
   }
   std::vector<Candidate> candidates(axes);
-  for (std::size_t k0 = 0; k0 < fit.ticks;) {
-    uint32_t n = static_cast<uint32_t>(std::min<uint64_t>(kMaxShapedSegmentTicks, fit.ticks - k0));
-    for (;;) {
-      bool fits = true;
-      for (std::size_t a = 0; a < axes && fits; ++a) {
-        const ShapedAxisFit& axis = fit.axes[a];
-        const PositionQ32_32 from = axis.segments.empty() ? axis.start : axis.segments.back().end_position();
-        const VelocityQ32_32 from_velocity = axis.knots.empty() ? axis.start_velocity : axis.knots.back().velocity;
-        fits = TryAxis(samples[a], from, from_velocity, k0, n, bound_counts, &candidates[a]);
+  for (const ShapedPart& part : parts) {
+    ShapedPartFit part_fit;
+    part_fit.first_segment = fit.axes[0].segments.size();
+    for (std::size_t k0 = part.first_tick; k0 < part.last_tick;) {
+      uint32_t n = static_cast<uint32_t>(std::min<uint64_t>(kMaxShapedSegmentTicks, part.last_tick - k0));
+      for (;;) {
+        bool fits = true;
+        for (std::size_t a = 0; a < axes && fits; ++a) {
+          const ShapedAxisFit& axis = fit.axes[a];
+          const PositionQ32_32 from = axis.segments.empty() ? axis.start : axis.segments.back().end_position();
+          const VelocityQ32_32 from_velocity = axis.knots.empty() ? axis.start_velocity : axis.knots.back().velocity;
+          fits = TryAxis(samples[a], from, from_velocity, k0, n, bound_counts, &candidates[a]);
+        }
+        if (fits) break;
+        if (n == 1) throw std::logic_error("shaped fit: a one-tick segment missed the reference");
+        n /= 2;
       }
-      if (fits) break;
-      if (n == 1) throw std::logic_error("shaped fit: a one-tick segment missed the reference");
-      n /= 2;
+      for (std::size_t a = 0; a < axes; ++a) {
+        ShapedAxisFit& axis = fit.axes[a];
+        axis.knots.push_back(candidates[a].knot);
+        axis.segments.push_back(candidates[a].cubic);
+        axis.max_deviation_counts = std::max(axis.max_deviation_counts, candidates[a].worst);
+        axis.max_unrounded_deviation_counts = std::max(axis.max_unrounded_deviation_counts, candidates[a].worst_unrounded);
+      }
+      AppendRun(fit.runs, n);
+      AppendRun(part_fit.runs, n);
+      k0 += n;
     }
-    for (std::size_t a = 0; a < axes; ++a) {
-      ShapedAxisFit& axis = fit.axes[a];
-      axis.knots.push_back(candidates[a].knot);
-      axis.segments.push_back(candidates[a].cubic);
-      axis.max_deviation_counts = std::max(axis.max_deviation_counts, candidates[a].worst);
-      axis.max_unrounded_deviation_counts = std::max(axis.max_unrounded_deviation_counts, candidates[a].worst_unrounded);
-    }
-    AppendRun(fit.runs, n);
-    k0 += n;
+    part_fit.segment_count = fit.axes[0].segments.size() - part_fit.first_segment;
+    fit.parts.push_back(std::move(part_fit));
   }
   return fit;
 }

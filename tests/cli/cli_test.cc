@@ -182,9 +182,8 @@ TEST(Cli, RefusesBadScenarios) {
                 "--tick-hz 0");
 }
 
-// An axis's "shaper": each bad value at its pointer, a trigger pulse that the shaped motion would
-// not let settle at its move's dwell_s, and (until plan.bin carries shaped motion) any shaper at
-// its key rather than planned without it; exit 2, nothing written.
+// An axis's "shaper": each bad value at its pointer, and a trigger pulse that the shaped motion
+// would not let settle at its move's dwell_s; exit 2, nothing written.
 TEST(Cli, RefusesBadShapers) {
   struct Case {
     json shaper;
@@ -198,7 +197,6 @@ TEST(Cli, RefusesBadShapers) {
       {{{"type", "zvd"}, {"freq_hz", 20}, {"damping_ratio", 1}}, "/axes/0/shaper/damping_ratio"},
       {{{"type", "mzv"}, {"freq_hz", 20}, {"damping_ratio", -0.01}}, "/axes/0/shaper/damping_ratio"},
       {{{"type", "zv"}, {"freq_hz", 1}}, "/moves/0/dwell_s"},  // settles 0.5025 s after move 0: 0.5 s of dwell is short
-      {{{"type", "2hump_ei"}, {"freq_hz", 20}}, "/axes/0/shaper"},  // valid, but not planned yet
   };
   int index = 0;
   for (const Case& c : cases) {
@@ -328,6 +326,51 @@ TEST(Cli, GcodeProgramsPlanSimAndImportOnAMachine) {
   const CliRun no_machine = Glidepath("plan " + program.string() + " -o " + bad_out.string());
   EXPECT_EQ(no_machine.status, 2);
   EXPECT_NE(no_machine.err.find("needs --machine"), std::string::npos) << no_machine.err;
+}
+
+// A shaped scenario: `plan` writes segments moves, `stream` of its plan.bin gives the setpoints
+// `sim` gives, report.json has the shaping figures; a segments knot out of range is the reader's
+// error at /moves/0/segments with its byte, exit 2, nothing written.
+TEST(Cli, ShapedPlansStreamAsTheySimulateAndCorruptKnotsAreRefused) {
+  json scenario = BaseScenario();
+  scenario["axes"][0]["shaper"] = {{"type", "mzv"}, {"freq_hz", 15}};
+  scenario["axes"][1]["shaper"] = {{"type", "2hump_ei"}, {"freq_hz", 25}, {"damping_ratio", 0.05}};
+  const fs::path file = Write("shaped.json", scenario.dump());
+  const fs::path planned = Work() / "shaped_plan", simulated = Work() / "shaped_sim", streamed = Work() / "shaped_stream";
+  for (const fs::path& dir : {planned, simulated, streamed}) fs::remove_all(dir);
+  CliRun run = Glidepath("plan " + file.string() + " -o " + planned.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  run = Glidepath("sim " + file.string() + " -o " + simulated.string() + " --outputs setpoints,summary");
+  ASSERT_EQ(run.status, 0) << run.err;
+  run = Glidepath("stream " + (planned / "plan.bin").string() + " -o " + streamed.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json report = json::parse(Slurp(planned / "report.json"));
+  ASSERT_EQ(report["shaping"].size(), 2u);
+  EXPECT_EQ(report["shaping"][1]["shaper"]["type"], "2hump_ei");
+  EXPECT_GT(report["shaping"][0]["added_duration_s"].get<double>(), 0.0);
+  EXPECT_LE(report["shaping"][0]["peak_acceleration_shaped"].get<double>(),
+            report["shaping"][0]["peak_acceleration"].get<double>());
+  // The same rows after the header (whose axis names only the scenario knows).
+  auto rows = [](const std::string& csv) { return csv.substr(csv.find('\n')); };
+  EXPECT_EQ(rows(Slurp(streamed / "setpoints.csv")), rows(Slurp(simulated / "setpoints.csv")));
+  EXPECT_EQ(json::parse(Slurp(streamed / "summary.json"))["stream_fnv1a64"],
+            json::parse(Slurp(simulated / "summary.json"))["stream_fnv1a64"]);
+
+  // Move 0's first end knot (after its runs), position raised beyond the format's range.
+  std::string blob = Slurp(planned / "plan.bin");
+  const std::size_t move0 = glidepath::kPlanHeaderBytes + 2 * glidepath::kPlanAxisBytes;
+  ASSERT_EQ(static_cast<uint8_t>(blob[move0 + 33]), glidepath::kPlanMoveKindSegments);
+  uint32_t runs = 0;
+  for (int i = 0; i < 4; ++i) runs |= static_cast<uint32_t>(static_cast<uint8_t>(blob[move0 + 28 + i])) << (8 * i);
+  const std::size_t knot = move0 + glidepath::kPlanMoveHeaderBytes + runs * glidepath::kPlanRunBytes + 2 * glidepath::kPlanKnotBytes;
+  PutU32(blob, knot + 4, 0x7FFFFFFFu);  // raw 2^63 - 2^32 and more: beyond kMaxPositionRaw
+  Reseal(blob);
+  const fs::path bad = Write("shaped_corrupt.bin", blob);
+  const fs::path dir = Work() / "shaped_corrupt_out";
+  fs::remove_all(dir);
+  run = Glidepath("stream " + bad.string() + " -o " + dir.string());
+  ExpectRefused(run, bad.string(), "/moves/0/segments", dir, "segments knot");
+  EXPECT_NE(run.err.find("byte " + std::to_string(knot) + ")"), std::string::npos) << run.err;
 }
 
 }  // namespace

@@ -317,7 +317,7 @@ TEST(ShaperScenario, BadShapersNameTheirPointer) {
   EXPECT_EQ(ErrorOf(R"({"type": "zv", "freq_hz": 10})", R"(, "dwell_s": 0.11, "trigger_pulse_s": 0.05)"), "");
 }
 
-TEST(ShaperScenario, DefaultsAndUnplannedShapersAreRefusedAtTheirKey) {
+TEST(ShaperScenario, DefaultsAreFilledInAndShapedScenariosPlan) {
   const std::string text = R"({"tick_hz": 1000, "axes": [{"name": "x", "counts_per_unit": 10},
     {"name": "y", "counts_per_unit": 10, "shaper": {"type": "3hump_ei", "freq_hz": 12.5}}],
     "moves": [{"path": {"type": "polyline", "points": [[0, 0], [10, 5]]}, "profile": {"type": "constant", "duration_s": 1}}]})";
@@ -327,15 +327,11 @@ TEST(ShaperScenario, DefaultsAndUnplannedShapersAreRefusedAtTheirKey) {
   EXPECT_EQ(scenario.axes[1].shaper->type, ShaperType::kThreeHumpEi);
   EXPECT_EQ(scenario.axes[1].shaper->freq_hz, 12.5);
   EXPECT_EQ(scenario.axes[1].shaper->damping_ratio, 0.1);
-  try {
-    PlanScenario(scenario);
-    ADD_FAILURE() << "a shaped scenario planned without its shaper";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.pointer(), "/axes/1/shaper");
-  }
+  const Program shaped = PlanScenario(scenario);
   const Program program = PlanScenario(WithoutShapers(scenario));
-  const ShapedProgram shaped = ShapeProgram(program, ShapersOf(scenario));
-  EXPECT_DOUBLE_EQ(shaped.figures[1].added_duration_s, MakeShaper(*scenario.axes[1].shaper).duration_s());
+  EXPECT_DOUBLE_EQ(shaped.shaping.at(1).added_duration_s, MakeShaper(*scenario.axes[1].shaper).duration_s());
+  EXPECT_GT(shaped.last_tick, program.last_tick);
+  EXPECT_NE(shaped.blob, program.blob);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "glidepath/devices/setpoint.h"
@@ -32,5 +33,11 @@ class TickObserver {
 // every setpoint as little-endian int32, tick by tick, axis by axis. Does not judge: the caller
 // compares max_deviation_counts with bound_counts.
 void Certify(Program& program, TickObserver* observer = nullptr);
+
+// The same against any reference of the whole program: reference_at(tick, counts) writes every
+// axis's reference at that program tick, in counts. Each tick's deviation counts toward the
+// move the stream says it belongs to (TickInfo::move). The shaped program is certified so.
+void CertifyAgainst(Program& program, const std::function<void(uint64_t, double*)>& reference_at,
+                    TickObserver* observer = nullptr);
 
 }  // namespace glidepath::host

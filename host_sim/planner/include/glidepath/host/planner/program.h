@@ -15,6 +15,7 @@
 #include "glidepath/host/profiles/time_optimal.h"
 #include "glidepath/host/reference/reference_move.h"
 #include "glidepath/host/scenario/scenario.h"
+#include "glidepath/host/shaping/shaped_reference.h"
 #include "glidepath/plan/plan_format.h"
 #include "glidepath/profile/profile_desc.h"
 
@@ -91,6 +92,9 @@ struct Program {
   std::vector<uint8_t> blob;
   Certification certification;
   std::vector<std::string> notes;  // what the planner did on its own ("fit" stretches)
+  // Per axis when any axis has a shaper (empty otherwise): T_n and the peak acceleration unshaped
+  // and shaped. The moves are then segments moves (shaped_program.h: PlanShaped).
+  std::vector<AxisShapingFigures> shaping;
 
   double duration_s() const { return static_cast<double>(last_tick) / tick_hz; }
   std::size_t axis_count() const { return axes.size(); }

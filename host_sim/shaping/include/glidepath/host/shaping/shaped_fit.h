@@ -33,12 +33,27 @@ struct ShapedAxisFit {
   double max_unrounded_deviation_counts = 0;  // the segments' exact positions against it
 };
 
+// A stretch of ticks fitted with segments: first_tick .. last_tick (> first_tick). Between two
+// parts the reference must be at rest: the core holds the last segment's end there.
+struct ShapedPart {
+  uint64_t first_tick = 0;
+  uint64_t last_tick = 0;
+};
+
+// One part's share of the fit: its runs, and which of every axis's knots and segments are its.
+struct ShapedPartFit {
+  std::vector<PlanRun> runs;  // sum of segment_ticks x count == last_tick - first_tick
+  std::size_t first_segment = 0;
+  std::size_t segment_count = 0;
+};
+
 // The whole shaped program as the core runs it: segments of the same length on every axis (the
 // core's Segment), their lengths as the plan's runs, and each axis's knots and cubics.
 struct ShapedFit {
-  std::vector<PlanRun> runs;  // sum of segment_ticks x count == ticks
+  std::vector<PlanRun> runs;  // every part's, one after the other
   uint64_t ticks = 0;         // the shaped program's last tick
   std::vector<ShapedAxisFit> axes;
+  std::vector<ShapedPartFit> parts;
 };
 
 // Fits every axis of `reference` over ticks 0 .. last_tick() (counts = units x counts_per_unit[a]):
@@ -50,5 +65,12 @@ struct ShapedFit {
 // std::range_error where the reference leaves the core's position range.
 ShapedFit FitShapedReference(const ShapedReference& reference, const std::vector<double>& counts_per_unit,
                              double bound_counts);
+
+// The same over `parts` only (in tick order, not overlapping, within 0 .. last_tick()): each part
+// starts from where the previous one's last segment ended, with its last knot's velocity, so the
+// ticks between parts must be where the reference is at rest (the core holds them). Also throws
+// std::invalid_argument for parts out of order or empty.
+ShapedFit FitShapedReference(const ShapedReference& reference, const std::vector<double>& counts_per_unit,
+                             double bound_counts, const std::vector<ShapedPart>& parts);
 
 }  // namespace glidepath::host
