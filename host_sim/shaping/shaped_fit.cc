@@ -19,11 +19,29 @@ int64_t ToRaw(double counts) {
   return static_cast<int64_t>(raw);
 }
 
-// The reference of one axis at every tick, in counts and counts per tick.
+// The reference of one axis at every tick of a part (index 0 its first tick), in counts and
+// counts per tick.
 struct AxisSamples {
   std::vector<double> position;
   std::vector<double> velocity;
 };
+
+// Samples every axis over ticks first .. last, so that memory follows the part, not the program.
+void SamplePart(const ShapedReference& reference, const std::vector<double>& counts_per_unit, const ShapedPart& part,
+                std::vector<AxisSamples>& samples) {
+  const double per_tick = 1.0 / reference.timeline().tick_hz();
+  for (AxisSamples& axis : samples) {
+    axis.position.clear();
+    axis.velocity.clear();
+  }
+  for (uint64_t tick = part.first_tick; tick <= part.last_tick; ++tick) {
+    const MotionState state = reference.AtTick(static_cast<double>(tick));
+    for (std::size_t a = 0; a < samples.size(); ++a) {
+      samples[a].position.push_back(state.position[a] * counts_per_unit[a]);
+      samples[a].velocity.push_back(state.velocity[a] * counts_per_unit[a] * per_tick);
+    }
+  }
+}
 
 // One axis's candidate segment over ticks k0 .. k0 + n, and how far it strays.
 struct Candidate {
@@ -79,29 +97,24 @@ ShapedFit FitShapedReference(const ShapedReference& reference, const std::vector
       throw std::invalid_argument("FitShapedReference: parts must be non-empty, in order and within the program");
     }
   }
-  const double per_tick = 1.0 / reference.timeline().tick_hz();
   std::vector<AxisSamples> samples(axes);
-  for (uint64_t tick = 0; tick <= reference.last_tick(); ++tick) {
-    const MotionState state = reference.AtTick(static_cast<double>(tick));
-    for (std::size_t a = 0; a < axes; ++a) {
-      samples[a].position.push_back(state.position[a] * counts_per_unit[a]);
-      samples[a].velocity.push_back(state.velocity[a] * counts_per_unit[a] * per_tick);
-    }
-  }
   ShapedFit fit;
   fit.ticks = reference.last_tick();
   fit.axes.resize(axes);
-  const std::size_t first = parts.empty() ? 0 : parts.front().first_tick;
-  for (std::size_t a = 0; a < axes; ++a) {
-    fit.axes[a].start = PositionQ32_32::FromRaw(ToRaw(samples[a].position[first]));
-    fit.axes[a].start_velocity = VelocityQ32_32::FromRaw(ToRaw(samples[a].velocity[first]));
-  }
   std::vector<Candidate> candidates(axes);
   for (const ShapedPart& part : parts) {
+    SamplePart(reference, counts_per_unit, part, samples);
+    if (&part == &parts.front()) {
+      for (std::size_t a = 0; a < axes; ++a) {
+        fit.axes[a].start = PositionQ32_32::FromRaw(ToRaw(samples[a].position[0]));
+        fit.axes[a].start_velocity = VelocityQ32_32::FromRaw(ToRaw(samples[a].velocity[0]));
+      }
+    }
     ShapedPartFit part_fit;
     part_fit.first_segment = fit.axes[0].segments.size();
-    for (std::size_t k0 = part.first_tick; k0 < part.last_tick;) {
-      uint32_t n = static_cast<uint32_t>(std::min<uint64_t>(kMaxShapedSegmentTicks, part.last_tick - k0));
+    const std::size_t ticks = static_cast<std::size_t>(part.last_tick - part.first_tick);
+    for (std::size_t k0 = 0; k0 < ticks;) {
+      uint32_t n = static_cast<uint32_t>(std::min<uint64_t>(kMaxShapedSegmentTicks, ticks - k0));
       for (;;) {
         bool fits = true;
         for (std::size_t a = 0; a < axes && fits; ++a) {
