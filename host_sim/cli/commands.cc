@@ -22,6 +22,7 @@
 #include "glidepath/common/input_error.h"
 #include "glidepath/common/input_file.h"
 #include "load_scenario.h"
+#include "shaper_command.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
@@ -247,12 +248,23 @@ int DemoOne(const std::string& example, const std::string& out_dir) {
   return status;
 }
 
+// The slide's ringing before and after: every shaper tried at its resonance (`glidepath shaper`).
+int DemoShapers(const std::string& example, const std::string& axis) {
+  ShaperArgs args;
+  args.scenario = std::string(GLIDEPATH_EXAMPLES_DIR) + "/" + example;
+  args.axis = axis;
+  std::printf("glidepath demo: the %s's ringing unshaped (none) and under each shaper; the example uses mzv\n",
+              axis.c_str());
+  return RunShaper(args);
+}
+
 }  // namespace
 
-// The move-shoot-move slider, then the same slider keyframed (in DIR/keyframes).
+// The move-shoot-move slider (its ringing with and without shapers), then the same slider
+// keyframed (in DIR/keyframes), then a gantry at the fastest feed its axes allow (DIR/gantry).
 int RunDemo(const std::string& out_dir) {
-  // The slider as moves and as keyframes, then a gantry at the fastest feed its axes allow.
   int status = DemoOne("camera_slider.json", out_dir);
+  if (status == 0) status = DemoShapers("camera_slider.json", "slide");
   if (status == 0) status = DemoOne("camera_slider_keyframes.json", (std::filesystem::path(out_dir) / "keyframes").string());
   if (status == 0) status = DemoOne("gantry_optimal_blend.json", (std::filesystem::path(out_dir) / "gantry").string());
   return status;

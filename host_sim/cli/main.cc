@@ -17,6 +17,7 @@
 #include "load_scenario.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "run_command.h"
+#include "shaper_command.h"
 
 namespace {
 
@@ -131,6 +132,15 @@ int Main(int argc, char** argv) {
   import->add_option("program", import_program, "G-code program (.ngc .nc .gcode .g .tap)")->required();
   import->add_option("--machine", import_machine, "machine file: a scenario without moves")->required();
 
+  cli::ShaperArgs shaper_args;
+  std::string shaper_hz;
+  CLI::App* shaper = app.add_subcommand("shaper", "try every input shaper on AXIS at its sim resonance: residual vibration, added time, peak acceleration");
+  shaper->add_option("scenario", shaper_args.scenario, "scenario JSON, or a G-code program with --machine")->required();
+  shaper->add_option("--axis", shaper_args.axis, "the axis to shape (its sim.axes.NAME.resonance is the mode)")->required();
+  shaper->add_option("--machine", shaper_args.machine, "machine file for a G-code PROGRAM (.ngc .nc .gcode .g .tap)");
+  CLI::Option* shaper_hz_option = shaper->add_option("--tick-hz", shaper_hz, "override the scenario's tick_hz");
+  shaper->add_flag("--json", shaper_args.json, "print the table as JSON");
+
   CLI::App* demo = app.add_subcommand("demo", "simulate the camera slider (moves, then keyframes) and the blended gantry; say where the outputs are");
   demo->add_option("-o,--output", demo_out, "output directory (default: ./glidepath-demo)");
 
@@ -162,6 +172,7 @@ int Main(int argc, char** argv) {
     if (*plan_hz_option) plan_args.tick_hz = TickHzFlag(plan_hz);
     if (*sim_hz_option) sim_args.tick_hz = TickHzFlag(sim_hz);
     if (*run_hz_option) run_args.tick_hz = TickHzFlag(run_hz);
+    if (*shaper_hz_option) shaper_args.tick_hz = TickHzFlag(shaper_hz);
     if (*sim_late_option) sim_args.max_late_ms = MaxLateMsFlag(sim_late);
     if (*run_late_option) run_args.max_late_ms = MaxLateMsFlag(run_late);
     if (*trace_every_option) sim_args.trace_every = WholeNumberFlag(trace_every, "--trace-every", 1, 1000000000);
@@ -173,6 +184,7 @@ int Main(int argc, char** argv) {
     if (*demo) return cli::RunDemo(demo_out);
     if (*run) return cli::RunRun(run_args);
     if (*import) return cli::RunImport(import_program, import_machine);
+    if (*shaper) return cli::RunShaper(shaper_args);
   } catch (const glidepath::InputError& e) {  // scenario, plan blob, flag, driver map, missing chip
     std::fprintf(stderr, "glidepath: error: %s\n", e.what());
     return kBadInput;

@@ -18,7 +18,7 @@ target_compile_definitions(glidepath_cli_runner PRIVATE
   GLIDEPATH_CLI="${cli_command}" GLIDEPATH_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # Each suite would be killed by ctest rather than hang (the runner also kills a hung binary).
-glidepath_add_gtest(cli_tests SOURCES cli_test.cc hard_curves_cli_test.cc LIBS glidepath::host glidepath_cli_runner TIMEOUT 300)
+glidepath_add_gtest(cli_tests SOURCES cli_test.cc hard_curves_cli_test.cc shaper_cli_test.cc LIBS glidepath::host glidepath_cli_runner TIMEOUT 300)
 glidepath_add_gtest(sim_cli_tests SOURCES sim_examples_test.cc sim_faults_test.cc sim_checks.cc
   LIBS glidepath::host glidepath_cli_runner TIMEOUT 300)
 target_compile_definitions(sim_cli_tests PRIVATE GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

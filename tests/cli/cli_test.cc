@@ -99,11 +99,17 @@ TEST(Cli, DemoPrintsTheSummaryAndWhereThePlotIs) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out.rfind("glidepath demo: simulating ", 0), 0u) << run.out;
   EXPECT_NE(run.out.find("camera_slider.json"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("5 moves, 3 axes, 15001 ticks at 1000 Hz"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("sim: completed 15001 ticks"), std::string::npos) << run.out;
+  // The slide's MZV shaper lengthens each move's motion by 38 ticks (T_n = 37.5 ms).
+  EXPECT_NE(run.out.find("5 moves, 3 axes, 15039 ticks at 1000 Hz"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("sim: completed 15039 ticks"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("trigger pulses: 5 "), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("the plot: " + (dir / "plot.svg").string() + "\n"), std::string::npos) << run.out;
   EXPECT_TRUE(fs::is_regular_file(dir / "plot.svg"));
+  // The slide's ringing before and after: the shaper table, every type beside none.
+  EXPECT_NE(run.out.find("glidepath shaper: axis slide, resonance 20 Hz, damping 0.05"), std::string::npos) << run.out;
+  for (const char* row : {"\nnone ", "\nzv ", "\nmzv ", "\nzvd ", "\nei ", "\n2hump_ei ", "\n3hump_ei "}) {
+    EXPECT_NE(run.out.find(row), std::string::npos) << row << run.out;
+  }
   // Then the same slider keyframed, in DIR/keyframes, its plot last.
   EXPECT_NE(run.out.find("camera_slider_keyframes.json"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("1 move, 3 axes, 13001 ticks at 1000 Hz"), std::string::npos) << run.out;

@@ -79,18 +79,20 @@ std::string ExampleName(const ::testing::TestParamInfo<fs::path>& info) {
 INSTANTIATE_TEST_SUITE_P(HostSimExamples, Example, ::testing::ValuesIn(ExampleScenarios()), ExampleName);
 
 // The time-lapse's timing, from the README's rule: move i of K = round(2.0 s x 1 kHz) = 2000
-// ticks starts on tick 3000 i (after the dwell of D = 1000 ticks before it, sharing a tick); its
-// pulse of P = 50 ticks is on the first ticks of the dwell, 3000 i + 2001 .. 3000 i + 2050.
+// ticks starts on tick 3000 i (after the dwell of D = 1000 ticks before it, sharing a tick); the
+// slide's MZV shaper (20 Hz, zeta 0.05: T_n = 0.0375 s) lets its motion settle c = ceil(37.5) =
+// 38 ticks into the dwell, and the pulse of P = 50 ticks comes then: 3000 i + 2039 .. 3000 i +
+// 2088; the program lasts c ticks longer.
 TEST(CameraSlider, TriggerPulsesAtTheStartOfEachDwell) {
   const ExampleRun example = SimulateExample(fs::path(GLIDEPATH_SOURCE_DIR) / "host_sim/examples/camera_slider.json");
   ASSERT_EQ(example.run.status, 0) << example.run.err;
   const auto pulses = TriggerPulses(example.files);
   ASSERT_EQ(pulses.size(), 5u);
   for (long long i = 0; i < 5; ++i) {
-    EXPECT_EQ(pulses[i].first, 3000 * i + 2001) << "pulse " << i;
-    EXPECT_EQ(pulses[i].second, 3000 * i + 2050) << "pulse " << i;
+    EXPECT_EQ(pulses[i].first, 3000 * i + 2001 + 38) << "pulse " << i;
+    EXPECT_EQ(pulses[i].second, 3000 * i + 2050 + 38) << "pulse " << i;
   }
-  EXPECT_EQ(example.files.trace.rows.size(), 15001u);
+  EXPECT_EQ(example.files.trace.rows.size(), 15001u + 38u);
   EXPECT_NE(example.run.out.find("trigger pulses: 5 "), std::string::npos) << example.run.out;
 }
 
