@@ -58,6 +58,18 @@ struct Frame {
   double Y(double v) const { return y + h - (v - y_lo) / (y_hi - y_lo) * h; }
 };
 
+// A full-width panel's plot area at height `oy`, over times 0 .. x_hi seconds.
+Frame FullWidthPanel(double oy, double x_hi) {
+  Frame f;
+  f.x = kPanelPadLeft;
+  f.y = oy + kPanelPadTop;
+  f.w = kWidth - kPanelPadLeft - kPanelPadRight;
+  f.h = kPanelInnerHeight;
+  f.x_lo = 0.0;
+  f.x_hi = x_hi;
+  return f;
+}
+
 // Widens an empty or degenerate range, and pads it by 5 % either side.
 void PadRange(double* lo, double* hi) {
   if (!std::isfinite(*lo) || !std::isfinite(*hi)) {
@@ -241,13 +253,7 @@ void DrawLoadPanel(SvgBuilder& svg, double oy, const PlotRecorder& rec, const Si
   const SimAxis& a = program.axes[axis];
   const double tick_s = 1.0 / program.tick_hz;
   const size_t series = axis * kPlotSeriesCount + kLoadDeflection;
-  Frame f;
-  f.x = kPanelPadLeft;
-  f.y = oy + kPanelPadTop;
-  f.w = kWidth - kPanelPadLeft - kPanelPadRight;
-  f.h = kPanelInnerHeight;
-  f.x_lo = 0.0;
-  f.x_hi = std::max(tick_s, (rec.ticks() > 0 ? rec.ticks() - 1 : 0) * tick_s);
+  Frame f = FullWidthPanel(oy, std::max(tick_s, (rec.ticks() > 0 ? rec.ticks() - 1 : 0) * tick_s));
   double lo = 0.0, hi = 0.0;
   for (const auto& b : rec.buckets()) {
     lo = std::min(lo, b.series[series].min / a.counts_per_unit);
@@ -334,13 +340,7 @@ void DrawPath(SvgBuilder& svg, double ox, double oy, double ow, double oh, const
 // alone allow at that place) drawn behind it, so that the binding constraint shows where the
 // speed touches it.
 void DrawSpeedPanel(SvgBuilder& svg, double oy, const SimProgram& program, const SimReport& report) {
-  Frame f;
-  f.x = kPanelPadLeft;
-  f.y = oy + kPanelPadTop;
-  f.w = kWidth - kPanelPadLeft - kPanelPadRight;
-  f.h = kPanelInnerHeight;
-  f.x_lo = 0.0;
-  f.x_hi = std::max(1.0 / program.tick_hz, program.duration_s());
+  Frame f = FullWidthPanel(oy, std::max(1.0 / program.tick_hz, program.duration_s()));
   double top = 0;
   for (const PathSpeedPoint& p : program.path_speed) top = std::max(top, p.v);
   double lo = 0, hi = top * kLimitHeadroom;

@@ -147,13 +147,7 @@ class Planner {
     program_.blob = EncodePlan(contents);
 
     Certify(program_, observer_);
-    const Certification& c = program_.certification;
-    if (!(c.max_deviation_counts <= c.bound_counts)) {
-      throw InputError(program_.file, "", "cannot certify the plan: at tick " + std::to_string(c.worst_tick) +
-                                              " axis \"" + program_.axes[c.worst_axis].name + "\" is " +
-                                              Number(c.max_deviation_counts) + " counts from the reference (bound " +
-                                              Number(c.bound_counts) + ")");
-    }
+    RequireCertified(program_, "reference");
     return std::move(program_);
   }
 
@@ -499,6 +493,14 @@ class Planner {
 };
 
 }  // namespace
+
+void RequireCertified(const Program& program, const std::string& reference) {
+  const Certification& c = program.certification;
+  if (c.max_deviation_counts <= c.bound_counts) return;
+  throw InputError(program.file, "", "cannot certify the plan: at tick " + std::to_string(c.worst_tick) + " axis \"" +
+                                         program.axes[c.worst_axis].name + "\" is " + MessageNumber(c.max_deviation_counts) +
+                                         " counts from the " + reference + " (bound " + MessageNumber(c.bound_counts) + ")");
+}
 
 Program PlanScenario(const Scenario& scenario, const PlanOptions& options) {
   for (const AxisSpec& axis : scenario.axes) {

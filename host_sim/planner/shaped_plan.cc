@@ -181,13 +181,7 @@ void ShapePlannedProgram(Program& program, const std::vector<std::optional<Shape
         for (std::size_t a = 0; a < program.axis_count(); ++a) counts[a] = position[a] * program.counts_per_unit[a];
       },
       observer);
-  const Certification& c = program.certification;
-  if (!(c.max_deviation_counts <= c.bound_counts)) {
-    throw InputError(program.file, "", "cannot certify the shaped plan: at tick " + std::to_string(c.worst_tick) +
-                                           " axis \"" + program.axes[c.worst_axis].name + "\" is " +
-                                           MessageNumber(c.max_deviation_counts) + " counts from the shaped reference (bound " +
-                                           MessageNumber(c.bound_counts) + ")");
-  }
+  RequireCertified(program, "shaped reference");
 }
 
 Program PlanWithShapers(const Scenario& scenario, const std::vector<std::optional<ShaperSpec>>& shapers,

@@ -25,12 +25,6 @@ constexpr double kWindowFactors[] = {0.7, 1.0, 1.4, 2.0};
 // Samples per profile over the whole move (at least two on every piece: both ends).
 constexpr double kSamples = 20000;
 
-double Dot(const Point& a, const Point& b, int axes) {
-  double sum = 0;
-  for (int i = 0; i < axes; ++i) sum += a[i] * b[i];
-  return sum;
-}
-
 // A G1 join where q'' steps: the axis acceleration steps by step_i v^2 as the motion passes.
 struct CurvatureStep {
   std::size_t piece = 0;  // the join at the start of this piece

@@ -29,12 +29,6 @@ constexpr double kMinMergeTolerance = 1e-6;
 // the target gap, scaling the tolerance by the time lost, rather than stepping slowly.
 constexpr double kMergeAim = 0.5;
 
-double Dot(const Point& a, const Point& b, int axes) {
-  double sum = 0;
-  for (int i = 0; i < axes; ++i) sum += a[i] * b[i];
-  return sum;
-}
-
 // The path's geometry at one place, seen from one side of a join.
 struct Sample {
   Point tangent{};    // dq/ds

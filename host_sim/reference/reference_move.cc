@@ -11,12 +11,6 @@ namespace glidepath::host {
 
 namespace {
 
-double Dot(const Point& a, const Point& b, int axes) {
-  double sum = 0;
-  for (int i = 0; i < axes; ++i) sum += a[i] * b[i];
-  return sum;
-}
-
 // Below this parametric speed (relative to the piece's size) a point counts as a cusp.
 double CuspSpeed(const CubicPiece& piece, int axes) {
   double scale = 0;

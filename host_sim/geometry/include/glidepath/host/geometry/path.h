@@ -13,6 +13,13 @@ inline constexpr int kMaxAxes = 8;
 // A position or a derivative, one value per axis; axes past the path's axis_count are zero.
 using Point = std::array<double, kMaxAxes>;
 
+// The dot product of the first `axes` values of a and b.
+inline double Dot(const Point& a, const Point& b, int axes) {
+  double sum = 0;
+  for (int i = 0; i < axes; ++i) sum += a[i] * b[i];
+  return sum;
+}
+
 // One piece, per axis: C(u) = a u^3 + b u^2 + c u + d, u in [0, 1] (the seed's form).
 struct CubicPiece {
   Point a{};

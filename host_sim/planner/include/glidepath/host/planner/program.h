@@ -117,4 +117,8 @@ struct PlanOptions {
 // be certified.
 Program PlanScenario(const Scenario& scenario, const PlanOptions& options = {});
 
+// Throws InputError ("cannot certify the plan: at tick T axis "A" is D counts from the
+// `reference` (bound B)") when the program's certification is past its bound.
+void RequireCertified(const Program& program, const std::string& reference);
+
 }  // namespace glidepath::host
