@@ -249,6 +249,7 @@ void AppendMove(Scenario& scenario, MoveSpec move) {
   scenario.moves.push_back(std::move(move));
   if (scenario.moves.size() > 1) CheckJoin(scenario, scenario.moves.size() - 1);
   if (scenario.moves.back().profile.optimal) CheckOptimalLimits(scenario, scenario.moves.size() - 1);
+  CheckTriggerSettles(scenario, scenario.moves.size() - 1);
 }
 
 InputError AtMoveSource(const Scenario& scenario, const InputError& error) {

@@ -1,5 +1,6 @@
-// Input shaping through the binary: `glidepath shaper`'s table, and shaped `sim` runs against the
-// ringing of a 20 Hz, zeta 0.05 load on a servo slide (issue 18's acceptance, end to end).
+// Input shaping through the binary: `glidepath shaper`'s table, shaped `sim` runs against the
+// ringing of a 20 Hz, zeta 0.05 load on a servo slide (issue 18's acceptance, end to end), and a
+// shaped G-code machine.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -119,6 +120,37 @@ TEST(ShaperCli, AnUnknownAxisOrOneWithoutAResonanceIsRefused) {
       << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   EXPECT_TRUE(run.out.empty()) << run.out;
+}
+
+// G-code on a machine file whose axes carry shapers: `import` keeps them, `plan` shapes the
+// program (report.json's shaping), and M240 straight after a move, with no dwell for the EI
+// shaper on Y to settle in, is refused at the move's block: exit 2, FILE:LINE:COLUMN, no files.
+TEST(ShaperCli, AShapedMachinesGcodeIsShapedAndATriggerItCannotSettleForIsRefused) {
+  const fs::path machine = Write("shaped_machine.json", R"({"tick_hz": 1000, "axes": [
+    {"name": "X", "unit": "mm", "counts_per_unit": 1000, "v_max": 200, "a_max": 2000, "shaper": {"type": "zv", "freq_hz": 25}},
+    {"name": "Y", "unit": "mm", "counts_per_unit": 1000, "v_max": 200, "a_max": 2000, "shaper": {"type": "ei", "freq_hz": 30}}]})");
+  const fs::path good = Write("shaped_ok.ngc", "G21 G90\nG0 X10 Y5\nG4 P0.1\nM240\nG1 X20 F3000\nM2\n");
+  CliRun run = Glidepath("import " + good.string() + " --machine " + machine.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(json::parse(run.out)["axes"][1]["shaper"]["type"], "ei");
+  const fs::path dir = Work() / "shaped_gcode_out";
+  fs::remove_all(dir);
+  run = Glidepath("plan " + good.string() + " --machine " + machine.string() + " -o " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json shaping = json::parse(Slurp(dir / "report.json"))["shaping"];
+  ASSERT_EQ(shaping.size(), 2u);
+  EXPECT_EQ(shaping[1]["shaper"]["type"], "ei");
+  EXPECT_GT(shaping[1]["added_duration_s"].get<double>(), 0.03);
+
+  const fs::path bad = Write("shaped_short.ngc", "G21 G90\nG0 X10 Y5\n  G1 X20 F3000\nM240\nM2\n");
+  const fs::path bad_dir = Work() / "shaped_short_out";
+  fs::remove_all(bad_dir);
+  run = Glidepath("plan " + bad.string() + " --machine " + machine.string() + " -o " + bad_dir.string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err.rfind("glidepath: error: " + bad.string() + ":3:3: ", 0), 0u) << run.err;
+  EXPECT_NE(run.err.find("trigger pulse"), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_FALSE(fs::exists(bad_dir));
 }
 
 }  // namespace

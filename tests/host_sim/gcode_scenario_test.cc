@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -16,11 +14,10 @@
 #include "glidepath/host/gcode/machine.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/reference/reference_move.h"
+#include "test_files.h"
 
 namespace glidepath::host {
 namespace {
-
-namespace fs = std::filesystem;
 
 const char* kXyz = R"({"tick_hz": 1000,
  "axes": [
@@ -30,11 +27,7 @@ const char* kXyz = R"({"tick_hz": 1000,
  "gcode": {"blend": 0.001, "pause_s": 0.25}})";
 
 std::string WriteProgram(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(GLIDEPATH_BINARY_DIR) / "gcode_scenario_test";
-  fs::create_directories(dir);
-  const fs::path file = dir / name;
-  std::ofstream(file) << text;
-  return file.string();
+  return WriteTestFile("gcode_scenario_test", name, text);
 }
 
 struct QuickTest {

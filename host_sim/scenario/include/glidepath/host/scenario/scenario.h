@@ -80,7 +80,9 @@ Scenario ParseMachineScenario(const std::string& text, const std::string& file, 
 // One object of a scenario's "moves", read as ParseScenario reads it (pointer "/moves/N").
 MoveSpec ParseMove(const nlohmann::json& value, const std::string& file, const std::string& pointer,
                    int axis_count, uint32_t tick_hz);
-// Appends a move, which must start where the last one ends (InputError at its path otherwise).
+// Appends a move, checked as ParseScenario checks each move: it must start where the last one
+// ends (InputError at its path), an optimal profile needs the axes' limits, and a trigger pulse
+// must fit its dwell once the axes' shapers have settled (InputError at its dwell_s).
 void AppendMove(Scenario& scenario, MoveSpec move);
 // An error at "/moves/N..." of a scenario read from G-code, named instead by the block that made
 // move N: InputError("FILE:LINE:COLUMN", "", "KEY: message") (KEY the rest of the pointer, e.g.
