@@ -140,6 +140,9 @@ TEST(SimFaults, EstopMidMoveStopsEveryAxisWithinItsAMax) {
 TEST(SimFaults, EstopAt50kHzStopsUnderControlWithinEveryAMax) {
   json scenario = CameraSlider();
   scenario["tick_hz"] = 50000;
+  // The stop is the runtime's, whatever the plan: without the slide's shaper the plan is not
+  // fitted again at every one of its 750 000 ticks (2 minutes under qemu-aarch64 with it).
+  scenario["axes"][0].erase("shaper");
   scenario["sim"].erase("stepper_axes");  // the slide as a servo, like the others
   scenario["sim"].erase("stepper");
   const FaultRun fault = SimulateWith(scenario, {{"at_s", 1.0}, {"type", "estop"}});
