@@ -19,7 +19,8 @@ struct HermiteCubic {
   int64_t c3 = 0;
 };
 
-HermiteCubic MakeHermite(const ArcTableEntry& e0, const ArcTableEntry& e1, uint64_t interval_width) {
+HermiteCubic MakeHermite(const ArcTableEntry& e0, const ArcTableEntry& e1,
+                         uint64_t interval_width) {
   HermiteCubic h;
   h.u0 = static_cast<int64_t>(e0.u) * (int64_t{1} << kExtraBits);
   h.u1 = static_cast<int64_t>(e1.u) * (int64_t{1} << kExtraBits);
@@ -77,7 +78,8 @@ void IntervalOf(const ArcTableSpanDesc& span, int32_t s_raw, uint32_t* k_out, ui
   uint64_t t = kOneQ32;
   if (s_raw != span.s_end) {
     const uint64_t offset = static_cast<uint64_t>(s_raw - span.s_begin);
-    const Int128 position = ShiftRightFloor(MulU64(offset, span.index_scale), 31);  // intervals, Q.32
+    const Int128 position =
+        ShiftRightFloor(MulU64(offset, span.index_scale), 31);  // intervals, Q.32
     const uint64_t q32 = position.lo;
     if ((q32 >> 32) < n) {
       k = static_cast<uint32_t>(q32 >> 32);
@@ -89,15 +91,16 @@ void IntervalOf(const ArcTableSpanDesc& span, int32_t s_raw, uint32_t* k_out, ui
 }
 
 // The point at t of the interval between entries e0 and e1 of the span.
-Result<ArcPoint> PointInInterval(const ArcTableSpanDesc& span, const ArcTableEntry& e0, const ArcTableEntry& e1,
-                                 uint64_t t) {
+Result<ArcPoint> PointInInterval(const ArcTableSpanDesc& span, const ArcTableEntry& e0,
+                                 const ArcTableEntry& e1, uint64_t t) {
   const HermiteCubic h = MakeHermite(e0, e1, span.interval_width);
   ArcPoint point;
   point.piece = span.piece;
   point.u = UnitQ2_30::FromRaw(ToUnitRaw(HermiteValue(h, t)));
   // du/ds = du/dt * N / W, and N / W in normalized s is index_scale / 2^33.
-  const Int128 du_ds = ShiftRightRound(MulU64(static_cast<uint64_t>(HermiteSlope(h, t)), span.index_scale),
-                                       kArcHermiteFracBits + 33 - RateQ32_32::kFracBits);
+  const Int128 du_ds =
+      ShiftRightRound(MulU64(static_cast<uint64_t>(HermiteSlope(h, t)), span.index_scale),
+                      kArcHermiteFracBits + 33 - RateQ32_32::kFracBits);
   if (!du_ds.FitsInt64()) return Status::Overflow();
   point.du_ds = RateQ32_32::FromRaw(du_ds.ToInt64Unchecked());
   return point;
@@ -115,7 +118,8 @@ struct DecodedTable {
 
 }  // namespace
 
-Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const ArcTableEntry> entries, int32_t s_raw) {
+Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const ArcTableEntry> entries,
+                                    int32_t s_raw) {
   GLIDEPATH_ASSERT(entries.size() == static_cast<size_t>(span.interval_count) + 1);
   uint32_t k = 0;
   uint64_t t = 0;
@@ -142,7 +146,8 @@ Status ValidateTable(const Table& table, uint32_t piece_count) {
     if (span.piece >= piece_count) return Status::CorruptData();
     if (i == 0 ? span.s_begin != 0 : span.s_begin != before.s_end) return Status::CorruptData();
     // expected_entries <= entry_count above: every index below is in range.
-    for (uint32_t e = span.first_entry; e <= LastEntry(span); ++e) GLIDEPATH_TRY(table.entry(e).Validate());
+    for (uint32_t e = span.first_entry; e <= LastEntry(span); ++e)
+      GLIDEPATH_TRY(table.entry(e).Validate());
     for (uint32_t e = span.first_entry; e < LastEntry(span); ++e) {
       const ArcTableEntry e0 = table.entry(e);
       const ArcTableEntry e1 = table.entry(e + 1);
@@ -167,18 +172,20 @@ Status ValidateTable(const Table& table, uint32_t piece_count) {
     before = span;
   }
   if (expected_entries != entry_count) return Status::CorruptData();
-  if (before.s_end != kUnitOneRaw || table.entry(LastEntry(before)).u != kUnitOneRaw) return Status::CorruptData();
+  if (before.s_end != kUnitOneRaw || table.entry(LastEntry(before)).u != kUnitOneRaw)
+    return Status::CorruptData();
   return Status::Ok();
 }
 
 }  // namespace
 
-Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries, uint32_t piece_count) {
+Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries,
+                        uint32_t piece_count) {
   return ValidateTable(DecodedTable{spans, entries}, piece_count);
 }
 
-Result<ArcTable> ArcTable::Create(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries,
-                                  uint32_t piece_count) {
+Result<ArcTable> ArcTable::Create(Span<const ArcTableSpanDesc> spans,
+                                  Span<const ArcTableEntry> entries, uint32_t piece_count) {
   GLIDEPATH_TRY(ValidateArcTable(spans, entries, piece_count));
   if (spans.size() > UINT32_MAX || entries.size() > UINT32_MAX) return Status::CorruptData();
   ArcTable table;
@@ -189,10 +196,12 @@ Result<ArcTable> ArcTable::Create(Span<const ArcTableSpanDesc> spans, Span<const
   return table;
 }
 
-Result<ArcTable> ArcTable::OverRecords(Span<const uint8_t> span_records, Span<const uint8_t> entry_records,
-                                       uint32_t piece_count) {
-  if (span_records.size() % kArcSpanRecordBytes != 0 || entry_records.size() % kArcEntryRecordBytes != 0 ||
-      span_records.size() / kArcSpanRecordBytes > UINT32_MAX || entry_records.size() / kArcEntryRecordBytes > UINT32_MAX) {
+Result<ArcTable> ArcTable::OverRecords(Span<const uint8_t> span_records,
+                                       Span<const uint8_t> entry_records, uint32_t piece_count) {
+  if (span_records.size() % kArcSpanRecordBytes != 0 ||
+      entry_records.size() % kArcEntryRecordBytes != 0 ||
+      span_records.size() / kArcSpanRecordBytes > UINT32_MAX ||
+      entry_records.size() / kArcEntryRecordBytes > UINT32_MAX) {
     return Status::CorruptData();
   }
   ArcTable table;
@@ -251,7 +260,8 @@ Result<UnitQ2_30> ArcTable::ArcLengthAt(uint32_t piece, UnitQ2_30 u) const {
   while (lo < hi) {
     const uint32_t mid = lo + (hi - lo) / 2;
     const ArcTableSpanDesc candidate = span(mid);
-    const bool before = candidate.piece < piece || (candidate.piece == piece && entry(LastEntry(candidate)).u < x);
+    const bool before =
+        candidate.piece < piece || (candidate.piece == piece && entry(LastEntry(candidate)).u < x);
     if (before) {
       lo = mid + 1;
     } else {

@@ -37,7 +37,8 @@ CurveSlopeQ40_24 EvaluateDerivative(const CurveCoeffs& c, UnitQ2_30 u) {
 
 Result<Curve> Curve::Create(CurveDesc desc, Span<const CurveCoeffs> coeffs) {
   GLIDEPATH_TRY(desc.Validate());
-  if (coeffs.size() != static_cast<size_t>(desc.piece_count) * desc.axis_count) return Status::CorruptData();
+  if (coeffs.size() != static_cast<size_t>(desc.piece_count) * desc.axis_count)
+    return Status::CorruptData();
   for (const CurveCoeffs& c : coeffs) GLIDEPATH_TRY(c.Validate());
   Curve curve;
   curve.desc_ = desc;
@@ -51,7 +52,8 @@ Result<Curve> Curve::OverRecords(CurveDesc desc, Span<const uint8_t> records) {
   if (records.size() / kCurveRecordBytes != count || records.size() % kCurveRecordBytes != 0) {
     return Status::CorruptData();
   }
-  for (size_t i = 0; i < count; ++i) GLIDEPATH_TRY(DecodeCurveRecord(records.data() + i * kCurveRecordBytes).Validate());
+  for (size_t i = 0; i < count; ++i)
+    GLIDEPATH_TRY(DecodeCurveRecord(records.data() + i * kCurveRecordBytes).Validate());
   Curve curve;
   curve.desc_ = desc;
   curve.records_ = records.data();
@@ -66,13 +68,15 @@ Status Curve::CheckArguments(uint32_t piece, UnitQ2_30 u, size_t out_size) const
 
 Status Curve::Position(uint32_t piece, UnitQ2_30 u, Span<PositionQ32_32> out) const {
   GLIDEPATH_TRY(CheckArguments(piece, u, out.size()));
-  for (uint32_t axis = 0; axis < desc_.axis_count; ++axis) out[axis] = EvaluatePosition(coeffs(piece, axis), u);
+  for (uint32_t axis = 0; axis < desc_.axis_count; ++axis)
+    out[axis] = EvaluatePosition(coeffs(piece, axis), u);
   return Status::Ok();
 }
 
 Status Curve::Derivative(uint32_t piece, UnitQ2_30 u, Span<CurveSlopeQ40_24> out) const {
   GLIDEPATH_TRY(CheckArguments(piece, u, out.size()));
-  for (uint32_t axis = 0; axis < desc_.axis_count; ++axis) out[axis] = EvaluateDerivative(coeffs(piece, axis), u);
+  for (uint32_t axis = 0; axis < desc_.axis_count; ++axis)
+    out[axis] = EvaluateDerivative(coeffs(piece, axis), u);
   return Status::Ok();
 }
 

@@ -26,8 +26,9 @@ Status ReadKnotAt(Span<const uint8_t> blob, size_t offset, PlanKnot* out) {
 
 }  // namespace
 
-Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveFrame& f, MoveStorage& out,
-                                      size_t* record_bytes, PlanError* error) const {
+Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveFrame& f,
+                                      MoveStorage& out, size_t* record_bytes,
+                                      PlanError* error) const {
   const Status corrupt = Status::CorruptData();
   const uint32_t axes = header_.axis_count;
   // The size the counts imply, in 64 bits so that no count can wrap it.
@@ -48,12 +49,14 @@ Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveF
                              : f.profile_pieces != 0                ? 34
                              : f.reserved != 0                      ? 36
                                                                     : 0;
-  if (bad_field != 0) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
+  if (bad_field != 0)
+    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
 
   const size_t runs_at = offset + kPlanMoveHeaderBytes;
   uint64_t segments = 0;
   GLIDEPATH_TRY(CheckRuns(runs_at, f.runs, f.ticks, index, &segments, error));
-  if (segments != f.pieces) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + 16);
+  if (segments != f.pieces)
+    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + 16);
 
   // Every knot within the format's bounds, each error naming its own knot's byte.
   const size_t knots_at = runs_at + size_t{f.runs} * kPlanRunBytes;
@@ -85,10 +88,12 @@ Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveF
   return Status::Ok();
 }
 
-Status PlanReader::ReadKnot(const MoveStorage& move, uint32_t knot, uint32_t axis, PlanKnot* out) const {
+Status PlanReader::ReadKnot(const MoveStorage& move, uint32_t knot, uint32_t axis,
+                            PlanKnot* out) const {
   if (move.kind() != PlanMoveKind::kSegments) return Status::InvalidArgument();
   if (knot > move.segment_count() || axis >= header_.axis_count) return Status::OutOfRange();
-  const size_t at = move.knots_offset_ + (size_t{knot} * header_.axis_count + axis) * kPlanKnotBytes;
+  const size_t at =
+      move.knots_offset_ + (size_t{knot} * header_.axis_count + axis) * kPlanKnotBytes;
   return ReadKnotAt(blob_, at, out);
 }
 

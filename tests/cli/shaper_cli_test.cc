@@ -30,10 +30,13 @@ using glidepath::cli_testing::Slurp;
 json RingingSlide() {
   return json::parse(R"({
     "tick_hz": 1000,
-    "axes": [{"name": "x", "unit": "mm", "counts_per_unit": 1000, "min": -1, "max": 100, "v_max": 300, "a_max": 3000}],
-    "moves": [{"path": {"type": "polyline", "points": [[0], [40]]}, "profile": {"type": "trapezoid", "v_max": 300, "a_max": 3000},
+    "axes": [{"name": "x", "unit": "mm", "counts_per_unit": 1000, "min": -1, "max": 100,
+      "v_max": 300, "a_max": 3000}],
+    "moves": [{"path": {"type": "polyline", "points": [[0], [40]]},
+      "profile": {"type": "trapezoid", "v_max": 300, "a_max": 3000},
                "dwell_s": 1.0, "trigger_pulse_s": 0.05},
-              {"path": {"type": "polyline", "points": [[40], [0]]}, "profile": {"type": "trapezoid", "v_max": 300, "a_max": 3000},
+              {"path": {"type": "polyline", "points": [[40], [0]]},
+                "profile": {"type": "trapezoid", "v_max": 300, "a_max": 3000},
                "dwell_s": 1.0}],
     "sim": {"servo": {"natural_hz": 150, "damping": 0.9},
             "axes": {"x": {"resonance": {"freq_hz": 20, "damping": 0.05}}}}
@@ -127,15 +130,19 @@ TEST(ShaperCli, AnUnknownAxisOrOneWithoutAResonanceIsRefused) {
 // shaper on Y to settle in, is refused at the move's block: exit 2, FILE:LINE:COLUMN, no files.
 TEST(ShaperCli, AShapedMachinesGcodeIsShapedAndATriggerItCannotSettleForIsRefused) {
   const fs::path machine = Write("shaped_machine.json", R"({"tick_hz": 1000, "axes": [
-    {"name": "X", "unit": "mm", "counts_per_unit": 1000, "v_max": 200, "a_max": 2000, "shaper": {"type": "zv", "freq_hz": 25}},
-    {"name": "Y", "unit": "mm", "counts_per_unit": 1000, "v_max": 200, "a_max": 2000, "shaper": {"type": "ei", "freq_hz": 30}}]})");
-  const fs::path good = Write("shaped_ok.ngc", "G21 G90\nG0 X10 Y5\nG4 P0.1\nM240\nG1 X20 F3000\nM2\n");
+    {"name": "X", "unit": "mm", "counts_per_unit": 1000, "v_max": 200, "a_max": 2000,
+      "shaper": {"type": "zv", "freq_hz": 25}},
+    {"name": "Y", "unit": "mm", "counts_per_unit": 1000, "v_max": 200, "a_max": 2000,
+      "shaper": {"type": "ei", "freq_hz": 30}}]})");
+  const fs::path good =
+      Write("shaped_ok.ngc", "G21 G90\nG0 X10 Y5\nG4 P0.1\nM240\nG1 X20 F3000\nM2\n");
   CliRun run = Glidepath("import " + good.string() + " --machine " + machine.string());
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(json::parse(run.out)["axes"][1]["shaper"]["type"], "ei");
   const fs::path dir = Work() / "shaped_gcode_out";
   fs::remove_all(dir);
-  run = Glidepath("plan " + good.string() + " --machine " + machine.string() + " -o " + dir.string());
+  run =
+      Glidepath("plan " + good.string() + " --machine " + machine.string() + " -o " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
   const json shaping = json::parse(Slurp(dir / "report.json"))["shaping"];
   ASSERT_EQ(shaping.size(), 2u);
@@ -145,7 +152,8 @@ TEST(ShaperCli, AShapedMachinesGcodeIsShapedAndATriggerItCannotSettleForIsRefuse
   const fs::path bad = Write("shaped_short.ngc", "G21 G90\nG0 X10 Y5\n  G1 X20 F3000\nM240\nM2\n");
   const fs::path bad_dir = Work() / "shaped_short_out";
   fs::remove_all(bad_dir);
-  run = Glidepath("plan " + bad.string() + " --machine " + machine.string() + " -o " + bad_dir.string());
+  run = Glidepath("plan " + bad.string() + " --machine " + machine.string() + " -o " +
+                  bad_dir.string());
   EXPECT_EQ(run.status, 2);
   EXPECT_EQ(run.err.rfind("glidepath: error: " + bad.string() + ":3:3: ", 0), 0u) << run.err;
   EXPECT_NE(run.err.find("trigger pulse"), std::string::npos) << run.err;

@@ -13,8 +13,8 @@ namespace glidepath {
 // A place on the move's curve found from its normalized arc length.
 struct ArcPoint {
   uint32_t piece = 0;
-  UnitQ2_30 u;        // the piece's parameter
-  RateQ32_32 du_ds;   // the derivative of the interpolated u(s), s normalized (>= 0)
+  UnitQ2_30 u;       // the piece's parameter
+  RateQ32_32 du_ds;  // the derivative of the interpolated u(s), s normalized (>= 0)
 };
 
 // The Hermite arithmetic works on u with this many fraction bits (Q9.54 in int64), so that only
@@ -30,7 +30,8 @@ int64_t ArcIntervalTangent(int64_t du_ds, uint64_t interval_width);
 // it, the cubic Hermite interpolant of the two end entries' u and tangents. u is rounded once
 // and kept between the two entries' u. The span and entries must have passed ValidateArcTable.
 // Returns: ok; kOverflow when du/ds does not fit RateQ32_32 (not for tables the host builds).
-Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const ArcTableEntry> entries, int32_t s_raw);
+Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const ArcTableEntry> entries,
+                                    int32_t s_raw);
 
 // Checks a whole table, every record and how the records fit together.
 // Returns:
@@ -43,7 +44,8 @@ Result<ArcPoint> InterpolateArcSpan(const ArcTableSpanDesc& span, Span<const Arc
 //                 table does not start at u = 0 or end at u = 1; consecutive spans of one piece do
 //                 not share their u, or a span leaving a piece does not end at u = 1 and the next
 //                 start at u = 0
-Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries, uint32_t piece_count);
+Status ValidateArcTable(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries,
+                        uint32_t piece_count);
 
 // The table of one move, either decoded in RAM or the plan's records read where they lie (flash,
 // any alignment), decoded one at a time. The view borrows them; they must outlive it.
@@ -52,24 +54,27 @@ class ArcTable {
   constexpr ArcTable() = default;
 
   // Returns: ok; kCorruptData as ValidateArcTable.
-  static Result<ArcTable> Create(Span<const ArcTableSpanDesc> spans, Span<const ArcTableEntry> entries,
-                                 uint32_t piece_count);
+  static Result<ArcTable> Create(Span<const ArcTableSpanDesc> spans,
+                                 Span<const ArcTableEntry> entries, uint32_t piece_count);
   // The same over the plan's records (kArcSpanRecordBytes and kArcEntryRecordBytes each).
   // Returns: ok; kCorruptData as ValidateArcTable, or a size that is not a whole number of records.
-  static Result<ArcTable> OverRecords(Span<const uint8_t> span_records, Span<const uint8_t> entry_records,
-                                      uint32_t piece_count);
+  static Result<ArcTable> OverRecords(Span<const uint8_t> span_records,
+                                      Span<const uint8_t> entry_records, uint32_t piece_count);
 
   uint32_t span_count() const { return span_count_; }
   uint32_t entry_count() const { return entry_count_; }
   // Span i and entry i (below span_count() and entry_count(), asserted), decoded.
   ArcTableSpanDesc span(uint32_t i) const {
     GLIDEPATH_ASSERT(i < span_count_);
-    return span_records_ != nullptr ? DecodeArcSpanRecord(span_records_ + size_t{i} * kArcSpanRecordBytes) : spans_[i];
+    return span_records_ != nullptr
+               ? DecodeArcSpanRecord(span_records_ + size_t{i} * kArcSpanRecordBytes)
+               : spans_[i];
   }
   ArcTableEntry entry(uint32_t i) const {
     GLIDEPATH_ASSERT(i < entry_count_);
-    return entry_records_ != nullptr ? DecodeArcEntryRecord(entry_records_ + size_t{i} * kArcEntryRecordBytes)
-                                     : entries_[i];
+    return entry_records_ != nullptr
+               ? DecodeArcEntryRecord(entry_records_ + size_t{i} * kArcEntryRecordBytes)
+               : entries_[i];
   }
 
   // The piece, u and du/ds at normalized arc length s. The span is found by binary search over
@@ -92,9 +97,9 @@ class ArcTable {
  private:
   uint32_t FindSpan(int32_t s_raw) const;
 
-  Span<const ArcTableSpanDesc> spans_;       // decoded records, or
+  Span<const ArcTableSpanDesc> spans_;  // decoded records, or
   Span<const ArcTableEntry> entries_;
-  const uint8_t* span_records_ = nullptr;    // the plan's records
+  const uint8_t* span_records_ = nullptr;  // the plan's records
   const uint8_t* entry_records_ = nullptr;
   uint32_t span_count_ = 0;
   uint32_t entry_count_ = 0;

@@ -18,10 +18,10 @@ namespace glidepath {
 // too), and where the speed is zero du/ds is infinite (u - u* grows like the square root of
 // s - s*). A cubic Hermite interpolant is accurate only where u(s) is smooth, so the table is cut
 // into spans at every piece junction and at every interior minimum of the speed; the host builder
-// halves a span further wherever one uniform spacing cannot meet the tolerance (towards a zero-speed
-// end the spans shrink geometrically). Inside a span the entries are uniform in s, so the entry
-// is found by one multiplication (index_scale), never a search; the span is found by a binary
-// search over the few spans, or in O(1) from the previous span while s only grows.
+// halves a span further wherever one uniform spacing cannot meet the tolerance (towards a
+// zero-speed end the spans shrink geometrically). Inside a span the entries are uniform in s, so
+// the entry is found by one multiplication (index_scale), never a search; the span is found by a
+// binary search over the few spans, or in O(1) from the previous span while s only grows.
 //
 // Why u as UnitQ2_30: 1.0 is exact, it is the format every stage hands u in, and its resolution
 // 2^-30 moves a point by |C'(u)| * 2^-31 counts at most: under 1/256 count unless a piece's

@@ -39,7 +39,8 @@ class ByteReader {
     if (remaining() < width) return Status::CorruptData();
     T value = 0;
     for (size_t i = 0; i < width; ++i) {
-      value = static_cast<T>(value | static_cast<T>(static_cast<T>(bytes_[position_ + i]) << (8 * i)));
+      value =
+          static_cast<T>(value | static_cast<T>(static_cast<T>(bytes_[position_ + i]) << (8 * i)));
     }
     position_ += width;
     *out = value;
@@ -53,11 +54,13 @@ class ByteReader {
 // Little-endian loads at any alignment from bytes whose bounds the caller has checked (a record
 // that a view validated when it was created): no length check, no type punning.
 inline uint32_t LoadU32LE(const uint8_t* p) {
-  return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 | static_cast<uint32_t>(p[2]) << 16 |
-         static_cast<uint32_t>(p[3]) << 24;
+  return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
+         static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
 }
 inline int32_t LoadI32LE(const uint8_t* p) { return static_cast<int32_t>(LoadU32LE(p)); }
-inline uint64_t LoadU64LE(const uint8_t* p) { return uint64_t{LoadU32LE(p)} | uint64_t{LoadU32LE(p + 4)} << 32; }
+inline uint64_t LoadU64LE(const uint8_t* p) {
+  return uint64_t{LoadU32LE(p)} | uint64_t{LoadU32LE(p + 4)} << 32;
+}
 inline int64_t LoadI64LE(const uint8_t* p) { return static_cast<int64_t>(LoadU64LE(p)); }
 
 }  // namespace glidepath

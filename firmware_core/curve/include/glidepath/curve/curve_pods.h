@@ -57,7 +57,8 @@ static_assert(sizeof(CurveDesc) == 8, "CurveDesc is an 8-byte plan record");
 // A CurveCoeffs as the plan stores it: a, b, c, d as little-endian int64, 32 bytes.
 inline constexpr size_t kCurveRecordBytes = 32;
 inline CurveCoeffs DecodeCurveRecord(const uint8_t* record) {
-  return CurveCoeffs{LoadI64LE(record), LoadI64LE(record + 8), LoadI64LE(record + 16), LoadI64LE(record + 24)};
+  return CurveCoeffs{LoadI64LE(record), LoadI64LE(record + 8), LoadI64LE(record + 16),
+                     LoadI64LE(record + 24)};
 }
 
 }  // namespace glidepath
