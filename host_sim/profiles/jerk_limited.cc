@@ -17,7 +17,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // tests 1e-3): room for what happens between samples.
 constexpr double kMargin = 0.998;
 // The share of j_max the geometry's own jerk (|q'''| v^3) may take in the first step.
-constexpr double kGeometryJerkShare = 0.5;
+constexpr double kGeometryJerkShare = 0.9;
 // The share of j_max a curvature step at a G1 join may take in the first step.
 constexpr double kJoinShare = 0.8;
 // Windows tried, as multiples of max_i a_max_i / j_max_i (the scurve's jerk time on one axis).
@@ -77,7 +77,10 @@ class SpeedCap {
     }
   }
 
-  double operator()(double s) const {
+  double operator()(double s) const { return std::min(GeometryCap(s), StepCap(s)); }
+
+  // The cap where the geometry's own jerk (|q'''| v^3) binds, alone.
+  double GeometryCap(double s) const {
     const int axes = path_.axis_count();
     const ChainParam at = table_.ParamAt(s);
     const ArcDerivatives g = ArcDerivativesAt(path_.piece(at.piece), axes, at.u);
@@ -86,6 +89,12 @@ class SpeedCap {
       const double d3 = std::fabs(g.d3[i]);
       if (limits_.j_max[i] > 0 && d3 > 0 && std::isfinite(d3)) v = std::min(v, std::cbrt(kGeometryJerkShare * limits_.j_max[i] / d3));
     }
+    return v;
+  }
+
+ private:
+  double StepCap(double s) const {
+    double v = kInf;
     // Around a curvature step, so that the averaged motion passes it no faster than its cap.
     auto it = std::lower_bound(caps_.begin(), caps_.end(), s - reach_, [](const Cap& c, double at_s) { return c.s < at_s; });
     for (; it != caps_.end() && it->s <= s + reach_; ++it) {
@@ -94,7 +103,6 @@ class SpeedCap {
     return v;
   }
 
- private:
   const Path& path_;
   const ArcLengthTable& table_;
   const PathLimits& limits_;
@@ -104,6 +112,88 @@ class SpeedCap {
   double window_;
   std::vector<Cap> caps_;
   double reach_ = 0;
+};
+
+// The path-speed cap the averaged motion needs from its base (step 1, beside SpeedCap's). A
+// sharp dip of the maximum-velocity curve or of SpeedCap (a blend's middle) is held flat for
+// half a window's travel on either side: the base then brakes and speeds up a window apart, so
+// that the average's path jerk stays that of one of them, a / W, not 2 a / W. And toward any
+// low speed the cap rises no faster than the path can brake (kRampShare of it), easing off as
+// it nears the top speed (x = v^2 concave in s), so that the base rides it smoothly instead of
+// braking at full rate into a wall: a straight run of x that the base's merge keeps as one piece
+// is boxed at the wall's speed over all of it. Tabulated on samples of arc length (the least of
+// the two samples around s between them).
+class WindowCap {
+ public:
+  WindowCap(const Path& path, const ArcLengthTable& table, const PathLimits& free, const SpeedCap& cap, double window) {
+    const int axes = path.axis_count();
+    const double step = table.length() / kTableSamples;
+    std::vector<double> raw;
+    for (std::size_t p = 0; p < path.piece_count(); ++p) {
+      const double length = table.PieceLength(p), start = table.PieceStart(p);
+      const std::size_t n = std::max<std::size_t>(kLeastPerPiece, static_cast<std::size_t>(std::ceil(length / step)));
+      for (std::size_t k = p == 0 ? 0 : 1; k <= n; ++k) {  // a join is the last sample of the piece before
+        const double at_s = std::min(start + length * static_cast<double>(k) / static_cast<double>(n), table.length());
+        const ChainParam at = table.ParamAt(at_s);
+        const ArcDerivatives g = ArcDerivativesAt(path.piece(at.piece), axes, at.u);
+        double slow = 0;  // 1 / the path's braking along the tangent
+        for (int i = 0; i < axes; ++i) slow = std::max(slow, std::fabs(g.d1[i]) / free.a_max[i]);
+        s_.push_back(at_s);
+        const double curve = std::min(cap.GeometryCap(at_s), MaxPathSpeed(g.d1, g.d2, axes, free));
+        raw.push_back(curve);
+        v_.push_back(std::min(curve, cap(at_s)));
+        braking_.push_back(kRampShare / slow);
+      }
+    }
+    double top = 0;
+    for (const double v : raw) {
+      if (std::isfinite(v)) top = std::max(top, v);
+    }
+    for (std::size_t j = 0; j < s_.size(); ++j) HoldSharpDip(raw, j, window);
+    for (std::size_t k = 1; k < s_.size(); ++k) Ramp(k - 1, k, top);
+    for (std::size_t k = s_.size() - 1; k-- > 0;) Ramp(k + 1, k, top);
+  }
+
+  double operator()(double s) const {
+    auto it = std::lower_bound(s_.begin(), s_.end(), s);
+    if (it == s_.end()) return v_.back();
+    const std::size_t k = static_cast<std::size_t>(it - s_.begin());
+    return k == 0 ? v_[0] : std::min(v_[k - 1], v_[k]);
+  }
+
+ private:
+  static constexpr double kTableSamples = 16384;
+  static constexpr std::size_t kLeastPerPiece = 16;
+  static constexpr double kRampShare = 0.97;
+  static constexpr double kEase = 0.15;  // the ramp rises at (1 - kEase) of its rate at the top speed
+  static constexpr double kSharpRise = 1.25;  // a dip is sharp where the cap rises this much within its hold
+
+  // Range [first, last) of the samples within `reach` of sample j.
+  std::pair<std::size_t, std::size_t> Around(std::size_t j, double reach) const {
+    const auto lo = std::lower_bound(s_.begin(), s_.end(), s_[j] - reach);
+    const auto hi = std::upper_bound(s_.begin(), s_.end(), s_[j] + reach);
+    return {static_cast<std::size_t>(lo - s_.begin()), static_cast<std::size_t>(hi - s_.begin())};
+  }
+
+  void HoldSharpDip(const std::vector<double>& raw, std::size_t j, double window) {
+    const double v = raw[j];
+    if (!std::isfinite(v)) return;
+    const bool minimum = (j == 0 || v < raw[j - 1]) && (j + 1 == raw.size() || v <= raw[j + 1]);
+    if (!minimum) return;
+    const auto [first, last] = Around(j, 0.5 * v * window);
+    if (!(std::max(raw[first], raw[last - 1]) > kSharpRise * v)) return;
+    for (std::size_t k = first; k < last; ++k) v_[k] = std::min(v_[k], v);
+  }
+
+  // Sample `to` no faster than the ramp from its neighbour `from` allows.
+  void Ramp(std::size_t from, std::size_t to, double top) {
+    const double x = v_[from] * v_[from];
+    if (!(x < top * top)) return;
+    const double rise = 2 * braking_[to] * std::fabs(s_[to] - s_[from]) * (1 - kEase * x / (top * top));
+    v_[to] = std::min(v_[to], std::sqrt(x + rise));
+  }
+
+  std::vector<double> s_, v_, braking_;
 };
 
 // A stretch of constant jerk in physical time, its Taylor coefficients at t0.
@@ -410,17 +500,24 @@ TimeOptimalPlan PlanJerkLimited(const Path& path, const ArcLengthTable& table, c
   TimeOptimalPlan best{Profile::Constant(1)};
   for (const double factor : kWindowFactors) {
     const double window = factor * jerk_time;
-    PathLimits capped = free;
-    capped.speed_cap = SpeedCap(path, table, limits, steps, window);
-    TimeOptimalPlan base = PlanTimeOptimal(path, table, capped, options);
-    const Profile averaged = ToProfile(AverageProfile(base.profile, length, window), length);
-    const double duration = averaged.duration_s() * check.RequiredStretch(averaged);
-    if (!(duration < best_duration)) continue;
-    best_duration = duration;
-    best = TimeOptimalPlan{averaged.WithDuration(duration)};
-    best.grid_change = base.grid_change;
-    best.grid_intervals = base.grid_intervals;
-    best.curve = std::move(base.curve);
+    const SpeedCap cap(path, table, limits, steps, window);
+    const WindowCap held(path, table, free, cap, window);
+    // With the window's cap and with SpeedCap's alone: the held dips and the ramps win on
+    // blends and hairpins, and lose a little where SpeedCap's curvature-step caps bind (the
+    // spiral); the faster is kept.
+    for (const bool hold : {true, false}) {
+      PathLimits capped = free;
+      capped.speed_cap = [&](double s) { return hold ? std::min(cap(s), held(s)) : cap(s); };
+      TimeOptimalPlan base = PlanTimeOptimal(path, table, capped, options);
+      const Profile averaged = ToProfile(AverageProfile(base.profile, length, window), length);
+      const double duration = averaged.duration_s() * check.RequiredStretch(averaged);
+      if (!(duration < best_duration)) continue;
+      best_duration = duration;
+      best = TimeOptimalPlan{averaged.WithDuration(duration)};
+      best.grid_change = base.grid_change;
+      best.grid_intervals = base.grid_intervals;
+      best.curve = std::move(base.curve);
+    }
   }
   best.duration_s = best.grid_duration_s = best_duration;
   best.jerk_free_duration_s = jerk_free;

@@ -14,6 +14,7 @@
 
 #include "glidepath/host/arclength/arc_length_table.h"
 #include "glidepath/host/geometry/builders.h"
+#include "glidepath/host/planner/blend.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/profiles/jerk_limited.h"
 #include "glidepath/host/profiles/time_optimal.h"
@@ -31,22 +32,23 @@ struct JerkCase {
   const char* name;
   Path path;
   std::vector<double> v, a, j;
+  double bound = 0;  // the largest duration / lower bound the test accepts (measured, plus room)
 };
 
 std::vector<JerkCase> Cases() {
   std::vector<JerkCase> cases;
   cases.push_back({"quarter arc", MakeBezierPath(2, {{0, 0}, {27.614, 0}, {50, 22.386}, {50, 50}}), {300, 200},
-                   {3000, 2000}, {1e5, 5e4}});
+                   {3000, 2000}, {1e5, 5e4}, 1.17});
   cases.push_back({"hairpin", MakeCatmullRomPath(2, {{0, 0}, {100, 0}, {103, 3}, {100, 6}, {0, 6}}), {300, 300},
-                   {3000, 3000}, {1e5, 1e5}});
+                   {3000, 3000}, {1e5, 1e5}, 1.30});
   std::vector<Point> spiral;
   for (int k = 0; k <= 24; ++k) {
     const double angle = 0.5 * k, r = 5 + 2.0 * k;
     spiral.push_back({r * std::cos(angle), r * std::sin(angle), 1.5 * k});
   }
-  cases.push_back({"spiral", MakeCatmullRomPath(3, spiral), {250, 250, 50}, {2500, 2500, 500}, {5e4, 5e4, 1e4}});
+  cases.push_back({"spiral", MakeCatmullRomPath(3, spiral), {250, 250, 50}, {2500, 2500, 500}, {5e4, 5e4, 1e4}, 2.12});
   cases.push_back({"square, corners stop", MakePolylinePath(2, {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}}),
-                   {300, 300}, {3000, 3000}, {5e4, 5e4}});
+                   {300, 300}, {3000, 3000}, {5e4, 5e4}, 1.16});
   return cases;
 }
 
@@ -127,9 +129,10 @@ TEST(JerkLimited, CurvedPathsKeepEveryAxisWithinVelocityAccelerationAndJerkAtEve
     std::printf("%-22s jerk-limited %.4f s; fine grid: jerk-free %.4f s, with the curvature-step caps %.4f s: gap %+.2f %%\n",
                 c.name, duration, jerk_free, lower_bound, 100 * (duration / lower_bound - 1));
     EXPECT_GE(duration, lower_bound * (1 - 1e-3)) << c.name;
-    // Measured (the figures printed above, in host_sim/README.md): +14 % to +108 %, the most on
-    // the spiral's 23 curvature steps; a regression past 2.25x fails.
-    EXPECT_LT(duration, 2.25 * lower_bound) << c.name;
+    // Measured (the figures printed above, in host_sim/README.md): arc +15.1 %, hairpin +27.1 %,
+    // spiral +108.6 % (its 23 curvature steps), square +14.1 %; each case's bound is that plus
+    // about 2 points.
+    EXPECT_LT(duration, c.bound * lower_bound) << c.name;
   }
 }
 
@@ -143,32 +146,59 @@ TEST(JerkLimited, TheJerkLimitBindsOnTheseCases) {
   EXPECT_GT(limited.duration_s(), free.duration_s());
 }
 
-// A blended polyline has G1 joins where the curvature steps: the acceleration steps with v^2 there
-// within one tick, which the profile slows for; the motion still flows through the corners.
-TEST(JerkLimited, BlendedCornersFlowWithinTheJerkLimit) {
-  JerkCase c = Cases()[3];
-  json scenario = Scenario(c, {{"type", "polyline"}, {"points", {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}}}}, true);
-  scenario["moves"][0]["blend"] = 0.5;
-  const Program program = Plan(scenario);
-  const PlannedMove& move = program.moves[0];
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_LE(move.max_velocity[i], c.v[i] * 1.001) << i;
-    EXPECT_LE(move.max_acceleration[i], c.a[i] * 1.001) << i;
-    EXPECT_LE(move.max_jerk[i], c.j[i] * 1.001) << i;
+// The blend of a corner between straight pieces is curvature-continuous (its inner control
+// points both on the corner: zero curvature at its ends, as on the lines), so the axis
+// acceleration never steps where a blend starts or ends.
+TEST(JerkLimited, BlendsBetweenStraightPiecesAreCurvatureContinuous) {
+  const Path blended = BlendCorners(MakePolylinePath(2, {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}}), 0.5);
+  ASSERT_EQ(blended.piece_count(), 7u);
+  for (std::size_t p = 0; p + 1 < blended.piece_count(); ++p) {
+    const ArcDerivatives left = ArcDerivativesAt(blended.piece(p), 2, 1.0);
+    const ArcDerivatives right = ArcDerivativesAt(blended.piece(p + 1), 2, 0.0);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(left.d2[i], 0, 1e-9) << "join " << p;
+      EXPECT_NEAR(right.d2[i], 0, 1e-9) << "join " << p;
+    }
   }
-  // The blend's ends are curvature steps (the cubic blend is G1, its curvature not that of the
-  // lines): the motion slows there, but never rests.
-  double slowest = INFINITY;
-  ReferenceCursor cursor(*move.reference);
-  for (uint32_t j = move.ticks / 20; j < move.ticks - move.ticks / 20; ++j) {
-    const ReferenceState state = cursor.Advance(static_cast<double>(j) / move.ticks);
-    slowest = std::min(slowest, std::hypot(state.velocity[0], state.velocity[1]));
+  // Inside, the blend does bend (the test above is not vacuous).
+  const ArcDerivatives middle = ArcDerivativesAt(blended.piece(1), 2, 0.5);
+  EXPECT_GT(std::hypot(middle.d2[0], middle.d2[1]), 0.5);
+}
+
+// Blended polylines with j_max flow through their corners within every limit at every tick, and
+// take less time than stopping at each corner (the square: 1.959 s against 1.977 s; the zigzag:
+// 2.193 s against 2.213 s).
+TEST(JerkLimited, BlendedCornersFlowWithinTheJerkLimitFasterThanStopping) {
+  const JerkCase c = Cases()[3];
+  std::vector<std::vector<double>> zigzag;
+  for (int k = 0; k <= 10; ++k) zigzag.push_back({10.0 * k, 10.0 * (k % 2)});
+  const std::vector<std::vector<std::vector<double>>> polylines = {
+      {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}}, zigzag};
+  for (const auto& points : polylines) {
+    json scenario = Scenario(c, {{"type", "polyline"}, {"points", points}}, true);
+    scenario["moves"][0]["blend"] = 0.5;
+    const Program program = Plan(scenario);
+    const PlannedMove& move = program.moves[0];
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_LE(move.max_velocity[i], c.v[i] * 1.001) << i;
+      EXPECT_LE(move.max_acceleration[i], c.a[i] * 1.001) << i;
+      EXPECT_LE(move.max_jerk[i], c.j[i] * 1.001) << i;
+    }
+    EXPECT_LE(program.certification.max_deviation_counts, program.certification.bound_counts);
+    double slowest = INFINITY;
+    ReferenceCursor cursor(*move.reference);
+    for (uint32_t j = move.ticks / 20; j < move.ticks - move.ticks / 20; ++j) {
+      const ReferenceState state = cursor.Advance(static_cast<double>(j) / move.ticks);
+      slowest = std::min(slowest, std::hypot(state.velocity[0], state.velocity[1]));
+    }
+    EXPECT_GT(slowest, 0.5);
+    json stopping = scenario;
+    stopping["moves"][0].erase("blend");
+    const double stop_s = Plan(stopping).duration_s();
+    std::printf("%zu corners with j_max: blended 0.5 mm %.3f s (slowest %.2f mm/s), stopping at the corners %.3f s\n",
+                points.size() - 2, program.duration_s(), slowest, stop_s);
+    EXPECT_LT(program.duration_s(), stop_s);
   }
-  EXPECT_GT(slowest, 0.5);
-  json stopping = scenario;
-  stopping["moves"][0].erase("blend");
-  std::printf("square 100 mm with j_max: blended 0.5 mm %.3f s (slowest %.2f mm/s), stopping at the corners %.3f s\n",
-              program.duration_s(), slowest, Plan(stopping).duration_s());
 }
 
 // Multi-axis straight lines stay the closed form (the scurve of the binding limits).
