@@ -35,6 +35,9 @@ struct CurvatureStep {
 
 std::vector<CurvatureStep> CurvatureSteps(const Path& path, const ArcLengthTable& table, const PathLimits& limits) {
   const int axes = path.axis_count();
+  double top2 = 0;  // the path speed squared no motion within v_max exceeds (|dq/ds| = 1)
+  for (int i = 0; i < axes; ++i) top2 += limits.v_max[i] * limits.v_max[i];
+  const double top = std::min(std::sqrt(top2), limits.v_path);
   std::vector<CurvatureStep> steps;
   for (std::size_t p = 0; p + 1 < path.piece_count(); ++p) {
     if (IsCorner(path, p)) continue;  // a stop
@@ -53,6 +56,7 @@ std::vector<CurvatureStep> CurvatureSteps(const Path& path, const ArcLengthTable
     }
     if (x == kInf) continue;
     c.v_cap = std::sqrt(x);
+    if (c.v_cap >= top) continue;  // a rounding-sized step (a G2 join): no motion is that fast
     steps.push_back(c);
   }
   return steps;
@@ -502,10 +506,11 @@ TimeOptimalPlan PlanJerkLimited(const Path& path, const ArcLengthTable& table, c
     const double window = factor * jerk_time;
     const SpeedCap cap(path, table, limits, steps, window);
     const WindowCap held(path, table, free, cap, window);
-    // With the window's cap and with SpeedCap's alone: the held dips and the ramps win on
-    // blends and hairpins, and lose a little where SpeedCap's curvature-step caps bind (the
-    // spiral); the faster is kept.
+    // With the window's cap, and where the curvature steps with SpeedCap's alone: the held dips
+    // and the ramps win on blends and hairpins, and lose a little where SpeedCap's caps at the
+    // curvature steps bind (the spiral); the faster is kept.
     for (const bool hold : {true, false}) {
+      if (!hold && steps.empty()) continue;
       PathLimits capped = free;
       capped.speed_cap = [&](double s) { return hold ? std::min(cap(s), held(s)) : cap(s); };
       TimeOptimalPlan base = PlanTimeOptimal(path, table, capped, options);
