@@ -506,11 +506,10 @@ TimeOptimalPlan PlanJerkLimited(const Path& path, const ArcLengthTable& table, c
     const double window = factor * jerk_time;
     const SpeedCap cap(path, table, limits, steps, window);
     const WindowCap held(path, table, free, cap, window);
-    // With the window's cap, and where the curvature steps with SpeedCap's alone: the held dips
-    // and the ramps win on blends and hairpins, and lose a little where SpeedCap's caps at the
-    // curvature steps bind (the spiral); the faster is kept.
+    // With the window's cap and with SpeedCap's alone: the held dips and the ramps win on
+    // blends and hairpins, and lose a little where SpeedCap's caps at the curvature steps bind
+    // (the spiral) and on small blends (0.05 mm on the zigzag); the faster is kept.
     for (const bool hold : {true, false}) {
-      if (!hold && steps.empty()) continue;
       PathLimits capped = free;
       capped.speed_cap = [&](double s) { return hold ? std::min(cap(s), held(s)) : cap(s); };
       TimeOptimalPlan base = PlanTimeOptimal(path, table, capped, options);

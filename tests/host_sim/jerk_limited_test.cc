@@ -167,7 +167,7 @@ TEST(JerkLimited, BlendsBetweenStraightPiecesAreCurvatureContinuous) {
 
 // Blended polylines with j_max flow through their corners within every limit at every tick, and
 // take less time than stopping at each corner (the square: 1.959 s against 1.977 s; the zigzag:
-// 2.198 s against 2.213 s).
+// 2.193 s against 2.213 s).
 TEST(JerkLimited, BlendedCornersFlowWithinTheJerkLimitFasterThanStopping) {
   const JerkCase c = Cases()[3];
   std::vector<std::vector<double>> zigzag;

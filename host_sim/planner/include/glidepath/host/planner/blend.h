@@ -13,7 +13,10 @@ namespace glidepath::host {
 // [0, 1], so the rest of the path is unchanged), and the gap is bridged by the Bezier curve with
 // control points P0, P0 + T0 |C - P0|, P3 - T1 |P3 - C|, P3 (T0, T1 the unit tangents at the
 // cuts): tangent to both sides, so the motion flows through. On straight neighbours the inner
-// control points are C itself and the blend comes closest to C at its middle, at
+// control points are C itself, which makes the blend's curvature zero at both ends (G2 with the
+// lines: no acceleration step where it starts or ends, what a jerk-limited move needs; the only
+// cubic that is, as zero end curvature puts both inner points on both lines), and it comes
+// closest to C at its middle, at
 // d sin(theta / 2) / 4 for a turn by theta; d is chosen so that the closest approach is at most
 // `tolerance` (checked on the curve itself, and d shrunk until it holds for curved neighbours),
 // and never more than half of either neighbouring piece, so blends at both ends of a short piece

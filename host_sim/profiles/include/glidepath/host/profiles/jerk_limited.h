@@ -15,8 +15,8 @@ namespace glidepath::host {
 //    also capped where the jerk of the geometry itself would bind: |q'''_i| v^3 within 0.9 of
 //    j_max_i, and around every join where the curvature steps (a G1 join: the axis acceleration
 //    steps by dq''_i v^2 within one tick, so v^2 <= j_max_i tick_s / (2 |dq''_i|) there, over a
-//    stretch one filter window long on either side). Optionally (where the curvature steps, each
-//    window is tried with and without) also by the window's cap: a sharp dip of those caps or of the maximum-velocity
+//    stretch one filter window long on either side). Optionally (each window is tried with and
+//    without) also by the window's cap: a sharp dip of those caps or of the maximum-velocity
 //    curve held flat for W at its speed (so the base brakes and speeds up a window apart), and
 //    toward every low speed a ramp no steeper than 0.97 of the path's braking, easing off toward
 //    the top speed (so the base rides it rather than braking into a wall).
@@ -27,8 +27,8 @@ namespace glidepath::host {
 // 3. The whole stretched in time by the least factor r >= 1 that brings every axis within its
 //    limits (v scales by 1/r, a by 1/r^2, jerk by 1/r^3, a curvature step over a tick by 1/r^2),
 //    checked on a dense sample of the profile and at every G1 join, with a 0.2 % margin.
-// W is tried at a few multiples of max_i a_max_i / j_max_i (and where the curvature steps, with
-// and without the window's cap); the fastest result is kept.
+// W is tried at a few multiples of max_i a_max_i / j_max_i, with and without the window's cap;
+// the fastest result is kept.
 // Needs limits.tick_s > 0 (where a curvature step is taken). Throws std::invalid_argument as
 // PlanTimeOptimal does, and when tick_s is not > 0.
 TimeOptimalPlan PlanJerkLimited(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
