@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "glidepath/host/arclength/gauss_legendre.h"
 #include "glidepath/host/geometry/corners.h"
@@ -117,9 +118,10 @@ std::vector<std::array<double, 2>> PieceGrid(const Path& path, const ArcLengthTa
   return points;
 }
 
-// The path's grid: each piece's points (PieceGrid), joins shared, a stop at both ends, at every
-// corner and at every cusp.
-std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits, std::size_t refine) {
+// The path's grid: each piece's points (PieceGrid), joins shared, a stop at every corner and at
+// every cusp, and at each end that `ends` has at rest.
+std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits, const PathEndSpeeds& ends,
+                            std::size_t refine) {
   const int axes = path.axis_count();
   std::vector<Node> nodes;
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
@@ -144,8 +146,8 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
       nodes.push_back(node);
     }
   }
-  nodes.front().stop = true;
-  nodes.back().stop = true;
+  nodes.front().stop = nodes.front().stop || !(ends.start > 0);
+  nodes.back().stop = nodes.back().stop || !(ends.end > 0);
   return nodes;
 }
 
@@ -251,19 +253,25 @@ double XBox(const std::vector<Node>& nodes, std::size_t first, std::size_t last)
 }
 
 // Reachability over intervals between consecutive `cuts` (indices into nodes, first 0, last the
-// end): x = v^2 at each cut, fastest first.
+// end): x = v^2 at each cut, fastest first, from x = ends.start^2 (exactly, at a start that is
+// not a stop) to at most ends.end^2. *start_room (if given): the largest x at the start from
+// which the end can be reached (0 where the start is a cusp).
 std::vector<double> SolveIntervals(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, int axes,
-                                   const PathLimits& limits) {
+                                   const PathLimits& limits, const PathEndSpeeds& ends, double* start_room = nullptr) {
   const std::size_t m = cuts.size() - 1;
   std::vector<double> controllable(m + 1, 0.0);
+  if (!nodes[cuts[m]].stop) controllable[m] = ends.end * ends.end;
   std::vector<Row> rows;
   for (std::size_t k = m; k-- > 0;) {
     const std::size_t first = cuts[k], last = cuts[k + 1];
-    if (nodes[first].stop) continue;  // controllable[k] stays 0
+    // controllable[k] stays 0 at a stop; the start's is the room a start speed has.
+    if (nodes[first].stop && !(k == 0 && start_room != nullptr)) continue;
     IntervalRows(nodes, first, last, axes, limits, rows);
     controllable[k] = LargestControllable(rows, XBox(nodes, first, last), controllable[k + 1]);
   }
+  if (start_room != nullptr) *start_room = controllable[0];
   std::vector<double> x(m + 1, 0.0);
+  if (!nodes[cuts[0]].stop) x[0] = ends.start * ends.start;
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t first = cuts[k], last = cuts[k + 1];
     if (nodes[last].stop) continue;  // x[k + 1] stays 0
@@ -350,12 +358,17 @@ std::vector<double> IntervalLoss(const std::vector<Node>& nodes, const std::vect
   return loss;
 }
 
+// Whether the start speed is within the room the start has (SolveIntervals' start_room), to the
+// rounding of its computation.
+constexpr double kStartRoomSlack = 1e-9;
+bool StartFits(const PathEndSpeeds& ends, double room) { return ends.start * ends.start <= room * (1 + kStartRoomSlack); }
+
 // Improves the coarse cuts while the piece budget stays: split the interval that loses most
 // time against the fine solution, give up the cut between the two that lose least, keep the
 // exchange while the whole duration shrinks (at most kExchanges times, on grids of at most
 // kExchangeMaxNodes points).
 void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fine_x, int axes, const PathLimits& limits,
-                  std::vector<std::size_t>* cuts, std::vector<double>* coarse) {
+                  const PathEndSpeeds& ends, std::vector<std::size_t>* cuts, std::vector<double>* coarse) {
   constexpr std::size_t kExchanges = 32;
   // A coarse interval's polygon may gain a vertex per row, so one solve grows with the square
   // of the points per interval: fine grids are left as merged.
@@ -382,9 +395,10 @@ void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fin
     trial.push_back(((*cuts)[worst] + (*cuts)[worst + 1]) / 2);
     trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(spare));
     std::sort(trial.begin(), trial.end());
-    std::vector<double> x = SolveIntervals(nodes, trial, axes, limits);
+    double room = 0;
+    std::vector<double> x = SolveIntervals(nodes, trial, axes, limits, ends, &room);
     const double t = Duration(nodes, trial, x);
-    if (!(t < best)) return;
+    if (!(t < best) || !StartFits(ends, room)) return;
     best = t;
     *cuts = std::move(trial);
     *coarse = std::move(x);
@@ -396,39 +410,56 @@ void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fin
 // stops), improved by exchanges; while that
 // loses more than the target, the merge tolerance shrinks in proportion to the time lost, aiming
 // at half the target (more pieces only where x bends).
-// The last try (the finest tolerance, or the piece cap) is kept even if it misses the target.
+// The last try (the finest tolerance, or the piece cap) is kept even if it misses the target;
+// a start speed the coarse pieces cannot take (their first piece is straight in x, checked at
+// every fine point) is refused, as a move of more pieces would be needed.
 void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, double fine, int axes,
-                const PathLimits& limits, const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
-                std::vector<double>* coarse) {
-  double tolerance = 0;
+                const PathLimits& limits, const PathEndSpeeds& ends, const TimeOptimalOptions& options,
+                std::vector<std::size_t>* cuts, std::vector<double>* coarse) {
+  double tolerance = 0, room = 0;
   *cuts = FittingCuts(nodes, x, std::min(kCompactPieces, options.max_pieces), &tolerance);
   if (cuts->size() - 1 > options.max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
-  *coarse = SolveIntervals(nodes, *cuts, axes, limits);
-  ExchangeCuts(nodes, x, axes, limits, cuts, coarse);
+  *coarse = SolveIntervals(nodes, *cuts, axes, limits, ends, &room);
+  if (StartFits(ends, room)) ExchangeCuts(nodes, x, axes, limits, ends, cuts, coarse);
   const auto gap = [&] { return Duration(nodes, *cuts, *coarse) / fine - 1; };
-  for (double lost = gap(); lost > options.target_gap && tolerance > kMinMergeTolerance; lost = gap()) {
+  for (double lost = gap(); (lost > options.target_gap || !StartFits(ends, room)) && tolerance > kMinMergeTolerance;
+       lost = gap()) {
     // The time lost grows about linearly with the tolerance: aim below the target at once.
-    tolerance = std::max(kMinMergeTolerance, tolerance * std::min(0.5, kMergeAim * options.target_gap / lost));
+    const double aim = lost > options.target_gap ? kMergeAim * options.target_gap / lost : 0.5;
+    tolerance = std::max(kMinMergeTolerance, tolerance * std::min(0.5, aim));
     std::vector<std::size_t> trial = MergeCuts(nodes, x, tolerance);
-    if (trial.size() - 1 > options.max_pieces) return;
-    *coarse = SolveIntervals(nodes, trial, axes, limits);
+    if (trial.size() - 1 > options.max_pieces) break;
+    *coarse = SolveIntervals(nodes, trial, axes, limits, ends, &room);
     *cuts = std::move(trial);
+  }
+  // The coarse pieces are stricter than the fine grid (which takes the start speed): follow the
+  // fine grid over the first 1, 2, 4, ... coarse pieces until they do.
+  for (std::size_t reach = 1; !StartFits(ends, room) && reach < cuts->size(); reach *= 2) {
+    std::vector<std::size_t> trial;
+    for (std::size_t k = 0; k < (*cuts)[reach]; ++k) trial.push_back(k);
+    trial.insert(trial.end(), cuts->begin() + static_cast<std::ptrdiff_t>(reach), cuts->end());
+    if (trial.size() - 1 > options.max_pieces) break;
+    *coarse = SolveIntervals(nodes, trial, axes, limits, ends, &room);
+    *cuts = std::move(trial);
+  }
+  if (!StartFits(ends, room)) {
+    throw std::invalid_argument("the start speed needs more profile pieces than a move holds to slow down in time");
   }
 }
 
-// The constant-acceleration pieces through (s, x) at the cuts, normalized for Profile.
-Profile PiecesProfile(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, const std::vector<double>& x,
-                      double length, double* duration) {
-  const std::size_t m = cuts.size() - 1;
+// The constant-acceleration pieces through (s[k], x[k]) (s ascending from 0 to length, x = v^2),
+// normalized for Profile.
+Profile ConstantAccelerationProfile(const std::vector<double>& s, const std::vector<double>& x, double length, double* duration) {
+  const std::size_t m = s.size() - 1;
   std::vector<double> t(m + 1, 0.0);
   for (std::size_t k = 0; k < m; ++k) {
-    t[k + 1] = t[k] + 2 * (nodes[cuts[k + 1]].s - nodes[cuts[k]].s) / (std::sqrt(x[k]) + std::sqrt(x[k + 1]));
+    t[k + 1] = t[k] + 2 * (s[k + 1] - s[k]) / (std::sqrt(x[k]) + std::sqrt(x[k + 1]));
   }
   const double total = t[m];
   if (!std::isfinite(total) || !(total > 0)) throw std::invalid_argument("the limits allow no motion along this path");
   std::vector<ReferencePiece> pieces;
   for (std::size_t k = 0; k < m; ++k) {
-    const double width = nodes[cuts[k + 1]].s - nodes[cuts[k]].s;
+    const double width = s[k + 1] - s[k];
     const double accel = (x[k + 1] - x[k]) / (2 * width);
     ReferencePiece p;
     p.tau_begin = t[k] / total;
@@ -436,13 +467,21 @@ Profile PiecesProfile(const std::vector<Node>& nodes, const std::vector<std::siz
     p.shape = ReferenceShape::kPolynomial;
     const bool last = k + 1 == m;  // anchored at tau = 1, where s = 1 exactly
     p.anchor = last ? 1.0 : p.tau_begin;
-    p.c[0] = last ? 1.0 : nodes[cuts[k]].s / length;
+    p.c[0] = last ? 1.0 : s[k] / length;
     p.c[1] = std::sqrt(last ? x[k + 1] : x[k]) * total / length;
     p.c[2] = accel * total * total / (2 * length);
     pieces.push_back(p);
   }
   *duration = total;
   return Profile::Computed(std::move(pieces), total, length);
+}
+
+// The same through the grid's nodes at the cuts.
+Profile PiecesProfile(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, const std::vector<double>& x,
+                      double length, double* duration) {
+  std::vector<double> s(cuts.size());
+  for (std::size_t k = 0; k < cuts.size(); ++k) s[k] = nodes[cuts[k]].s;
+  return ConstantAccelerationProfile(s, x, length, duration);
 }
 
 // The straight-line case: every piece straight and all in one direction. Returns the direction.
@@ -493,6 +532,72 @@ void CheckLimits(int axes, const PathLimits& limits) {
   }
 }
 
+// The straight line from path speed v0 to at most v1 (cap v, acceleration a, length L): the
+// trapezoid through the highest peak both ends reach, each phase possibly empty. Refuses a v0
+// above the cap or too fast to slow to the end speed; clamps v1 to what L and v allow.
+TimeOptimalPlan StraightFromTo(double length, double v, double a, const PathEndSpeeds& ends) {
+  const double x0 = ends.start * ends.start, cap = v * v;
+  const double x1 = std::min({ends.end * ends.end, cap, x0 + 2 * a * length});
+  if (x0 > cap * (1 + kStartRoomSlack)) throw std::invalid_argument("the start speed is above the path speed the limits allow");
+  if (x0 - 2 * a * length > x1 * (1 + kStartRoomSlack)) {
+    throw std::invalid_argument("the start speed is too fast to slow down to the end speed within the path");
+  }
+  const double peak = std::max({std::min(cap, (2 * a * length + x0 + x1) / 2), x0, x1});
+  const double rise = (peak - x0) / (2 * a), fall = (peak - x1) / (2 * a);
+  // Phases shorter than this are rounding (a triangle's cruise), not worth a piece.
+  const double least = 1e-9 * length;
+  std::vector<double> s = {0}, x = {x0};
+  if (rise > least && rise < length - least) s.push_back(rise), x.push_back(peak);
+  if (fall > least && length - fall > s.back() + least) s.push_back(length - fall), x.push_back(peak);
+  s.push_back(length), x.push_back(x1);
+  double duration = 0;
+  TimeOptimalPlan plan{ConstantAccelerationProfile(s, x, length, &duration)};
+  plan.duration_s = plan.grid_duration_s = duration;
+  plan.end_speed = std::sqrt(x1);
+  plan.max_start_speed = std::sqrt(std::min(cap, std::min(ends.end * ends.end, cap) + 2 * a * length));
+  for (int k = 0; k <= 100; ++k) {
+    const double at = length * k / 100;
+    plan.curve.push_back({at, v, std::sqrt(std::min({peak, x0 + 2 * a * at, x1 + 2 * a * (length - at)}))});
+  }
+  return plan;
+}
+
+void CheckEnds(const PathEndSpeeds& ends) {
+  if (!(std::isfinite(ends.start) && ends.start >= 0 && std::isfinite(ends.end) && ends.end >= 0)) {
+    throw std::invalid_argument("the end speeds must be finite and >= 0");
+  }
+}
+
+// The closed form of a straight line (see PlanTimeOptimal), with direction `direction`.
+TimeOptimalPlan PlanStraightLine(const Point& direction, int axes, double length, const PathLimits& limits,
+                                 const PathEndSpeeds& ends) {
+  double v = limits.v_path, a = kInf, j = kInf;
+  for (int i = 0; i < axes; ++i) {
+    const double d = std::fabs(direction[i]);
+    if (d == 0) continue;
+    v = std::min(v, limits.v_max[i] / d);
+    a = std::min(a, limits.a_max[i] / d);
+    if (limits.j_max[i] > 0) j = std::min(j, limits.j_max[i] / d);
+  }
+  if (ends.start > 0 || ends.end > 0) {
+    TimeOptimalPlan plan = StraightFromTo(length, v, a, ends);
+    plan.closed_form = true;
+    plan.start_speed = ends.start;
+    return plan;
+  }
+  TimeOptimalPlan plan{j < kInf ? Profile::Scurve(length, v, a, j) : Profile::Trapezoid(length, v, a)};
+  plan.duration_s = plan.grid_duration_s = plan.profile.duration_s();
+  plan.closed_form = true;
+  plan.max_start_speed = std::sqrt(std::min(v * v, 2 * a * length));
+  const LimitedMotion motion = PlanTrapezoidMotion(length, v, a);
+  const double peak = motion.peak_velocity;
+  for (int k = 0; k <= 100; ++k) {
+    const double s = length * k / 100;
+    plan.curve.push_back({s, v, std::min({peak, std::sqrt(2 * a * s), std::sqrt(2 * a * (length - s))})});
+  }
+  return plan;
+}
+
 }  // namespace
 
 double MaxPathSpeed(const Point& tangent, const Point& curvature, int axes, const PathLimits& limits) {
@@ -521,36 +626,29 @@ double MaxPathSpeed(const Point& tangent, const Point& curvature, int axes, cons
 
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
                                 const TimeOptimalOptions& options) {
+  return PlanTimeOptimal(path, table, limits, PathEndSpeeds{}, options);
+}
+
+TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
+                                const PathEndSpeeds& ends, const TimeOptimalOptions& options) {
   const int axes = path.axis_count();
   CheckLimits(axes, limits);
+  CheckEnds(ends);
+  const bool flowing = ends.start > 0 || ends.end > 0;
+  for (int i = 0; i < axes && flowing; ++i) {
+    if (limits.j_max[i] > 0) throw std::invalid_argument("a jerk-limited optimal profile runs from rest to rest");
+  }
   const double length = table.length();
   Point direction{};
-  if (StraightLine(path, &direction)) {
-    double v = limits.v_path, a = kInf, j = kInf;
-    for (int i = 0; i < axes; ++i) {
-      const double d = std::fabs(direction[i]);
-      if (d == 0) continue;
-      v = std::min(v, limits.v_max[i] / d);
-      a = std::min(a, limits.a_max[i] / d);
-      if (limits.j_max[i] > 0) j = std::min(j, limits.j_max[i] / d);
-    }
-    TimeOptimalPlan plan{j < kInf ? Profile::Scurve(length, v, a, j) : Profile::Trapezoid(length, v, a)};
-    plan.duration_s = plan.grid_duration_s = plan.profile.duration_s();
-    plan.closed_form = true;
-    const LimitedMotion motion = PlanTrapezoidMotion(length, v, a);
-    const double peak = motion.peak_velocity;
-    for (int k = 0; k <= 100; ++k) {
-      const double s = length * k / 100;
-      plan.curve.push_back({s, v, std::min({peak, std::sqrt(2 * a * s), std::sqrt(2 * a * (length - s))})});
-    }
-    return plan;
-  }
+  if (StraightLine(path, &direction)) return PlanStraightLine(direction, axes, length, limits, ends);
   for (int i = 0; i < axes; ++i) {
     if (limits.j_max[i] > 0) return PlanJerkLimited(path, table, limits, options);
   }
   std::size_t refine = 1;
-  std::vector<Node> nodes = BuildGrid(path, table, limits, refine);
-  std::vector<double> x = SolveIntervals(nodes, AllCuts(nodes.size()), axes, limits);
+  std::vector<Node> nodes = BuildGrid(path, table, limits, ends, refine);
+  if (nodes.front().stop && ends.start > 0) throw std::invalid_argument("the path starts at a cusp: it cannot start moving");
+  double room = 0;
+  std::vector<double> x = SolveIntervals(nodes, AllCuts(nodes.size()), axes, limits, ends, &room);
   double fine = Duration(nodes, AllCuts(nodes.size()), x);
   // Said at once: merging a grid without motion took minutes on 2^19 intervals, to this end.
   if (!std::isfinite(fine)) {
@@ -559,8 +657,9 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
   double change = 1;
   while (nodes.size() * 2 <= options.max_grid_intervals) {
     refine *= 2;
-    std::vector<Node> finer = BuildGrid(path, table, limits, refine);
-    std::vector<double> xf = SolveIntervals(finer, AllCuts(finer.size()), axes, limits);
+    std::vector<Node> finer = BuildGrid(path, table, limits, ends, refine);
+    double finer_room = 0;
+    std::vector<double> xf = SolveIntervals(finer, AllCuts(finer.size()), axes, limits, ends, &finer_room);
     const double t = Duration(finer, AllCuts(finer.size()), xf);
     // A finer grid that finds no way through (an interval at rest at both ends, next to a cusp:
     // the 3-D cusp) would only be refined on to 2^19 intervals: keep the last grid that moves.
@@ -569,17 +668,26 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
     nodes = std::move(finer);
     x = std::move(xf);
     fine = t;
+    room = finer_room;
     if (change < options.grid_tolerance) break;
+  }
+  if (!StartFits(ends, room)) {
+    throw std::invalid_argument("the start speed " + std::to_string(ends.start) + " is above what the path allows there (" +
+                                std::to_string(std::sqrt(room)) +
+                                ": the maximum-velocity curve, or the fastest that still slows to the end speed in time)");
   }
   std::vector<std::size_t> cuts;
   std::vector<double> coarse;
-  MergeToGap(nodes, x, fine, axes, limits, options, &cuts, &coarse);
+  MergeToGap(nodes, x, fine, axes, limits, ends, options, &cuts, &coarse);
   double duration = 0;
   TimeOptimalPlan plan{PiecesProfile(nodes, cuts, coarse, length, &duration)};
   plan.duration_s = duration;
   plan.grid_duration_s = fine;
   plan.grid_change = change;
   plan.grid_intervals = nodes.size() - 1;
+  plan.start_speed = std::sqrt(coarse.front());
+  plan.end_speed = std::sqrt(coarse.back());
+  plan.max_start_speed = std::sqrt(room);
   // The merged profile's speed at the fine nodes, for the plot: x is linear between cuts.
   std::vector<double> x_nodes(nodes.size(), 0.0);
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {

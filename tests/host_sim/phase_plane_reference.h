@@ -66,13 +66,13 @@ inline double MvcX(const Geometry& g, int axes, const PathLimits& l) {
   return a;
 }
 
-// Rest-to-rest, stopping at corners: forward pass at the largest u, backward at the smallest,
+// From path speed ends.start to ends.end (rest to rest by default), stopping at corners: forward pass at the largest u, backward at the smallest,
 // both clipped by the maximum-velocity curve, on `per_unit` grid points per unit of length (and
 // at least 400 per piece).
 // `caps` (optional): path speeds no motion may pass a place faster than, as (arc length, speed)
 // pairs, each applied at the grid point nearest it.
 inline double ReferenceDuration(const Path& path, const PathLimits& l, double per_unit,
-                                const std::vector<std::pair<double, double>>& caps = {}) {
+                                const std::vector<std::pair<double, double>>& caps = {}, const PathEndSpeeds& ends = {}) {
   const int axes = path.axis_count();
   const ArcLengthTable table(path);
   std::vector<double> s;
@@ -85,7 +85,8 @@ inline double ReferenceDuration(const Path& path, const PathLimits& l, double pe
       const double u = k == 0 ? 0 : (k == n ? 1 : table.PieceParamAt(p, sk));
       s.push_back(sk);
       geo.push_back(GeometryAt(path.piece(p), axes, u));
-      const bool stop = (k == 0 && (p == 0 || IsCorner(path, p - 1))) || (k == n && (p + 1 == path.piece_count() || IsCorner(path, p)));
+      const bool stop = (k == 0 && ((p == 0 && ends.start == 0) || (p > 0 && IsCorner(path, p - 1)))) ||
+                        (k == n && ((p + 1 == path.piece_count() && ends.end == 0) || (p + 1 < path.piece_count() && IsCorner(path, p))));
       mvc.push_back(stop ? 0.0 : MvcX(geo.back(), axes, l));
     }
   }
@@ -95,13 +96,13 @@ inline double ReferenceDuration(const Path& path, const PathLimits& l, double pe
     for (const std::size_t near : {k == 0 ? k : k - 1, std::min(k, n - 1)}) mvc[near] = std::min(mvc[near], v * v);
   }
   std::vector<double> fwd(n), bwd(n);
-  fwd[0] = 0;
+  fwd[0] = ends.start * ends.start;
   for (std::size_t k = 0; k + 1 < n; ++k) {
     double lo, hi;
     AccelRange(geo[k], axes, l, fwd[k], &lo, &hi);
     fwd[k + 1] = std::min(mvc[k + 1], std::max(0.0, fwd[k] + 2 * (s[k + 1] - s[k]) * std::max(hi, 0.0)));
   }
-  bwd[n - 1] = 0;
+  bwd[n - 1] = std::min(mvc[n - 1], ends.end * ends.end);
   for (std::size_t k = n - 1; k-- > 0;) {
     double lo, hi;
     AccelRange(geo[k + 1], axes, l, bwd[k + 1], &lo, &hi);

@@ -86,6 +86,81 @@ TEST(TimeOptimal, CurvedPathsAreWithinOnePercentOfAnIndependentFineGrid) {
   }
 }
 
+// --- Start and end path speeds (a move that flows into and out of its neighbours). ---
+
+// The profile's path speed at tau (units/s).
+double PathSpeedAt(const TimeOptimalPlan& plan, double length, double tau) {
+  return plan.profile.Evaluate(tau).ds_dtau * length / plan.duration_s;
+}
+
+TEST(TimeOptimal, StraightLineFromAStartSpeedIsTheTrapezoidFromThere) {
+  // Direction (0.6, 0.8), length 100: y binds, at 375 mm/s and 3750 mm/s^2.
+  const Path line = MakePolylinePath(2, {{0, 0}, {60, 80}});
+  const ArcLengthTable table(line);
+  const PathLimits limits = Limits({300, 300}, {3000, 3000});
+  const double v = 375, a = 3750, v0 = 100, v1 = 50, length = 100;
+  const TimeOptimalPlan plan = PlanTimeOptimal(line, table, limits, PathEndSpeeds{v0, v1});
+  // Accelerate from v0 to v, cruise, decelerate to v1: the closed form.
+  const double rise = (v * v - v0 * v0) / (2 * a), fall = (v * v - v1 * v1) / (2 * a);
+  const double expected = (v - v0) / a + (length - rise - fall) / v + (v - v1) / a;
+  EXPECT_TRUE(plan.closed_form);
+  EXPECT_NEAR(plan.duration_s, expected, 1e-12);
+  EXPECT_NEAR(PathSpeedAt(plan, length, 0), v0, 1e-9);
+  EXPECT_NEAR(PathSpeedAt(plan, length, 1), v1, 1e-9);
+  EXPECT_NEAR(PathSpeedAt(plan, length, 0.5), v, 1e-9);
+  EXPECT_EQ(plan.end_speed, v1);
+  // Too short to reach the end speed: the end is clamped to what accelerating all the way gives.
+  const Path short_line = MakePolylinePath(2, {{0, 0}, {0.6, 0.8}});
+  const ArcLengthTable short_table(short_line);
+  const TimeOptimalPlan clamped = PlanTimeOptimal(short_line, short_table, limits, PathEndSpeeds{v0, 300});
+  EXPECT_NEAR(clamped.end_speed, std::sqrt(v0 * v0 + 2 * a * 1), 1e-9);
+  EXPECT_NEAR(PathSpeedAt(clamped, 1, 1), clamped.end_speed, 1e-9);
+  EXPECT_NEAR(clamped.duration_s, (clamped.end_speed - v0) / a, 1e-12);
+  // A start too fast to stop within the line, or above the cap, is refused.
+  EXPECT_NEAR(clamped.max_start_speed, std::sqrt(300.0 * 300.0 + 2 * a * 1), 1e-9);
+  const TimeOptimalPlan at_rest_end = PlanTimeOptimal(short_line, short_table, limits, PathEndSpeeds{0, 0});
+  EXPECT_NEAR(at_rest_end.max_start_speed, std::sqrt(2 * a * 1), 1e-9);
+  EXPECT_THROW(PlanTimeOptimal(short_line, short_table, limits, PathEndSpeeds{v0, 0}), std::invalid_argument);
+  EXPECT_THROW(PlanTimeOptimal(line, table, limits, PathEndSpeeds{376, 0}), std::invalid_argument);
+  EXPECT_THROW(PlanTimeOptimal(line, table, limits, PathEndSpeeds{-1, 0}), std::invalid_argument);
+  EXPECT_THROW(PlanTimeOptimal(line, table, limits, PathEndSpeeds{0, NAN}), std::invalid_argument);
+}
+
+// On curves the profile starts at exactly the start speed and ends at the end speed, and its
+// duration is the independent reference's integrated forward from the start speed and backward
+// from the end speed (within the same 1 %); a start above what the path allows is refused, the
+// largest that is allowed (max_start_speed) is taken.
+TEST(TimeOptimal, CurvedPathsRunFromTheirStartSpeedToTheirEndSpeed) {
+  for (const Case& c : CurvedCases()) {
+    const ArcLengthTable table(c.path);
+    const double length = table.length();
+    const TimeOptimalPlan rest = PlanTimeOptimal(c.path, table, c.limits);
+    const PathEndSpeeds ends{0.5 * rest.max_start_speed, 0.25 * rest.max_start_speed};
+    const TimeOptimalPlan plan = PlanTimeOptimal(c.path, table, c.limits, ends);
+    const double reference = ReferenceDuration(c.path, c.limits, 400.0, {}, ends);
+    std::printf("%-20s from %.3f to %.3f: %.6f s, reference %.6f s (gap %+.3f %%), at rest %.6f s\n", c.name, ends.start,
+                ends.end, plan.duration_s, reference, 100 * (plan.duration_s / reference - 1), rest.duration_s);
+    EXPECT_GT(rest.max_start_speed, 0) << c.name;
+    EXPECT_NEAR(PathSpeedAt(plan, length, 0), ends.start, 1e-9 * ends.start) << c.name;
+    EXPECT_NEAR(PathSpeedAt(plan, length, 1), ends.end, 1e-9 * ends.start) << c.name;
+    EXPECT_EQ(plan.start_speed, ends.start) << c.name;
+    EXPECT_NEAR(plan.end_speed, ends.end, 1e-9 * ends.end) << c.name;
+    EXPECT_LT(plan.duration_s, rest.duration_s) << c.name;
+    EXPECT_LT(std::fabs(plan.duration_s / reference - 1), 0.01) << c.name;
+    EXPECT_GE(plan.duration_s, plan.grid_duration_s * (1 - 1e-12)) << c.name;
+    EXPECT_THROW(PlanTimeOptimal(c.path, table, c.limits, PathEndSpeeds{1.01 * rest.max_start_speed, 0}),
+                 std::invalid_argument)
+        << c.name;
+    const TimeOptimalPlan fastest = PlanTimeOptimal(c.path, table, c.limits, PathEndSpeeds{rest.max_start_speed, 0});
+    EXPECT_NEAR(PathSpeedAt(fastest, length, 0), rest.max_start_speed, 1e-9 * rest.max_start_speed) << c.name;
+    // An end speed beyond the maximum-velocity curve is clamped below it.
+    const TimeOptimalPlan capped = PlanTimeOptimal(c.path, table, c.limits, PathEndSpeeds{0, 1e6});
+    EXPECT_GT(capped.end_speed, 0) << c.name;
+    EXPECT_LT(capped.end_speed, 1e6) << c.name;
+    EXPECT_NEAR(PathSpeedAt(capped, length, 1), capped.end_speed, 1e-9 * capped.end_speed) << c.name;
+  }
+}
+
 // --- Through the planner: the scenario key, ticks, limits at every tick. ---
 
 json Axis(const char* name, double v, double a) {

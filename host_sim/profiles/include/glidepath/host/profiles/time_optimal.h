@@ -38,6 +38,21 @@ struct SpeedCurvePoint {
   double v = 0;        // the profile's path speed there
 };
 
+// The path speeds at a move's two ends (units/s along the path; 0 = at rest, as a single move
+// starts and ends), for a move that flows into and out of its neighbours.
+// * `start` is what the motion arrives with, so it is kept exactly: a start speed above the
+//   maximum-velocity curve at the start (with kOptimalLimitMargin), or too fast to slow down to
+//   the end speed within the path, is refused (std::invalid_argument; TimeOptimalPlan's
+//   max_start_speed of a plan with start 0 says the largest that would do).
+// * `end` is a cap: the profile ends at it where the path can get there, else at the fastest it
+//   can (clamped: above the maximum-velocity curve at the end, or out of reach from the start);
+//   TimeOptimalPlan::end_speed says what it ends at.
+// Both must be finite and >= 0; a path that starts at a cusp cannot start moving.
+struct PathEndSpeeds {
+  double start = 0;
+  double end = 0;
+};
+
 struct TimeOptimalPlan {
   explicit TimeOptimalPlan(Profile p) : profile(std::move(p)) {}
   Profile profile;
@@ -48,6 +63,11 @@ struct TimeOptimalPlan {
   bool closed_form = false;         // a straight line: the trapezoid with the binding limit
   double jerk_free_duration_s = 0;  // with j_max on a curve: the optimum without it (a lower bound)
   std::vector<SpeedCurvePoint> curve;  // at most ~1000 points, ascending s
+  double start_speed = 0;  // the profile's path speed s'(0): PathEndSpeeds::start
+  double end_speed = 0;    // s'(T): PathEndSpeeds::end, or lower where it was clamped
+  // The largest start speed from which the path can still be followed to end_speed within the
+  // limits (the look-ahead's bound for the junction before this move).
+  double max_start_speed = 0;
 };
 
 struct TimeOptimalOptions {
@@ -64,9 +84,11 @@ struct TimeOptimalOptions {
 // grid points (the plan's own check at every tick allows 1e-9).
 inline constexpr double kOptimalLimitMargin = 0.9995;
 
-// The time-optimal rest-to-rest motion along `path` (whose arc length `table` measures):
+// The time-optimal motion along `path` (whose arc length `table` measures) from the path speed
+// ends.start to ends.end (PathEndSpeeds; rest to rest by default):
 // * A straight line (every piece straight, one direction): the trapezoid of the binding limits,
-//   min over axes of v_max / |d_i| (and v_path) and a_max / |d_i|, in closed form; where an axis
+//   min over axes of v_max / |d_i| (and v_path) and a_max / |d_i|, in closed form (from and to
+//   the end speeds: accelerate, cruise, decelerate, each phase possibly empty); where an axis
 //   has j_max, the scurve of those and min j_max / |d_i| (the time-optimal jerk-limited move).
 // * Otherwise reachability analysis in the phase plane (x = v^2 against arc length s, path
 //   acceleration constant on each grid interval, so x is linear there and s(t) quadratic): a
@@ -90,7 +112,12 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   scaled down by the time lost, aiming at half the target (to 1e-6 at the finest): more pieces
 //   only where x bends.
 // * With j_max on a path that is not a straight line: PlanJerkLimited (jerk_limited.h).
-// Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path.
+// Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path,
+// for end speeds outside PathEndSpeeds' domain, and for end speeds other than 0 where an axis
+// has j_max (the jerk-limited profile runs rest to rest).
+TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
+                                const PathEndSpeeds& ends, const TimeOptimalOptions& options = {});
+// Rest to rest.
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
                                 const TimeOptimalOptions& options = {});
 
