@@ -175,11 +175,15 @@ std::string PlanAsCHeader(const std::vector<uint8_t>& bytes, const std::string& 
   out += "#define GLIDEPATH_PLAN_ALIGNED _Alignas(8)\n#endif\n\n";
   out += "static const size_t " + name + "_size = " + std::to_string(bytes.size()) + ";\n";
   out += "GLIDEPATH_PLAN_ALIGNED static const uint8_t " + name + "[" + std::to_string(bytes.size()) + "] = {";
-  char hex[8];
+  // Formatted by hand: snprintf per byte was a fifth of `glidepath plan` on a long program.
+  static constexpr char kDigits[] = "0123456789abcdef";
+  out.reserve(out.size() + bytes.size() * 6 + bytes.size() / 16 * 4 + 8);
+  char hex[6] = {' ', '0', 'x', '0', '0', ','};
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     if (i % 16 == 0) out += "\n   ";
-    std::snprintf(hex, sizeof hex, " 0x%02x,", bytes[i]);
-    out += hex;
+    hex[3] = kDigits[bytes[i] >> 4];
+    hex[4] = kDigits[bytes[i] & 15];
+    out.append(hex, sizeof hex);
   }
   out += "\n};\n";
   return out;

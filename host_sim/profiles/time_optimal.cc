@@ -123,10 +123,17 @@ std::vector<std::array<double, 2>> PieceGrid(const Path& path, const ArcLengthTa
 std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits, const PathEndSpeeds& ends,
                             std::size_t refine) {
   const int axes = path.axis_count();
+  std::vector<std::vector<std::array<double, 2>>> grids(path.piece_count());
+  std::size_t count = 1;
+  for (std::size_t p = 0; p < path.piece_count(); ++p) {
+    grids[p] = PieceGrid(path, table, p, refine);
+    count += grids[p].size() - 1;
+  }
   std::vector<Node> nodes;
+  nodes.reserve(count);  // once: a growing vector of these copied them and faulted pages in again
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
     const CubicPiece& piece = path.piece(p);
-    const std::vector<std::array<double, 2>> points = PieceGrid(path, table, p, refine);
+    const std::vector<std::array<double, 2>>& points = grids[p];
     for (std::size_t k = 0; k < points.size(); ++k) {
       bool cusp = false;
       Sample sample = MakeSample(piece, axes, points[k][1], limits, &cusp);
@@ -333,7 +340,9 @@ std::vector<std::size_t> FittingCuts(const std::vector<Node>& nodes, const std::
   best = MergeCuts(nodes, x, 0.9);
   *tolerance = 0.9;
   if (best.size() - 1 > max_pieces) return best;
-  for (int it = 0; it < 40; ++it) {
+  // 16 halvings of the log range leave the tolerance within 0.03 % of the least that fits (40
+  // did the same to rounding, at 2.5 times the passes over the grid).
+  for (int it = 0; it < 16; ++it) {
     const double mid = 0.5 * (lo + hi);
     std::vector<std::size_t> cuts = MergeCuts(nodes, x, std::exp(mid));
     if (cuts.size() - 1 <= max_pieces) {

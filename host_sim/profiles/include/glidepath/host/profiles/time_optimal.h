@@ -75,8 +75,10 @@ struct TimeOptimalOptions {
   // The merged profile may be this much slower than the grid's optimum (a fraction), and no more
   // pieces are spent than it takes.
   double target_gap = 0.0025;
-  // The grid is refined (doubled) until its duration changes by less than this fraction.
-  double grid_tolerance = 5e-4;
+  // The grid is refined (doubled) until its duration changes by less than this fraction. The
+  // grid's error is first order (it halves with each doubling), so the last grid is within about
+  // this of the continuous optimum: with target_gap, inside the 0.5 % asked of the profile.
+  double grid_tolerance = 2e-3;
   std::size_t max_grid_intervals = std::size_t{1} << 19;
 };
 
