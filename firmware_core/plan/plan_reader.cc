@@ -45,42 +45,33 @@ const char* PlanFieldName(PlanField field) {
     case PlanField::kJoin: return "join";
     case PlanField::kTotals: return "totals";
     case PlanField::kSegments: return "segments";
+    case PlanField::kChunk: return "chunk";
   }
   return "unknown";
 }
 
-Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanError* error) {
-  open_ = false;
-  blob_ = Span<const uint8_t>();
+Status PlanReader::ReadHeaderStart(ByteReader& r, PlanHeader* h, PlanError* error) const {
   const Status corrupt = Status::CorruptData();
-  if (blob.size() < kPlanHeaderBytes + kPlanChecksumBytes) return Fail(error, corrupt, PlanField::kSize, 0, 0, 0);
-  ByteReader r(blob);
   for (uint8_t expected : kPlanMagic) {
     uint8_t byte = 0;
     GLIDEPATH_TRY(r.ReadU8(&byte));
     if (byte != expected) return Fail(error, corrupt, PlanField::kMagic, 0, 0, 0);
   }
-  uint16_t version = 0, header_bytes = 0, reserved16 = 0;
+  uint16_t version = 0, header_bytes = 0;
   GLIDEPATH_TRY(r.ReadU16(&version));
   if (version != kPlanVersion) return Fail(error, corrupt, PlanField::kVersion, 0, 0, 4);
   GLIDEPATH_TRY(r.ReadU16(&header_bytes));
-  PlanHeader h;
-  GLIDEPATH_TRY(r.ReadU32(&h.total_bytes));
+  GLIDEPATH_TRY(r.ReadU32(&h->total_bytes));
   if (header_bytes != kPlanHeaderBytes) return Fail(error, corrupt, PlanField::kHeader, 0, 0, 6);
-  if (h.total_bytes != blob.size()) return Fail(error, corrupt, PlanField::kSize, 0, 0, 8);
+  return Status::Ok();
+}
 
-  // The checksum covers everything before it; check it before trusting any count.
-  const size_t crc_offset = blob.size() - kPlanChecksumBytes;
-  ByteReader crc_reader(blob);
-  uint32_t stored_crc = 0;
-  GLIDEPATH_TRY(crc_reader.Seek(crc_offset));
-  GLIDEPATH_TRY(crc_reader.ReadU32(&stored_crc));
-  if (Crc32::Of(blob.first(crc_offset)) != stored_crc) {
-    return Fail(error, corrupt, PlanField::kChecksum, 0, 0, crc_offset);
-  }
-
+Status PlanReader::ReadHeaderFields(ByteReader& r, PlanHeader* out, PlanError* error) {
   // Each field checked as it is read, so that an error names its own byte.
+  const Status corrupt = Status::CorruptData();
+  PlanHeader& h = *out;
   uint8_t axis_count = 0, reserved8 = 0;
+  uint16_t reserved16 = 0;
   uint32_t reserved32 = 0;
   const auto header_error = [&](size_t at) { return Fail(error, corrupt, PlanField::kHeader, 0, 0, at); };
   GLIDEPATH_TRY(r.ReadU32(&h.tick_hz));
@@ -117,6 +108,32 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
     axis.a_max = AccelQ32_32::FromRaw(a_max);
     axes_[i] = axis;
   }
+  return Status::Ok();
+}
+
+Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanError* error) {
+  open_ = false;
+  blob_ = Span<const uint8_t>();
+  source_ = nullptr;
+  streamed_next_ = nullptr;
+  const Status corrupt = Status::CorruptData();
+  if (blob.size() < kPlanHeaderBytes + kPlanChecksumBytes) return Fail(error, corrupt, PlanField::kSize, 0, 0, 0);
+  ByteReader r(blob);
+  PlanHeader h;
+  GLIDEPATH_TRY(ReadHeaderStart(r, &h, error));
+  if (h.total_bytes != blob.size()) return Fail(error, corrupt, PlanField::kSize, 0, 0, 8);
+
+  // The checksum covers everything before it; check it before trusting any count.
+  const size_t crc_offset = blob.size() - kPlanChecksumBytes;
+  ByteReader crc_reader(blob);
+  uint32_t stored_crc = 0;
+  GLIDEPATH_TRY(crc_reader.Seek(crc_offset));
+  GLIDEPATH_TRY(crc_reader.ReadU32(&stored_crc));
+  if (Crc32::Of(blob.first(crc_offset)) != stored_crc) {
+    return Fail(error, corrupt, PlanField::kChecksum, 0, 0, crc_offset);
+  }
+  GLIDEPATH_TRY(ReadHeaderFields(r, &h, error));
+  const uint32_t axis_count = h.axis_count;
 
   // Every move, decoded and checked; the totals follow from them.
   header_ = h;
@@ -172,6 +189,7 @@ void PlanReader::Rewind() {
 
 Status PlanReader::NextMove(MoveStorage& out, PlanError* error) {
   if (!open_) return Status::InvalidArgument();
+  if (streamed_next_ != nullptr) return streamed_next_(*this, out, error);
   if (next_move_ >= header_.move_count) return Status::Empty();
   size_t record_bytes = 0;
   GLIDEPATH_TRY(DecodeMove(next_offset_, next_move_, out, &record_bytes, error));

@@ -12,6 +12,7 @@
 #include "glidepath/host/output/output_dir.h"
 #include "glidepath/host/output/plan_reports.h"
 #include "glidepath/host/output/setpoints_csv.h"
+#include "glidepath/host/planner/plan_chunks.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/stream.h"
@@ -195,6 +196,24 @@ int RunStream(const std::string& plan_file, const std::string& out_dir, const st
   out.Commit();
   std::printf("%llu ticks; stream_fnv1a64 %s\n", static_cast<unsigned long long>(stream.last_tick() + 1), hash.Hex().c_str());
   PrintWrote(out, choice, {"setpoints.csv", "summary.json"});
+  return 0;
+}
+
+int RunChunk(const std::string& plan_file, const std::string& out_dir, uint32_t chunk_bytes) {
+  InputFileRules rules;
+  rules.max_bytes = kMaxPlanInputBytes;
+  rules.stdin_dash = true;
+  const std::string bytes = ReadInputFile(plan_file, rules);
+  std::vector<uint8_t> blob(bytes.begin(), bytes.end());
+  const Stream validated(blob, plan_file);  // a bad blob is refused here, naming its part
+  const std::vector<uint8_t> chunks = ChunkPlan(blob, chunk_bytes);
+  OutputDir out(out_dir);
+  out.WriteFile("plan.chunks", std::string(chunks.begin(), chunks.end()));
+  out.Commit();
+  const size_t count = (blob.size() + chunk_bytes - 1) / chunk_bytes;
+  std::printf("%zu plan bytes in %zu chunks of up to %u bytes: %zu bytes\n", blob.size(), count, chunk_bytes,
+              chunks.size());
+  std::printf("wrote %s\n", out.PathOf("plan.chunks").c_str());
   return 0;
 }
 

@@ -36,6 +36,8 @@ class OutputChoice {
 int RunPlan(const PlanArgs& args);      // plan.bin, plan.h, report.json
 int RunSim(const PlanArgs& args);       // setpoints.csv, summary.json, trace.csv, plot.svg (+ plan.bin)
 int RunStream(const std::string& plan_file, const std::string& out_dir, const std::string& outputs);  // a plan blob's stream
+// A plan blob (validated) cut into checked chunks for a firmware's link: DIR/plan.chunks.
+int RunChunk(const std::string& plan_file, const std::string& out_dir, uint32_t chunk_bytes);
 int RunLength(const std::string& scenario);
 int RunCompare(const std::string& scenario, bool json);
 int RunDemo(const std::string& out_dir);

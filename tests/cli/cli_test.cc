@@ -369,6 +369,58 @@ TEST(Cli, RefusesCorruptPlanBlobs) {
   }
 }
 
+// `chunk`: plan.bin cut into the framing of plan_source.h (each header, offset, flag and CRC
+// checked here, the payloads together the plan); a corrupt blob or a bad --chunk-bytes refused.
+TEST(Cli, ChunkWritesTheFramingAndRefusesBadInput) {
+  const fs::path scenario = Write("chunk_source.json", BaseScenario().dump());
+  const fs::path plan_dir = Work() / "chunk_plan";
+  fs::remove_all(plan_dir);
+  ASSERT_EQ(Glidepath("plan " + scenario.string() + " -o " + plan_dir.string()).status, 0);
+  const fs::path out = Work() / "chunk_out";
+  fs::remove_all(out);
+  const CliRun run = Glidepath("chunk " + (plan_dir / "plan.bin").string() + " -o " + out.string() + " --chunk-bytes 100");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const std::string plan = Slurp(plan_dir / "plan.bin"), chunks = Slurp(out / "plan.chunks");
+  const auto u = [&](std::size_t at, int bytes) {
+    uint32_t v = 0;
+    for (int i = 0; i < bytes; ++i) v |= static_cast<uint32_t>(static_cast<uint8_t>(chunks[at + i])) << (8 * i);
+    return v;
+  };
+  std::string payloads;
+  std::size_t at = 0, count = 0;
+  while (at < chunks.size()) {
+    ASSERT_EQ(chunks.compare(at, 4, "GPCK"), 0) << "chunk " << count;
+    const uint32_t length = u(at + 8, 2);
+    EXPECT_EQ(u(at + 4, 4), payloads.size());
+    const bool last = payloads.size() + length == plan.size();
+    EXPECT_EQ(length, last ? plan.size() - payloads.size() : 100u);
+    EXPECT_EQ(u(at + 10, 2), last ? 1u : 0u);
+    glidepath::Crc32 crc;
+    crc.Update(glidepath::Span<const uint8_t>(reinterpret_cast<const uint8_t*>(chunks.data() + at), 12));
+    crc.Update(glidepath::Span<const uint8_t>(reinterpret_cast<const uint8_t*>(chunks.data() + at + 16), length));
+    EXPECT_EQ(crc.Value(), u(at + 12, 4)) << "chunk " << count;
+    payloads += chunks.substr(at + 16, length);
+    at += 16 + length;
+    ++count;
+  }
+  EXPECT_EQ(payloads, plan);
+  EXPECT_EQ(count, (plan.size() + 99) / 100);
+  EXPECT_NE(run.out.find(std::to_string(count) + " chunks"), std::string::npos) << run.out;
+
+  std::string bad = plan;
+  bad[1] = 'X';
+  const fs::path blob = Write("chunk_bad.bin", bad);
+  const fs::path bad_out = Work() / "chunk_bad_out";
+  fs::remove_all(bad_out);
+  ExpectRefused(Glidepath("chunk " + blob.string() + " -o " + bad_out.string()), blob.string(), "/header/magic", bad_out,
+                "bad magic");
+  for (const char* flag : {"0", "65536", "1e3"}) {
+    ExpectRefused(Glidepath("chunk " + (plan_dir / "plan.bin").string() + " -o " + bad_out.string() + " --chunk-bytes " +
+                            flag),
+                  "--chunk-bytes", "", bad_out, flag);
+  }
+}
+
 // G-code through the binary: plan and sim on a machine file, import's scenario plans the same,
 // and a bad program is one FILE:LINE:COLUMN line with exit 2 and no files.
 TEST(Cli, GcodeProgramsPlanSimAndImportOnAMachine) {

@@ -25,6 +25,7 @@ enum class PlanField : uint8_t {
   kJoin,          // the move does not start where the one before it ends
   kTotals,        // header totals or maxima that the moves do not match
   kSegments,      // a segments move's knots (plan_format.h)
+  kChunk,         // a streamed plan's chunk failed its checks (ChunkStream::fault() says which)
 };
 
 // A stable lower-case name, used in messages and as a JSON-pointer-like token.

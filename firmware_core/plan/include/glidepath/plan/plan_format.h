@@ -48,6 +48,9 @@ namespace glidepath {
 //     The move starts at its start knots' positions and ends at its last knots' positions.
 //   u32 CRC-32 of every byte before it.
 //
+// On a link (UART, USB, SD card) the same bytes travel in checked chunks, each with its own
+// header and CRC-32: the chunk framing is in plan_source.h (`glidepath chunk` writes it).
+//
 // Consistency the reader enforces beyond each record's own checks: each move's curve is
 // continuous (every piece ends exactly where the next starts); every move (either kind) starts
 // exactly where the move before it ends; the totals and maxima in the header match the moves (a

@@ -9,8 +9,11 @@
 #include "glidepath/plan/move_storage.h"
 #include "glidepath/plan/plan_error.h"
 #include "glidepath/plan/plan_format.h"
+#include "glidepath/plan/plan_source.h"
 
 namespace glidepath {
+
+class ByteReader;
 
 // Reads a plan in place: the blob may sit in flash, at any alignment, and must outlive the
 // reader. Nothing is trusted until Open() has checked all of it; a corrupt, truncated or
@@ -28,6 +31,18 @@ class PlanReader {
   //   kCorruptData  anything wrong with the blob
   [[nodiscard]] Status Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanError* error = nullptr);
 
+  // Opens a plan that arrives through `source` (a ChunkStream: plan_source.h), which must outlive
+  // the reader. Checks the header and the axis records; each move is checked when NextMove reads
+  // it (every record, and its join to the move before), and the last one also checks that the
+  // stream ended with the plan's size and its CRC-32 (so the header's totals are proven only
+  // then: a plan cut short stops at the first move that is missing or bad).
+  // Returns:
+  //   kOk
+  //   kUnavailable  the header has not arrived yet: call again
+  //   kOutOfRange   the buffer cannot hold the header and the axis records (`error`: kCapacity)
+  //   kCorruptData  a bad header, or a bad chunk (`error`: kChunk, the source says which fault)
+  [[nodiscard]] Status OpenStream(PlanByteSource& source, PlanError* error = nullptr);
+
   bool is_open() const { return open_; }
   const PlanHeader& header() const { return header_; }
   const PlanAxis& axis(uint32_t i) const {
@@ -35,18 +50,27 @@ class PlanReader {
     return axes_[i];
   }
   Span<const uint8_t> blob() const { return blob_; }
+  // The source of a streamed plan (OpenStream), or null for a whole blob.
+  const PlanByteSource* source() const { return source_; }
 
-  // Back to the first move.
+  // Back to the first move (a streamed plan: only before its first NextMove, which releases bytes).
   void Rewind();
   // The index of the move NextMove() decodes next.
   uint32_t next_move() const { return next_move_; }
 
   // Reads the next move into `out` (its views over the blob, validated again: flash is not
   // trusted to stay as Open saw it). Costs time proportional to the move's record, not the plan's.
+  // On a streamed plan the views are over the source's buffer: the move before is released
+  // first (its views die), and the move's record must lie whole in the buffer.
   // Returns:
   //   kOk
   //   kEmpty        every move has been read
-  //   kCorruptData  only if the blob changed since Open
+  //   kCorruptData  only if the blob changed since Open; streamed: a bad move, a bad chunk
+  //                 (`error`: kChunk), or a last move after which the plan's size or CRC fails
+  //                 (`error`: kChecksum)
+  //   kUnavailable  streamed: the move has not arrived yet; call again (nothing is consumed)
+  //   kOutOfRange   streamed: the move's record (with the chunk that carries its end) cannot fit
+  //                 the buffer (`error`: kCapacity at the move)
   //   kInvalidArgument  the reader is not open
   [[nodiscard]] Status NextMove(MoveStorage& out, PlanError* error = nullptr);
 
@@ -71,6 +95,13 @@ class PlanReader {
     uint32_t reserved = 0;
   };
 
+  // The header's fields from the magic to the total size, and from the tick rate through the
+  // axis records (Open checks the CRC between the two).
+  Status ReadHeaderStart(ByteReader& r, PlanHeader* h, PlanError* error) const;
+  Status ReadHeaderFields(ByteReader& r, PlanHeader* h, PlanError* error);
+  // NextMove on a streamed plan; reached through streamed_next_ only, so that a firmware that
+  // never streams does not link it (--gc-sections).
+  static Status NextStreamedMove(PlanReader& self, MoveStorage& out, PlanError* error);
   Status DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes, PlanError* error) const;
   // The rest of a segments move (plan_reader_segments.cc), after its frame at `offset`.
   Status DecodeSegmentsMove(size_t offset, uint32_t index, const MoveFrame& frame, MoveStorage& out,
@@ -79,7 +110,9 @@ class PlanReader {
   Status CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index, uint64_t* segments,
                    PlanError* error) const;
 
-  Span<const uint8_t> blob_;
+  Span<const uint8_t> blob_;  // streamed: the source's window when the current move was read
+  PlanByteSource* source_ = nullptr;
+  Status (*streamed_next_)(PlanReader&, MoveStorage&, PlanError*) = nullptr;
   bool open_ = false;
   PlanHeader header_{};
   PlanAxis axes_[kMaxPlanAxes];

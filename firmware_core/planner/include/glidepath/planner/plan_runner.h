@@ -55,20 +55,27 @@ class PlanRunner {
   [[nodiscard]] Status Load(Span<const uint8_t> blob, PlanError* error = nullptr) {
     loaded_ = false;
     GLIDEPATH_TRY(reader_.Open(blob, move_, error));
-    if (reader_.header().axis_count > static_cast<uint32_t>(MaxAxes)) {
-      if (error != nullptr) *error = PlanError{Status::Full(), PlanField::kCapacity, 0, 0, 20};
-      return Status::Full();
-    }
-    GLIDEPATH_TRY(planner_.Start(reader_, move_));
-    PositionQ32_32 start[kMaxPlanAxes];
-    for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.start(a);
-    GLIDEPATH_TRY(interpolator_.Reset(Span<const PositionQ32_32>(start, axis_count())));
-    next_tick_ = 0;
-    finished_seen_ = false;
-    have_pending_ = false;
-    planner_status_ = Status::Ok();
-    loaded_ = true;
-    return Status::Ok();
+    return Begin(error);
+  }
+
+  // As Load, for a plan that arrives through `source` while it runs (a ChunkStream over a link:
+  // plan_source.h), which must outlive the runner. Checks the header; each move is checked when
+  // the planner stage reaches it, and the stream's end with the last (PlanReader::OpenStream).
+  // The planner stage asks the source for each move's bytes when it begins the move, and takes
+  // what else has arrived while the buffer has room; a move that has not arrived makes PlanStep
+  // return kUnavailable, and if that lasts until the queue runs dry the interpolator underruns
+  // (holds, zero velocity) and resumes when the move comes, as any underrun.
+  // Returns: kOk; kUnavailable when the header or the first move has not arrived yet (call
+  // again); kOutOfRange when the buffer cannot hold them; kCorruptData for a bad header, first
+  // move or chunk (the source's fault() says which chunk fault); `error` says where for the
+  // header and its chunks (kChunk; kCapacity), not for the first move; and the codes of Load for
+  // the axes, kOverflow and kOutOfRange.
+  [[nodiscard]] Status LoadStream(PlanByteSource& source, PlanError* error = nullptr) {
+    loaded_ = false;
+    // A retry after kUnavailable for the first move keeps the header already read.
+    const bool opened = reader_.is_open() && reader_.source() == &source && reader_.next_move() == 0;
+    if (!opened) GLIDEPATH_TRY(reader_.OpenStream(source, error));
+    return Begin(error);
   }
 
   // Producer: plans and queues at most one segment.
@@ -76,9 +83,13 @@ class PlanRunner {
   //   kOk     one segment queued
   //   kFull   the queue is full; call again after some ticks
   //   kEmpty  the whole program is queued
-  //   kUnavailable  a stop is pending (see interpolator().AcknowledgeStop)
+  //   kUnavailable  a stop is pending (see interpolator().AcknowledgeStop), or a streamed plan's
+  //                 next move has not arrived yet (call again; nothing is lost)
   //   otherwise the planner's failure, which also stays in planner_status(); the interpolator
-  //   then runs dry and holds (never for a plan the host certified)
+  //   then runs dry and holds (never for a plan the host certified). A streamed plan also fails
+  //   here with kCorruptData for a bad chunk or move (the source's fault() says which chunk
+  //   fault) and kOutOfRange for a move that cannot fit the buffer: no segment is made from
+  //   them, the queued segments run out and the axes hold, as in any underrun.
   [[nodiscard]] Status PlanStep() {
     if (!loaded_) return Status::InvalidArgument();
     if (!planner_status_.ok()) return planner_status_;
@@ -89,6 +100,7 @@ class PlanRunner {
       const Status made = planner_.Next(&pending_);
       if (made == Status::Empty()) return made;
       if (!made.ok()) {
+        if (made == Status::Unavailable()) return made;  // the link is late: not a failure
         planner_status_ = made;
         return made;
       }
@@ -100,7 +112,8 @@ class PlanRunner {
   }
 
   // Producer: PlanStep() until the queue is full or the program is queued.
-  // Returns: kOk (queue full or all queued); a failure of PlanStep().
+  // Returns: kOk (queue full or all queued); kUnavailable (a stop pending, or a streamed plan's
+  // next move not arrived); a failure of PlanStep().
   [[nodiscard]] Status Fill() {
     for (;;) {
       const Status step = PlanStep();
@@ -147,6 +160,24 @@ class PlanRunner {
   const InterpolatorType& interpolator() const { return interpolator_; }
 
  private:
+  // Load's and LoadStream's common part, once the reader is open.
+  Status Begin(PlanError* error) {
+    if (reader_.header().axis_count > static_cast<uint32_t>(MaxAxes)) {
+      if (error != nullptr) *error = PlanError{Status::Full(), PlanField::kCapacity, 0, 0, 20};
+      return Status::Full();
+    }
+    GLIDEPATH_TRY(planner_.Start(reader_, move_));
+    PositionQ32_32 start[kMaxPlanAxes];
+    for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.start(a);
+    GLIDEPATH_TRY(interpolator_.Reset(Span<const PositionQ32_32>(start, axis_count())));
+    next_tick_ = 0;
+    finished_seen_ = false;
+    have_pending_ = false;
+    planner_status_ = Status::Ok();
+    loaded_ = true;
+    return Status::Ok();
+  }
+
   PlanReader reader_;
   MoveStorage move_;
   SegmentPlanner<MaxAxes> planner_;

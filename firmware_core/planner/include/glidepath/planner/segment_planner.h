@@ -65,12 +65,14 @@ class SegmentPlanner {
   //   kOk     *out holds it (out->last on the program's final segment)
   //   kEmpty  the program is complete
   //   kInvalidArgument  Start() was not called
+  //   kUnavailable  a streamed plan's next move has not arrived: nothing was made; call again
   //   otherwise the codes of MoveSampler::Sample, AxisCubic::FromHermite and PlanReader (for a
   //   plan that passed the host's certifier: none)
   [[nodiscard]] Status Next(SegmentType* out) {
     if (reader_ == nullptr) return Status::InvalidArgument();
     switch (phase_) {
       case Phase::kMove: return NextMoveSegment(out);
+      case Phase::kAwaitMove: GLIDEPATH_TRY(BeginMove()); return NextMoveSegment(out);
       case Phase::kTrigger:
       case Phase::kDwell: return NextHold(out);
       case Phase::kDone: return Status::Empty();
@@ -79,7 +81,8 @@ class SegmentPlanner {
   }
 
  private:
-  enum class Phase : uint8_t { kMove, kTrigger, kDwell, kDone };
+  // kAwaitMove: the part before has ended and the next move's bytes have not arrived (streamed).
+  enum class Phase : uint8_t { kMove, kTrigger, kDwell, kAwaitMove, kDone };
 
   Status BeginMove() {
     GLIDEPATH_TRY(reader_->NextMove(*move_));
@@ -127,7 +130,10 @@ class SegmentPlanner {
       phase_ = Phase::kDone;
       return Status::Ok();
     }
-    return BeginMove();
+    const Status begun = BeginMove();
+    if (begun != Status::Unavailable()) return begun;
+    phase_ = Phase::kAwaitMove;  // the segment just made stands; the move begins when it arrives
+    return Status::Ok();
   }
 
   // True when nothing follows the part now ending.
