@@ -148,11 +148,11 @@ else()
     target_include_directories(${image} PRIVATE ${plan_dir}/plan)
     target_compile_definitions(${image} PRIVATE GLIDEPATH_PLAN_NAME="${plan_name}")
   endfunction()
-  foreach(scenario IN LISTS plan_scenarios)
+  # plan_outputs(SCENARIO PLAN_DIR): PLAN_DIR/plan/ (plan.bin, plan.h, plan_capacity.h) and the
+  # expected stream from the simulator, PLAN_DIR/sim/summary.json (both rebuilt when the scenario
+  # or the host binary changes).
+  function(plan_outputs scenario plan_dir)
     get_filename_component(plan_name ${scenario} NAME_WE)
-    set(plan_dir ${CMAKE_CURRENT_BINARY_DIR}/plans/${plan_name})
-    # plan.h for the image, and the expected stream from the simulator (both rebuilt when the
-    # scenario or the host binary changes).
     add_custom_command(OUTPUT ${plan_dir}/plan/plan.h ${plan_dir}/plan/plan.bin ${plan_dir}/plan/plan_capacity.h
       COMMAND ${CMAKE_COMMAND} -E make_directory ${plan_dir}
       COMMAND ${GLIDEPATH_HOST_GLIDEPATH} plan ${scenario} -o ${plan_dir}/plan > ${plan_dir}/plan.log
@@ -165,6 +165,11 @@ else()
       COMMAND ${GLIDEPATH_HOST_GLIDEPATH} sim ${scenario} -o ${plan_dir}/sim > ${plan_dir}/sim.log
       DEPENDS ${scenario} ${GLIDEPATH_HOST_GLIDEPATH}
       COMMENT "glidepath sim ${plan_name}")
+  endfunction()
+  foreach(scenario IN LISTS plan_scenarios)
+    get_filename_component(plan_name ${scenario} NAME_WE)
+    set(plan_dir ${CMAKE_CURRENT_BINARY_DIR}/plans/${plan_name})
+    plan_outputs(${scenario} ${plan_dir})
     set(image plan_firmware_${plan_name})
     plan_image(${image} ${plan_dir} ${plan_name})
     # The cost images of three plans: the same program, counting each context's instructions
@@ -201,6 +206,34 @@ else()
       set_tests_properties(${test} PROPERTIES TIMEOUT 90)
     endforeach()
   endforeach()
+
+  # A plan longer than the flash: long_program's plan.bin (63 KB, about three times the image's
+  # flash; 180 s of motion, so that the runs stay short under QEMU) cut by `glidepath chunk` into
+  # plan.chunks, which the plan_stream image reads from the host through semihosting, chunk by
+  # chunk into a 1 KiB buffer (plan_firmware.cc with GLIDEPATH_PLAN_CHUNKS). Its stream must be
+  # glidepath sim's, and the plan must be larger than the image's whole flash.
+  set(plan_dir ${CMAKE_CURRENT_BINARY_DIR}/plans/long_program)
+  plan_outputs(${CMAKE_CURRENT_SOURCE_DIR}/scenarios/long_program.json ${plan_dir})
+  add_custom_command(OUTPUT ${plan_dir}/chunks/plan.chunks
+    COMMAND ${GLIDEPATH_HOST_GLIDEPATH} chunk ${plan_dir}/plan/plan.bin -o ${plan_dir}/chunks > ${plan_dir}/chunk.log
+    DEPENDS ${plan_dir}/plan/plan.bin ${GLIDEPATH_HOST_GLIDEPATH}
+    COMMENT "glidepath chunk long_program")
+  set(image plan_stream_long_program)
+  glidepath_add_firmware(${image} SOURCES plan_firmware.cc periodic_tick.cc
+    ${plan_dir}/plan/plan_capacity.h ${plan_dir}/chunks/plan.chunks ${plan_dir}/sim/summary.json)
+  target_include_directories(${image} PRIVATE ${plan_dir}/plan)
+  target_compile_definitions(${image} PRIVATE GLIDEPATH_PLAN_NAME="long_program"
+    GLIDEPATH_PLAN_CHUNKS="${plan_dir}/chunks/plan.chunks")
+  if(BUILD_TESTING AND GLIDEPATH_QEMU_SYSTEM_ARM)
+    foreach(machine IN LISTS qemu_machines)
+      set(test ${cpu}.qemu.${machine}.${image}.sim_hash)
+      add_test(NAME ${test}
+        COMMAND ${check_plan_stream} --longer-than-flash ${plan_dir}/plan/plan.bin ${GLIDEPATH_ARM_SIZE}
+                ${GLIDEPATH_QEMU_SYSTEM_ARM} ${machine} $<TARGET_FILE:${image}> ${plan_dir}/sim/summary.json
+                ${GLIDEPATH_QEMU_ICOUNT})
+      set_tests_properties(${test} PROPERTIES TIMEOUT 90)
+    endforeach()
+  endif()
 endif()
 
 # The core as a library a firmware project takes in: out_of_tree/ (its own CMakeLists.txt) built

@@ -3,7 +3,11 @@
 // loop, its interpolator ticks in the SysTick interrupt at the plan's rate. Prints the tick count
 // and stream_fnv1a64 (FNV-1a 64 over each tick's positions, as `glidepath sim` reports them).
 // Built with GLIDEPATH_PLAN_COST (the plan_cost images, MPS2 boards under -icount only), it also
-// counts the instructions of each context: every tick handler, every planner step.
+// counts the instructions of each context: every tick handler, every planner step. Built with
+// GLIDEPATH_PLAN_CHUNKS="PATH" (the plan_stream images), it has no plan.h: it reads the plan as
+// `glidepath chunk` framed it, from the host file PATH through semihosting, chunk by chunk into a
+// 1 KiB buffer (PlanRunner::LoadStream over a ChunkStream), so the plan may be far longer than
+// the image's flash.
 #include <stddef.h>
 #include <stdint.h>
 
@@ -15,7 +19,11 @@
 #include "glidepath/planner/plan_runner.h"
 #include "fnv1a64.h"
 #include "periodic_tick.h"
-#include "plan.h"           // glidepath_plan[], glidepath_plan_size: the build's plan for this image
+#if defined(GLIDEPATH_PLAN_CHUNKS)
+#include "glidepath/plan/chunk_stream.h"
+#else
+#include "plan.h"  // glidepath_plan[], glidepath_plan_size: the build's plan for this image
+#endif
 #include "plan_capacity.h"  // kPlanAxes: its header's axis count
 #include "semihosting.h"
 #if defined(GLIDEPATH_PLAN_COST)
@@ -40,6 +48,43 @@ constexpr uint32_t kQueueSegments = 8;
 
 using Runner = PlanRunner<kAxes, kQueueSegments>;
 Runner g_runner;
+
+#if defined(GLIDEPATH_PLAN_CHUNKS)
+// The link: the chunk file on the host, read as a firmware reads a UART or an SD card.
+class SemihostingLink final : public ChunkLink {
+ public:
+  bool Open(const char* path) {
+    handle_ = OpenFileForReading(path);
+    return handle_ >= 0;
+  }
+  Status Read(uint8_t* out, size_t max, size_t* got) override {
+    const int32_t n = ReadFile(handle_, out, static_cast<uint32_t>(max));
+    if (n <= 0) return Status::Empty();  // the file's end (or a failed read): the link has ended
+    *got = static_cast<size_t>(n);
+    return Status::Ok();
+  }
+
+ private:
+  int32_t handle_ = -1;
+};
+
+constexpr size_t kPlanBufferBytes = 1024;
+uint8_t g_plan_buffer[kPlanBufferBytes];
+SemihostingLink g_link;
+ChunkStream g_stream(Span<uint8_t>(g_plan_buffer, kPlanBufferBytes), g_link);
+
+// Opens the chunk file and loads its plan (LoadStream again while the first move is arriving).
+Status LoadPlan(PlanError* error) {
+  if (!g_link.Open(GLIDEPATH_PLAN_CHUNKS)) return Status::Unavailable();
+  Status loaded = Status::Unavailable();
+  while (loaded == Status::Unavailable()) loaded = g_runner.LoadStream(g_stream, error);
+  return loaded;
+}
+#else
+Status LoadPlan(PlanError* error) {
+  return g_runner.Load(Span<const uint8_t>(glidepath_plan, glidepath_plan_size), error);
+}
+#endif
 
 #if defined(GLIDEPATH_PLAN_COST)
 // Instruction counts (timer counts of five instructions) of one kind of work.
@@ -140,7 +185,7 @@ void WriteCost(const char* label, const CostTally& tally) {
 
 int main() {
   PlanError error;
-  const Status loaded = g_runner.Load(Span<const uint8_t>(glidepath_plan, glidepath_plan_size), &error);
+  const Status loaded = LoadPlan(&error);
   if (!loaded.ok()) {
     Write("plan_firmware: FAILED: Load: ");
     Write(loaded.name());
@@ -161,16 +206,20 @@ int main() {
   StartInstructionCounter();
   g_counter_overhead = MeasureOverhead();
 #endif
+  // Waiting is fine: the queue full, the plan queued, or (streamed) its next move not in yet.
+  const auto waits = [](Status step) {
+    return step == Status::Full() || step == Status::Empty() || step == Status::Unavailable();
+  };
   Status primed = Status::Ok();
   while (primed.ok()) primed = PlanStep();  // fill the queue before the first tick
-  if (primed != Status::Full() && primed != Status::Empty()) return Fail("the planner stage", primed);
+  if (!waits(primed)) return Fail("the planner stage", primed);
   StartPeriodicTick(cycles);
   // The producer: one segment per step while there is room, sleeping when the queue is full or
   // the whole plan is queued; the interrupt keeps ticking meanwhile.
   while (!g_finished) {
     const Status step = PlanStep();
     if (step.ok()) continue;
-    if (step != Status::Full() && step != Status::Empty()) return Fail("the planner stage", step);
+    if (!waits(step)) return Fail("the planner stage", step);
     WaitForInterruptUnless(g_finished);
   }
   __asm volatile("" ::: "memory");  // the handler's results are complete once g_finished is set
@@ -181,6 +230,10 @@ int main() {
   WriteField("tick_hz ", tick_hz);
   WriteField("ticks ", g_ticks);
   WriteField("underruns ", underruns);
+#if defined(GLIDEPATH_PLAN_CHUNKS)
+  WriteField("chunks ", g_stream.chunks());
+  WriteField("buffer_bytes ", kPlanBufferBytes);
+#endif
   Write("plan_firmware: stream_fnv1a64 ");
   WriteHex64(g_hash.value());
   Write("\n");

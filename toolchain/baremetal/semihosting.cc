@@ -1,4 +1,4 @@
-// Console output and exit over Arm semihosting. The calls are made directly (BKPT 0xAB, the
+// Console output, host file reads and exit over Arm semihosting. The calls are made directly (BKPT 0xAB, the
 // Angel interface that newlib's rdimon also uses): rdimon's own _write and _exit first run
 // newlib's stdio set-up (__sinit), which links malloc and free into every image, and the link
 // check must be able to prove that an image contains no heap at all.
@@ -8,7 +8,10 @@ namespace glidepath::baremetal {
 namespace {
 
 // Angel semihosting operation numbers and the reason code for a normal exit.
+constexpr uint32_t kSysOpen = 0x01;          // open a host file: name, mode, name length
+constexpr uint32_t kSysRead = 0x06;          // read: handle, buffer, length; returns bytes not read
 constexpr uint32_t kSysWrite0 = 0x04;        // write a NUL-terminated string to the console
+constexpr uint32_t kOpenReadBinary = 1;      // fopen's "rb"
 constexpr uint32_t kSysExitExtended = 0x20;  // exit, with the status passed through
 constexpr uint32_t kApplicationExit = 0x20026;
 
@@ -53,6 +56,19 @@ void WriteHex64(uint64_t value) {
   }
   text[18] = '\0';
   Write(text);
+}
+
+int32_t OpenFileForReading(const char* path) {
+  uint32_t length = 0;
+  while (path[length] != '\0') ++length;
+  const uint32_t block[3] = {reinterpret_cast<uint32_t>(path), kOpenReadBinary, length};
+  return static_cast<int32_t>(SemihostingCall(kSysOpen, block));
+}
+
+int32_t ReadFile(int32_t handle, uint8_t* buffer, uint32_t length) {
+  const uint32_t block[3] = {static_cast<uint32_t>(handle), reinterpret_cast<uint32_t>(buffer), length};
+  const uint32_t not_read = SemihostingCall(kSysRead, block);
+  return not_read > length ? -1 : static_cast<int32_t>(length - not_read);
 }
 
 void Exit(int code) {
