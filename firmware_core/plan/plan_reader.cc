@@ -50,7 +50,10 @@ const char* PlanFieldName(PlanField field) {
   return "unknown";
 }
 
-Status PlanReader::ReadHeaderStart(ByteReader& r, PlanHeader* h, PlanError* error) const {
+// The header helpers are inlined into Open (and OpenStream), so that the whole-blob path costs
+// no more flash than when they were Open's own lines.
+__attribute__((always_inline)) inline Status PlanReader::ReadHeaderStart(ByteReader& r, PlanHeader* h,
+                                                                         PlanError* error) const {
   const Status corrupt = Status::CorruptData();
   for (uint8_t expected : kPlanMagic) {
     uint8_t byte = 0;
@@ -66,7 +69,8 @@ Status PlanReader::ReadHeaderStart(ByteReader& r, PlanHeader* h, PlanError* erro
   return Status::Ok();
 }
 
-Status PlanReader::ReadHeaderFields(ByteReader& r, PlanHeader* out, PlanError* error) {
+__attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(ByteReader& r, PlanHeader* out,
+                                                                          PlanError* error) {
   // Each field checked as it is read, so that an error names its own byte.
   const Status corrupt = Status::CorruptData();
   PlanHeader& h = *out;
@@ -177,6 +181,35 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
     blob_ = Span<const uint8_t>();
     return Fail(error, corrupt, PlanField::kTotals, 0, 0, bad_total);
   }
+  open_ = true;
+  Rewind();
+  return Status::Ok();
+}
+
+Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
+  open_ = false;
+  blob_ = Span<const uint8_t>();
+  source_ = nullptr;
+  streamed_next_ = nullptr;
+  const Status header = source.Require(0, kPlanHeaderBytes);
+  if (!header.ok()) return SourceFail(error, header, 0, 0);
+  ByteReader start(source.window());
+  PlanHeader h;
+  GLIDEPATH_TRY(ReadHeaderStart(start, &h, error));
+  if (h.total_bytes < kPlanHeaderBytes + kPlanChecksumBytes) {
+    return Fail(error, Status::CorruptData(), PlanField::kSize, 0, 0, 8);
+  }
+  // The axis records follow the header; the axis count is checked as they are read.
+  const size_t axes_end = kPlanHeaderBytes + kMaxPlanAxes * kPlanAxisBytes;
+  const Status axes = source.Require(0, axes_end < h.total_bytes ? axes_end : h.total_bytes);
+  if (!axes.ok()) return SourceFail(error, axes, 0, kPlanHeaderBytes);
+  ByteReader r(source.window());
+  GLIDEPATH_TRY(r.Seek(start.position()));
+  GLIDEPATH_TRY(ReadHeaderFields(r, &h, error));
+  header_ = h;
+  first_move_offset_ = r.position();
+  source_ = &source;
+  streamed_next_ = &PlanReader::NextStreamedMove;
   open_ = true;
   Rewind();
   return Status::Ok();

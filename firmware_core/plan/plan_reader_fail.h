@@ -19,4 +19,12 @@ inline Status Fail(PlanError* error, Status status, PlanField field, uint32_t mo
   return status;
 }
 
+// The source's failure as a plan error at `offset`: a chunk fault, a move too large for the
+// buffer, or (passed on as it is) bytes that have not arrived yet.
+inline Status SourceFail(PlanError* error, Status status, uint32_t move, size_t offset) {
+  if (status == Status::Unavailable()) return status;
+  const PlanField field = status == Status::OutOfRange() ? PlanField::kCapacity : PlanField::kChunk;
+  return Fail(error, status, field, move, 0, offset);
+}
+
 }  // namespace glidepath

@@ -5,47 +5,6 @@
 
 namespace glidepath {
 
-namespace {
-
-// The source's failure as a plan error at `offset`: a chunk fault, a move too large for the
-// buffer, or (passed on as it is) bytes that have not arrived yet.
-Status SourceFail(PlanError* error, Status status, uint32_t move, size_t offset) {
-  if (status == Status::Unavailable()) return status;
-  const PlanField field = status == Status::OutOfRange() ? PlanField::kCapacity : PlanField::kChunk;
-  return Fail(error, status, field, move, 0, offset);
-}
-
-}  // namespace
-
-Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
-  open_ = false;
-  blob_ = Span<const uint8_t>();
-  source_ = nullptr;
-  streamed_next_ = nullptr;
-  const Status header = source.Require(0, kPlanHeaderBytes);
-  if (!header.ok()) return SourceFail(error, header, 0, 0);
-  ByteReader start(source.window());
-  PlanHeader h;
-  GLIDEPATH_TRY(ReadHeaderStart(start, &h, error));
-  if (h.total_bytes < kPlanHeaderBytes + kPlanChecksumBytes) {
-    return Fail(error, Status::CorruptData(), PlanField::kSize, 0, 0, 8);
-  }
-  // The axis records follow the header; the axis count is checked as they are read.
-  const size_t axes_end = kPlanHeaderBytes + kMaxPlanAxes * kPlanAxisBytes;
-  const Status axes = source.Require(0, axes_end < h.total_bytes ? axes_end : h.total_bytes);
-  if (!axes.ok()) return SourceFail(error, axes, 0, kPlanHeaderBytes);
-  ByteReader r(source.window());
-  GLIDEPATH_TRY(r.Seek(start.position()));
-  GLIDEPATH_TRY(ReadHeaderFields(r, &h, error));
-  header_ = h;
-  first_move_offset_ = r.position();
-  source_ = &source;
-  streamed_next_ = &PlanReader::NextStreamedMove;
-  open_ = true;
-  Rewind();
-  return Status::Ok();
-}
-
 Status PlanReader::NextStreamedMove(PlanReader& self, MoveStorage& out, PlanError* error) {
   if (self.next_move_ >= self.header_.move_count) return Status::Empty();
   PlanByteSource& source = *self.source_;
