@@ -5,12 +5,15 @@
 //
 // The first input byte is a switch: when its low bit is 0 the CRC-32 at the end is recomputed
 // before loading, so that mutations reach the structural checks behind the checksum (any single
-// change is refused by the CRC alone).
+// change is refused by the CRC alone). The same bytes (after the switch, as given) are also a
+// link's byte stream for PlanRunner::LoadStream through a ChunkStream with a 1 KiB buffer, handed
+// out a few bytes at a time: the chunk parser and the streamed reader see any bytes at all.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "finding.h"
+#include "glidepath/plan/chunk_stream.h"
 #include "glidepath/plan/crc32.h"
 #include "glidepath/plan/plan_error.h"
 #include "glidepath/planner/plan_runner.h"
@@ -64,6 +67,56 @@ void LoadAndStream(Runner& runner, Span<const uint8_t> blob) {
   }
 }
 
+// The fuzz input as a link: up to `step` bytes per read, then the end.
+class BytesLink final : public glidepath::ChunkLink {
+ public:
+  BytesLink(Span<const uint8_t> bytes, size_t step) : bytes_(bytes), step_(step) {}
+  Status Read(uint8_t* out, size_t max, size_t* got) override {
+    if (at_ == bytes_.size()) return Status::Empty();
+    size_t n = bytes_.size() - at_;
+    if (n > max) n = max;
+    if (n > step_) n = step_;
+    for (size_t i = 0; i < n; ++i) out[i] = bytes_[at_ + i];
+    at_ += n;
+    *got = n;
+    return Status::Ok();
+  }
+
+ private:
+  Span<const uint8_t> bytes_;
+  size_t step_;
+  size_t at_ = 0;
+};
+
+template <typename Runner>
+void StreamChunks(Runner& runner, Span<const uint8_t> link_bytes, size_t step) {
+  static uint8_t buffer[1024];
+  BytesLink link(link_bytes, step);
+  glidepath::ChunkStream stream(Span<uint8_t>(buffer, sizeof(buffer)), link);
+  glidepath::PlanError error;
+  // The link never waits (it ends instead), so kUnavailable is not a documented answer here.
+  const Status loaded = runner.LoadStream(stream, &error);
+  if (!loaded.ok()) {
+    if (!Documented(loaded, {Status::CorruptData(), Status::Full(), Status::InvalidArgument(), Status::Overflow(),
+                             Status::OutOfRange()})) {
+      Finding(std::string("LoadStream returned an undocumented status: ") + loaded.name());
+    }
+    if (error.field == glidepath::PlanField::kChunk && stream.fault() == glidepath::ChunkFault::kNone) {
+      Finding("a chunk error without the chunk fault");
+    }
+    return;
+  }
+  AxisSetpoint out[glidepath::kMaxPlanAxes];
+  const uint32_t axes = runner.axis_count();
+  for (uint64_t t = 0; t <= kMaxTicks; ++t) {
+    const Status filled = runner.Fill();
+    if (filled == Status::Unavailable()) Finding("a link that has ended reported as late");
+    const glidepath::TickInfo info = runner.Tick(Span<AxisSetpoint>(out, axes));
+    if (info.tick != t) Finding("ticks out of order");
+    if (t >= runner.last_tick()) break;
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -81,5 +134,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static auto* firmware = new glidepath::PlanRunner<2, 4>();
   LoadAndStream(*host, bytes);
   LoadAndStream(*firmware, bytes);
+  StreamChunks(*firmware, Span<const uint8_t>(data + 1, size - 1), 1 + (data[0] >> 1) % 64);
   return 0;
 }

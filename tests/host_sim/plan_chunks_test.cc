@@ -174,8 +174,13 @@ TEST(PlanChunks, ALateLinkUnderrunsHoldsAndResumesOnTheSameStream) {
   const std::vector<uint8_t> blob = EasedPlan(40, 800, 200);
   const Ran whole = RunWhole(blob);
   Streamed s(ChunkPlan(blob, 128), 1000);
+  // LoadStream waits for the header, then the axes, then the first move (chunks of 144 bytes).
+  for (const size_t limit : {60, 200, 400}) {
+    s.link.limit = limit;
+    EXPECT_EQ(s.runner->LoadStream(s.stream), Status::Unavailable()) << limit;
+  }
   s.link.limit = 6000;  // the link stalls after 6000 bytes, for 8 s: longer than the buffer holds
-  ASSERT_TRUE(s.Load().ok());
+  ASSERT_TRUE(s.runner->LoadStream(s.stream).ok());
   bool stalled = false;
   uint64_t stalled_at = 0;
   const Ran streamed = RunLoop(*s.runner, whole.ticks + 20000, true, false, [&](uint64_t t) {

@@ -54,6 +54,7 @@ class PlanRunner {
   // (`error` then untouched).
   [[nodiscard]] Status Load(Span<const uint8_t> blob, PlanError* error = nullptr) {
     loaded_ = false;
+    awaiting_first_move_ = false;
     GLIDEPATH_TRY(reader_.Open(blob, move_, error));
     return Begin(error);
   }
@@ -72,10 +73,11 @@ class PlanRunner {
   // the axes, kOverflow and kOutOfRange.
   [[nodiscard]] Status LoadStream(PlanByteSource& source, PlanError* error = nullptr) {
     loaded_ = false;
-    // A retry after kUnavailable for the first move keeps the header already read.
-    const bool opened = reader_.is_open() && reader_.source() == &source && reader_.next_move() == 0;
-    if (!opened) GLIDEPATH_TRY(reader_.OpenStream(source, error));
-    return Begin(error);
+    // A retry after kUnavailable for the first move keeps the header already read (and released).
+    if (!awaiting_first_move_ || reader_.source() != &source) GLIDEPATH_TRY(reader_.OpenStream(source, error));
+    const Status begun = Begin(error);
+    awaiting_first_move_ = begun == Status::Unavailable();
+    return begun;
   }
 
   // Producer: plans and queues at most one segment.
@@ -186,6 +188,7 @@ class PlanRunner {
   bool have_pending_ = false;
   bool loaded_ = false;
   bool finished_seen_ = false;
+  bool awaiting_first_move_ = false;  // LoadStream opened the stream; its first move had not arrived
   uint64_t next_tick_ = 0;
   Status planner_status_;
 };
