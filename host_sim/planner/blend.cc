@@ -132,12 +132,18 @@ double DistanceToPiece(const CubicPiece& piece, int axes, const Point& point) {
   return std::min(best_d, at(0.5 * (lo + hi)));
 }
 
+double BlendCutBack(const Path& path, const ArcLengthTable& table, std::size_t corner, double tolerance) {
+  const double theta = JoinAngle(path, corner);
+  if (tolerance == 0 || theta <= kCornerAngle || theta > kPi - 1e-6) return 0;
+  return std::min({4 * tolerance / std::sin(theta / 2), table.PieceLength(corner) / 2, table.PieceLength(corner + 1) / 2});
+}
+
 Path BlendCorners(const Path& path, double tolerance) {
   if (!std::isfinite(tolerance) || !(tolerance > 0)) throw std::invalid_argument("a blend tolerance must be > 0");
   return BlendCorners(path, std::vector<double>(path.piece_count() - 1, tolerance));
 }
 
-Path BlendCorners(const Path& path, const std::vector<double>& tolerances) {
+Path BlendCorners(const Path& path, const std::vector<double>& tolerances, std::vector<std::size_t>* origins) {
   if (tolerances.size() + 1 != path.piece_count()) throw std::invalid_argument("one blend tolerance per join");
   for (const double t : tolerances) {
     if (!std::isfinite(t) || t < 0) throw std::invalid_argument("a blend tolerance must be >= 0 and finite");
@@ -145,15 +151,14 @@ Path BlendCorners(const Path& path, const std::vector<double>& tolerances) {
   const int axes = path.axis_count();
   const ArcLengthTable table(path);
   const std::size_t n = path.piece_count();
+  if (origins != nullptr) origins->clear();
   std::vector<Blend> blends(n > 0 ? n - 1 : 0);
   std::vector<bool> blended(blends.size(), false);
   std::vector<double> cut_back(blends.size(), 0.0);
   for (std::size_t k = 0; k + 1 < n; ++k) {
-    const double theta = JoinAngle(path, k);
-    const double tolerance = tolerances[k];
-    if (tolerance == 0 || theta <= kCornerAngle || theta > kPi - 1e-6) continue;
-    cut_back[k] = std::min({4 * tolerance / std::sin(theta / 2), table.PieceLength(k) / 2, table.PieceLength(k + 1) / 2});
-    blends[k] = FittingBlend(path, table, k, cut_back[k], tolerance);
+    cut_back[k] = BlendCutBack(path, table, k, tolerances[k]);
+    if (cut_back[k] == 0) continue;
+    blends[k] = FittingBlend(path, table, k, cut_back[k], tolerances[k]);
     blended[k] = true;
   }
   ShrinkForNoSliver(path, table, tolerances, blended, cut_back, blends);
@@ -166,6 +171,7 @@ Path BlendCorners(const Path& path, const std::vector<double>& tolerances) {
       CubicPiece piece = u0 == 0 && u1 == 1 ? path.piece(k) : SubPiece(path.piece(k), axes, u0, u1);
       if (k > 0 && blended[k - 1]) piece.d = PiecePosition(pieces.back(), axes, 1.0);  // meet the bridge exactly
       pieces.push_back(piece);
+      if (origins != nullptr) origins->push_back(2 * k);
     }
     if (k + 1 < n && blended[k]) {
       CubicPiece bridge = blends[k].bridge;
@@ -175,6 +181,7 @@ Path BlendCorners(const Path& path, const std::vector<double>& tolerances) {
         bridge.d[i] = start[i];
       }
       pieces.push_back(bridge);
+      if (origins != nullptr) origins->push_back(2 * k + 1);
     }
   }
   return Path(axes, std::move(pieces));

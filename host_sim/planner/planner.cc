@@ -7,6 +7,7 @@
 #include "glidepath/host/certifier/certifier.h"
 #include "glidepath/host/planner/blend.h"
 #include "glidepath/host/geometry/corners.h"
+#include "glidepath/host/planner/flow_window.h"
 #include "glidepath/host/planner/move_pass.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
@@ -118,26 +119,22 @@ class Planner {
   }
 
   Program Run() {
-    const uint32_t axes = static_cast<uint32_t>(program_.axis_count());
     for (std::size_t i = 0; i < scenario_.moves.size();) {
       const std::size_t run_end = RunEnd(i);
+      const std::size_t run_last = RunLast(run_end);
+      if (run_last > run_end) {
+        PlanInWindows(i, run_last);
+        i = run_last + 1;
+        continue;
+      }
       PlannedMove move = Prepare(i, run_end);
       if (run_end > i) {
         program_.notes.push_back("moves " + std::to_string(i) + " to " + std::to_string(run_end) +
                                  ": planned as one optimal chain that flows through their junctions");
       }
       i = run_end + 1;
-      move.start_tick = next_start_;
-      const bool last = i == scenario_.moves.size();
-      const bool rest_after = last || move.dwell_ticks > 0;
-      Segment(move, rest_after);
-      next_start_ += uint64_t{move.ticks} + move.dwell_ticks;
-      if (next_start_ > kMaxPlanTicks) {
-        Fail(move.pointer, "the program would last " + std::to_string(next_start_) + " ticks to the end of this move, more than the " +
-                               std::to_string(kMaxPlanTicks) + " a plan may hold");
-      }
-      for (uint32_t a = 0; a < axes; ++a) velocity_before_[a] = rest_after ? 0.0 : velocity_end_[a];
-      program_.moves.push_back(std::move(move));
+      const bool rest_after = i == scenario_.moves.size() || move.dwell_ticks > 0;
+      Commit(std::move(move), rest_after);
     }
     program_.last_tick = next_start_;
     PlanContents contents;
@@ -197,6 +194,181 @@ class Planner {
     return last;
   }
 
+  // The last move of the flowing run that move k is in.
+  std::size_t RunLast(std::size_t k) const {
+    while (FlowsOn(k)) ++k;
+    return k;
+  }
+
+  // Segments and certifies a prepared move that starts where the program stands, and appends it.
+  void Commit(PlannedMove move, bool rest_after) {
+    const uint32_t axes = static_cast<uint32_t>(program_.axis_count());
+    move.start_tick = next_start_;
+    Segment(move, rest_after);
+    next_start_ += uint64_t{move.ticks} + move.dwell_ticks;
+    if (next_start_ > kMaxPlanTicks) {
+      Fail(move.pointer, "the program would last " + std::to_string(next_start_) +
+                             " ticks to the end of this move, more than the " +
+                             std::to_string(kMaxPlanTicks) + " a plan may hold");
+    }
+    for (uint32_t a = 0; a < axes; ++a) velocity_before_[a] = rest_after ? 0.0 : velocity_end_[a];
+    program_.moves.push_back(std::move(move));
+  }
+
+  // A flowing run too long for one window (moves first..last): planned window by window, each to
+  // rest at its end. Of each window only the part up to a cut about half way is committed: the
+  // rest of the window shows that from the cut the motion can still stop in time, so the next
+  // window, which starts at the cut with the speed committed there and looks further ahead, can
+  // take it (a junction is taken no faster than what follows allows to slow down in time). Where
+  // it cannot after all (the next window's grid, or a blend there made anew, is a little
+  // tighter), the part is planned again to end no faster than the next window can start.
+  void PlanInWindows(std::size_t first, std::size_t last) {
+    FlowWindows windows(scenario_, first, last);
+    // A jerk-limited profile runs rest to rest: its windows stop where they end.
+    bool jerk_limited = false;
+    for (const AxisSpec& axis : program_.axes) jerk_limited = jerk_limited || axis.j_max.has_value();
+    double start_speed = 0;  // path units/s where the window starts
+    WindowPlan window = PlanWindow(NextWindow(windows, first), start_speed);
+    std::size_t count = 1;
+    for (;; ++count) {
+      const std::size_t size = window.window.pieces.size();
+      if (window.window.ends_run || jerk_limited || size < 2 || windows.CutNear(size / 2) == size) {
+        PlannedMove whole = PartOf(window, size, start_speed, std::nullopt);
+        const bool done = window.window.ends_run;
+        if (!done) windows.CommitUpTo(size);
+        const bool rest_after = !done || last + 1 == scenario_.moves.size() || whole.dwell_ticks > 0;
+        Commit(std::move(whole), rest_after);
+        if (done) break;
+        start_speed = 0;
+        window = PlanWindow(NextWindow(windows, first), 0.0);
+        continue;
+      }
+      const std::size_t cut = windows.CutNear(size / 2);
+      PlannedMove part = PartOf(window, cut, start_speed, std::nullopt);
+      windows.CommitUpTo(cut);
+      FlowWindow next = NextWindow(windows, first);
+      double end_speed = EndSpeed(part);
+      std::optional<WindowPlan> following = TryPlanWindow(next, end_speed);
+      if (!following) {
+        WindowPlan from_rest = PlanWindow(next, 0.0);
+        const double room = from_rest.plan->max_start_speed * (1 - 1e-3);
+        part = PartOf(window, cut, start_speed, room);
+        end_speed = EndSpeed(part);
+        following = TryPlanWindow(next, end_speed);
+        if (!following) {
+          part = PartOf(window, cut, start_speed, 0.0);
+          end_speed = 0;
+          following.emplace(std::move(from_rest));
+        }
+      }
+      Commit(std::move(part), end_speed == 0);
+      start_speed = end_speed;
+      window = std::move(*following);
+    }
+    program_.notes.push_back(
+        "moves " + std::to_string(first) + " to " + std::to_string(last) +
+        ": planned as one optimal chain in " + std::to_string(count) + " look-ahead windows" +
+        (jerk_limited ? " (jerk-limited: each comes to rest at its end)" : " that join at speed"));
+  }
+
+  // A look-ahead window and its plan, from its start speed to rest at its end.
+  struct WindowPlan {
+    FlowWindow window;
+    std::unique_ptr<Path> path;
+    std::unique_ptr<ArcLengthTable> table;
+    std::optional<TimeOptimalPlan> plan;
+  };
+
+  FlowWindow NextWindow(FlowWindows& windows, std::size_t first) {
+    std::size_t failing = first;
+    try {
+      return windows.Next(kFlowWindowPieces, kFlowWindowCorners, &failing);
+    } catch (const std::invalid_argument& e) {
+      Fail(scenario_.moves[failing].pointer + "/blend",
+           std::string("cannot blend the path's corners: ") + e.what());
+    }
+  }
+
+  // The window planned from start_speed; nothing where it cannot start so fast.
+  std::optional<WindowPlan> TryPlanWindow(const FlowWindow& window, double start_speed) {
+    WindowPlan out;
+    out.window = window;
+    out.path = std::make_unique<Path>(static_cast<int>(program_.axis_count()), window.pieces);
+    out.table = std::make_unique<ArcLengthTable>(*out.path);
+    PathEndSpeeds ends;
+    ends.start = start_speed;
+    try {
+      out.plan.emplace(PlanTimeOptimal(*out.path, *out.table,
+                                       OptimalLimits(scenario_.moves[window.moves.front()].profile),
+                                       ends));
+    } catch (const std::invalid_argument&) {
+      if (start_speed == 0) throw;
+      return std::nullopt;
+    }
+    return out;
+  }
+
+  WindowPlan PlanWindow(const FlowWindow& window, double start_speed) {
+    try {
+      std::optional<WindowPlan> plan = TryPlanWindow(window, start_speed);
+      if (plan) return std::move(*plan);
+    } catch (const std::invalid_argument& e) {
+      Fail(scenario_.moves[window.moves.front()].pointer + "/profile", e.what());
+    }
+    throw std::logic_error("a look-ahead window refused its start speed");
+  }
+
+  // The path speed at the end of a prepared move, as its ticks run it.
+  double EndSpeed(const PlannedMove& move) const {
+    return move.profile->Evaluate(1.0).ds_dtau * move.table->length() /
+           (static_cast<double>(move.ticks) / program_.tick_hz);
+  }
+
+  // The window's pieces 0..cut as a prepared move (before segmentation): the window's own
+  // profile up to the cut, or (end_cap) planned anew from start_speed to end no faster than it.
+  PlannedMove PartOf(const WindowPlan& window, std::size_t cut, double start_speed,
+                     std::optional<double> end_cap) {
+    const FlowWindow& w = window.window;
+    const MoveSpec& spec = scenario_.moves[w.moves.front()];
+    const bool whole = cut == w.pieces.size();
+    PlannedMove move = NewMove(
+        w.moves.front(), w.moves[cut - 1],
+        whole ? *window.path
+              : Path(window.path->axis_count(),
+                     std::vector<CubicPiece>(w.pieces.begin(),
+                                             w.pieces.begin() + static_cast<std::ptrdiff_t>(cut))));
+    move.table = std::make_unique<ArcLengthTable>(*move.path);
+    std::optional<TimeOptimalPlan> own;
+    if (end_cap) {
+      PathEndSpeeds ends;
+      ends.start = start_speed;
+      ends.end = *end_cap;
+      try {
+        own.emplace(PlanTimeOptimal(*move.path, *move.table, OptimalLimits(spec.profile), ends));
+      } catch (const std::invalid_argument& e) {
+        Fail(spec.pointer + "/profile", e.what());
+      }
+    }
+    TimeOptimalPlan plan = own ? std::move(*own) : *window.plan;
+    std::optional<Profile> part;
+    if (!whole && !own) {
+      part = ProfileUpTo(plan.profile, window.table->PieceStart(cut) / window.table->length(),
+                         move.table->length());
+      if (!part) throw std::logic_error("an optimal profile that cannot be cut");
+    }
+    const double part_of_time = part ? part->duration_s() / plan.profile.duration_s() : 1.0;
+    OptimalFigures figures = FiguresOf(move.index, plan);
+    figures.grid_duration_s *= part_of_time;
+    const double length = move.table->length();
+    figures.curve.erase(std::remove_if(figures.curve.begin(), figures.curve.end(),
+                                       [&](const SpeedCurvePoint& p) { return p.s > length; }),
+                        figures.curve.end());
+    move.optimal = std::move(figures);
+    move.profile = std::make_unique<Profile>(part ? std::move(*part) : std::move(plan.profile));
+    Finish(move, spec, scenario_.moves[move.last_index], whole && w.ends_run);
+    return move;
+  }
+
   // The chain of moves first..last as one path, each move's corners (and its junction with the
   // next) blended by its own "blend".
   Path ChainPath(std::size_t first, std::size_t last) const {
@@ -209,7 +381,9 @@ class Planner {
     for (std::size_t k = first; k <= last; ++k) {
       const MoveSpec& m = scenario_.moves[k];
       for (const CubicPiece& piece : m.path->pieces()) {
-        if (!pieces.empty()) tolerances.push_back(scenario_.moves[&piece == &m.path->pieces().front() ? k - 1 : k].blend.value_or(0.0));
+        if (!pieces.empty())
+          tolerances.push_back(
+              scenario_.moves[&piece == &m.path->pieces().front() ? k - 1 : k].blend.value_or(0.0));
         pieces.push_back(piece);
       }
     }
@@ -220,24 +394,32 @@ class Planner {
     return blends ? BlendCorners(chain, tolerances) : chain;
   }
 
+  // A move of scenario moves first..last on `path`, checked against what a move may hold.
+  PlannedMove NewMove(std::size_t first, std::size_t last, Path path) const {
+    PlannedMove move;
+    move.index = first;
+    move.last_index = last;
+    move.pointer = scenario_.moves[first].pointer;
+    move.path = std::make_unique<Path>(std::move(path));
+    if (move.path->piece_count() > kHostMaxPieces) {
+      Fail(move.pointer + "/path", "has " + std::to_string(move.path->piece_count()) +
+                                       " pieces; a move holds at most " +
+                                       std::to_string(kHostMaxPieces));
+    }
+    return move;
+  }
+
   // Reference, timing and core records of moves first..last (one move unless they flow), before
   // segmentation.
   PlannedMove Prepare(std::size_t first, std::size_t last_move) {
     const MoveSpec& spec = scenario_.moves[first];
-    const MoveSpec& end_spec = scenario_.moves[last_move];
-    PlannedMove move;
-    move.index = first;
-    move.last_index = last_move;
-    move.pointer = spec.pointer;
+    std::optional<Path> path;
     try {
-      move.path = std::make_unique<Path>(ChainPath(first, last_move));
+      path.emplace(ChainPath(first, last_move));
     } catch (const std::invalid_argument& e) {
       Fail(spec.pointer + "/blend", std::string("cannot blend the path's corners: ") + e.what());
     }
-    if (move.path->piece_count() > kHostMaxPieces) {
-      Fail(spec.pointer + "/path", "has " + std::to_string(move.path->piece_count()) + " pieces; a move holds at most " +
-                                       std::to_string(kHostMaxPieces));
-    }
+    PlannedMove move = NewMove(first, last_move, std::move(*path));
     move.table = std::make_unique<ArcLengthTable>(*move.path);
     const double length = move.table->length();
     try {
@@ -249,6 +431,14 @@ class Planner {
     } catch (const std::invalid_argument& e) {
       Fail(spec.pointer + "/profile", e.what());
     }
+    Finish(move, spec, scenario_.moves[last_move], true);
+    return move;
+  }
+
+  // Timing and core records of a move with its path, table and profile, before segmentation:
+  // `spec` gives the profile, `end_spec` the dwell and trigger after it where `ends_here` (the
+  // move is the end of what the scenario moves planned into it hold; a window's part is not).
+  void Finish(PlannedMove& move, const MoveSpec& spec, const MoveSpec& end_spec, bool ends_here) {
     move.profile_type = spec.profile.type;
     move.fit = spec.profile.fit;
     const bool computed = spec.profile.optimal || spec.profile.type == ProfileType::kTrapezoid ||
@@ -257,8 +447,10 @@ class Planner {
     const uint32_t hz = program_.tick_hz;
     move.ticks = MoveTicks(move.requested_duration_s, hz, computed ? DurationKind::kComputed : DurationKind::kGiven,
                            program_.file, spec.pointer + "/profile");
-    move.dwell_ticks = DwellTicks(end_spec.dwell_s, hz, program_.file, end_spec.pointer + "/dwell_s");
-    if (end_spec.trigger_pulse_s) {
+    if (ends_here) {
+      move.dwell_ticks = DwellTicks(end_spec.dwell_s, hz, program_.file, end_spec.pointer + "/dwell_s");
+    }
+    if (ends_here && end_spec.trigger_pulse_s) {
       move.trigger_ticks = PulseTicks(*end_spec.trigger_pulse_s, hz, program_.file, end_spec.pointer + "/trigger_pulse_s");
       if (move.trigger_ticks > move.dwell_ticks) {
         Fail(end_spec.pointer + "/trigger_pulse_s", "the trigger pulse (" + std::to_string(move.trigger_ticks) +
@@ -274,11 +466,10 @@ class Planner {
     SnapStart(move);
     move.profile_pieces = EncodeProfilePieces(*move.profile);
     SetTicks(move, move.ticks);
-    return move;
   }
 
-  // The time-optimal profile under the axes' limits (ParseScenario made sure every axis has them).
-  void BuildOptimal(const MoveSpec& spec, PlannedMove& move) {
+  // The limits of an "optimal" move (ParseScenario made sure every axis has them).
+  PathLimits OptimalLimits(const ProfileSpec& profile) const {
     PathLimits limits;
     for (std::size_t a = 0; a < program_.axis_count(); ++a) {
       limits.v_max[a] = program_.axes[a].v_max.value_or(0.0);
@@ -286,8 +477,12 @@ class Planner {
       limits.j_max[a] = program_.axes[a].j_max.value_or(0.0);
     }
     limits.tick_s = 1.0 / program_.tick_hz;
-    limits.v_path = spec.profile.v_path;
-    TimeOptimalPlan plan = PlanTimeOptimal(*move.path, *move.table, limits);
+    limits.v_path = profile.v_path;
+    return limits;
+  }
+
+  // What the reports say of an optimal plan (and a note where merging its pieces lost time).
+  OptimalFigures FiguresOf(std::size_t move_index, TimeOptimalPlan& plan) {
     OptimalFigures figures;
     figures.grid_duration_s = plan.grid_duration_s;
     figures.grid_change = plan.grid_change;
@@ -297,11 +492,17 @@ class Planner {
     const double lost = plan.duration_s / plan.grid_duration_s - 1;
     const std::size_t move_pieces = plan.profile.pieces().size();
     if (lost > 0.01) {
-      program_.notes.push_back("move " + std::to_string(move.index) + ": its optimal profile is " + Number(100 * lost) +
+      program_.notes.push_back("move " + std::to_string(move_index) + ": its optimal profile is " + Number(100 * lost) +
                                " % slower than the grid's optimum: even " + std::to_string(move_pieces) +
                                " profile pieces cannot follow that many slow places");
     }
-    move.optimal = std::move(figures);
+    return figures;
+  }
+
+  // The time-optimal profile under the axes' limits.
+  void BuildOptimal(const MoveSpec& spec, PlannedMove& move) {
+    TimeOptimalPlan plan = PlanTimeOptimal(*move.path, *move.table, OptimalLimits(spec.profile));
+    move.optimal = FiguresOf(move.index, plan);
     move.profile = std::make_unique<Profile>(std::move(plan.profile));
   }
 

@@ -27,7 +27,17 @@ Path BlendCorners(const Path& path, double tolerance);
 // The same with a tolerance per join (tolerances[i] between pieces i and i + 1; 0 leaves that join
 // as it is): how the planner blends a run of moves, each with its own "blend". Throws
 // std::invalid_argument for a size other than piece_count - 1 or a negative or non-finite entry.
-Path BlendCorners(const Path& path, const std::vector<double>& tolerances);
+// With `origins`, it receives for each piece of the result where it came from: 2 i for (what the
+// blends leave of) piece i, 2 i + 1 for the blend after piece i; ascending. The look-ahead window
+// uses them to cut a blended chain at a place that the next window blends alike.
+Path BlendCorners(const Path& path, const std::vector<double>& tolerances,
+                  std::vector<std::size_t>* origins = nullptr);
+
+// The arc length by which a blend of the join after piece `corner` first cuts back both
+// neighbours (0 where the join is not blended: smooth, turning back on itself, or tolerance 0):
+// BlendCorners may then shorten it (to meet the tolerance on curved pieces, or to leave no
+// sliver), never lengthen it.
+double BlendCutBack(const Path& path, const ArcLengthTable& table, std::size_t corner, double tolerance);
 
 // The smallest distance from `point` to the piece, by sampling and golden-section refinement.
 double DistanceToPiece(const CubicPiece& piece, int axes, const Point& point);

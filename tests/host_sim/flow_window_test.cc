@@ -1,0 +1,143 @@
+// planner/ flow windows: a flowing run longer than one look-ahead window joins its windows at
+// speed (never at rest between its first and last tick), within the blend tolerance of its
+// corners and every axis's limits at every tick, about as fast as the whole run as one chain.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "glidepath/host/geometry/path.h"
+#include "glidepath/host/planner/blend.h"
+#include "glidepath/host/planner/program.h"
+#include "glidepath/host/scenario/scenario.h"
+
+namespace glidepath::host {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kVMax = 300, kAMax = 3000, kBlend = 0.05;
+
+json Axis(const char* name) {
+  return {{"name", name},
+          {"unit", "mm"},
+          {"counts_per_unit", 1000},
+          {"v_max", kVMax},
+          {"a_max", kAMax}};
+}
+
+// A CAM-like chain: segments of 0.5 to 4 mm turning by up to 60 degrees, from a fixed seed.
+std::vector<Point> Corners(int segments) {
+  std::vector<Point> points{{0, 0}};
+  uint32_t state = 12345;
+  const auto next = [&state] {
+    state = state * 1103515245u + 12345u;
+    return static_cast<double>((state >> 8) & 0xFFFF) / 65535.0;
+  };
+  double heading = 0;
+  for (int k = 0; k < segments; ++k) {
+    heading += (next() - 0.5) * 2.0 * (3.14159265358979 / 3);
+    const double length = 0.5 + 3.5 * next();
+    const Point& p = points.back();
+    points.push_back({p[0] + length * std::cos(heading), p[1] + length * std::sin(heading)});
+  }
+  return points;
+}
+
+json Polyline(const std::vector<Point>& points, std::size_t from, std::size_t to) {
+  json list = json::array();
+  for (std::size_t k = from; k <= to; ++k) list.push_back({points[k][0], points[k][1]});
+  return {{"type", "polyline"}, {"points", list}};
+}
+
+json Scenario(const std::vector<Point>& points, bool one_move) {
+  json moves = json::array();
+  const json optimal = {{"type", "optimal"}};
+  if (one_move) {
+    moves.push_back({{"path", Polyline(points, 0, points.size() - 1)},
+                     {"profile", optimal},
+                     {"blend", kBlend}});
+  } else {
+    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+      moves.push_back(
+          {{"path", Polyline(points, k, k + 1)}, {"profile", optimal}, {"blend", kBlend}});
+    }
+  }
+  return {{"tick_hz", 1000},
+          {"tolerance_counts", 1.0},
+          {"axes", {Axis("x"), Axis("y")}},
+          {"moves", moves}};
+}
+
+Program Plan(const json& scenario) {
+  return PlanScenario(ParseScenario(scenario.dump(), "flow.json"));
+}
+
+// The reference's velocity at every program tick, moves joined (a move's tick 0 is the tick the
+// one before ends on).
+std::vector<Point> TickVelocities(const Program& program, std::vector<Point>* positions) {
+  std::vector<Point> velocities;
+  for (const PlannedMove& move : program.moves) {
+    ReferenceCursor cursor(*move.reference);
+    for (uint32_t j = velocities.empty() ? 0 : 1; j <= move.ticks; ++j) {
+      const ReferenceState state = cursor.Advance(static_cast<double>(j) / move.ticks);
+      velocities.push_back(state.velocity);
+      positions->push_back(state.position);
+    }
+  }
+  return velocities;
+}
+
+TEST(FlowWindow, ALongBlendedProgramJoinsItsWindowsAtSpeed) {
+  const std::vector<Point> points = Corners(400);
+  const Program windowed = Plan(Scenario(points, false));
+  ASSERT_GT(windowed.moves.size(), 4u);  // several windows, each committed up to its cut
+  EXPECT_LE(windowed.certification.max_deviation_counts, windowed.certification.bound_counts);
+
+  std::vector<Point> positions;
+  const std::vector<Point> v = TickVelocities(windowed, &positions);
+  ASSERT_EQ(v.size(), windowed.last_tick + 1);
+  const double hz = windowed.tick_hz;
+  double slowest = INFINITY;
+  for (std::size_t t = 0; t < v.size(); ++t) {
+    for (int a = 0; a < 2; ++a) {
+      ASSERT_LE(std::fabs(v[t][a]), kVMax * 1.001) << "tick " << t;
+      // The acceleration over each tick, joins between windows included.
+      if (t > 0) {
+        ASSERT_LE(std::fabs(v[t][a] - v[t - 1][a]) * hz, kAMax * 1.001)
+            << "tick " << t << " axis " << a;
+      }
+    }
+    // Away from the program's own start and end (0.1 s each).
+    if (t > 100 && t + 100 < v.size()) slowest = std::min(slowest, std::hypot(v[t][0], v[t][1]));
+  }
+  std::printf("slowest path speed 0.1 s or more from the ends: %.4g mm/s\n", slowest);
+  // Never at rest: the ticks around a stop are at most one tick of a_max (3 mm/s) from it.
+  EXPECT_GT(slowest, 10.0);
+
+  // Every programmed corner within the blend tolerance of the planned path (the stream is within
+  // the count bound of the path: certification).
+  for (std::size_t k = 1; k + 1 < points.size(); ++k) {
+    double nearest = INFINITY;
+    for (const PlannedMove& move : windowed.moves) {
+      for (const CubicPiece& piece : move.path->pieces())
+        nearest = std::min(nearest, DistanceToPiece(piece, 2, points[k]));
+    }
+    ASSERT_LE(nearest, kBlend * (1 + 1e-9)) << "corner " << k;
+  }
+
+  // About as fast as the whole run planned as one chain.
+  const Program chain = Plan(Scenario(points, true));
+  ASSERT_EQ(chain.moves.size(), 1u);
+  const double ratio = windowed.duration_s() / chain.duration_s();
+  std::printf("windowed %.4f s (%zu moves), one chain %.4f s: ratio %.5f\n", windowed.duration_s(),
+              windowed.moves.size(), chain.duration_s(), ratio);
+  EXPECT_LT(ratio, 1.005);
+  EXPECT_GT(ratio, 0.995);
+}
+
+}  // namespace
+}  // namespace glidepath::host
