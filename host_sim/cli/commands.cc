@@ -43,9 +43,15 @@ PlanOptions Options(const PlanArgs& args) {
   return options;
 }
 
+// plan.bin from the blob in place (not copied into a string first).
+void WritePlanBin(OutputDir& out, const Program& program) {
+  out.Open("plan.bin").write(reinterpret_cast<const char*>(program.blob.data()),
+                             static_cast<std::streamsize>(program.blob.size()));
+}
+
 void WritePlanFiles(OutputDir& out, const Program& program) {
-  out.WriteFile("plan.bin", std::string(program.blob.begin(), program.blob.end()));
-  out.WriteFile("plan.h", PlanAsCHeader(program.blob, "glidepath_plan"));
+  WritePlanBin(out, program);
+  WritePlanAsCHeader(out.Open("plan.h"), program.blob, "glidepath_plan");
   out.WriteFile("report.json", PlanReportJson(program).dump(2) + "\n");
 }
 
@@ -151,7 +157,7 @@ int RunSim(const PlanArgs& args) {
     summary["sim"]["streamed_ticks"] = result.report.streamed_ticks;
     out.WriteFile("summary.json", summary.dump(2) + "\n");
   }
-  if (choice.Wants("plan")) out.WriteFile("plan.bin", std::string(program.blob.begin(), program.blob.end()));
+  if (choice.Wants("plan")) WritePlanBin(out, program);
   out.Commit();
   PrintSummary(program);
   std::printf("stream_fnv1a64 %s\n%s", program.certification.stream_fnv1a64.c_str(),

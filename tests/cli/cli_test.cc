@@ -58,6 +58,14 @@ TEST(Cli, PlanAndSimWriteTheirFiles) {
   CliRun run = Glidepath("plan " + scenario.string() + " -o " + dir.string());
   ASSERT_EQ(run.status, 0) << run.err;
   for (const char* name : {"plan.bin", "plan.h", "report.json"}) EXPECT_TRUE(fs::exists(dir / name)) << name;
+  // plan.h (written line by line) holds plan.bin's bytes, all of them, in order.
+  const std::string blob = Slurp(dir / "plan.bin"), header_text = Slurp(dir / "plan.h");
+  std::string from_header;
+  for (std::size_t at = header_text.find("0x"); at != std::string::npos; at = header_text.find("0x", at + 4)) {
+    from_header.push_back(static_cast<char>(std::stoi(header_text.substr(at + 2, 2), nullptr, 16)));
+  }
+  EXPECT_EQ(from_header, blob);
+  EXPECT_NE(header_text.find("glidepath_plan_size = " + std::to_string(blob.size()) + ";"), std::string::npos);
   const json report = json::parse(Slurp(dir / "report.json"));
   EXPECT_LE(report["certified"]["max_deviation_counts"].get<double>(), 0.75);
   EXPECT_EQ(report["moves"].size(), 2u);
