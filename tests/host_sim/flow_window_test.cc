@@ -139,5 +139,30 @@ TEST(FlowWindow, ALongBlendedProgramJoinsItsWindowsAtSpeed) {
   EXPECT_GT(ratio, 0.995);
 }
 
+// The dwell and trigger after a run's last move come after its last window, and what follows
+// the run plans from rest there.
+TEST(FlowWindow, TheDwellAfterAWindowedRunComesAfterItsLastWindow) {
+  const std::vector<Point> points = Corners(200);
+  json scenario = Scenario(points, false);
+  json& last = scenario["moves"].back();
+  last["dwell_s"] = 0.2;
+  last["trigger_pulse_s"] = 0.01;
+  const Point& end = points.back();
+  scenario["moves"].push_back({{"path", {{"type", "polyline"}, {"points", {{end[0], end[1]}, {0, 0}}}}},
+                               {"profile", {{"type", "trapezoid"}, {"v_max", 100}, {"a_max", 1000}}}});
+  const Program program = Plan(scenario);
+  ASSERT_GT(program.moves.size(), 3u);
+  const PlannedMove& run_end = program.moves[program.moves.size() - 2];
+  EXPECT_EQ(run_end.last_index, 199u);
+  EXPECT_EQ(run_end.dwell_ticks, 200u);
+  EXPECT_EQ(run_end.trigger_ticks, 10u);
+  for (std::size_t m = 0; m + 2 < program.moves.size(); ++m) {
+    EXPECT_EQ(program.moves[m].dwell_ticks, 0u) << m;  // windows join without a pause
+    EXPECT_EQ(program.moves[m].trigger_ticks, 0u) << m;
+  }
+  EXPECT_EQ(program.moves.back().index, 200u);
+  EXPECT_LE(program.certification.max_deviation_counts, program.certification.bound_counts);
+}
+
 }  // namespace
 }  // namespace glidepath::host
