@@ -204,6 +204,7 @@ class Planner {
   void Commit(PlannedMove move, bool rest_after) {
     const uint32_t axes = static_cast<uint32_t>(program_.axis_count());
     move.start_tick = next_start_;
+    KeepCurveEnd(move);
     Segment(move, rest_after);
     next_start_ += uint64_t{move.ticks} + move.dwell_ticks;
     if (next_start_ > kMaxPlanTicks) {
@@ -268,7 +269,8 @@ class Planner {
     program_.notes.push_back(
         "moves " + std::to_string(first) + " to " + std::to_string(last) +
         ": planned as one optimal chain in " + std::to_string(count) + " look-ahead windows" +
-        (jerk_limited ? " (jerk-limited: each comes to rest at its end)" : " that join at speed"));
+        (jerk_limited ? " (jerk-limited: each comes to rest at its end)"
+                      : ", each going on at the speed the one before ends at"));
   }
 
   // A look-ahead window and its plan, from its start speed to rest at its end.
@@ -318,10 +320,15 @@ class Planner {
     throw std::logic_error("a look-ahead window refused its start speed");
   }
 
-  // The path speed at the end of a prepared move, as its ticks run it.
+  // The path speed at the end of a prepared move, as its ticks run it; 0 where that moves no
+  // axis by a thousandth of a count in a tick (a cut at a corner the window stops at ends at
+  // rest but for rounding, and the next window then starts from rest).
   double EndSpeed(const PlannedMove& move) const {
-    return move.profile->Evaluate(1.0).ds_dtau * move.table->length() /
-           (static_cast<double>(move.ticks) / program_.tick_hz);
+    const double speed = move.profile->Evaluate(1.0).ds_dtau * move.table->length() /
+                         (static_cast<double>(move.ticks) / program_.tick_hz);
+    double counts_per_unit = 0;
+    for (const double k : program_.counts_per_unit) counts_per_unit = std::max(counts_per_unit, k);
+    return speed * counts_per_unit / program_.tick_hz < 1e-3 ? 0.0 : speed;
   }
 
   // The window's pieces 0..cut as a prepared move (before segmentation): the window's own
@@ -506,18 +513,22 @@ class Planner {
     move.profile = std::make_unique<Profile>(std::move(plan.profile));
   }
 
-  // The curve must start exactly where the previous move's curve ends (in Q40.24): shift the
-  // first piece's start onto it, its cubic term absorbing the change so that its end stays.
-  void SnapStart(PlannedMove& move) {
-    if (!previous_end_.empty()) {
-      const uint32_t axes = move.curve.desc.axis_count;
-      for (uint32_t a = 0; a < axes; ++a) {
-        CurveCoeffs& c = move.curve.coeffs[a];
-        const int64_t shift = previous_end_[a] - c.d;
-        c.d += shift;
-        c.a -= shift;
-      }
+  // The curve must start exactly where the previous committed move's curve ends (in Q40.24):
+  // shift the first piece's start onto it, its cubic term absorbing the change so that its end
+  // stays. (A window's part may be prepared twice before it is committed: Commit moves the end.)
+  void SnapStart(PlannedMove& move) const {
+    if (previous_end_.empty()) return;
+    const uint32_t axes = move.curve.desc.axis_count;
+    for (uint32_t a = 0; a < axes; ++a) {
+      CurveCoeffs& c = move.curve.coeffs[a];
+      const int64_t shift = previous_end_[a] - c.d;
+      c.d += shift;
+      c.a -= shift;
     }
+  }
+
+  // Where the committed move's curve ends, for the next SnapStart.
+  void KeepCurveEnd(const PlannedMove& move) {
     previous_end_.clear();
     const uint32_t axes = move.curve.desc.axis_count;
     const std::size_t last = move.curve.coeffs.size() - axes;

@@ -53,7 +53,7 @@ json Polyline(const std::vector<Point>& points, std::size_t from, std::size_t to
   return {{"type", "polyline"}, {"points", list}};
 }
 
-json Scenario(const std::vector<Point>& points, bool one_move) {
+json Scenario(const std::vector<Point>& points, bool one_move, bool blended = true) {
   json moves = json::array();
   const json optimal = {{"type", "optimal"}};
   if (one_move) {
@@ -62,8 +62,8 @@ json Scenario(const std::vector<Point>& points, bool one_move) {
                      {"blend", kBlend}});
   } else {
     for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-      moves.push_back(
-          {{"path", Polyline(points, k, k + 1)}, {"profile", optimal}, {"blend", kBlend}});
+      moves.push_back({{"path", Polyline(points, k, k + 1)}, {"profile", optimal}});
+      if (blended) moves.back()["blend"] = kBlend;
     }
   }
   return {{"tick_hz", 1000},
@@ -162,6 +162,26 @@ TEST(FlowWindow, TheDwellAfterAWindowedRunComesAfterItsLastWindow) {
   }
   EXPECT_EQ(program.moves.back().index, 200u);
   EXPECT_LE(program.certification.max_deviation_counts, program.certification.bound_counts);
+}
+
+// Without blends a long run stops at every corner, its windows too, cut at corners (a cut there
+// ends at rest: the next window starts from it).
+TEST(FlowWindow, AnUnblendedLongRunStopsAtEveryCornerAcrossItsWindows) {
+  const std::vector<Point> points = Corners(300);
+  const Program program = Plan(Scenario(points, false, false));
+  ASSERT_GT(program.moves.size(), 3u);
+  EXPECT_LE(program.certification.max_deviation_counts, program.certification.bound_counts);
+  std::vector<Point> positions;
+  const std::vector<Point> v = TickVelocities(program, &positions);
+  for (std::size_t k = 1; k + 1 < points.size(); ++k) {
+    double slowest = INFINITY;
+    for (std::size_t t = 0; t < v.size(); ++t) {
+      if (std::hypot(positions[t][0] - points[k][0], positions[t][1] - points[k][1]) < 0.01) {
+        slowest = std::min(slowest, std::hypot(v[t][0], v[t][1]));
+      }
+    }
+    ASSERT_LE(slowest, kAMax / 1000 * 1.001) << "corner " << k;  // within a tick of a_max from rest
+  }
 }
 
 }  // namespace
