@@ -176,14 +176,17 @@ void WritePlanAsCHeader(std::ostream& out, const std::vector<uint8_t>& bytes, co
   out << "#define GLIDEPATH_PLAN_ALIGNED _Alignas(8)\n#endif\n\n";
   out << "static const size_t " << name << "_size = " << bytes.size() << ";\n";
   out << "GLIDEPATH_PLAN_ALIGNED static const uint8_t " << name << "[" << bytes.size() << "] = {";
-  // A line at a time, so that a large plan is never held twice as text.
-  char line[16 * 6 + 8];
+  // A line at a time, so that a large plan is never held twice as text; formatted by hand:
+  // snprintf per byte was a fifth of `glidepath plan` on a long program.
+  static constexpr char kDigits[] = "0123456789abcdef";
+  char line[4 + 16 * 6];
   for (std::size_t i = 0; i < bytes.size(); i += 16) {
-    int used = std::snprintf(line, sizeof line, "\n   ");
+    std::size_t used = 0;
+    for (const char c : {'\n', ' ', ' ', ' '}) line[used++] = c;
     for (std::size_t k = i; k < std::min(bytes.size(), i + 16); ++k) {
-      used += std::snprintf(line + used, sizeof line - static_cast<std::size_t>(used), " 0x%02x,", bytes[k]);
+      for (const char c : {' ', '0', 'x', kDigits[bytes[k] >> 4], kDigits[bytes[k] & 15], ','}) line[used++] = c;
     }
-    out.write(line, used);
+    out.write(line, static_cast<std::streamsize>(used));
   }
   out << "\n};\n";
 }
