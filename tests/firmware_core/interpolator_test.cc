@@ -237,7 +237,8 @@ TEST(Interpolator, AllAxesUpToTheMaximumAdvanceTogether) {
 
 TEST(Interpolator, RefusesSegmentsThatWouldJumpOrDoNotFit) {
   std::mt19937_64 rng(51005);
-  Interpolator<2, 2> interp;
+  // Random segments jump in velocity by up to 400 counts per tick: each is wide, two slots.
+  Interpolator<2, 4> interp;
   testing::ResetAt(interp, {0, 0});
   Segment<2> s = testing::RandomChainedSegment(interp, rng, 10, false);
   Segment<2> jump = s;
@@ -254,6 +255,77 @@ TEST(Interpolator, RefusesSegmentsThatWouldJumpOrDoNotFit) {
   EXPECT_EQ(interp.free_slots(), 0u);
   Segment<2> third = testing::RandomChainedSegment(interp, rng, 10, false);
   EXPECT_EQ(interp.TryPush(third), Status::Full());
+}
+
+// A chain of Hermite segments whose velocity is continuous at the joins, as the planner makes
+// them: the change of step and D2, D3 fit 32 bits, so each segment takes one slot, and every
+// setpoint still equals direct evaluation, across an underrun too.
+TEST(Interpolator, QueuesASmoothSegmentInOneSlot) {
+  std::mt19937_64 rng(51006);
+  Interpolator<2, 4> interp;
+  testing::ResetAt(interp, {int64_t{3} << 32, -(int64_t{9} << 32)});
+  const int64_t speed = int64_t{1} << 28;  // 1/16 count per tick
+  int64_t velocity[2] = {0, 0};
+  AxisSetpoint out[2];
+  for (int seg = 0; seg < 400; ++seg) {
+    const uint32_t n = RandomTicks(rng, 16, 400);
+    Segment<2> s;
+    s.ticks = n;
+    s.axis_count = 2;
+    for (int a = 0; a < 2; ++a) {
+      const int64_t v1 = testing::RandomRaw(rng, speed);
+      const PositionQ32_32 p0 = interp.producer_end(a);
+      const int64_t p1 = p0.raw() + (velocity[a] / 2 + v1 / 2) * static_cast<int64_t>(n);
+      s.axes[a] = *AxisCubic::FromHermite(p0, VelocityQ32_32::FromRaw(velocity[a]), PositionQ32_32::FromRaw(p1),
+                                          VelocityQ32_32::FromRaw(v1), n);
+      velocity[a] = v1;
+    }
+    const uint32_t free_before = interp.free_slots();
+    ASSERT_TRUE(interp.TryPush(s).ok());
+    ASSERT_EQ(interp.free_slots(), free_before - 1u) << "seg " << seg;
+    for (uint32_t k = 1; k <= n; ++k) {
+      ASSERT_EQ(interp.Tick(out), RunState::kMoving);
+      for (int a = 0; a < 2; ++a) {
+        ASSERT_EQ(interp.position(a), *s.axes[a].PositionAt(k)) << seg << " " << k;
+      }
+    }
+    if (seg % 50 == 7) {
+      ASSERT_EQ(interp.Tick(out), RunState::kUnderrun);
+    }
+  }
+}
+
+// The in-place push: axis by axis into the slot, no Segment; a wide one takes two slots; a push
+// abandoned after an axis is written breaks the chain, so pushing is refused until Reset.
+TEST(Interpolator, PushesInPlaceAndRefusesAfterAnAbandonedPush) {
+  std::mt19937_64 rng(51007);
+  Interpolator<2, 4> interp;
+  testing::ResetAt(interp, {0, int64_t{1} << 32});
+  const Segment<2> s = testing::RandomChainedSegment(interp, rng, 30, false);
+  EXPECT_EQ(interp.PushAxis(s.axes[0]), Status::InvalidArgument());  // not begun
+  ASSERT_TRUE(interp.BeginPush().ok());
+  EXPECT_EQ(interp.PushAxis(s.axes[1]), Status::InvalidArgument());  // axis 1's start is not axis 0's end
+  ASSERT_TRUE(interp.PushAxis(s.axes[0]).ok());
+  EXPECT_EQ(interp.CommitPush(5, false), Status::InvalidArgument());  // axis 1 missing
+  ASSERT_TRUE(interp.PushAxis(s.axes[1]).ok());
+  ASSERT_TRUE(interp.CommitPush(5, false).ok());
+  EXPECT_EQ(interp.free_slots(), 2u);  // wide
+  ASSERT_TRUE(interp.BeginPush().ok());
+  const Segment<2> next = testing::RandomChainedSegment(interp, rng, 30, false);
+  ASSERT_TRUE(interp.PushAxis(next.axes[0]).ok());
+  EXPECT_EQ(interp.BeginPush(), Status::InvalidArgument());  // abandoned with axis 0 written
+  EXPECT_EQ(interp.TryPush(next), Status::InvalidArgument());
+  AxisSetpoint out[2];
+  for (uint32_t k = 1; k <= 30; ++k) {
+    ASSERT_EQ(interp.Tick(out), RunState::kMoving);
+    EXPECT_EQ(interp.tag(), 5u);
+    for (int a = 0; a < 2; ++a) {
+      ASSERT_EQ(out[a].position, *s.axes[a].SetpointAt(k));
+    }
+  }
+  EXPECT_EQ(interp.Tick(out), RunState::kUnderrun);
+  testing::ResetAt(interp, {0, 0});
+  EXPECT_TRUE(interp.BeginPush().ok());
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ using namespace glidepath::baremetal;
 // firmware meant to load many plans would size for the most axes; Load() refuses more.
 constexpr int kAxes = kPlanAxes;
 static_assert(kAxes >= 1 && kAxes <= static_cast<int>(kMaxPlanAxes), "plan_capacity.h: axis count must be 1..8");
-constexpr uint32_t kQueueSegments = 8;
+constexpr uint32_t kQueueSegments = 16;  // slots: a segment takes one (two when wide)
 
 using Runner = PlanRunner<kAxes, kQueueSegments>;
 Runner g_runner;

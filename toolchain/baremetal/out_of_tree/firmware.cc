@@ -17,7 +17,7 @@ namespace {
 using namespace glidepath;
 using namespace glidepath::baremetal;
 
-PlanRunner<kPlanAxes, 8> g_runner;
+PlanRunner<kPlanAxes, 16> g_runner;
 AxisSetpoint g_out[static_cast<size_t>(kPlanAxes)];
 
 int Fail(const char* what, Status status) {

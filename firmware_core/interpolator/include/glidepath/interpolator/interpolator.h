@@ -84,7 +84,9 @@ class Interpolator {
     for (int i = 0; i < axis_count_; ++i) {
       axes_[i] = AxisState{start[static_cast<size_t>(i)].raw() + kRoundingBias, 0, 0, 0};
       producer_end_[i] = start[static_cast<size_t>(i)].raw();
+      producer_step_[i] = 0;
     }
+    push_axis_ = kNoPush;
     remaining_ = 0;
     stop_left_ = 0;
     last_ = false;
@@ -218,38 +220,93 @@ class Interpolator {
   // ---- Producer side ----
 
   // Queues a segment. It must start exactly where the previously pushed one ends (after Reset:
-  // the start position; after a stop: the rest position from AcknowledgeStop).
+  // the start position; after a stop: the rest position from AcknowledgeStop). It takes one
+  // queue slot, or two when a difference does not fit the slot's 32 bits (see Queued).
   // Returns:
   //   kOk: queued.
   //   kUnavailable: a stop was requested and not yet acknowledged; nothing queued.
   //   kInvalidArgument: not well formed, the wrong axis count, or it does not start where the
-  //     previous segment ends; nothing queued.
-  //   kFull: no free slot; try again after a tick.
+  //     previous segment ends, or an in-place push was left unfinished; nothing queued.
+  //   kFull: not enough free slots; try again after a tick.
   [[nodiscard]] Status TryPush(const SegmentType& segment) {
     if (stop_requested()) return Status::Unavailable();
+    if (push_axis_ > 0) return Status::InvalidArgument();
     if (!segment.IsWellFormed() || segment.axis_count != axis_count_) return Status::InvalidArgument();
+    bool wide = false;
     for (int i = 0; i < axis_count_; ++i) {
-      if (segment.axes[i].start_position().raw() != producer_end_[i]) return Status::InvalidArgument();
+      const AxisCubic& axis = segment.axes[i];
+      if (axis.start_position().raw() != producer_end_[i]) return Status::InvalidArgument();
+      wide = wide || !Narrow(StepChange(i, axis)) || !Narrow(axis.d2()) || !Narrow(axis.d3());
     }
-    Result<Queued*> slot = queue_.TryReserve();
-    if (!slot.ok()) return slot.status();
-    Queued& queued = **slot;
-    for (int i = 0; i < axis_count_; ++i) {
-      queued.d1[i] = segment.axes[i].d1();
-      queued.d2[i] = segment.axes[i].d2();
-      queued.d3[i] = segment.axes[i].d3();
+    Result<Queued*> first = queue_.TryReserve();
+    if (!first.ok()) return first.status();
+    Queued* high = nullptr;
+    if (wide) {
+      Result<Queued*> second = queue_.TryReserve(1);
+      if (!second.ok()) return second.status();
+      high = *second;
     }
-    queued.ticks = segment.ticks;
-    queued.tag = segment.tag;
-    queued.generation = producer_generation_;
-    queued.last = segment.last;
-    queued.feed_forward_fits = segment.FeedForwardFits();
-    queue_.Commit();
-    for (int i = 0; i < axis_count_; ++i) producer_end_[i] = segment.axes[i].end_position().raw();
+    for (int i = 0; i < axis_count_; ++i) StoreAxis(**first, high, i, segment.axes[i]);
+    Finish(**first, segment.ticks, segment.tag, segment.last, segment.FeedForwardFits(), wide);
     return Status::Ok();
   }
 
-  // Producer: how many segments TryPush() can take now (at least).
+  // A segment written straight into the queue, axis by axis, with no Segment copy:
+  // BeginPush(), then PushAxis() for axes 0 .. axis_count() - 1 in order, then CommitPush().
+  // BeginPush needs two free slots (a difference that does not fit 32 bits takes the second one;
+  // CommitPush publishes one or two). A push begun is finished or abandoned; once an axis is
+  // written, an abandoned push has moved the chain, so pushing is refused until Reset() or a
+  // stop's AcknowledgeStop().
+  // Returns:
+  //   kOk: the slots are reserved.
+  //   kUnavailable: a stop was requested and not yet acknowledged.
+  //   kInvalidArgument: an earlier push was abandoned after writing an axis.
+  //   kFull: fewer than two free slots; try again after a tick.
+  [[nodiscard]] Status BeginPush() {
+    if (stop_requested()) return Status::Unavailable();
+    if (push_axis_ > 0) return Status::InvalidArgument();
+    if (free_slots() < 2) return Status::Full();
+    push_axis_ = 0;
+    push_wide_ = false;
+    push_fits_ = true;
+    return Status::Ok();
+  }
+
+  // The next axis's cubic; every axis must have the same ticks (1 .. kMaxSegmentTicks).
+  // Returns:
+  //   kOk.
+  //   kInvalidArgument: no push begun, every axis already written, other ticks than axis 0's,
+  //     or the cubic does not start where the axis's previous segment ends (nothing written).
+  [[nodiscard]] Status PushAxis(const AxisCubic& axis) {
+    if (push_axis_ < 0 || push_axis_ >= axis_count_) return Status::InvalidArgument();
+    if (push_axis_ == 0) push_ticks_ = axis.ticks();
+    if (axis.ticks() != push_ticks_ || axis.ticks() < 1 || axis.ticks() > kMaxSegmentTicks ||
+        axis.start_position().raw() != producer_end_[push_axis_]) {
+      return Status::InvalidArgument();
+    }
+    const int i = push_axis_;
+    push_wide_ = push_wide_ || !Narrow(StepChange(i, axis)) || !Narrow(axis.d2()) || !Narrow(axis.d3());
+    push_fits_ = push_fits_ && axis.feed_forward_fits();
+    Result<Queued*> first = queue_.TryReserve();
+    Result<Queued*> second = queue_.TryReserve(1);
+    GLIDEPATH_ASSERT(first.ok() && second.ok());  // BeginPush saw two free; only the consumer frees more
+    StoreAxis(**first, *second, i, axis);
+    ++push_axis_;
+    return Status::Ok();
+  }
+
+  // Publishes the segment whose axes were all pushed, with its tag and last flag.
+  // Returns: kOk; kInvalidArgument when not every axis was pushed (nothing published).
+  [[nodiscard]] Status CommitPush(uint32_t tag, bool last) {
+    if (push_axis_ != axis_count_) return Status::InvalidArgument();
+    Result<Queued*> first = queue_.TryReserve();
+    GLIDEPATH_ASSERT(first.ok());
+    Finish(**first, push_ticks_, tag, last, push_fits_, push_wide_);
+    return Status::Ok();
+  }
+
+  // Producer: how many queue slots are free now (at least); a segment takes one, or two when
+  // wide.
   uint32_t free_slots() const { return queue_.capacity() - queue_.size(); }
 
   // Producer: true from RequestStop()/HoldNow() until the producer acknowledges (the consumer
@@ -284,8 +341,10 @@ class Interpolator {
     if (generation == producer_generation_) return Status::Empty();
     for (int i = 0; i < axis_count_; ++i) {
       producer_end_[i] = snapshot[i];
+      producer_step_[i] = 0;  // the consumer loads the next segment's step from rest
       rest[static_cast<size_t>(i)] = PositionQ32_32::FromRaw(snapshot[i]);
     }
+    push_axis_ = kNoPush;
     producer_generation_ = generation;
     return Status::Ok();
   }
@@ -299,19 +358,59 @@ class Interpolator {
  private:
   static constexpr size_t kAxes = static_cast<size_t>(MaxAxes);
 
-  // A queued segment as the tick needs it: the three differences per axis and the segment's
-  // ticks, tag and flags (start and end positions were checked at TryPush and are not needed
-  // again), about half of a Segment.
+  // A queued segment as the tick needs it, in 12 bytes per axis: its start step D1 as the change
+  // from the step the previous segment leaves (what the consumer's d1 holds when it loads this
+  // one; 0 after a stop or Reset), D2 and D3, each as its low 32 bits, and the segment's ticks,
+  // flags, tag and stop generation (the start and end positions were checked at push and are not
+  // needed again). A segment whose values all fit int32 (every real axis at 1 kHz or more: the
+  // change of step and D2 are an acceleration per tick^2, D3 a jerk per tick^3, raw 2^-32 counts)
+  // takes one slot; otherwise it is wide and the next slot holds the high 32 bits of each value.
+  // Either way Load() gets the same int64 differences back, exactly.
   struct Queued {
-    int64_t d1[kAxes];
-    int64_t d2[kAxes];
-    int64_t d3[kAxes];
-    uint32_t ticks = 0;
+    uint32_t words[kAxes][3];
+    uint32_t ticks_flags = 0;  // ticks (bits 0..16) and the k*Flag bits below
     uint32_t tag = 0;
     uint32_t generation = 0;  // the stop generation the producer had acknowledged
-    bool last = false;
-    bool feed_forward_fits = true;
   };
+  static constexpr uint32_t kTicksMask = (uint32_t{1} << 17) - 1;
+  static constexpr uint32_t kLastFlag = uint32_t{1} << 31;
+  static constexpr uint32_t kFitsFlag = uint32_t{1} << 30;
+  static constexpr uint32_t kWideFlag = uint32_t{1} << 29;
+  static constexpr int kNoPush = -1;
+
+  static constexpr bool Narrow(int64_t v) { return v >= INT32_MIN && v <= INT32_MAX; }
+
+  // Axis i's start step less the step its previous segment leaves, exact (two's complement).
+  int64_t StepChange(int i, const AxisCubic& axis) const {
+    return static_cast<int64_t>(static_cast<uint64_t>(axis.d1()) - static_cast<uint64_t>(producer_step_[i]));
+  }
+
+  // Writes axis i into the slot (and the high words into `high`, when there is one) and moves
+  // the producer's chain to the axis's end: its end position and its step after the last tick,
+  // D1(N) = d1 + N d2 + C(N,2) d3, which fits int64 (AxisCubic bounds every step below 2^62),
+  // so the wrapping sum below is exact.
+  void StoreAxis(Queued& first, Queued* high, int i, const AxisCubic& axis) {
+    const uint64_t values[3] = {static_cast<uint64_t>(StepChange(i, axis)), static_cast<uint64_t>(axis.d2()),
+                                static_cast<uint64_t>(axis.d3())};
+    for (int k = 0; k < 3; ++k) {
+      first.words[i][k] = static_cast<uint32_t>(values[k]);
+      if (high != nullptr) high->words[i][k] = static_cast<uint32_t>(values[k] >> 32);
+    }
+    const uint64_t n = axis.ticks();
+    const uint64_t step_end = static_cast<uint64_t>(axis.d1()) + n * static_cast<uint64_t>(axis.d2()) +
+                              n * (n - 1u) / 2u * static_cast<uint64_t>(axis.d3());
+    producer_step_[i] = static_cast<int64_t>(step_end);
+    producer_end_[i] = axis.end_position().raw();
+  }
+
+  // Completes the reserved slot(s) and publishes them.
+  void Finish(Queued& first, uint32_t ticks, uint32_t tag, bool last, bool fits, bool wide) {
+    first.ticks_flags = ticks | (last ? kLastFlag : 0u) | (fits ? kFitsFlag : 0u) | (wide ? kWideFlag : 0u);
+    first.tag = tag;
+    first.generation = producer_generation_;
+    push_axis_ = kNoPush;
+    queue_.Commit(wide ? 2u : 1u);
+  }
 
   static uint64_t Magnitude(int64_t v) {
     return v < 0 ? ~static_cast<uint64_t>(v) + 1u : static_cast<uint64_t>(v);
@@ -482,28 +581,41 @@ class Interpolator {
       const Result<const Queued*> front = queue_.Peek();
       if (!front.ok()) return false;
       const Queued& queued = **front;
-      if (queued.generation == generation_) {
-        Load(queued);
-        const Status dropped = queue_.DiscardFront();
-        GLIDEPATH_ASSERT(dropped.ok());
-        return true;
+      const uint32_t slots = (queued.ticks_flags & kWideFlag) != 0 ? 2u : 1u;
+      const bool current = queued.generation == generation_;
+      if (current) {
+        const Result<const Queued*> high = queue_.Peek(1);
+        GLIDEPATH_ASSERT(slots == 1 || high.ok());  // published together
+        Load(queued, slots == 2 ? *high : nullptr);
       }
-      const Status dropped = queue_.DiscardFront();
+      const Status dropped = queue_.DiscardFront(slots);  // the slots are the producer's again
       GLIDEPATH_ASSERT(dropped.ok());
+      if (current) return true;
     }
   }
 
-  void Load(const Queued& queued) {
+  static int64_t Unpack(const uint32_t* low, const uint32_t* high, int k) {
+    if (high == nullptr) return static_cast<int32_t>(low[k]);
+    return static_cast<int64_t>((static_cast<uint64_t>(high[k]) << 32) | low[k]);
+  }
+
+  // The segment's differences back, exactly: the start step from the step the consumer's d1
+  // holds (the previous segment's last, or 0 at rest after a stop: the producer counts from 0
+  // after AcknowledgeStop, and from Reset both are 0).
+  void Load(const Queued& queued, const Queued* high) {
     const int n = axis_count_;
+    const bool from_rest = state_ == RunState::kStopped;
     for (int i = 0; i < n; ++i) {
-      axes_[i].d1 = queued.d1[i];
-      axes_[i].d2 = queued.d2[i];
-      axes_[i].d3 = queued.d3[i];
+      const uint32_t* hi = high == nullptr ? nullptr : high->words[i];
+      const uint64_t base = from_rest ? 0u : static_cast<uint64_t>(axes_[i].d1);
+      axes_[i].d1 = static_cast<int64_t>(base + static_cast<uint64_t>(Unpack(queued.words[i], hi, 0)));
+      axes_[i].d2 = Unpack(queued.words[i], hi, 1);
+      axes_[i].d3 = Unpack(queued.words[i], hi, 2);
     }
-    remaining_ = queued.ticks;
-    last_ = queued.last;
+    remaining_ = queued.ticks_flags & kTicksMask;
+    last_ = (queued.ticks_flags & kLastFlag) != 0;
     tag_ = queued.tag;
-    advance_ = PickAdvance(queued.feed_forward_fits);
+    advance_ = PickAdvance((queued.ticks_flags & kFitsFlag) != 0);
     state_ = RunState::kMoving;
   }
 
@@ -555,9 +667,16 @@ class Interpolator {
   std::atomic<uint32_t> rest_lo_[kAxes] = {};
   std::atomic<uint32_t> rest_hi_[kAxes] = {};
 
-  // Producer state.
+  // Producer state: per axis where the chain ends and the step its last segment leaves; the
+  // stop generation acknowledged; an in-place push (the next axis to write, or kNoPush), its
+  // ticks and what its axes so far need.
   int64_t producer_end_[kAxes] = {};
+  int64_t producer_step_[kAxes] = {};
   uint32_t producer_generation_ = 0;
+  int push_axis_ = kNoPush;
+  uint32_t push_ticks_ = 0;
+  bool push_wide_ = false;
+  bool push_fits_ = true;
 
   SegmentQueue<Queued, QueueCapacity> queue_;
 };

@@ -39,7 +39,6 @@ class PlanRunner {
 
  public:
   using InterpolatorType = Interpolator<MaxAxes, QueueCapacity>;
-  using SegmentType = Segment<MaxAxes>;
 
   PlanRunner() = default;
   PlanRunner(const PlanRunner&) = delete;
@@ -61,17 +60,17 @@ class PlanRunner {
     }
     GLIDEPATH_TRY(planner_.Start(reader_, move_));
     PositionQ32_32 start[kMaxPlanAxes];
-    for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.start(a);
+    for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.end(a);
     GLIDEPATH_TRY(interpolator_.Reset(Span<const PositionQ32_32>(start, axis_count())));
     next_tick_ = 0;
     finished_seen_ = false;
-    have_pending_ = false;
     planner_status_ = Status::Ok();
     loaded_ = true;
     return Status::Ok();
   }
 
-  // Producer: plans and queues at most one segment.
+  // Producer: plans and queues at most one segment, straight into the interpolator's queue
+  // (it needs two free slots: a segment takes one, or two when wide, see Interpolator::Queued).
   // Returns:
   //   kOk     one segment queued
   //   kFull   the queue is full; call again after some ticks
@@ -82,21 +81,16 @@ class PlanRunner {
   [[nodiscard]] Status PlanStep() {
     if (!loaded_) return Status::InvalidArgument();
     if (!planner_status_.ok()) return planner_status_;
-    if (!have_pending_) {
-      if (planner_.done()) return Status::Empty();
-      // Cheap when the queue is full, which is most calls from a main loop that polls.
-      if (interpolator_.free_slots() == 0) return Status::Full();
-      const Status made = planner_.Next(&pending_);
-      if (made == Status::Empty()) return made;
-      if (!made.ok()) {
-        planner_status_ = made;
-        return made;
-      }
-      have_pending_ = true;
+    // Cheap when the queue is full, which is most calls from a main loop that polls.
+    const Status made = planner_.Next(interpolator_);
+    // Refused before the planner moved on: the queue is full, or a stop waits for its
+    // acknowledgement (after which the chain must start at the rest position: a plan resumes
+    // only where that is where its next segment begins).
+    if (made.ok() || made == Status::Empty() || made == Status::Full() || made == Status::Unavailable()) {
+      return made;
     }
-    const Status pushed = interpolator_.TryPush(pending_);
-    if (pushed.ok()) have_pending_ = false;
-    return pushed;
+    planner_status_ = made;
+    return made;
   }
 
   // Producer: PlanStep() until the queue is full or the program is queued.
@@ -151,8 +145,6 @@ class PlanRunner {
   MoveStorage move_;
   SegmentPlanner<MaxAxes> planner_;
   InterpolatorType interpolator_;
-  SegmentType pending_{};
-  bool have_pending_ = false;
   bool loaded_ = false;
   bool finished_seen_ = false;
   uint64_t next_tick_ = 0;

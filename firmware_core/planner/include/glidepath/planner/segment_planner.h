@@ -9,7 +9,6 @@
 #include "glidepath/plan/plan_reader.h"
 #include "glidepath/planner/move_sampler.h"
 #include "glidepath/segment/axis_cubic.h"
-#include "glidepath/segment/segment.h"
 
 namespace glidepath {
 
@@ -18,7 +17,8 @@ inline constexpr uint32_t kSegmentTagTrigger = uint32_t{1} << 31;  // the camera
 inline constexpr uint32_t kSegmentTagDwell = uint32_t{1} << 30;    // holding after the move
 inline constexpr uint32_t kSegmentTagMoveMask = (uint32_t{1} << 30) - 1;
 
-// Each call to Next() makes one segment: for a move, it samples the move at the segment's end
+// Each call to Next() makes one segment, written axis by axis into a sink (the interpolator's
+// queue slot itself: BeginPush, PushAxis per axis, CommitPush; no Segment is held): for a move, it samples the move at the segment's end
 // tick (MoveSampler: one profile evaluation, one table lookup, one curve evaluation; for a
 // segments move, the next knot read in the blob) and builds
 // every axis's cubic Hermite from the previous boundary to it; for a dwell, a hold. The segment
@@ -29,8 +29,6 @@ inline constexpr uint32_t kSegmentTagMoveMask = (uint32_t{1} << 30) - 1;
 template <int MaxAxes = kDefaultMaxAxes>
 class SegmentPlanner {
  public:
-  using SegmentType = Segment<MaxAxes>;
-
   // Rewinds `reader` (which must be open) and decodes its first move into `move`. Both must
   // outlive the planner's use.
   // Returns: kOk; kInvalidArgument when the reader is not open or has more axes than MaxAxes;
@@ -46,36 +44,39 @@ class SegmentPlanner {
     planned_ticks_ = 0;
     reader.Rewind();
     GLIDEPATH_TRY(BeginMove());
-    for (uint32_t a = 0; a < axis_count_; ++a) end_[a] = move.start(a);
+    // (a < MaxAxes too, checked above, so that the compiler sees it)
+    for (uint32_t a = 0; a < axis_count_ && a < static_cast<uint32_t>(MaxAxes); ++a) end_[a] = move.start(a);
     return Status::Ok();
   }
 
-  // The program's start, where the first segment begins (valid after Start).
-  PositionQ32_32 start(uint32_t axis) const {
+  // Where the next segment begins on an axis: after Start, the program's start.
+  PositionQ32_32 end(uint32_t axis) const {
     GLIDEPATH_ASSERT(axis < axis_count_);
-    return start_[axis];
+    return end_[axis];
   }
   uint32_t axis_count() const { return axis_count_; }
   // Ticks covered by the segments made so far.
   uint64_t planned_ticks() const { return planned_ticks_; }
   bool done() const { return phase_ == Phase::kDone; }
 
-  // Makes the next segment.
+  // Makes the next segment into `sink`, which has Interpolator's producer calls: BeginPush(),
+  // then PushAxis(cubic) for every axis in order, then CommitPush(tag, last) (last on the
+  // program's final segment). The planner's state moves on only when BeginPush succeeded, and
+  // the segment is committed only when everything after it could be prepared.
   // Returns:
-  //   kOk     *out holds it (out->last on the program's final segment)
+  //   kOk     the segment is committed
   //   kEmpty  the program is complete
   //   kInvalidArgument  Start() was not called
-  //   otherwise the codes of MoveSampler::Sample, AxisCubic::FromHermite and PlanReader (for a
-  //   plan that passed the host's certifier: none)
-  [[nodiscard]] Status Next(SegmentType* out) {
+  //   otherwise the codes of the sink's BeginPush (kFull, kUnavailable: nothing changed, call
+  //   again) and PushAxis, MoveSampler::Sample, AxisCubic::FromHermite and PlanReader (for a plan
+  //   that passed the host's certifier: none)
+  template <typename Sink>
+  [[nodiscard]] Status Next(Sink& sink) {
     if (reader_ == nullptr) return Status::InvalidArgument();
-    switch (phase_) {
-      case Phase::kMove: return NextMoveSegment(out);
-      case Phase::kTrigger:
-      case Phase::kDwell: return NextHold(out);
-      case Phase::kDone: return Status::Empty();
-    }
-    return Status::Empty();
+    if (phase_ == Phase::kDone) return Status::Empty();
+    GLIDEPATH_TRY(sink.BeginPush());
+    if (phase_ == Phase::kMove) return NextMoveSegment(sink);
+    return NextHold(sink);
   }
 
  private:
@@ -83,9 +84,6 @@ class SegmentPlanner {
 
   Status BeginMove() {
     GLIDEPATH_TRY(reader_->NextMove(*move_));
-    if (move_->index() == 0) {
-      for (uint32_t a = 0; a < axis_count_; ++a) start_[a] = move_->start(a);
-    }
     if (move_->kind() == PlanMoveKind::kCurve) sampler_.Start(*move_, axis_count_);
     j_ = 0;
     knot_ = 0;
@@ -137,7 +135,8 @@ class SegmentPlanner {
     return phase_ == Phase::kDwell || move_->dwell_ticks() == move_->trigger_ticks();
   }
 
-  Status NextMoveSegment(SegmentType* out) {
+  template <typename Sink>
+  Status NextMoveSegment(Sink& sink) {
     if (repeats_left_ == 0) {
       PlanRun run;
       GLIDEPATH_TRY(reader_->ReadRun(*move_, run_, &run));
@@ -154,38 +153,35 @@ class SegmentPlanner {
       const Result<AxisCubic> cubic =
           AxisCubic::FromHermite(end_[a], boundary_.velocity[a], next.position[a], next.velocity[a], run_ticks_);
       if (!cubic.ok()) return cubic.status();
-      out->axes[a] = *cubic;
+      GLIDEPATH_TRY(sink.PushAxis(*cubic));
+      end_[a] = cubic->end_position();
     }
-    for (uint32_t a = 0; a < axis_count_; ++a) end_[a] = out->axes[a].end_position();
-    out->ticks = run_ticks_;
-    out->axis_count = static_cast<uint8_t>(axis_count_);
-    out->tag = move_->index() & kSegmentTagMoveMask;
+    const uint32_t tag = move_->index() & kSegmentTagMoveMask;
     boundary_ = next;
     j_ = end_tick;
     --repeats_left_;
     planned_ticks_ += run_ticks_;
     const bool move_done = j_ == move_->ticks();
-    out->last = move_done && NothingFollows(true);
+    const bool last = move_done && NothingFollows(true);
     if (move_done) GLIDEPATH_TRY(FinishPart());
-    return Status::Ok();
+    return sink.CommitPush(tag, last);
   }
 
-  Status NextHold(SegmentType* out) {
+  template <typename Sink>
+  Status NextHold(Sink& sink) {
     const uint32_t ticks = hold_left_ < kMaxSegmentTicks ? hold_left_ : kMaxSegmentTicks;
     for (uint32_t a = 0; a < axis_count_; ++a) {
       const Result<AxisCubic> hold = AxisCubic::FromDifferences(end_[a], 0, 0, 0, ticks);
       if (!hold.ok()) return hold.status();
-      out->axes[a] = *hold;
+      GLIDEPATH_TRY(sink.PushAxis(*hold));
     }
-    out->ticks = ticks;
-    out->axis_count = static_cast<uint8_t>(axis_count_);
-    out->tag = (move_->index() & kSegmentTagMoveMask) | kSegmentTagDwell |
-               (phase_ == Phase::kTrigger ? kSegmentTagTrigger : 0u);
+    const uint32_t tag = (move_->index() & kSegmentTagMoveMask) | kSegmentTagDwell |
+                         (phase_ == Phase::kTrigger ? kSegmentTagTrigger : 0u);
     hold_left_ -= ticks;
     planned_ticks_ += ticks;
-    out->last = hold_left_ == 0 && NothingFollows(false);
+    const bool last = hold_left_ == 0 && NothingFollows(false);
     if (hold_left_ == 0) GLIDEPATH_TRY(FinishPart());
-    return Status::Ok();
+    return sink.CommitPush(tag, last);
   }
 
   PlanReader* reader_ = nullptr;
@@ -201,8 +197,7 @@ class SegmentPlanner {
   uint32_t hold_left_ = 0;     // ticks left in the trigger pulse or the dwell
   uint64_t planned_ticks_ = 0;
   MovePoint boundary_{};       // the sample at j_
-  PositionQ32_32 start_[kMaxPlanAxes];  // sized for any plan, so no index can pass the end
-  PositionQ32_32 end_[kMaxPlanAxes];    // where the last segment ended
+  PositionQ32_32 end_[static_cast<unsigned>(MaxAxes)];  // where the last segment ended (Start refuses more axes)
 };
 
 }  // namespace glidepath

@@ -36,18 +36,24 @@ class SpscQueue {
 
   // Producer: the next free slot, to be filled in place and then published with Commit().
   // Returns: the slot; kFull.
-  [[nodiscard]] Result<T*> TryReserve() {
+  [[nodiscard]] Result<T*> TryReserve() { return TryReserve(0); }
+
+  // Producer: the free slot `ahead` places after the next one (0: the next), for an item that
+  // spans ahead + 1 slots; all of them must be free. The slots are consecutive in the ring's
+  // order, not in memory (the ring wraps): ask for each one by its place.
+  // Returns: the slot; kFull when fewer than ahead + 1 slots are free.
+  [[nodiscard]] Result<T*> TryReserve(uint32_t ahead) {
     const uint32_t write = write_.load(std::memory_order_relaxed);
     const uint32_t read = read_.load(std::memory_order_acquire);
-    if (write - read == capacity_) return Status::Full();
-    return &slots_[write & mask_];
+    if (ahead >= capacity_ - (write - read)) return Status::Full();
+    return &slots_[(write + ahead) & mask_];
   }
 
-  // Producer: publishes the slot that TryReserve() returned.
-  void Commit() {
+  // Producer: publishes the next `count` slots (filled through TryReserve) at once.
+  void Commit(uint32_t count = 1) {
     const uint32_t write = write_.load(std::memory_order_relaxed);
-    GLIDEPATH_ASSERT(write - read_.load(std::memory_order_acquire) < capacity_);
-    write_.store(write + 1u, std::memory_order_release);
+    GLIDEPATH_ASSERT(count >= 1 && count <= capacity_ - (write - read_.load(std::memory_order_acquire)));
+    write_.store(write + count, std::memory_order_release);
   }
 
   // Consumer: moves the oldest item out.
@@ -62,18 +68,22 @@ class SpscQueue {
   // Consumer: the oldest item, left in its slot until DiscardFront() (the producer cannot
   // overwrite it before then).
   // Returns: the item; kEmpty.
-  [[nodiscard]] Result<const T*> Peek() const {
+  [[nodiscard]] Result<const T*> Peek() const { return Peek(0); }
+
+  // Consumer: the published slot `ahead` places after the oldest (0: the oldest).
+  // Returns: the slot; kEmpty when fewer than ahead + 1 slots are published.
+  [[nodiscard]] Result<const T*> Peek(uint32_t ahead) const {
     const uint32_t read = read_.load(std::memory_order_relaxed);
-    if (write_.load(std::memory_order_acquire) == read) return Status::Empty();
-    return static_cast<const T*>(&slots_[read & mask_]);
+    if (write_.load(std::memory_order_acquire) - read <= ahead) return Status::Empty();
+    return static_cast<const T*>(&slots_[(read + ahead) & mask_]);
   }
 
-  // Consumer: drops the oldest item.
-  // Returns: kOk; kEmpty.
-  [[nodiscard]] Status DiscardFront() {
+  // Consumer: drops the oldest `count` slots.
+  // Returns: kOk; kEmpty when fewer than `count` are published (nothing dropped).
+  [[nodiscard]] Status DiscardFront(uint32_t count = 1) {
     const uint32_t read = read_.load(std::memory_order_relaxed);
-    if (write_.load(std::memory_order_acquire) == read) return Status::Empty();
-    read_.store(read + 1u, std::memory_order_release);
+    if (write_.load(std::memory_order_acquire) - read < count) return Status::Empty();
+    read_.store(read + count, std::memory_order_release);
     return Status::Ok();
   }
 
