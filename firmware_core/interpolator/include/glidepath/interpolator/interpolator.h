@@ -349,6 +349,10 @@ class Interpolator {
     return Status::Ok();
   }
 
+  // Producer: the stop generation last acknowledged (Reset takes the current one; +2 per stop
+  // acknowledged), so that a producer can tell that a stop came between two of its calls.
+  uint32_t producer_generation() const { return producer_generation_; }
+
   // Producer: where the next pushed segment must start on axis i.
   PositionQ32_32 producer_end(int axis) const {
     GLIDEPATH_ASSERT(axis >= 0 && axis < axis_count_);
@@ -594,23 +598,30 @@ class Interpolator {
     }
   }
 
-  static int64_t Unpack(const uint32_t* low, const uint32_t* high, int k) {
-    if (high == nullptr) return static_cast<int32_t>(low[k]);
-    return static_cast<int64_t>((static_cast<uint64_t>(high[k]) << 32) | low[k]);
-  }
-
   // The segment's differences back, exactly: the start step from the step the consumer's d1
   // holds (the previous segment's last, or 0 at rest after a stop: the producer counts from 0
-  // after AcknowledgeStop, and from Reset both are 0).
+  // after AcknowledgeStop, and from Reset both are 0). One loop per width, so that the narrow
+  // one (nearly every segment) stays short.
   void Load(const Queued& queued, const Queued* high) {
     const int n = axis_count_;
-    const bool from_rest = state_ == RunState::kStopped;
-    for (int i = 0; i < n; ++i) {
-      const uint32_t* hi = high == nullptr ? nullptr : high->words[i];
-      const uint64_t base = from_rest ? 0u : static_cast<uint64_t>(axes_[i].d1);
-      axes_[i].d1 = static_cast<int64_t>(base + static_cast<uint64_t>(Unpack(queued.words[i], hi, 0)));
-      axes_[i].d2 = Unpack(queued.words[i], hi, 1);
-      axes_[i].d3 = Unpack(queued.words[i], hi, 2);
+    const uint64_t keep = state_ == RunState::kStopped ? 0u : ~uint64_t{0};
+    if (high == nullptr) {
+      for (int i = 0; i < n; ++i) {
+        const uint32_t* w = queued.words[i];
+        const uint64_t change = static_cast<uint64_t>(int64_t{static_cast<int32_t>(w[0])});
+        axes_[i].d1 = static_cast<int64_t>((static_cast<uint64_t>(axes_[i].d1) & keep) + change);
+        axes_[i].d2 = static_cast<int32_t>(w[1]);
+        axes_[i].d3 = static_cast<int32_t>(w[2]);
+      }
+    } else {
+      for (int i = 0; i < n; ++i) {
+        const uint32_t* w = queued.words[i];
+        const uint32_t* h = high->words[i];
+        const uint64_t change = (static_cast<uint64_t>(h[0]) << 32) | w[0];
+        axes_[i].d1 = static_cast<int64_t>((static_cast<uint64_t>(axes_[i].d1) & keep) + change);
+        axes_[i].d2 = static_cast<int64_t>((static_cast<uint64_t>(h[1]) << 32) | w[1]);
+        axes_[i].d3 = static_cast<int64_t>((static_cast<uint64_t>(h[2]) << 32) | w[2]);
+      }
     }
     remaining_ = queued.ticks_flags & kTicksMask;
     last_ = (queued.ticks_flags & kLastFlag) != 0;

@@ -60,8 +60,9 @@ class PlanRunner {
     }
     GLIDEPATH_TRY(planner_.Start(reader_, move_));
     PositionQ32_32 start[kMaxPlanAxes];
-    for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.end(a);
+    for (uint32_t a = 0; a < axis_count(); ++a) start[a] = move_.start(a);  // move 0's
     GLIDEPATH_TRY(interpolator_.Reset(Span<const PositionQ32_32>(start, axis_count())));
+    loaded_generation_ = interpolator_.producer_generation();
     next_tick_ = 0;
     finished_seen_ = false;
     planner_status_ = Status::Ok();
@@ -75,20 +76,23 @@ class PlanRunner {
   //   kOk     one segment queued
   //   kFull   the queue is full; call again after some ticks
   //   kEmpty  the whole program is queued
-  //   kUnavailable  a stop is pending (see interpolator().AcknowledgeStop)
+  //   kUnavailable  the interpolator was stopped (RequestStop, HoldNow): the plan ends there
+  //                 and stays so (also in planner_status()) until Load()
   //   otherwise the planner's failure, which also stays in planner_status(); the interpolator
   //   then runs dry and holds (never for a plan the host certified)
   [[nodiscard]] Status PlanStep() {
     if (!loaded_) return Status::InvalidArgument();
     if (!planner_status_.ok()) return planner_status_;
+    // A stop ends the plan: the planner's next segment would start at speed where the stop
+    // left the axes at rest. Load() runs it again from its start.
+    if (interpolator_.stop_requested() || interpolator_.producer_generation() != loaded_generation_) {
+      planner_status_ = Status::Unavailable();
+      return planner_status_;
+    }
     // Cheap when the queue is full, which is most calls from a main loop that polls.
     const Status made = planner_.Next(interpolator_);
-    // Refused before the planner moved on: the queue is full, or a stop waits for its
-    // acknowledgement (after which the chain must start at the rest position: a plan resumes
-    // only where that is where its next segment begins).
-    if (made.ok() || made == Status::Empty() || made == Status::Full() || made == Status::Unavailable()) {
-      return made;
-    }
+    // kFull is refused before the planner moved on: call again.
+    if (made.ok() || made == Status::Empty() || made == Status::Full()) return made;
     planner_status_ = made;
     return made;
   }
@@ -146,6 +150,7 @@ class PlanRunner {
   SegmentPlanner<MaxAxes> planner_;
   InterpolatorType interpolator_;
   bool loaded_ = false;
+  uint32_t loaded_generation_ = 0;  // the interpolator's stop generation at Load
   bool finished_seen_ = false;
   uint64_t next_tick_ = 0;
   Status planner_status_;

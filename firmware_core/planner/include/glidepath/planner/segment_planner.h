@@ -43,16 +43,7 @@ class SegmentPlanner {
     axis_count_ = reader.header().axis_count;
     planned_ticks_ = 0;
     reader.Rewind();
-    GLIDEPATH_TRY(BeginMove());
-    // (a < MaxAxes too, checked above, so that the compiler sees it)
-    for (uint32_t a = 0; a < axis_count_ && a < static_cast<uint32_t>(MaxAxes); ++a) end_[a] = move.start(a);
-    return Status::Ok();
-  }
-
-  // Where the next segment begins on an axis: after Start, the program's start.
-  PositionQ32_32 end(uint32_t axis) const {
-    GLIDEPATH_ASSERT(axis < axis_count_);
-    return end_[axis];
+    return BeginMove();
   }
   uint32_t axis_count() const { return axis_count_; }
   // Ticks covered by the segments made so far.
@@ -90,7 +81,17 @@ class SegmentPlanner {
     run_ = 0;
     repeats_left_ = 0;
     phase_ = Phase::kMove;
-    return Boundary(0, &boundary_);
+    MovePoint start;
+    GLIDEPATH_TRY(Boundary(0, &start));
+    KeepBoundaryVelocity(start);
+    return Status::Ok();
+  }
+
+  void KeepBoundaryVelocity(const MovePoint& point) {
+    // (a < MaxAxes too, checked in Start, so that the compiler sees it)
+    for (uint32_t a = 0; a < axis_count_ && a < static_cast<uint32_t>(MaxAxes); ++a) {
+      boundary_velocity_[a] = point.velocity[a];
+    }
   }
 
   // The move's exact point and velocity at its tick j, the end of its knot_-th segment: sampled
@@ -151,13 +152,13 @@ class SegmentPlanner {
     GLIDEPATH_TRY(Boundary(end_tick, &next));
     for (uint32_t a = 0; a < axis_count_; ++a) {
       const Result<AxisCubic> cubic =
-          AxisCubic::FromHermite(end_[a], boundary_.velocity[a], next.position[a], next.velocity[a], run_ticks_);
+          AxisCubic::FromHermite(sink.producer_end(static_cast<int>(a)), boundary_velocity_[a], next.position[a],
+                                 next.velocity[a], run_ticks_);
       if (!cubic.ok()) return cubic.status();
       GLIDEPATH_TRY(sink.PushAxis(*cubic));
-      end_[a] = cubic->end_position();
     }
     const uint32_t tag = move_->index() & kSegmentTagMoveMask;
-    boundary_ = next;
+    KeepBoundaryVelocity(next);
     j_ = end_tick;
     --repeats_left_;
     planned_ticks_ += run_ticks_;
@@ -171,7 +172,7 @@ class SegmentPlanner {
   Status NextHold(Sink& sink) {
     const uint32_t ticks = hold_left_ < kMaxSegmentTicks ? hold_left_ : kMaxSegmentTicks;
     for (uint32_t a = 0; a < axis_count_; ++a) {
-      const Result<AxisCubic> hold = AxisCubic::FromDifferences(end_[a], 0, 0, 0, ticks);
+      const Result<AxisCubic> hold = AxisCubic::FromDifferences(sink.producer_end(static_cast<int>(a)), 0, 0, 0, ticks);
       if (!hold.ok()) return hold.status();
       GLIDEPATH_TRY(sink.PushAxis(*hold));
     }
@@ -196,8 +197,9 @@ class SegmentPlanner {
   uint32_t run_ticks_ = 0;
   uint32_t hold_left_ = 0;     // ticks left in the trigger pulse or the dwell
   uint64_t planned_ticks_ = 0;
-  MovePoint boundary_{};       // the sample at j_
-  PositionQ32_32 end_[static_cast<unsigned>(MaxAxes)];  // where the last segment ended (Start refuses more axes)
+  // The velocity sampled at j_ (Start refuses more axes than MaxAxes). Where the last segment
+  // ended is the sink's producer_end(), not held twice.
+  VelocityQ32_32 boundary_velocity_[static_cast<unsigned>(MaxAxes)] = {};
 };
 
 }  // namespace glidepath
