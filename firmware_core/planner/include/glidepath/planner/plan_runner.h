@@ -112,26 +112,24 @@ class PlanRunner {
   // tick 0, the start position; each later call advances the interpolator by one tick.
   TickInfo Tick(Span<AxisSetpoint> out) {
     GLIDEPATH_ASSERT(loaded_ && out.size() == axis_count());
-    TickInfo info;
-    info.tick = next_tick_++;
-    if (info.tick == 0) {
+    // Every field set once, at the end: a default-constructed TickInfo costs a memset per tick.
+    const uint64_t tick = next_tick_++;
+    if (tick == 0) {
       for (uint32_t a = 0; a < axis_count(); ++a) {
         out[a].position = static_cast<int32_t>(interpolator_.position(static_cast<int>(a)).RoundToInteger());
         out[a].velocity = VelocityQ16_16::FromRaw(0);
       }
-      info.state = interpolator_.state();
-      return info;
+      return TickInfo{tick, interpolator_.state(), 0, false, false};
     }
-    info.state = interpolator_.Tick(out);
+    const RunState state = interpolator_.Tick(out);
     // A segment ran this tick while moving or stopping, or on the tick the program finished.
-    const bool ran = info.state == RunState::kMoving || info.state == RunState::kStopping ||
-                     (info.state == RunState::kFinished && !finished_seen_);
-    if (info.state == RunState::kFinished) finished_seen_ = true;
+    const bool ran = state == RunState::kMoving || state == RunState::kStopping ||
+                     (state == RunState::kFinished && !finished_seen_);
+    if (state == RunState::kFinished) finished_seen_ = true;
     const uint32_t tag = interpolator_.tag();
-    info.move = tag & kSegmentTagMoveMask;
-    info.dwell = ran && (tag & kSegmentTagDwell) != 0;
-    info.trigger = ran && info.state != RunState::kStopping && (tag & kSegmentTagTrigger) != 0;
-    return info;
+    const bool dwell = ran && (tag & kSegmentTagDwell) != 0;
+    const bool trigger = ran && state != RunState::kStopping && (tag & kSegmentTagTrigger) != 0;
+    return TickInfo{tick, state, tag & kSegmentTagMoveMask, dwell, trigger};
   }
 
   uint32_t axis_count() const { return reader_.header().axis_count; }
