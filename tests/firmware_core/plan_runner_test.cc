@@ -134,6 +134,31 @@ TEST(PlanRunner, StreamsAHandWrittenPlan) {
 // Every record stays in the blob: one move's RAM is its views and ends, far below one move's
 // records (a six-axis curve piece alone is 192 bytes, a table entry 16), and the runner's size
 // does not depend on the plan at all (it has no capacity for pieces, spans or entries).
+// A stop ends the plan: after the stop is acknowledged the planner does not go on from where
+// the stop left the axes (its next segment would start there at speed), until Load() again.
+TEST(PlanRunner, EndsThePlanAtAStop) {
+  const std::vector<uint8_t> blob = StraightPlan();
+  PlanRunner<1, 4> runner;
+  ASSERT_TRUE(runner.Load(Span<const uint8_t>(blob.data(), blob.size())).ok());
+  AxisSetpoint out[1];
+  for (int t = 0; t <= 30; ++t) {
+    ASSERT_TRUE(runner.Fill().ok());
+    runner.Tick(out);
+  }
+  const AccelQ32_32 limit[1] = {AccelQ32_32::FromRaw(int64_t{1} << 30)};
+  ASSERT_TRUE(runner.interpolator().RequestStop(Span<const AccelQ32_32>(limit, 1)).ok());
+  EXPECT_EQ(runner.PlanStep(), Status::Unavailable());
+  while (runner.Tick(out).state != RunState::kStopped) {
+  }
+  PositionQ32_32 rest[1];
+  ASSERT_TRUE(runner.interpolator().AcknowledgeStop(Span<PositionQ32_32>(rest, 1)).ok());
+  EXPECT_EQ(runner.PlanStep(), Status::Unavailable());
+  EXPECT_EQ(runner.planner_status(), Status::Unavailable());
+  EXPECT_EQ(runner.Tick(out).state, RunState::kStopped);
+  ASSERT_TRUE(runner.Load(Span<const uint8_t>(blob.data(), blob.size())).ok());
+  EXPECT_TRUE(runner.PlanStep().ok());
+}
+
 TEST(PlanRunner, KeepsNoMoveRecordsInRam) {
   EXPECT_LE(sizeof(MoveStorage), 384u);
   EXPECT_LE(sizeof(PlanRunner<6, 8>) - sizeof(PlanRunner<6, 8>::InterpolatorType), 1536u);

@@ -325,7 +325,7 @@ class Interpolator {
   //   kEmpty: no stop to acknowledge; rest is left as it was.
   [[nodiscard]] Status AcknowledgeStop(Span<PositionQ32_32> rest) {
     if (rest.size() != static_cast<size_t>(axis_count_)) return Status::InvalidArgument();
-    int64_t snapshot[kAxes];
+    int64_t snapshot[kAxes] = {};
     uint32_t generation = 0;
     for (;;) {
       generation = published_generation_.load(std::memory_order_acquire);
