@@ -276,8 +276,9 @@ TEST(Interpolator, QueuesASmoothSegmentInOneSlot) {
       const int64_t v1 = testing::RandomRaw(rng, speed);
       const PositionQ32_32 p0 = interp.producer_end(a);
       const int64_t p1 = p0.raw() + (velocity[a] / 2 + v1 / 2) * static_cast<int64_t>(n);
-      s.axes[a] = *AxisCubic::FromHermite(p0, VelocityQ32_32::FromRaw(velocity[a]), PositionQ32_32::FromRaw(p1),
-                                          VelocityQ32_32::FromRaw(v1), n);
+      s.axes[a] =
+          *AxisCubic::FromHermite(p0, VelocityQ32_32::FromRaw(velocity[a]),
+                                  PositionQ32_32::FromRaw(p1), VelocityQ32_32::FromRaw(v1), n);
       velocity[a] = v1;
     }
     const uint32_t free_before = interp.free_slots();
@@ -304,7 +305,8 @@ TEST(Interpolator, PushesInPlaceAndRefusesAfterAnAbandonedPush) {
   const Segment<2> s = testing::RandomChainedSegment(interp, rng, 30, false);
   EXPECT_EQ(interp.PushAxis(s.axes[0]), Status::InvalidArgument());  // not begun
   ASSERT_TRUE(interp.BeginPush().ok());
-  EXPECT_EQ(interp.PushAxis(s.axes[1]), Status::InvalidArgument());  // axis 1's start is not axis 0's end
+  // Axis 1's start is not axis 0's end.
+  EXPECT_EQ(interp.PushAxis(s.axes[1]), Status::InvalidArgument());
   ASSERT_TRUE(interp.PushAxis(s.axes[0]).ok());
   EXPECT_EQ(interp.CommitPush(5, false), Status::InvalidArgument());  // axis 1 missing
   ASSERT_TRUE(interp.PushAxis(s.axes[1]).ok());

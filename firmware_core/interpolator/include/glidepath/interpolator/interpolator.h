@@ -285,11 +285,13 @@ class Interpolator {
       return Status::InvalidArgument();
     }
     const int i = push_axis_;
-    push_wide_ = push_wide_ || !Narrow(StepChange(i, axis)) || !Narrow(axis.d2()) || !Narrow(axis.d3());
+    push_wide_ =
+        push_wide_ || !Narrow(StepChange(i, axis)) || !Narrow(axis.d2()) || !Narrow(axis.d3());
     push_fits_ = push_fits_ && axis.feed_forward_fits();
     Result<Queued*> first = queue_.TryReserve();
     Result<Queued*> second = queue_.TryReserve(1);
-    GLIDEPATH_ASSERT(first.ok() && second.ok());  // BeginPush saw two free; only the consumer frees more
+    // BeginPush saw two free slots, and only the consumer frees more.
+    GLIDEPATH_ASSERT(first.ok() && second.ok());
     StoreAxis(**first, *second, i, axis);
     ++push_axis_;
     return Status::Ok();
@@ -386,7 +388,8 @@ class Interpolator {
 
   // Axis i's start step less the step its previous segment leaves, exact (two's complement).
   int64_t StepChange(int i, const AxisCubic& axis) const {
-    return static_cast<int64_t>(static_cast<uint64_t>(axis.d1()) - static_cast<uint64_t>(producer_step_[i]));
+    return static_cast<int64_t>(static_cast<uint64_t>(axis.d1()) -
+                                static_cast<uint64_t>(producer_step_[i]));
   }
 
   // Writes axis i into the slot (and the high words into `high`, when there is one) and moves
@@ -394,14 +397,15 @@ class Interpolator {
   // D1(N) = d1 + N d2 + C(N,2) d3, which fits int64 (AxisCubic bounds every step below 2^62),
   // so the wrapping sum below is exact.
   void StoreAxis(Queued& first, Queued* high, int i, const AxisCubic& axis) {
-    const uint64_t values[3] = {static_cast<uint64_t>(StepChange(i, axis)), static_cast<uint64_t>(axis.d2()),
-                                static_cast<uint64_t>(axis.d3())};
+    const uint64_t values[3] = {static_cast<uint64_t>(StepChange(i, axis)),
+                                static_cast<uint64_t>(axis.d2()), static_cast<uint64_t>(axis.d3())};
     for (int k = 0; k < 3; ++k) {
       first.words[i][k] = static_cast<uint32_t>(values[k]);
       if (high != nullptr) high->words[i][k] = static_cast<uint32_t>(values[k] >> 32);
     }
     const uint64_t n = axis.ticks();
-    const uint64_t step_end = static_cast<uint64_t>(axis.d1()) + n * static_cast<uint64_t>(axis.d2()) +
+    const uint64_t step_end = static_cast<uint64_t>(axis.d1()) +
+                              n * static_cast<uint64_t>(axis.d2()) +
                               n * (n - 1u) / 2u * static_cast<uint64_t>(axis.d3());
     producer_step_[i] = static_cast<int64_t>(step_end);
     producer_end_[i] = axis.end_position().raw();
@@ -409,7 +413,8 @@ class Interpolator {
 
   // Completes the reserved slot(s) and publishes them.
   void Finish(Queued& first, uint32_t ticks, uint32_t tag, bool last, bool fits, bool wide) {
-    first.ticks_flags = ticks | (last ? kLastFlag : 0u) | (fits ? kFitsFlag : 0u) | (wide ? kWideFlag : 0u);
+    first.ticks_flags =
+        ticks | (last ? kLastFlag : 0u) | (fits ? kFitsFlag : 0u) | (wide ? kWideFlag : 0u);
     first.tag = tag;
     first.generation = producer_generation_;
     push_axis_ = kNoPush;

@@ -85,7 +85,8 @@ class PlanRunner {
     if (!planner_status_.ok()) return planner_status_;
     // A stop ends the plan: the planner's next segment would start at speed where the stop
     // left the axes at rest. Load() runs it again from its start.
-    if (interpolator_.stop_requested() || interpolator_.producer_generation() != loaded_generation_) {
+    if (interpolator_.stop_requested() ||
+        interpolator_.producer_generation() != loaded_generation_) {
       planner_status_ = Status::Unavailable();
       return planner_status_;
     }

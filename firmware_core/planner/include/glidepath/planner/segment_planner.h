@@ -18,9 +18,9 @@ inline constexpr uint32_t kSegmentTagDwell = uint32_t{1} << 30;    // holding af
 inline constexpr uint32_t kSegmentTagMoveMask = (uint32_t{1} << 30) - 1;
 
 // Each call to Next() makes one segment, written axis by axis into a sink (the interpolator's
-// queue slot itself: BeginPush, PushAxis per axis, CommitPush; no Segment is held): for a move, it samples the move at the segment's end
-// tick (MoveSampler: one profile evaluation, one table lookup, one curve evaluation; for a
-// segments move, the next knot read in the blob) and builds
+// queue slot itself: BeginPush, PushAxis per axis, CommitPush; no Segment is held): for a move, it
+// samples the move at the segment's end tick (MoveSampler: one profile evaluation, one table
+// lookup, one curve evaluation; for a segments move, the next knot read in the blob) and builds
 // every axis's cubic Hermite from the previous boundary to it; for a dwell, a hold. The segment
 // lengths are the plan's runs. Each segment starts exactly where the one before it ended
 // (AxisCubic::end_position), as the interpolator requires, and aims at the exactly sampled point,
@@ -152,8 +152,8 @@ class SegmentPlanner {
     GLIDEPATH_TRY(Boundary(end_tick, &next));
     for (uint32_t a = 0; a < axis_count_; ++a) {
       const Result<AxisCubic> cubic =
-          AxisCubic::FromHermite(sink.producer_end(static_cast<int>(a)), boundary_velocity_[a], next.position[a],
-                                 next.velocity[a], run_ticks_);
+          AxisCubic::FromHermite(sink.producer_end(static_cast<int>(a)), boundary_velocity_[a],
+                                 next.position[a], next.velocity[a], run_ticks_);
       if (!cubic.ok()) return cubic.status();
       GLIDEPATH_TRY(sink.PushAxis(*cubic));
     }
@@ -172,7 +172,8 @@ class SegmentPlanner {
   Status NextHold(Sink& sink) {
     const uint32_t ticks = hold_left_ < kMaxSegmentTicks ? hold_left_ : kMaxSegmentTicks;
     for (uint32_t a = 0; a < axis_count_; ++a) {
-      const Result<AxisCubic> hold = AxisCubic::FromDifferences(sink.producer_end(static_cast<int>(a)), 0, 0, 0, ticks);
+      const Result<AxisCubic> hold =
+          AxisCubic::FromDifferences(sink.producer_end(static_cast<int>(a)), 0, 0, 0, ticks);
       if (!hold.ok()) return hold.status();
       GLIDEPATH_TRY(sink.PushAxis(*hold));
     }

@@ -52,7 +52,8 @@ class SpscQueue {
   // Producer: publishes the next `count` slots (filled through TryReserve) at once.
   void Commit(uint32_t count = 1) {
     const uint32_t write = write_.load(std::memory_order_relaxed);
-    GLIDEPATH_ASSERT(count >= 1 && count <= capacity_ - (write - read_.load(std::memory_order_acquire)));
+    GLIDEPATH_ASSERT(count >= 1 &&
+                     count <= capacity_ - (write - read_.load(std::memory_order_acquire)));
     write_.store(write + count, std::memory_order_release);
   }
 
