@@ -39,7 +39,6 @@ class PlanRunner {
 
  public:
   using InterpolatorType = Interpolator<MaxAxes, QueueCapacity>;
-  using SegmentType = Segment<MaxAxes>;
 
   PlanRunner() = default;
   PlanRunner(const PlanRunner&) = delete;
@@ -80,12 +79,14 @@ class PlanRunner {
     return begun;
   }
 
-  // Producer: plans and queues at most one segment.
+  // Producer: plans and queues at most one segment, straight into the interpolator's queue
+  // (it needs two free slots: a segment takes one, or two when wide, see Interpolator::Queued).
   // Returns:
   //   kOk     one segment queued
   //   kFull   the queue is full; call again after some ticks
   //   kEmpty  the whole program is queued
-  //   kUnavailable  a stop is pending (see interpolator().AcknowledgeStop), or a streamed plan's
+  //   kUnavailable  the interpolator was stopped (RequestStop, HoldNow): the plan ends there
+  //                 and stays so (also in planner_status()) until Load(); or a streamed plan's
   //                 next move has not arrived yet (call again; nothing is lost)
   //   otherwise the planner's failure, which also stays in planner_status(); the interpolator
   //   then runs dry and holds (never for a plan the host certified). A streamed plan also fails
@@ -95,22 +96,20 @@ class PlanRunner {
   [[nodiscard]] Status PlanStep() {
     if (!loaded_) return Status::InvalidArgument();
     if (!planner_status_.ok()) return planner_status_;
-    if (!have_pending_) {
-      if (planner_.done()) return Status::Empty();
-      // Cheap when the queue is full, which is most calls from a main loop that polls.
-      if (interpolator_.free_slots() == 0) return Status::Full();
-      const Status made = planner_.Next(&pending_);
-      if (made == Status::Empty()) return made;
-      if (!made.ok()) {
-        if (made == Status::Unavailable()) return made;  // the link is late: not a failure
-        planner_status_ = made;
-        return made;
-      }
-      have_pending_ = true;
+    // A stop ends the plan: the planner's next segment would start at speed where the stop
+    // left the axes at rest. Load() runs it again from its start.
+    if (interpolator_.stop_requested() ||
+        interpolator_.producer_generation() != loaded_generation_) {
+      planner_status_ = Status::Unavailable();
+      return planner_status_;
     }
-    const Status pushed = interpolator_.TryPush(pending_);
-    if (pushed.ok()) have_pending_ = false;
-    return pushed;
+    // Cheap when the queue is full, which is most calls from a main loop that polls.
+    const Status made = planner_.Next(interpolator_);
+    // kFull is refused before the planner moved on, and kUnavailable (a streamed move that has
+    // not arrived, or a stop requested since the check above) too: call again.
+    if (made.ok() || made == Status::Empty() || made == Status::Full() || made == Status::Unavailable()) return made;
+    planner_status_ = made;
+    return made;
   }
 
   // Producer: PlanStep() until the queue is full or the program is queued.
@@ -129,26 +128,24 @@ class PlanRunner {
   // tick 0, the start position; each later call advances the interpolator by one tick.
   TickInfo Tick(Span<AxisSetpoint> out) {
     GLIDEPATH_ASSERT(loaded_ && out.size() == axis_count());
-    TickInfo info;
-    info.tick = next_tick_++;
-    if (info.tick == 0) {
+    // Every field set once, at the end: a default-constructed TickInfo costs a memset per tick.
+    const uint64_t tick = next_tick_++;
+    if (tick == 0) {
       for (uint32_t a = 0; a < axis_count(); ++a) {
         out[a].position = static_cast<int32_t>(interpolator_.position(static_cast<int>(a)).RoundToInteger());
         out[a].velocity = VelocityQ16_16::FromRaw(0);
       }
-      info.state = interpolator_.state();
-      return info;
+      return TickInfo{tick, interpolator_.state(), 0, false, false};
     }
-    info.state = interpolator_.Tick(out);
+    const RunState state = interpolator_.Tick(out);
     // A segment ran this tick while moving or stopping, or on the tick the program finished.
-    const bool ran = info.state == RunState::kMoving || info.state == RunState::kStopping ||
-                     (info.state == RunState::kFinished && !finished_seen_);
-    if (info.state == RunState::kFinished) finished_seen_ = true;
+    const bool ran = state == RunState::kMoving || state == RunState::kStopping ||
+                     (state == RunState::kFinished && !finished_seen_);
+    if (state == RunState::kFinished) finished_seen_ = true;
     const uint32_t tag = interpolator_.tag();
-    info.move = tag & kSegmentTagMoveMask;
-    info.dwell = ran && (tag & kSegmentTagDwell) != 0;
-    info.trigger = ran && info.state != RunState::kStopping && (tag & kSegmentTagTrigger) != 0;
-    return info;
+    const bool dwell = ran && (tag & kSegmentTagDwell) != 0;
+    const bool trigger = ran && state != RunState::kStopping && (tag & kSegmentTagTrigger) != 0;
+    return TickInfo{tick, state, tag & kSegmentTagMoveMask, dwell, trigger};
   }
 
   uint32_t axis_count() const { return reader_.header().axis_count; }
@@ -170,11 +167,11 @@ class PlanRunner {
     }
     GLIDEPATH_TRY(planner_.Start(reader_, move_));
     PositionQ32_32 start[kMaxPlanAxes];
-    for (uint32_t a = 0; a < axis_count(); ++a) start[a] = planner_.start(a);
+    for (uint32_t a = 0; a < axis_count(); ++a) start[a] = move_.start(a);  // move 0's
     GLIDEPATH_TRY(interpolator_.Reset(Span<const PositionQ32_32>(start, axis_count())));
+    loaded_generation_ = interpolator_.producer_generation();
     next_tick_ = 0;
     finished_seen_ = false;
-    have_pending_ = false;
     planner_status_ = Status::Ok();
     loaded_ = true;
     return Status::Ok();
@@ -184,9 +181,8 @@ class PlanRunner {
   MoveStorage move_;
   SegmentPlanner<MaxAxes> planner_;
   InterpolatorType interpolator_;
-  SegmentType pending_{};
-  bool have_pending_ = false;
   bool loaded_ = false;
+  uint32_t loaded_generation_ = 0;  // the interpolator's stop generation at Load
   bool finished_seen_ = false;
   bool awaiting_first_move_ = false;  // LoadStream opened the stream; its first move had not arrived
   uint64_t next_tick_ = 0;
