@@ -27,6 +27,17 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
 
 }  // namespace
 
+Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index, size_t offset) {
+  if (error != nullptr) {
+    error->status = status;
+    error->field = field;
+    error->move = move;
+    error->index = index;
+    error->byte_offset = static_cast<uint32_t>(offset);
+  }
+  return status;
+}
+
 const char* PlanFieldName(PlanField field) {
   switch (field) {
     case PlanField::kNone: return "none";

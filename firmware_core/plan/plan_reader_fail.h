@@ -8,15 +8,7 @@
 
 namespace glidepath {
 
-inline Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index, size_t offset) {
-  if (error != nullptr) {
-    error->status = status;
-    error->field = field;
-    error->move = move;
-    error->index = index;
-    error->byte_offset = static_cast<uint32_t>(offset);
-  }
-  return status;
-}
+// Out of line (plan_reader.cc): the reader fails from some fifty places, each an inlined copy.
+Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index, size_t offset);
 
 }  // namespace glidepath

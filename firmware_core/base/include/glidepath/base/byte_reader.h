@@ -21,10 +21,10 @@ class ByteReader {
   constexpr size_t remaining() const { return bytes_.size() - position_; }
 
   // Each Read returns: kOk; kCorruptData when fewer bytes remain than the value needs.
-  Status ReadU8(uint8_t* out) { return ReadUnsigned(1, out); }
-  Status ReadU16(uint16_t* out) { return ReadUnsigned(2, out); }
-  Status ReadU32(uint32_t* out) { return ReadUnsigned(4, out); }
-  Status ReadU64(uint64_t* out) { return ReadUnsigned(8, out); }
+  Status ReadU8(uint8_t* out);
+  Status ReadU16(uint16_t* out);
+  Status ReadU32(uint32_t* out);
+  Status ReadU64(uint64_t* out);
   Status ReadI32(int32_t* out);
   Status ReadI64(int64_t* out);
 
@@ -34,18 +34,9 @@ class ByteReader {
   Status Seek(size_t offset);
 
  private:
-  template <typename T>
-  Status ReadUnsigned(size_t width, T* out) {
-    if (remaining() < width) return Status::CorruptData();
-    T value = 0;
-    for (size_t i = 0; i < width; ++i) {
-      value =
-          static_cast<T>(value | static_cast<T>(static_cast<T>(bytes_[position_ + i]) << (8 * i)));
-    }
-    position_ += width;
-    *out = value;
-    return Status::Ok();
-  }
+  // The one little-endian loop every read shares (out of line: the plan reader calls the reads
+  // from some forty places, and each inlined copy of the loop cost flash).
+  Status ReadLittleEndian(size_t width, uint64_t* out);
 
   Span<const uint8_t> bytes_;
   size_t position_ = 0;

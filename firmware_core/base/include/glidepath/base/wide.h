@@ -32,6 +32,8 @@ struct Int128 {
   friend constexpr bool operator>=(Int128 a, Int128 b) { return !(a < b); }
 };
 
+#define GLIDEPATH_WIDE_OUT_OF_LINE __attribute__((noinline))
+
 namespace wide_detail {
 constexpr uint64_t kLow32 = 0xFFFFFFFFu;
 }  // namespace wide_detail
@@ -67,7 +69,7 @@ constexpr Int128 Add(Int128 a, Int128 b) {
 constexpr Int128 Sub(Int128 a, Int128 b) { return Add(a, Negate(b)); }
 
 // Full signed product of two int64 values.
-constexpr Int128 MulS64(int64_t a, int64_t b) {
+GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 MulS64(int64_t a, int64_t b) {
   const bool negative = (a < 0) != (b < 0);
   const uint64_t ua = a < 0 ? ~static_cast<uint64_t>(a) + 1u : static_cast<uint64_t>(a);
   const uint64_t ub = b < 0 ? ~static_cast<uint64_t>(b) + 1u : static_cast<uint64_t>(b);
@@ -76,7 +78,7 @@ constexpr Int128 MulS64(int64_t a, int64_t b) {
 }
 
 // a * b for a 128-bit a and a 64-bit b. The caller guarantees that the product fits 128 bits.
-constexpr Int128 MulS128S64(Int128 a, int64_t b) {
+GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 MulS128S64(Int128 a, int64_t b) {
   const bool negative = a.is_negative() != (b < 0);
   const Int128 ua = a.is_negative() ? Negate(a) : a;
   const uint64_t ub = b < 0 ? ~static_cast<uint64_t>(b) + 1u : static_cast<uint64_t>(b);
@@ -89,7 +91,7 @@ constexpr Int128 MulS128S64(Int128 a, int64_t b) {
 // Long division of the low word in chunks: each step brings in as many bits as the remainder
 // has leading zeros and divides in 64 bits, so that 32-bit targets need only 64-bit division
 // and a divisor of b bits takes about 64 / (64 - b) steps instead of 64.
-constexpr Int128 DivRound(Int128 num, uint64_t den) {
+GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 DivRound(Int128 num, uint64_t den) {
   GLIDEPATH_ASSERT(den != 0);
   const bool negative = num.is_negative();
   const Int128 mag = negative ? Negate(num) : num;
@@ -154,14 +156,17 @@ constexpr Int128 ShiftLeft(Int128 v, int shift) {
 }
 
 // The project's one rounding rule: to nearest, ties away from zero (as C's lround does).
-// Divides v by 2^shift under that rule; shift in 0..126.
-constexpr Int128 ShiftRightRound(Int128 v, int shift) {
+// Divides v by 2^shift under that rule; shift in 0..126. With h = 2^(shift-1): a value v >= 0
+// gives floor((v + h) / 2^shift); a negative one -floor((-v + h) / 2^shift), which is
+// ceil((v - h) / 2^shift) = floor((v - h + 2^shift - 1) / 2^shift) = floor((v + h - 1) / 2^shift).
+// So one flooring shift serves both signs, and the negative side cannot overflow.
+GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 ShiftRightRound(Int128 v, int shift) {
   if (shift <= 0) return v;
-  const Int128 half = ShiftLeft(Int128::FromInt64(1), shift - 1);
-  if (v.is_negative()) {
-    return Negate(ShiftRightFloor(Add(Negate(v), half), shift));
-  }
-  return ShiftRightFloor(Add(v, half), shift);
+  const int half_bit = shift - 1;
+  const Int128 half = half_bit < 64 ? Int128{0, uint64_t{1} << half_bit}
+                                    : Int128{static_cast<int64_t>(uint64_t{1} << (half_bit - 64)), 0};
+  const Int128 bias = v.is_negative() ? Add(half, Int128{-1, ~uint64_t{0}}) : half;
+  return ShiftRightFloor(Add(v, bias), shift);
 }
 
 // Divides an int64 by 2^shift, rounding to nearest with ties away from zero; shift in 0..62.
