@@ -15,11 +15,10 @@ static_assert(kPlanCurveRecordBytes == kCurveRecordBytes && kPlanSpanRecordBytes
               "the plan's record sizes are the curve's and the table's");
 
 Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
-  ByteReader r(blob);
-  GLIDEPATH_TRY(r.Seek(offset));
+  if (offset > blob.size() || blob.size() - offset < kPlanRunBytes) return Status::CorruptData();
   PlanRun run;
-  GLIDEPATH_TRY(r.ReadU32(&run.segment_ticks));
-  GLIDEPATH_TRY(r.ReadU32(&run.count));
+  run.segment_ticks = LoadU32LE(blob.data() + offset);
+  run.count = LoadU32LE(blob.data() + offset + 4);
   if (run.segment_ticks < 1 || run.segment_ticks > kMaxSegmentTicks || run.count < 1) return Status::CorruptData();
   *out = run;
   return Status::Ok();
@@ -65,62 +64,52 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   blob_ = Span<const uint8_t>();
   const Status corrupt = Status::CorruptData();
   if (blob.size() < kPlanHeaderBytes + kPlanChecksumBytes) return Fail(error, corrupt, PlanField::kSize, 0, 0, 0);
-  ByteReader r(blob);
-  for (uint8_t expected : kPlanMagic) {
-    uint8_t byte = 0;
-    GLIDEPATH_TRY(r.ReadU8(&byte));
-    if (byte != expected) return Fail(error, corrupt, PlanField::kMagic, 0, 0, 0);
+  // The fixed header lies inside the blob (checked above): its fields are loaded where they lie.
+  const uint8_t* const p = blob.data();
+  const auto u16_at = [p](size_t at) { return static_cast<uint16_t>(p[at] | p[at + 1] << 8); };
+  for (size_t i = 0; i < sizeof(kPlanMagic); ++i) {
+    if (p[i] != kPlanMagic[i]) return Fail(error, corrupt, PlanField::kMagic, 0, 0, 0);
   }
-  uint16_t version = 0, header_bytes = 0, reserved16 = 0;
-  GLIDEPATH_TRY(r.ReadU16(&version));
-  if (version != kPlanVersion) return Fail(error, corrupt, PlanField::kVersion, 0, 0, 4);
-  GLIDEPATH_TRY(r.ReadU16(&header_bytes));
+  if (u16_at(4) != kPlanVersion) return Fail(error, corrupt, PlanField::kVersion, 0, 0, 4);
   PlanHeader h;
-  GLIDEPATH_TRY(r.ReadU32(&h.total_bytes));
-  if (header_bytes != kPlanHeaderBytes) return Fail(error, corrupt, PlanField::kHeader, 0, 0, 6);
+  h.total_bytes = LoadU32LE(p + 8);
+  if (u16_at(6) != kPlanHeaderBytes) return Fail(error, corrupt, PlanField::kHeader, 0, 0, 6);
   if (h.total_bytes != blob.size()) return Fail(error, corrupt, PlanField::kSize, 0, 0, 8);
 
   // The checksum covers everything before it; check it before trusting any count.
   const size_t crc_offset = blob.size() - kPlanChecksumBytes;
-  ByteReader crc_reader(blob);
-  uint32_t stored_crc = 0;
-  GLIDEPATH_TRY(crc_reader.Seek(crc_offset));
-  GLIDEPATH_TRY(crc_reader.ReadU32(&stored_crc));
-  if (Crc32::Of(blob.first(crc_offset)) != stored_crc) {
+  if (Crc32::Of(blob.first(crc_offset)) != LoadU32LE(p + crc_offset)) {
     return Fail(error, corrupt, PlanField::kChecksum, 0, 0, crc_offset);
   }
 
-  // Each field checked as it is read, so that an error names its own byte.
-  uint8_t axis_count = 0, reserved8 = 0;
-  uint32_t reserved32 = 0;
-  const auto header_error = [&](size_t at) { return Fail(error, corrupt, PlanField::kHeader, 0, 0, at); };
-  GLIDEPATH_TRY(r.ReadU32(&h.tick_hz));
-  if (h.tick_hz < 1 || h.tick_hz > kMaxPlanTickHz) return header_error(12);
-  GLIDEPATH_TRY(r.ReadU32(&h.move_count));
-  if (h.move_count == 0) return header_error(16);
-  GLIDEPATH_TRY(r.ReadU8(&axis_count));
-  if (axis_count < 1 || axis_count > kMaxPlanAxes) return header_error(20);
-  GLIDEPATH_TRY(r.ReadU8(&reserved8));
-  if (reserved8 != 0) return header_error(21);
-  GLIDEPATH_TRY(r.ReadU16(&reserved16));
-  if (reserved16 != 0) return header_error(22);
-  GLIDEPATH_TRY(r.ReadU64(&h.total_ticks));
-  if (h.total_ticks < 2 || h.total_ticks > kMaxPlanTicks + 1) return header_error(24);
-  GLIDEPATH_TRY(r.ReadU32(&h.max_pieces));
-  GLIDEPATH_TRY(r.ReadU32(&h.max_spans));
-  GLIDEPATH_TRY(r.ReadU32(&h.max_entries));
-  GLIDEPATH_TRY(r.ReadU32(&reserved32));
-  if (reserved32 != 0) return header_error(44);
+  // Each field checked in the order it lies, so that an error names its own byte.
+  h.tick_hz = LoadU32LE(p + 12);
+  h.move_count = LoadU32LE(p + 16);
+  const uint8_t axis_count = p[20];
+  h.total_ticks = LoadU64LE(p + 24);
+  h.max_pieces = LoadU32LE(p + 32);
+  h.max_spans = LoadU32LE(p + 36);
+  h.max_entries = LoadU32LE(p + 40);
+  const size_t bad_header = h.tick_hz < 1 || h.tick_hz > kMaxPlanTickHz                   ? 12
+                            : h.move_count == 0                                           ? 16
+                            : axis_count < 1 || axis_count > kMaxPlanAxes                 ? 20
+                            : p[21] != 0                                                  ? 21
+                            : u16_at(22) != 0                                             ? 22
+                            : h.total_ticks < 2 || h.total_ticks > kMaxPlanTicks + 1      ? 24
+                            : LoadU32LE(p + 44) != 0                                      ? 44
+                                                                                          : 0;
+  if (bad_header != 0) return Fail(error, corrupt, PlanField::kHeader, 0, 0, bad_header);
   h.axis_count = axis_count;
 
+  ByteReader r(blob);
+  GLIDEPATH_TRY(r.Seek(kPlanHeaderBytes));
   for (uint32_t i = 0; i < axis_count; ++i) {
     const size_t at = r.position();
+    GLIDEPATH_TRY(r.Skip(kPlanAxisBytes));
     PlanAxis axis;
-    int64_t v_max = 0, a_max = 0;
-    GLIDEPATH_TRY(r.ReadI32(&axis.min_counts));
-    GLIDEPATH_TRY(r.ReadI32(&axis.max_counts));
-    GLIDEPATH_TRY(r.ReadI64(&v_max));
-    GLIDEPATH_TRY(r.ReadI64(&a_max));
+    axis.min_counts = LoadI32LE(p + at);
+    axis.max_counts = LoadI32LE(p + at + 4);
+    const int64_t v_max = LoadI64LE(p + at + 8), a_max = LoadI64LE(p + at + 16);
     if (axis.min_counts > axis.max_counts || v_max < 0 || a_max < 0) {
       return Fail(error, corrupt, PlanField::kAxis, 0, i, at);
     }
@@ -214,19 +203,41 @@ Status PlanReader::CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uin
   return Status::Ok();
 }
 
+uint32_t PlanReader::TimingFieldError(const MoveFrame& f) {
+  return f.ticks < 1 || f.ticks > kMaxPlanTicks ? 4 : f.dwell > kMaxPlanTicks ? 8 : f.trigger > f.dwell ? 12 : 0;
+}
+
+void PlanReader::StoreMoveFrame(const MoveFrame& f, uint32_t index, size_t runs_at, PlanMoveKind kind,
+                                MoveStorage& out) {
+  out.index_ = index;
+  out.ticks_ = f.ticks;
+  out.dwell_ticks_ = f.dwell;
+  out.trigger_ticks_ = f.trigger;
+  out.run_count_ = f.runs;
+  out.runs_offset_ = runs_at;
+  out.kind_ = kind;
+}
+
 Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes,
                               PlanError* error) const {
   const Status corrupt = Status::CorruptData();
   ByteReader r(blob_);
   if (!r.Seek(offset).ok()) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  // The fixed header, its bounds checked once by the reader, then loaded field by field.
+  if (!r.Skip(kPlanMoveHeaderBytes).ok()) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  const uint8_t* frame = blob_.data() + offset;
   MoveFrame f;
-  const bool framed = r.ReadU32(&f.bytes).ok() && r.ReadU32(&f.ticks).ok() && r.ReadU32(&f.dwell).ok() &&
-                      r.ReadU32(&f.trigger).ok() && r.ReadU32(&f.pieces).ok() && r.ReadU32(&f.spans).ok() &&
-                      r.ReadU32(&f.entries).ok() && r.ReadU32(&f.runs).ok() && r.ReadU8(&f.profile_type).ok() &&
-                      r.ReadU8(&f.kind).ok() && r.ReadU16(&f.profile_pieces).ok() && r.ReadU32(&f.reserved).ok();
-  if (!framed) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  uint32_t* const words[] = {&f.bytes, &f.ticks, &f.dwell, &f.trigger, &f.pieces, &f.spans, &f.entries, &f.runs};
+  for (uint32_t* word : words) {
+    *word = LoadU32LE(frame);
+    frame += 4;
+  }
+  f.profile_type = frame[0];
+  f.kind = frame[1];
+  f.profile_pieces = static_cast<uint16_t>(frame[2] | frame[3] << 8);
+  f.reserved = LoadU32LE(frame + 4);
   if (f.kind == kPlanMoveKindSegments) return DecodeSegmentsMove(offset, index, f, out, record_bytes, error);
-  const uint32_t bytes = f.bytes, ticks = f.ticks, dwell = f.dwell, trigger = f.trigger, pieces = f.pieces,
+  const uint32_t bytes = f.bytes, ticks = f.ticks, pieces = f.pieces,
                  spans = f.spans, entries = f.entries, runs = f.runs, reserved32 = f.reserved;
   const uint8_t profile_type = f.profile_type, reserved8 = f.kind;
   const uint16_t profile_pieces = f.profile_pieces;
@@ -237,9 +248,8 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
                            uint64_t{profile_pieces} * kPlanProfilePieceBytes + uint64_t{runs} * kPlanRunBytes;
   if (implied != bytes || bytes > blob_.size() - offset) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
   // The field that is wrong, by its byte in the record.
-  const uint32_t bad_field = ticks < 1 || ticks > kMaxPlanTicks ? 4
-                             : dwell > kMaxPlanTicks            ? 8
-                             : trigger > dwell                  ? 12
+  const uint32_t bad_timing = TimingFieldError(f);
+  const uint32_t bad_field = bad_timing != 0                    ? bad_timing
                              : pieces < 1                       ? 16
                              : spans < 1                        ? 20
                              : runs < 1                         ? 28
@@ -285,13 +295,7 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   uint64_t segments = 0;
   GLIDEPATH_TRY(CheckRuns(runs_at, runs, ticks, index, &segments, error));
 
-  out.index_ = index;
-  out.ticks_ = ticks;
-  out.dwell_ticks_ = dwell;
-  out.trigger_ticks_ = trigger;
-  out.run_count_ = runs;
-  out.runs_offset_ = runs_at;
-  out.kind_ = PlanMoveKind::kCurve;
+  StoreMoveFrame(f, index, runs_at, PlanMoveKind::kCurve, out);
   out.segment_count_ = 0;
   out.knots_offset_ = 0;
   out.curve_ = *curve;

@@ -9,6 +9,7 @@
 namespace glidepath {
 
 // Out of line (plan_reader.cc): the reader fails from some fifty places, each an inlined copy.
-Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index, size_t offset);
+__attribute__((noinline)) Status Fail(PlanError* error, Status status, PlanField field, uint32_t move,
+                                     uint32_t index, size_t offset);
 
 }  // namespace glidepath

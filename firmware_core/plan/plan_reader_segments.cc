@@ -11,11 +11,9 @@ namespace {
 // Reads one knot at `offset`. Returns: kOk; kCorruptData when it lies past the blob or beyond the
 // format's bounds (a position of kMaxPositionRaw or more, a velocity of kMaxStepRaw or more).
 Status ReadKnotAt(Span<const uint8_t> blob, size_t offset, PlanKnot* out) {
-  ByteReader r(blob);
-  GLIDEPATH_TRY(r.Seek(offset));
-  int64_t position = 0, velocity = 0;
-  GLIDEPATH_TRY(r.ReadI64(&position));
-  GLIDEPATH_TRY(r.ReadI64(&velocity));
+  if (offset > blob.size() || blob.size() - offset < kPlanKnotBytes) return Status::CorruptData();
+  const int64_t position = LoadI64LE(blob.data() + offset);
+  const int64_t velocity = LoadI64LE(blob.data() + offset + 8);
   // Written as two comparisons each, so that INT64_MIN needs no negation.
   if (position >= kMaxPositionRaw || position <= -kMaxPositionRaw) return Status::CorruptData();
   if (velocity >= kMaxStepRaw || velocity <= -kMaxStepRaw) return Status::CorruptData();
@@ -38,9 +36,8 @@ Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveF
     return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
   }
   // The field that is wrong, by its byte in the record (field 16 is the segment count N).
-  const uint32_t bad_field = f.ticks < 1 || f.ticks > kMaxPlanTicks ? 4
-                             : f.dwell > kMaxPlanTicks              ? 8
-                             : f.trigger > f.dwell                  ? 12
+  const uint32_t bad_timing = TimingFieldError(f);
+  const uint32_t bad_field = bad_timing != 0                        ? bad_timing
                              : f.pieces < 1                         ? 16
                              : f.spans != 0                         ? 20
                              : f.entries != 0                       ? 24
@@ -72,13 +69,7 @@ Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveF
     if (k + axes >= knots) out.end_[axis] = knot.position;
   }
 
-  out.index_ = index;
-  out.ticks_ = f.ticks;
-  out.dwell_ticks_ = f.dwell;
-  out.trigger_ticks_ = f.trigger;
-  out.run_count_ = f.runs;
-  out.runs_offset_ = runs_at;
-  out.kind_ = PlanMoveKind::kSegments;
+  StoreMoveFrame(f, index, runs_at, PlanMoveKind::kSegments, out);
   out.segment_count_ = f.pieces;
   out.knots_offset_ = knots_at;
   out.curve_ = Curve();

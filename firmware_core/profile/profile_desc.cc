@@ -124,33 +124,27 @@ const char* ProfileTypeName(ProfileType type) {
   return nullptr;
 }
 
-Status ReadProfilePieceRecord(ByteReader& r, ProfilePiece* out) {
-  GLIDEPATH_TRY(r.ReadI32(&out->tau_start));
-  GLIDEPATH_TRY(r.ReadU8(&out->shape));
-  for (uint8_t& byte : out->reserved) GLIDEPATH_TRY(r.ReadU8(&byte));
-  GLIDEPATH_TRY(r.ReadI64(&out->inv_width));
-  for (int64_t& c : out->coeff) GLIDEPATH_TRY(r.ReadI64(&c));
-  return Status::Ok();
+ProfilePiece LoadProfilePieceRecord(const uint8_t* record) {
+  ProfilePiece out{};
+  out.tau_start = LoadI32LE(record);
+  out.shape = record[4];
+  for (size_t i = 0; i < 3; ++i) out.reserved[i] = record[5 + i];
+  out.inv_width = LoadI64LE(record + 8);
+  for (size_t i = 0; i < 4; ++i) out.coeff[i] = LoadI64LE(record + 16 + 8 * i);
+  return out;
 }
 
 ProfilePiece ProfileView::piece(uint32_t i) const {
   GLIDEPATH_ASSERT(i < count_);
   if (pieces_ != nullptr) return pieces_[i];
-  ByteReader r(records_.subspan(size_t{i} * kProfilePieceRecordBytes, kProfilePieceRecordBytes));
-  ProfilePiece out{};
-  const Status read = ReadProfilePieceRecord(r, &out);
-  GLIDEPATH_ASSERT(read.ok());  // the record lies inside records_ (count_ is derived from its size)
-  return out;
+  // The record lies inside records_: count_ is derived from its size.
+  return LoadProfilePieceRecord(records_.data() + size_t{i} * kProfilePieceRecordBytes);
 }
 
 int32_t ProfileView::tau_start(uint32_t i) const {
   GLIDEPATH_ASSERT(i < count_);
   if (pieces_ != nullptr) return pieces_[i].tau_start;
-  ByteReader r(records_.subspan(size_t{i} * kProfilePieceRecordBytes, 4));
-  int32_t tau = 0;
-  const Status read = r.ReadI32(&tau);
-  GLIDEPATH_ASSERT(read.ok());
-  return tau;
+  return LoadI32LE(records_.data() + size_t{i} * kProfilePieceRecordBytes);
 }
 
 Status ValidateProfile(ProfileView profile) {

@@ -32,8 +32,6 @@ struct Int128 {
   friend constexpr bool operator>=(Int128 a, Int128 b) { return !(a < b); }
 };
 
-#define GLIDEPATH_WIDE_OUT_OF_LINE __attribute__((noinline))
-
 namespace wide_detail {
 constexpr uint64_t kLow32 = 0xFFFFFFFFu;
 }  // namespace wide_detail
@@ -69,7 +67,7 @@ constexpr Int128 Add(Int128 a, Int128 b) {
 constexpr Int128 Sub(Int128 a, Int128 b) { return Add(a, Negate(b)); }
 
 // Full signed product of two int64 values.
-GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 MulS64(int64_t a, int64_t b) {
+constexpr Int128 MulS64(int64_t a, int64_t b) {
   const bool negative = (a < 0) != (b < 0);
   const uint64_t ua = a < 0 ? ~static_cast<uint64_t>(a) + 1u : static_cast<uint64_t>(a);
   const uint64_t ub = b < 0 ? ~static_cast<uint64_t>(b) + 1u : static_cast<uint64_t>(b);
@@ -78,7 +76,7 @@ GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 MulS64(int64_t a, int64_t b) {
 }
 
 // a * b for a 128-bit a and a 64-bit b. The caller guarantees that the product fits 128 bits.
-GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 MulS128S64(Int128 a, int64_t b) {
+constexpr Int128 MulS128S64(Int128 a, int64_t b) {
   const bool negative = a.is_negative() != (b < 0);
   const Int128 ua = a.is_negative() ? Negate(a) : a;
   const uint64_t ub = b < 0 ? ~static_cast<uint64_t>(b) + 1u : static_cast<uint64_t>(b);
@@ -91,7 +89,9 @@ GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 MulS128S64(Int128 a, int64_t b) {
 // Long division of the low word in chunks: each step brings in as many bits as the remainder
 // has leading zeros and divides in 64 bits, so that 32-bit targets need only 64-bit division
 // and a divisor of b bits takes about 64 / (64 - b) steps instead of 64.
-GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 DivRound(Int128 num, uint64_t den) {
+// Out of line: inlined, its long division would be copied into each caller for no gain in time
+// (measured: the same instructions per tick).
+__attribute__((noinline)) constexpr Int128 DivRound(Int128 num, uint64_t den) {
   GLIDEPATH_ASSERT(den != 0);
   const bool negative = num.is_negative();
   const Int128 mag = negative ? Negate(num) : num;
@@ -160,7 +160,7 @@ constexpr Int128 ShiftLeft(Int128 v, int shift) {
 // gives floor((v + h) / 2^shift); a negative one -floor((-v + h) / 2^shift), which is
 // ceil((v - h) / 2^shift) = floor((v - h + 2^shift - 1) / 2^shift) = floor((v + h - 1) / 2^shift).
 // So one flooring shift serves both signs, and the negative side cannot overflow.
-GLIDEPATH_WIDE_OUT_OF_LINE constexpr Int128 ShiftRightRound(Int128 v, int shift) {
+constexpr Int128 ShiftRightRound(Int128 v, int shift) {
   if (shift <= 0) return v;
   const int half_bit = shift - 1;
   const Int128 half = half_bit < 64 ? Int128{0, uint64_t{1} << half_bit}

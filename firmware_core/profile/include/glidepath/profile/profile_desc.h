@@ -62,9 +62,9 @@ inline constexpr size_t kMaxProfilePieces = 64;
 // ProfilePiece field by field).
 inline constexpr size_t kProfilePieceRecordBytes = 48;
 
-// Decodes one piece record. Returns: kOk; kCorruptData when fewer than 48 bytes remain (the
-// reader's position and *out then undefined for this piece).
-[[nodiscard]] Status ReadProfilePieceRecord(ByteReader& reader, ProfilePiece* out);
+// Decodes one piece record from its 48 bytes, whose bounds the caller has checked (a view's
+// records), at any alignment.
+ProfilePiece LoadProfilePieceRecord(const uint8_t* record);
 
 // A profile without owning its pieces: what validation and evaluation take. The pieces are
 // either decoded structs in RAM (ProfileDesc, a host encoder) or the plan's piece records where
