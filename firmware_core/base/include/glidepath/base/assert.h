@@ -12,7 +12,7 @@ namespace glidepath {
 }  // namespace glidepath
 
 // Whether a failed assertion names its condition. On a Cortex-M (M profile) the texts would take
-// about 0.9 KB of the core's flash, and the file and line locate the condition all the same, so
+// about 0.7 KB of the core's flash, and the file and line locate the condition all the same, so
 // they are left out there; everywhere else they are kept. Define it to 0 or 1 to choose.
 #ifndef GLIDEPATH_ASSERT_EXPRESSIONS
 #if defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M'
