@@ -21,10 +21,10 @@ class ByteReader {
   constexpr size_t remaining() const { return bytes_.size() - position_; }
 
   // Each Read returns: kOk; kCorruptData when fewer bytes remain than the value needs.
-  Status ReadU8(uint8_t* out) { return ReadUnsigned(1, out); }
-  Status ReadU16(uint16_t* out) { return ReadUnsigned(2, out); }
-  Status ReadU32(uint32_t* out) { return ReadUnsigned(4, out); }
-  Status ReadU64(uint64_t* out) { return ReadUnsigned(8, out); }
+  Status ReadU8(uint8_t* out);
+  Status ReadU16(uint16_t* out);
+  Status ReadU32(uint32_t* out);
+  Status ReadU64(uint64_t* out);
   Status ReadI32(int32_t* out);
   Status ReadI64(int64_t* out);
 
@@ -34,18 +34,9 @@ class ByteReader {
   Status Seek(size_t offset);
 
  private:
-  template <typename T>
-  Status ReadUnsigned(size_t width, T* out) {
-    if (remaining() < width) return Status::CorruptData();
-    T value = 0;
-    for (size_t i = 0; i < width; ++i) {
-      value =
-          static_cast<T>(value | static_cast<T>(static_cast<T>(bytes_[position_ + i]) << (8 * i)));
-    }
-    position_ += width;
-    *out = value;
-    return Status::Ok();
-  }
+  // The one little-endian loop every read shares (out of line: the plan reader calls the reads
+  // from some forty places, and each inlined copy of the loop cost flash).
+  Status ReadLittleEndian(size_t width, uint64_t* out);
 
   Span<const uint8_t> bytes_;
   size_t position_ = 0;
@@ -53,6 +44,7 @@ class ByteReader {
 
 // Little-endian loads at any alignment from bytes whose bounds the caller has checked (a record
 // that a view validated when it was created): no length check, no type punning.
+inline uint16_t LoadU16LE(const uint8_t* p) { return static_cast<uint16_t>(p[0] | p[1] << 8); }
 inline uint32_t LoadU32LE(const uint8_t* p) {
   return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
          static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
