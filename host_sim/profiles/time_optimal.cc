@@ -39,10 +39,16 @@ struct Sample {
 
 // A grid point: its arc length and the geometry just before and just after it (different only at
 // a join of pieces). `stop`: the motion must be at rest here (the ends, every corner, a cusp).
+// On a curved piece, `mid` is the geometry halfway (in u) to the next point, at arc length mid_s:
+// checked as well, since the curvature peaks between points (a blend's middle), where an axis
+// went 0.1 % past the limits the two ends were held to.
 struct Node {
   double s = 0;
   Sample left, right;
   bool stop = false;
+  bool has_mid = false;
+  double mid_s = 0;
+  Sample mid;
 };
 
 Sample MakeSample(const CubicPiece& piece, int axes, double u, const PathLimits& limits, bool* cusp) {
@@ -75,46 +81,68 @@ constexpr int kTurnSamples = 32;
 // The Gauss-Legendre points that measure the arc length of each grid interval.
 constexpr int kIntervalGaussPoints = 5;
 
-// The grid points of one piece as (arc length, u), from its start to its end: spaced evenly in a
+// A grid point of one piece: arc length and u, and (where the piece bends) the same halfway in u
+// to the point before.
+struct GridPoint {
+  double s = 0, u = 0;
+  bool has_mid = false;
+  double mid_s = 0, mid_u = 0;
+};
+
+// The grid points of one piece (GridPoint), from its start to its end: spaced evenly in a
 // budget that grows by kBaseIntervals per path length and by 1 / kMaxTurnPerInterval per radian
 // turned (the larger of the two rates at each pair of neighbouring samples), so each interval
 // turns at most about kMaxTurnPerInterval and the grid is fine only where the path bends (a grid
 // uniform in arc length at the sharpest spot's spacing spent thousands of points on each blend of
 // a short-segment chain); at least kMinIntervalsPerPiece; times `refine`. The points are placed
-// in u and measured by Gauss-Legendre over each interval, scaled to the table's piece length
+// in u and measured by Gauss-Legendre over each half interval, scaled to the table's piece length
 // (inverting the arc length per point cost more than the rest of the grid).
-std::vector<std::array<double, 2>> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p, std::size_t refine) {
+std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p, std::size_t refine) {
   const int axes = path.axis_count();
   const CubicPiece& piece = path.piece(p);
   const PathLimits unlimited{};
   const double base_density = static_cast<double>(kBaseIntervals) / table.length();
   double per_u[kTurnSamples + 1], budget[kTurnSamples + 1];  // intervals per unit of u; their sum
+  bool bends = false;
   for (int j = 0; j <= kTurnSamples; ++j) {
     const double u = static_cast<double>(j) / kTurnSamples;
     bool cusp = false;
     const Sample sample = MakeSample(piece, axes, u, unlimited, &cusp);
     const double turn_rate = cusp ? 0.0 : std::sqrt(Dot(sample.curvature, sample.curvature, axes));
+    bends = bends || turn_rate > 0;
     per_u[j] = PieceSpeed(piece, axes, u) * std::max(base_density, turn_rate / kMaxTurnPerInterval);
   }
   budget[0] = 0;
   for (int j = 0; j < kTurnSamples; ++j) budget[j + 1] = budget[j] + std::max(per_u[j], per_u[j + 1]) / kTurnSamples;
   const std::size_t n = refine * std::max<std::size_t>(kMinIntervalsPerPiece, static_cast<std::size_t>(std::ceil(budget[kTurnSamples])));
-  std::vector<std::array<double, 2>> points(n + 1);
+  std::vector<GridPoint> points(n + 1);
   int j = 0;
   for (std::size_t k = 1; k < n; ++k) {
     const double level = budget[kTurnSamples] * static_cast<double>(k) / static_cast<double>(n);
     while (j + 1 < kTurnSamples && budget[j + 1] < level) ++j;
     const double span = budget[j + 1] - budget[j];
     const double f = span > 0 ? std::clamp((level - budget[j]) / span, 0.0, 1.0) : 0.0;
-    points[k][1] = (j + f) / kTurnSamples;
+    points[k].u = (j + f) / kTurnSamples;
   }
-  points[n][1] = 1.0;
+  points[n].u = 1.0;
   const GaussRule& rule = GaussLegendreRule(kIntervalGaussPoints);
   const auto speed = [&](double u) { return PieceSpeed(piece, axes, u); };
-  for (std::size_t k = 1; k <= n; ++k) points[k][0] = points[k - 1][0] + GaussIntegrate(rule, points[k - 1][1], points[k][1], speed);
-  const double start = table.PieceStart(p), scale = table.PieceLength(p) / points[n][0];
-  for (std::size_t k = 0; k < n; ++k) points[k][0] = start + points[k][0] * scale;
-  points[n][0] = table.PieceStart(p + 1);
+  for (std::size_t k = 1; k <= n; ++k) {
+    GridPoint& point = points[k];
+    const double u0 = points[k - 1].u;
+    if (!bends) {
+      point.s = points[k - 1].s + GaussIntegrate(rule, u0, point.u, speed);
+      continue;
+    }
+    point.has_mid = true;
+    point.mid_u = 0.5 * (u0 + point.u);
+    point.mid_s = points[k - 1].s + GaussIntegrate(rule, u0, point.mid_u, speed);
+    point.s = point.mid_s + GaussIntegrate(rule, point.mid_u, point.u, speed);
+  }
+  const double start = table.PieceStart(p), scale = table.PieceLength(p) / points[n].s;
+  for (std::size_t k = 1; k <= n; ++k) points[k].mid_s = start + points[k].mid_s * scale;
+  for (std::size_t k = 0; k < n; ++k) points[k].s = start + points[k].s * scale;
+  points[n].s = table.PieceStart(p + 1);
   return points;
 }
 
@@ -123,7 +151,7 @@ std::vector<std::array<double, 2>> PieceGrid(const Path& path, const ArcLengthTa
 std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits, const PathEndSpeeds& ends,
                             std::size_t refine) {
   const int axes = path.axis_count();
-  std::vector<std::vector<std::array<double, 2>>> grids(path.piece_count());
+  std::vector<std::vector<GridPoint>> grids(path.piece_count());
   std::size_t count = 1;
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
     grids[p] = PieceGrid(path, table, p, refine);
@@ -133,13 +161,27 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
   nodes.reserve(count);  // once: a growing vector of these copied them and faulted pages in again
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
     const CubicPiece& piece = path.piece(p);
-    const std::vector<std::array<double, 2>>& points = grids[p];
+    const std::vector<GridPoint>& points = grids[p];
+    const auto sample_at = [&](double s, double u, bool* cusp) {
+      Sample sample = MakeSample(piece, axes, u, limits, cusp);
+      if (limits.speed_cap) {
+        const double cap = limits.speed_cap(s);
+        sample.x_velocity = std::min(sample.x_velocity, cap * cap);
+      }
+      return sample;
+    };
     for (std::size_t k = 0; k < points.size(); ++k) {
       bool cusp = false;
-      Sample sample = MakeSample(piece, axes, points[k][1], limits, &cusp);
-      if (limits.speed_cap) {
-        const double cap = limits.speed_cap(points[k][0]);
-        sample.x_velocity = std::min(sample.x_velocity, cap * cap);
+      const Sample sample = sample_at(points[k].s, points[k].u, &cusp);
+      if (points[k].has_mid) {
+        bool mid_cusp = false;
+        Sample mid = sample_at(points[k].mid_s, points[k].mid_u, &mid_cusp);
+        // A cusp between points is the points' business (it is crossed at their speeds).
+        if (!mid_cusp) {
+          nodes.back().has_mid = true;
+          nodes.back().mid_s = points[k].mid_s;
+          nodes.back().mid = mid;
+        }
       }
       if (k == 0 && !nodes.empty()) {
         nodes.back().right = sample;
@@ -147,7 +189,7 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
         continue;
       }
       Node node;
-      node.s = points[k][0];
+      node.s = points[k].s;
       node.left = node.right = sample;
       node.stop = cusp;
       nodes.push_back(node);
@@ -180,7 +222,8 @@ void AddSampleRows(const Sample& sample, double f, double width, int axes, const
   }
 }
 
-// The constraints of the interval from node `first` to node `last` (every node in it a sample).
+// The constraints of the interval from node `first` to node `last` (every node in it a sample,
+// and every node's midpoint).
 void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t last, int axes, const PathLimits& limits,
                   std::vector<Row>& rows) {
   rows.clear();
@@ -189,6 +232,9 @@ void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t
     const double f = (nodes[k].s - nodes[first].s) / width;
     if (k > first) AddSampleRows(nodes[k].left, f, width, axes, limits, rows);
     if (k < last) AddSampleRows(nodes[k].right, f, width, axes, limits, rows);
+    if (k < last && nodes[k].has_mid) {
+      AddSampleRows(nodes[k].mid, (nodes[k].mid_s - nodes[first].s) / width, width, axes, limits, rows);
+    }
   }
 }
 
@@ -456,8 +502,26 @@ void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, do
   }
 }
 
+// The normalized place of a stop at arc length s, rounded so that the reference's arc length
+// (length times it) lands on the side the motion is on: `after` the stop (a piece starting from
+// rest there), at or past s; before it (a piece coming to rest there), short of s. A stop at a
+// corner is where the path's piece changes (the arc-length table's piece start is s exactly):
+// rounded the other way, a tick within rounding of the stop took the next piece's tangent with
+// this piece's acceleration (3060 mm/s^2 against a_max 3000 on a 0.5 mm sine polyline).
+double StopPlace(double s, double length, bool after) {
+  double c = s / length;
+  if (after) {
+    while (c * length < s) c = std::nextafter(c, kInf);
+  } else {
+    while (c > 0 && c * length >= s) c = std::nextafter(c, 0.0);
+  }
+  return c;
+}
+
 // The constant-acceleration pieces through (s[k], x[k]) (s ascending from 0 to length, x = v^2),
-// normalized for Profile.
+// normalized for Profile. A piece that comes to rest is anchored at its end and one that starts
+// from rest at its start (StopPlace), so that s(tau) stays on its own side of the stop whatever
+// the rounding (no linear term there, and the square term has the sign of the acceleration).
 Profile ConstantAccelerationProfile(const std::vector<double>& s, const std::vector<double>& x, double length, double* duration) {
   const std::size_t m = s.size() - 1;
   std::vector<double> t(m + 1, 0.0);
@@ -475,9 +539,10 @@ Profile ConstantAccelerationProfile(const std::vector<double>& s, const std::vec
     p.tau_end = k + 1 == m ? 1.0 : t[k + 1] / total;
     p.shape = ReferenceShape::kPolynomial;
     const bool last = k + 1 == m;  // anchored at tau = 1, where s = 1 exactly
-    p.anchor = last ? 1.0 : p.tau_begin;
-    p.c[0] = last ? 1.0 : s[k] / length;
-    p.c[1] = std::sqrt(last ? x[k + 1] : x[k]) * total / length;
+    const bool into_stop = !last && x[k + 1] == 0;
+    p.anchor = last || into_stop ? p.tau_end : p.tau_begin;
+    p.c[0] = last ? 1.0 : into_stop ? StopPlace(s[k + 1], length, false) : x[k] == 0 ? StopPlace(s[k], length, true) : s[k] / length;
+    p.c[1] = std::sqrt(last || into_stop ? x[k + 1] : x[k]) * total / length;
     p.c[2] = accel * total * total / (2 * length);
     pieces.push_back(p);
   }

@@ -226,6 +226,35 @@ TEST(TimeOptimal, EveryTickStaysWithinTheAxisLimits) {
   EXPECT_GT(most_pieces, kMaxProfilePieces);  // beyond what the core once held per move
 }
 
+// Two paths the planner once refused for its own profile (the per-tick reference broke a_max):
+// a sine polyline stopping at each of its 120 corners, where a tick within rounding of a stop
+// took the next piece's tangent with this piece's acceleration (3060 mm/s^2 against 3000); and a
+// chain of alternating 3.0 / 0.5 mm pieces with 0.01 mm blends, whose curvature peaks between
+// grid points (3001.7). Both now plan within the limits and within 0.5 % of the reference.
+TEST(TimeOptimal, StopsAtCornersAndSharpBlendsKeepEveryTickWithinTheLimits) {
+  json sine = json::array(), chain = json::array({{0.0, 0.0}});
+  for (int k = 0; k <= 120; ++k) sine.push_back({0.5 * k, 5 * std::sin(0.1 * k)});
+  for (int k = 0; k < 80; ++k) {
+    const double heading = 0.3 * std::sin(0.2 * k), piece = k % 2 == 0 ? 3.0 : 0.5;
+    const json& last = chain.back();
+    chain.push_back({last[0].get<double>() + piece * std::cos(heading), last[1].get<double>() + piece * std::sin(heading)});
+  }
+  const json optimal = {{"type", "optimal"}};
+  json sine_move = {{"path", {{"type", "polyline"}, {"points", sine}}}, {"profile", optimal}};
+  json chain_move = {{"path", {{"type", "polyline"}, {"points", chain}}}, {"profile", optimal}, {"blend", 0.01}};
+  const PathLimits limits = Limits({300, 300}, {3000, 3000});
+  for (const json& move : {sine_move, chain_move}) {
+    const json scenario = {{"tick_hz", 1000}, {"axes", {Axis("x", 300, 3000), Axis("y", 300, 3000)}}, {"moves", {move}}};
+    const Program program = Plan(scenario);
+    const PlannedMove& planned = program.moves[0];
+    for (int i = 0; i < 2; ++i) EXPECT_LE(planned.max_acceleration[i], 3000 * 1.001) << move.contains("blend");
+    const double reference = ReferenceDuration(*planned.path, limits, 2000.0);
+    EXPECT_LT(planned.profile->duration_s() / reference - 1, 0.005) << move.contains("blend");
+    std::printf("%s: %.4f s, reference %.4f s\n", move.contains("blend") ? "chain, 0.01 mm blends" : "sine polyline",
+                planned.profile->duration_s(), reference);
+  }
+}
+
 // --- Jerk limits. ---
 
 TEST(TimeOptimal, OneAxisStraightLineWithJerkLimitIsTheScurve) {

@@ -83,7 +83,7 @@ struct TimeOptimalOptions {
 };
 
 // The limits each hold with this factor on curved paths, leaving room for what happens between
-// grid points (the plan's own check at every tick allows 1e-9).
+// the checked points (the plan's own check at every tick allows 1e-9).
 inline constexpr double kOptimalLimitMargin = 0.9995;
 
 // The time-optimal motion along `path` (whose arc length `table` measures) from the path speed
@@ -102,7 +102,8 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   arc length and turning (about 2000 intervals over the path, at most about 0.01 rad of
 //   turning per interval, fine only where the path bends), at least 8 intervals per piece, and
 //   is doubled until the duration converges (grid_tolerance). The limits are checked at both
-//   ends of every interval, scaled by kOptimalLimitMargin.
+//   ends of every interval and, on a piece that bends, at its middle in u (the curvature peaks
+//   between points), scaled by kOptimalLimitMargin.
 // * The grid's solution is merged into as few pieces as keep it within target_gap of the grid's
 //   optimum (never more than max_pieces): breakpoints where x stops being nearly linear, then the
 //   same analysis on those coarse intervals with every fine grid point as a constraint, so the
