@@ -296,15 +296,6 @@ double LargestNext(const std::vector<Row>& rows, double x, double y_max) {
   return std::max(std::min(hi, y_max), std::min(lo, y_max));
 }
 
-double XBox(const std::vector<Node>& nodes, std::size_t first, std::size_t last) {
-  double x = kInf;
-  for (std::size_t k = first; k <= last; ++k) {
-    if (k > first) x = std::min(x, nodes[k].left.x_velocity);
-    if (k < last) x = std::min(x, nodes[k].right.x_velocity);
-  }
-  return x;
-}
-
 // Reachability over intervals between consecutive `cuts` (indices into nodes, first 0, last the
 // end): x = v^2 at each cut, fastest first, from x = ends.start^2 (exactly, at a start that is
 // not a stop) to at most ends.end^2. *start_room (if given): the largest x at the start from
@@ -320,7 +311,10 @@ std::vector<double> SolveIntervals(const std::vector<Node>& nodes, const std::ve
     // controllable[k] stays 0 at a stop; the start's is the room a start speed has.
     if (nodes[first].stop && !(k == 0 && start_room != nullptr)) continue;
     IntervalRows(nodes, first, last, axes, limits, rows);
-    controllable[k] = LargestControllable(rows, XBox(nodes, first, last), controllable[k + 1]);
+    // The search starts at the start's own cap: every later sample is a row of its own, which
+    // lets a braking start be faster than the caps it slows down to (the lowest cap over the
+    // interval held a coarse braking piece below them all).
+    controllable[k] = LargestControllable(rows, nodes[first].right.x_velocity, controllable[k + 1]);
   }
   if (start_room != nullptr) *start_room = controllable[0];
   std::vector<double> x(m + 1, 0.0);

@@ -233,7 +233,7 @@ TEST(ShapedPlan, AGcodeTriggerTheShapersCannotSettleForIsRefusedAtItsBlock) {
 TEST(ShapedPlan, StreamHashIsFixed) {
   const Scenario scenario = ShapedScenario(ShaperType::kEi);
   const Program program = PlanScenario(scenario);
-  EXPECT_EQ(program.certification.stream_fnv1a64, "4a6771a7bbfb6f61");
+  EXPECT_EQ(program.certification.stream_fnv1a64, "77fa5f1de1d5ef30");
   EXPECT_EQ(PlanScenario(scenario).blob, program.blob);
 }
 
