@@ -217,12 +217,16 @@ class Planner {
   }
 
   // A flowing run too long for one window (moves first..last): planned window by window, each to
-  // rest at its end. Of each window only the part up to a cut about half way is committed: the
+  // rest at its end. Of each window only the part up to a cut three quarters of the way is
+  // committed (so each piece is planned 4/3 times, not twice as with a cut half way; the last
+  // quarter, 16 corners or 512 pieces at the window's bounds, is where its rest may bind): the
   // rest of the window shows that from the cut the motion can still stop in time, so the next
   // window, which starts at the cut with the speed committed there and looks further ahead, can
   // take it (a junction is taken no faster than what follows allows to slow down in time). Where
   // it cannot after all (the next window's grid, or a blend there made anew, is a little
   // tighter), the part is planned again to end no faster than the next window can start.
+  static std::size_t ThreeQuarters(std::size_t pieces) { return pieces - pieces / 4; }
+
   void PlanInWindows(std::size_t first, std::size_t last) {
     FlowWindows windows(scenario_, first, last);
     // A jerk-limited profile runs rest to rest: its windows stop where they end.
@@ -233,7 +237,7 @@ class Planner {
     std::size_t count = 1;
     for (;; ++count) {
       const std::size_t size = window.window.pieces.size();
-      if (window.window.ends_run || jerk_limited || size < 2 || windows.CutNear(size / 2) == size) {
+      if (window.window.ends_run || jerk_limited || size < 2 || windows.CutNear(ThreeQuarters(size)) == size) {
         PlannedMove whole = PartOf(window, size, start_speed, std::nullopt);
         const bool done = window.window.ends_run;
         if (!done) windows.CommitUpTo(size);
@@ -244,7 +248,7 @@ class Planner {
         window = PlanWindow(NextWindow(windows, first), 0.0);
         continue;
       }
-      const std::size_t cut = windows.CutNear(size / 2);
+      const std::size_t cut = windows.CutNear(ThreeQuarters(size));
       PlannedMove part = PartOf(window, cut, start_speed, std::nullopt);
       windows.CommitUpTo(cut);
       FlowWindow next = NextWindow(windows, first);
