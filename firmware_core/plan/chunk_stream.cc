@@ -16,12 +16,18 @@ constexpr uint32_t kCrc32Residue = 0x2144DF1Cu;
 
 const char* ChunkFaultName(ChunkFault fault) {
   switch (fault) {
-    case ChunkFault::kNone: return "none";
-    case ChunkFault::kMagic: return "magic";
-    case ChunkFault::kLength: return "length";
-    case ChunkFault::kOffset: return "offset";
-    case ChunkFault::kCrc: return "crc";
-    case ChunkFault::kTruncated: return "truncated";
+    case ChunkFault::kNone:
+      return "none";
+    case ChunkFault::kMagic:
+      return "magic";
+    case ChunkFault::kLength:
+      return "length";
+    case ChunkFault::kOffset:
+      return "offset";
+    case ChunkFault::kCrc:
+      return "crc";
+    case ChunkFault::kTruncated:
+      return "truncated";
   }
   return "unknown";
 }
@@ -86,7 +92,8 @@ Status ChunkStream::Pump(bool* progress) {
     bool waiting = false;
     GLIDEPATH_TRY(ReadHeader(&waiting));
     if (waiting) return Status::Ok();
-    if (storage_.size() - fill_ < payload_bytes_) return Status::Ok();  // no room: the link holds it
+    if (storage_.size() - fill_ < payload_bytes_)
+      return Status::Ok();  // no room: the link holds it
     bool complete = false;
     GLIDEPATH_TRY(ReadPayload(&complete));
     if (!complete) return Status::Ok();
@@ -117,7 +124,8 @@ Status ChunkStream::Require(size_t offset, size_t count) {
     if (progress) continue;
     if (last_seen_ || link_ended_) return Fault(ChunkFault::kTruncated);
     // The chunk that carries the bytes' end cannot fit beside them: it never will.
-    if (header_got_ == kChunkHeaderBytes && storage_.size() - fill_ < payload_bytes_) return Status::OutOfRange();
+    if (header_got_ == kChunkHeaderBytes && storage_.size() - fill_ < payload_bytes_)
+      return Status::OutOfRange();
     return Status::Unavailable();
   }
 }

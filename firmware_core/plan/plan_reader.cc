@@ -26,7 +26,8 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
 
 }  // namespace
 
-Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index, size_t offset) {
+Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index,
+            size_t offset) {
   if (error != nullptr) {
     error->status = status;
     error->field = field;
@@ -55,7 +56,8 @@ const char* PlanFieldName(PlanField field) {
     case PlanField::kJoin: return "join";
     case PlanField::kTotals: return "totals";
     case PlanField::kSegments: return "segments";
-    case PlanField::kChunk: return "chunk";
+    case PlanField::kChunk:
+      return "chunk";
   }
   return "unknown";
 }
@@ -63,7 +65,8 @@ const char* PlanFieldName(PlanField field) {
 // The header helpers are inlined into Open (and OpenStream), so that the whole-blob path costs
 // no more flash than when they were Open's own lines. Both take the plan's first bytes; the
 // callers have checked that the fixed header lies inside them.
-__attribute__((always_inline)) inline Status PlanReader::ReadHeaderStart(Span<const uint8_t> bytes, PlanHeader* h,
+__attribute__((always_inline)) inline Status PlanReader::ReadHeaderStart(Span<const uint8_t> bytes,
+                                                                         PlanHeader* h,
                                                                          PlanError* error) const {
   const Status corrupt = Status::CorruptData();
   const uint8_t* const p = bytes.data();
@@ -72,11 +75,13 @@ __attribute__((always_inline)) inline Status PlanReader::ReadHeaderStart(Span<co
   }
   if (LoadU16LE(p + 4) != kPlanVersion) return Fail(error, corrupt, PlanField::kVersion, 0, 0, 4);
   h->total_bytes = LoadU32LE(p + 8);
-  if (LoadU16LE(p + 6) != kPlanHeaderBytes) return Fail(error, corrupt, PlanField::kHeader, 0, 0, 6);
+  if (LoadU16LE(p + 6) != kPlanHeaderBytes)
+    return Fail(error, corrupt, PlanField::kHeader, 0, 0, 6);
   return Status::Ok();
 }
 
-__attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(Span<const uint8_t> bytes, PlanHeader* out,
+__attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(Span<const uint8_t> bytes,
+                                                                          PlanHeader* out,
                                                                           PlanError* error) {
   // The fixed header's fields are loaded where they lie, each checked in the order it lies, so
   // that an error names its own byte.
@@ -126,7 +131,8 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   source_ = nullptr;
   streamed_next_ = nullptr;
   const Status corrupt = Status::CorruptData();
-  if (blob.size() < kPlanHeaderBytes + kPlanChecksumBytes) return Fail(error, corrupt, PlanField::kSize, 0, 0, 0);
+  if (blob.size() < kPlanHeaderBytes + kPlanChecksumBytes)
+    return Fail(error, corrupt, PlanField::kSize, 0, 0, 0);
   PlanHeader h;
   GLIDEPATH_TRY(ReadHeaderStart(blob, &h, error));
   if (h.total_bytes != blob.size()) return Fail(error, corrupt, PlanField::kSize, 0, 0, 8);
@@ -252,11 +258,14 @@ Status PlanReader::CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uin
 }
 
 uint32_t PlanReader::TimingFieldError(const MoveFrame& f) {
-  return f.ticks < 1 || f.ticks > kMaxPlanTicks ? 4 : f.dwell > kMaxPlanTicks ? 8 : f.trigger > f.dwell ? 12 : 0;
+  return f.ticks < 1 || f.ticks > kMaxPlanTicks ? 4
+         : f.dwell > kMaxPlanTicks              ? 8
+         : f.trigger > f.dwell                  ? 12
+                                                : 0;
 }
 
-void PlanReader::StoreMoveFrame(const MoveFrame& f, uint32_t index, size_t runs_at, PlanMoveKind kind,
-                                MoveStorage& out) {
+void PlanReader::StoreMoveFrame(const MoveFrame& f, uint32_t index, size_t runs_at,
+                                PlanMoveKind kind, MoveStorage& out) {
   out.index_ = index;
   out.ticks_ = f.ticks;
   out.dwell_ticks_ = f.dwell;
@@ -272,10 +281,12 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   ByteReader r(blob_);
   if (!r.Seek(offset).ok()) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
   // The fixed header, its bounds checked once by the reader, then loaded field by field.
-  if (!r.Skip(kPlanMoveHeaderBytes).ok()) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  if (!r.Skip(kPlanMoveHeaderBytes).ok())
+    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
   const uint8_t* frame = blob_.data() + offset;
   MoveFrame f;
-  uint32_t* const words[] = {&f.bytes, &f.ticks, &f.dwell, &f.trigger, &f.pieces, &f.spans, &f.entries, &f.runs};
+  uint32_t* const words[] = {&f.bytes,  &f.ticks, &f.dwell,   &f.trigger,
+                             &f.pieces, &f.spans, &f.entries, &f.runs};
   for (uint32_t* word : words) {
     *word = LoadU32LE(frame);
     frame += 4;
@@ -285,8 +296,8 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   f.profile_pieces = static_cast<uint16_t>(frame[2] | frame[3] << 8);
   f.reserved = LoadU32LE(frame + 4);
   if (f.kind == kPlanMoveKindSegments) return DecodeSegmentsMove(offset, index, f, out, record_bytes, error);
-  const uint32_t bytes = f.bytes, ticks = f.ticks, pieces = f.pieces,
-                 spans = f.spans, entries = f.entries, runs = f.runs, reserved32 = f.reserved;
+  const uint32_t bytes = f.bytes, ticks = f.ticks, pieces = f.pieces, spans = f.spans,
+                 entries = f.entries, runs = f.runs, reserved32 = f.reserved;
   const uint8_t profile_type = f.profile_type, reserved8 = f.kind;
   const uint16_t profile_pieces = f.profile_pieces;
   const uint32_t axes = header_.axis_count;
@@ -297,14 +308,14 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   if (implied != bytes || bytes > blob_.size() - offset) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
   // The field that is wrong, by its byte in the record.
   const uint32_t bad_timing = TimingFieldError(f);
-  const uint32_t bad_field = bad_timing != 0                    ? bad_timing
-                             : pieces < 1                       ? 16
-                             : spans < 1                        ? 20
-                             : runs < 1                         ? 28
-                             : reserved8 != 0                   ? 33
-                             : profile_pieces < 1               ? 34
-                             : reserved32 != 0                  ? 36
-                                                                : 0;
+  const uint32_t bad_field = bad_timing != 0      ? bad_timing
+                             : pieces < 1         ? 16
+                             : spans < 1          ? 20
+                             : runs < 1           ? 28
+                             : reserved8 != 0     ? 33
+                             : profile_pieces < 1 ? 34
+                             : reserved32 != 0    ? 36
+                                                  : 0;
   if (bad_field != 0) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
 
   // Curve and table records stay in the blob: views over them, checked where they lie, then the

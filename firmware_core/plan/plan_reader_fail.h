@@ -9,8 +9,8 @@
 namespace glidepath {
 
 // Out of line (plan_reader.cc): the reader fails from some fifty places, each an inlined copy.
-__attribute__((noinline)) Status Fail(PlanError* error, Status status, PlanField field, uint32_t move,
-                                     uint32_t index, size_t offset);
+__attribute__((noinline)) Status Fail(PlanError* error, Status status, PlanField field,
+                                      uint32_t move, uint32_t index, size_t offset);
 
 // The source's failure as a plan error at `offset`: a chunk fault, a move too large for the
 // buffer, or (passed on as it is) bytes that have not arrived yet.

@@ -37,15 +37,15 @@ Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveF
   }
   // The field that is wrong, by its byte in the record (field 16 is the segment count N).
   const uint32_t bad_timing = TimingFieldError(f);
-  const uint32_t bad_field = bad_timing != 0                        ? bad_timing
-                             : f.pieces < 1                         ? 16
-                             : f.spans != 0                         ? 20
-                             : f.entries != 0                       ? 24
-                             : f.runs < 1                           ? 28
-                             : f.profile_type != 0                  ? 32
-                             : f.profile_pieces != 0                ? 34
-                             : f.reserved != 0                      ? 36
-                                                                    : 0;
+  const uint32_t bad_field = bad_timing != 0         ? bad_timing
+                             : f.pieces < 1          ? 16
+                             : f.spans != 0          ? 20
+                             : f.entries != 0        ? 24
+                             : f.runs < 1            ? 28
+                             : f.profile_type != 0   ? 32
+                             : f.profile_pieces != 0 ? 34
+                             : f.reserved != 0       ? 36
+                                                     : 0;
   if (bad_field != 0)
     return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
 

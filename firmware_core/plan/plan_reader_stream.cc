@@ -30,13 +30,15 @@ Status PlanReader::NextStreamedMove(PlanReader& self, MoveStorage& out, PlanErro
   for (uint32_t a = 0; a < self.header_.axis_count; ++a) previous_end[a] = out.end(a);
   self.blob_ = source.window();
   size_t record_bytes = 0;
-  const Status decoded = self.DecodeMove(at - source.window_offset(), index, out, &record_bytes, error);
+  const Status decoded =
+      self.DecodeMove(at - source.window_offset(), index, out, &record_bytes, error);
   if (!decoded.ok()) {
     if (error != nullptr) error->byte_offset += static_cast<uint32_t>(source.window_offset());
     return decoded;
   }
   for (uint32_t a = 0; a < self.header_.axis_count && index > 0; ++a) {
-    if (out.start(a) != previous_end[a]) return Fail(error, corrupt, PlanField::kJoin, index, a, at);
+    if (out.start(a) != previous_end[a])
+      return Fail(error, corrupt, PlanField::kJoin, index, a, at);
   }
   if (final_move && (at + record_bytes + kPlanChecksumBytes != self.header_.total_bytes ||
                      !source.EndsIntactAt(self.header_.total_bytes))) {

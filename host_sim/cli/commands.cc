@@ -7,21 +7,21 @@
 #include <iterator>
 #include <optional>
 
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/input_file.h"
 #include "glidepath/host/arclength/reports.h"
 #include "glidepath/host/certifier/certifier.h"
 #include "glidepath/host/output/output_dir.h"
 #include "glidepath/host/output/plan_reports.h"
 #include "glidepath/host/output/setpoints_csv.h"
+#include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/planner/plan_chunks.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/host/planner/stream_tick_source.h"
 #include "glidepath/host/run/stop_signals.h"
-#include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/scenario/scenario.h"
-#include "glidepath/common/input_error.h"
-#include "glidepath/common/input_file.h"
 #include "load_scenario.h"
 #include "shaper_command.h"
 #include "sim_setup.h"
@@ -46,8 +46,9 @@ PlanOptions Options(const PlanArgs& args) {
 
 // plan.bin from the blob in place (not copied into a string first).
 void WritePlanBin(OutputDir& out, const Program& program) {
-  out.Open("plan.bin").write(reinterpret_cast<const char*>(program.blob.data()),
-                             static_cast<std::streamsize>(program.blob.size()));
+  out.Open("plan.bin")
+      .write(reinterpret_cast<const char*>(program.blob.data()),
+             static_cast<std::streamsize>(program.blob.size()));
 }
 
 void WritePlanFiles(OutputDir& out, const Program& program) {
@@ -217,8 +218,8 @@ int RunChunk(const std::string& plan_file, const std::string& out_dir, uint32_t 
   out.WriteFile("plan.chunks", std::string(chunks.begin(), chunks.end()));
   out.Commit();
   const size_t count = (blob.size() + chunk_bytes - 1) / chunk_bytes;
-  std::printf("%zu plan bytes in %zu chunks of up to %u bytes: %zu bytes\n", blob.size(), count, chunk_bytes,
-              chunks.size());
+  std::printf("%zu plan bytes in %zu chunks of up to %u bytes: %zu bytes\n", blob.size(), count,
+              chunk_bytes, chunks.size());
   std::printf("wrote %s\n", out.PathOf("plan.chunks").c_str());
   return 0;
 }

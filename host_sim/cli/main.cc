@@ -1,22 +1,21 @@
 // glidepath: the command line. Bad input prints "glidepath: error: FILE: /pointer: message", exit 2.
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <csignal>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
 
-#include <unistd.h>
-
 #include "commands.h"
 #include "glidepath/common/input_error.h"
 #include "glidepath/common/input_file.h"
-#include "load_scenario.h"
 #include "glidepath/host/planner/plan_chunks.h"
 #include "glidepath/host/scenario/scenario.h"
+#include "load_scenario.h"
 #include "run_command.h"
 #include "shaper_command.h"
 
@@ -109,11 +108,12 @@ int Main(int argc, char** argv) {
   stream->add_option("--outputs", stream_outputs, "the files to write (default: setpoints,summary)");
 
   std::string chunk_plan, chunk_out, chunk_bytes;
-  CLI::App* chunk = app.add_subcommand("chunk", "cut a plan.bin into checked chunks for a firmware's link: DIR/plan.chunks");
+  CLI::App* chunk = app.add_subcommand(
+      "chunk", "cut a plan.bin into checked chunks for a firmware's link: DIR/plan.chunks");
   chunk->add_option("plan", chunk_plan, "plan.bin written by `glidepath plan`")->required();
   chunk->add_option("-o,--output", chunk_out, "output directory")->required();
-  CLI::Option* chunk_bytes_option =
-      chunk->add_option("--chunk-bytes", chunk_bytes, "plan bytes per chunk, 1 to 65535 (default 256)");
+  CLI::Option* chunk_bytes_option = chunk->add_option(
+      "--chunk-bytes", chunk_bytes, "plan bytes per chunk, 1 to 65535 (default 256)");
 
   CLI::App* length = app.add_subcommand("length", "print each move's arc length (JSON)");
   length->add_option("scenario", length_file, "scenario JSON file")->required();
@@ -188,8 +188,9 @@ int Main(int argc, char** argv) {
     if (*sim) return cli::RunSim(sim_args);
     if (*stream) return cli::RunStream(stream_plan, stream_out, stream_outputs);
     if (*chunk) {
-      const uint32_t payload = *chunk_bytes_option ? WholeNumberFlag(chunk_bytes, "--chunk-bytes", 1, 65535)
-                                                   : static_cast<uint32_t>(kDefaultChunkPayload);
+      const uint32_t payload = *chunk_bytes_option
+                                   ? WholeNumberFlag(chunk_bytes, "--chunk-bytes", 1, 65535)
+                                   : static_cast<uint32_t>(kDefaultChunkPayload);
       return cli::RunChunk(chunk_plan, chunk_out, payload);
     }
     if (*length) return cli::RunLength(length_file);

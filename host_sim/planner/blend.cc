@@ -132,10 +132,12 @@ double DistanceToPiece(const CubicPiece& piece, int axes, const Point& point) {
   return std::min(best_d, at(0.5 * (lo + hi)));
 }
 
-double BlendCutBack(const Path& path, const ArcLengthTable& table, std::size_t corner, double tolerance) {
+double BlendCutBack(const Path& path, const ArcLengthTable& table, std::size_t corner,
+                    double tolerance) {
   const double theta = JoinAngle(path, corner);
   if (tolerance == 0 || theta <= kCornerAngle || theta > kPi - 1e-6) return 0;
-  return std::min({4 * tolerance / std::sin(theta / 2), table.PieceLength(corner) / 2, table.PieceLength(corner + 1) / 2});
+  return std::min({4 * tolerance / std::sin(theta / 2), table.PieceLength(corner) / 2,
+                   table.PieceLength(corner + 1) / 2});
 }
 
 Path BlendCorners(const Path& path, double tolerance) {
@@ -143,7 +145,8 @@ Path BlendCorners(const Path& path, double tolerance) {
   return BlendCorners(path, std::vector<double>(path.piece_count() - 1, tolerance));
 }
 
-Path BlendCorners(const Path& path, const std::vector<double>& tolerances, std::vector<std::size_t>* origins) {
+Path BlendCorners(const Path& path, const std::vector<double>& tolerances,
+                  std::vector<std::size_t>* origins) {
   if (tolerances.size() + 1 != path.piece_count()) throw std::invalid_argument("one blend tolerance per join");
   for (const double t : tolerances) {
     if (!std::isfinite(t) || t < 0) throw std::invalid_argument("a blend tolerance must be >= 0 and finite");

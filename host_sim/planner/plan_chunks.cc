@@ -18,8 +18,10 @@ void PutLE(std::vector<uint8_t>& out, uint64_t value, int bytes) {
 }  // namespace
 
 std::vector<uint8_t> ChunkPlan(const std::vector<uint8_t>& blob, size_t payload_bytes) {
-  if (payload_bytes < 1 || payload_bytes > kMaxChunkPayload) throw std::invalid_argument("chunk payload out of range");
-  if (blob.empty() || blob.size() > UINT32_MAX) throw std::invalid_argument("plan size out of range");
+  if (payload_bytes < 1 || payload_bytes > kMaxChunkPayload)
+    throw std::invalid_argument("chunk payload out of range");
+  if (blob.empty() || blob.size() > UINT32_MAX)
+    throw std::invalid_argument("plan size out of range");
   std::vector<uint8_t> out;
   out.reserve(blob.size() + (blob.size() / payload_bytes + 1) * kChunkHeaderBytes);
   for (size_t offset = 0; offset < blob.size(); offset += payload_bytes) {

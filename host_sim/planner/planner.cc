@@ -3,10 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "glidepath/common/input_error.h"
+#include "glidepath/common/message_text.h"
 #include "glidepath/host/arclength/compact_table.h"
 #include "glidepath/host/certifier/certifier.h"
-#include "glidepath/host/planner/blend.h"
 #include "glidepath/host/geometry/corners.h"
+#include "glidepath/host/planner/blend.h"
 #include "glidepath/host/planner/flow_window.h"
 #include "glidepath/host/planner/move_pass.h"
 #include "glidepath/host/planner/plan_encoding.h"
@@ -16,8 +18,6 @@
 #include "glidepath/host/profiles/build_profile.h"
 #include "glidepath/host/profiles/encode_profile.h"
 #include "glidepath/host/scenario/timing.h"
-#include "glidepath/common/input_error.h"
-#include "glidepath/common/message_text.h"
 #include "glidepath/plan/plan_reader.h"
 
 namespace glidepath::host {
@@ -231,17 +231,20 @@ class Planner {
     FlowWindows windows(scenario_, first, last);
     // A jerk-limited profile runs rest to rest: its windows stop where they end.
     bool jerk_limited = false;
-    for (const AxisSpec& axis : program_.axes) jerk_limited = jerk_limited || axis.j_max.has_value();
+    for (const AxisSpec& axis : program_.axes)
+      jerk_limited = jerk_limited || axis.j_max.has_value();
     double start_speed = 0;  // path units/s where the window starts
     WindowPlan window = PlanWindow(NextWindow(windows, first), start_speed);
     std::size_t count = 1;
     for (;; ++count) {
       const std::size_t size = window.window.pieces.size();
-      if (window.window.ends_run || jerk_limited || size < 2 || windows.CutNear(ThreeQuarters(size)) == size) {
+      if (window.window.ends_run || jerk_limited || size < 2 ||
+          windows.CutNear(ThreeQuarters(size)) == size) {
         PlannedMove whole = PartOf(window, size, start_speed, std::nullopt);
         const bool done = window.window.ends_run;
         if (!done) windows.CommitUpTo(size);
-        const bool rest_after = !done || last + 1 == scenario_.moves.size() || whole.dwell_ticks > 0;
+        const bool rest_after =
+            !done || last + 1 == scenario_.moves.size() || whole.dwell_ticks > 0;
         Commit(std::move(whole), rest_after);
         if (done) break;
         start_speed = 0;
@@ -459,7 +462,8 @@ class Planner {
     move.ticks = MoveTicks(move.requested_duration_s, hz, computed ? DurationKind::kComputed : DurationKind::kGiven,
                            program_.file, spec.pointer + "/profile");
     if (ends_here) {
-      move.dwell_ticks = DwellTicks(end_spec.dwell_s, hz, program_.file, end_spec.pointer + "/dwell_s");
+      move.dwell_ticks =
+          DwellTicks(end_spec.dwell_s, hz, program_.file, end_spec.pointer + "/dwell_s");
     }
     if (ends_here && end_spec.trigger_pulse_s) {
       move.trigger_ticks = PulseTicks(*end_spec.trigger_pulse_s, hz, program_.file, end_spec.pointer + "/trigger_pulse_s");
@@ -503,8 +507,9 @@ class Planner {
     const double lost = plan.duration_s / plan.grid_duration_s - 1;
     const std::size_t move_pieces = plan.profile.pieces().size();
     if (lost > 0.01) {
-      program_.notes.push_back("move " + std::to_string(move_index) + ": its optimal profile is " + Number(100 * lost) +
-                               " % slower than the grid's optimum: even " + std::to_string(move_pieces) +
+      program_.notes.push_back("move " + std::to_string(move_index) + ": its optimal profile is " +
+                               Number(100 * lost) + " % slower than the grid's optimum: even " +
+                               std::to_string(move_pieces) +
                                " profile pieces cannot follow that many slow places");
     }
     return figures;

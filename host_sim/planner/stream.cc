@@ -48,7 +48,9 @@ std::string PlanErrorMessage(const PlanError& error) {
     case PlanField::kVersion: what = "unsupported plan version"; break;
     case PlanField::kHeader: what = "invalid header field"; break;
     case PlanField::kChecksum: what = "CRC-32 mismatch: the plan is corrupt"; break;
-    case PlanField::kChunk: what = "a chunk of the streamed plan failed its checks"; break;
+    case PlanField::kChunk:
+      what = "a chunk of the streamed plan failed its checks";
+      break;
     case PlanField::kCapacity: what = "the plan has more axes than the runtime holds"; break;
     case PlanField::kAxis: what = "invalid axis record"; break;
     case PlanField::kMoveRecord: what = "invalid move record (sizes, ticks or reserved fields)"; break;

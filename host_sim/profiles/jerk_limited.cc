@@ -129,15 +129,19 @@ class SpeedCap {
 // the two samples around s between them).
 class WindowCap {
  public:
-  WindowCap(const Path& path, const ArcLengthTable& table, const PathLimits& free, const SpeedCap& cap, double window) {
+  WindowCap(const Path& path, const ArcLengthTable& table, const PathLimits& free,
+            const SpeedCap& cap, double window) {
     const int axes = path.axis_count();
     const double step = table.length() / kTableSamples;
     std::vector<double> raw;
     for (std::size_t p = 0; p < path.piece_count(); ++p) {
       const double length = table.PieceLength(p), start = table.PieceStart(p);
-      const std::size_t n = std::max<std::size_t>(kLeastPerPiece, static_cast<std::size_t>(std::ceil(length / step)));
-      for (std::size_t k = p == 0 ? 0 : 1; k <= n; ++k) {  // a join is the last sample of the piece before
-        const double at_s = std::min(start + length * static_cast<double>(k) / static_cast<double>(n), table.length());
+      const std::size_t n =
+          std::max<std::size_t>(kLeastPerPiece, static_cast<std::size_t>(std::ceil(length / step)));
+      for (std::size_t k = p == 0 ? 0 : 1; k <= n;
+           ++k) {  // a join is the last sample of the piece before
+        const double at_s = std::min(
+            start + length * static_cast<double>(k) / static_cast<double>(n), table.length());
         const ChainParam at = table.ParamAt(at_s);
         const ArcDerivatives g = ArcDerivativesAt(path.piece(at.piece), axes, at.u);
         double slow = 0;  // 1 / the path's braking along the tangent
@@ -169,8 +173,10 @@ class WindowCap {
   static constexpr double kTableSamples = 16384;
   static constexpr std::size_t kLeastPerPiece = 16;
   static constexpr double kRampShare = 0.97;
-  static constexpr double kEase = 0.15;  // the ramp rises at (1 - kEase) of its rate at the top speed
-  static constexpr double kSharpRise = 1.25;  // a dip is sharp where the cap rises this much within its hold
+  static constexpr double kEase =
+      0.15;  // the ramp rises at (1 - kEase) of its rate at the top speed
+  static constexpr double kSharpRise =
+      1.25;  // a dip is sharp where the cap rises this much within its hold
 
   // Range [first, last) of the samples within `reach` of sample j.
   std::pair<std::size_t, std::size_t> Around(std::size_t j, double reach) const {
@@ -193,7 +199,8 @@ class WindowCap {
   void Ramp(std::size_t from, std::size_t to, double top) {
     const double x = v_[from] * v_[from];
     if (!(x < top * top)) return;
-    const double rise = 2 * braking_[to] * std::fabs(s_[to] - s_[from]) * (1 - kEase * x / (top * top));
+    const double rise =
+        2 * braking_[to] * std::fabs(s_[to] - s_[from]) * (1 - kEase * x / (top * top));
     v_[to] = std::min(v_[to], std::sqrt(x + rise));
   }
 

@@ -97,7 +97,8 @@ struct GridPoint {
 // a short-segment chain); at least kMinIntervalsPerPiece; times `refine`. The points are placed
 // in u and measured by Gauss-Legendre over each half interval, scaled to the table's piece length
 // (inverting the arc length per point cost more than the rest of the grid).
-std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p, std::size_t refine) {
+std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p,
+                                 std::size_t refine) {
   const int axes = path.axis_count();
   const CubicPiece& piece = path.piece(p);
   const PathLimits unlimited{};
@@ -148,8 +149,8 @@ std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, 
 
 // The path's grid: each piece's points (PieceGrid), joins shared, a stop at every corner and at
 // every cusp, and at each end that `ends` has at rest.
-std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits, const PathEndSpeeds& ends,
-                            std::size_t refine) {
+std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
+                            const PathEndSpeeds& ends, std::size_t refine) {
   const int axes = path.axis_count();
   std::vector<std::vector<GridPoint>> grids(path.piece_count());
   std::size_t count = 1;
@@ -233,7 +234,8 @@ void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t
     if (k > first) AddSampleRows(nodes[k].left, f, width, axes, limits, rows);
     if (k < last) AddSampleRows(nodes[k].right, f, width, axes, limits, rows);
     if (k < last && nodes[k].has_mid) {
-      AddSampleRows(nodes[k].mid, (nodes[k].mid_s - nodes[first].s) / width, width, axes, limits, rows);
+      AddSampleRows(nodes[k].mid, (nodes[k].mid_s - nodes[first].s) / width, width, axes, limits,
+                    rows);
     }
   }
 }
@@ -300,8 +302,10 @@ double LargestNext(const std::vector<Row>& rows, double x, double y_max) {
 // end): x = v^2 at each cut, fastest first, from x = ends.start^2 (exactly, at a start that is
 // not a stop) to at most ends.end^2. *start_room (if given): the largest x at the start from
 // which the end can be reached (0 where the start is a cusp).
-std::vector<double> SolveIntervals(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, int axes,
-                                   const PathLimits& limits, const PathEndSpeeds& ends, double* start_room = nullptr) {
+std::vector<double> SolveIntervals(const std::vector<Node>& nodes,
+                                   const std::vector<std::size_t>& cuts, int axes,
+                                   const PathLimits& limits, const PathEndSpeeds& ends,
+                                   double* start_room = nullptr) {
   const std::size_t m = cuts.size() - 1;
   std::vector<double> controllable(m + 1, 0.0);
   if (!nodes[cuts[m]].stop) controllable[m] = ends.end * ends.end;
@@ -410,14 +414,17 @@ std::vector<double> IntervalLoss(const std::vector<Node>& nodes, const std::vect
 // Whether the start speed is within the room the start has (SolveIntervals' start_room), to the
 // rounding of its computation.
 constexpr double kStartRoomSlack = 1e-9;
-bool StartFits(const PathEndSpeeds& ends, double room) { return ends.start * ends.start <= room * (1 + kStartRoomSlack); }
+bool StartFits(const PathEndSpeeds& ends, double room) {
+  return ends.start * ends.start <= room * (1 + kStartRoomSlack);
+}
 
 // Improves the coarse cuts while the piece budget stays: split the interval that loses most
 // time against the fine solution, give up the cut between the two that lose least, keep the
 // exchange while the whole duration shrinks (at most kExchanges times, on grids of at most
 // kExchangeMaxNodes points).
-void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fine_x, int axes, const PathLimits& limits,
-                  const PathEndSpeeds& ends, std::vector<std::size_t>* cuts, std::vector<double>* coarse) {
+void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fine_x, int axes,
+                  const PathLimits& limits, const PathEndSpeeds& ends,
+                  std::vector<std::size_t>* cuts, std::vector<double>* coarse) {
   constexpr std::size_t kExchanges = 32;
   // A coarse interval's polygon may gain a vertex per row, so one solve grows with the square
   // of the points per interval: fine grids are left as merged.
@@ -463,15 +470,17 @@ void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fin
 // a start speed the coarse pieces cannot take (their first piece is straight in x, checked at
 // every fine point) is refused, as a move of more pieces would be needed.
 void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, double fine, int axes,
-                const PathLimits& limits, const PathEndSpeeds& ends, const TimeOptimalOptions& options,
-                std::vector<std::size_t>* cuts, std::vector<double>* coarse) {
+                const PathLimits& limits, const PathEndSpeeds& ends,
+                const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
+                std::vector<double>* coarse) {
   double tolerance = 0, room = 0;
   *cuts = FittingCuts(nodes, x, std::min(kCompactPieces, options.max_pieces), &tolerance);
   if (cuts->size() - 1 > options.max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
   *coarse = SolveIntervals(nodes, *cuts, axes, limits, ends, &room);
   if (StartFits(ends, room)) ExchangeCuts(nodes, x, axes, limits, ends, cuts, coarse);
   const auto gap = [&] { return Duration(nodes, *cuts, *coarse) / fine - 1; };
-  for (double lost = gap(); (lost > options.target_gap || !StartFits(ends, room)) && tolerance > kMinMergeTolerance;
+  for (double lost = gap();
+       (lost > options.target_gap || !StartFits(ends, room)) && tolerance > kMinMergeTolerance;
        lost = gap()) {
     // The time lost grows about linearly with the tolerance: aim below the target at once.
     const double aim = lost > options.target_gap ? kMergeAim * options.target_gap / lost : 0.5;
@@ -492,7 +501,8 @@ void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, do
     *cuts = std::move(trial);
   }
   if (!StartFits(ends, room)) {
-    throw std::invalid_argument("the start speed needs more profile pieces than a move holds to slow down in time");
+    throw std::invalid_argument(
+        "the start speed needs more profile pieces than a move holds to slow down in time");
   }
 }
 
@@ -516,7 +526,8 @@ double StopPlace(double s, double length, bool after) {
 // normalized for Profile. A piece that comes to rest is anchored at its end and one that starts
 // from rest at its start (StopPlace), so that s(tau) stays on its own side of the stop whatever
 // the rounding (no linear term there, and the square term has the sign of the acceleration).
-Profile ConstantAccelerationProfile(const std::vector<double>& s, const std::vector<double>& x, double length, double* duration) {
+Profile ConstantAccelerationProfile(const std::vector<double>& s, const std::vector<double>& x,
+                                    double length, double* duration) {
   const std::size_t m = s.size() - 1;
   std::vector<double> t(m + 1, 0.0);
   for (std::size_t k = 0; k < m; ++k) {
@@ -535,7 +546,10 @@ Profile ConstantAccelerationProfile(const std::vector<double>& s, const std::vec
     const bool last = k + 1 == m;  // anchored at tau = 1, where s = 1 exactly
     const bool into_stop = !last && x[k + 1] == 0;
     p.anchor = last || into_stop ? p.tau_end : p.tau_begin;
-    p.c[0] = last ? 1.0 : into_stop ? StopPlace(s[k + 1], length, false) : x[k] == 0 ? StopPlace(s[k], length, true) : s[k] / length;
+    p.c[0] = last        ? 1.0
+             : into_stop ? StopPlace(s[k + 1], length, false)
+             : x[k] == 0 ? StopPlace(s[k], length, true)
+                         : s[k] / length;
     p.c[1] = std::sqrt(last || into_stop ? x[k + 1] : x[k]) * total / length;
     p.c[2] = accel * total * total / (2 * length);
     pieces.push_back(p);
@@ -545,8 +559,8 @@ Profile ConstantAccelerationProfile(const std::vector<double>& s, const std::vec
 }
 
 // The same through the grid's nodes at the cuts.
-Profile PiecesProfile(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, const std::vector<double>& x,
-                      double length, double* duration) {
+Profile PiecesProfile(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts,
+                      const std::vector<double>& x, double length, double* duration) {
   std::vector<double> s(cuts.size());
   for (std::size_t k = 0; k < cuts.size(); ++k) s[k] = nodes[cuts[k]].s;
   return ConstantAccelerationProfile(s, x, length, duration);
@@ -606,9 +620,11 @@ void CheckLimits(int axes, const PathLimits& limits) {
 TimeOptimalPlan StraightFromTo(double length, double v, double a, const PathEndSpeeds& ends) {
   const double x0 = ends.start * ends.start, cap = v * v;
   const double x1 = std::min({ends.end * ends.end, cap, x0 + 2 * a * length});
-  if (x0 > cap * (1 + kStartRoomSlack)) throw std::invalid_argument("the start speed is above the path speed the limits allow");
+  if (x0 > cap * (1 + kStartRoomSlack))
+    throw std::invalid_argument("the start speed is above the path speed the limits allow");
   if (x0 - 2 * a * length > x1 * (1 + kStartRoomSlack)) {
-    throw std::invalid_argument("the start speed is too fast to slow down to the end speed within the path");
+    throw std::invalid_argument(
+        "the start speed is too fast to slow down to the end speed within the path");
   }
   const double peak = std::max({std::min(cap, (2 * a * length + x0 + x1) / 2), x0, x1});
   const double rise = (peak - x0) / (2 * a), fall = (peak - x1) / (2 * a);
@@ -616,16 +632,19 @@ TimeOptimalPlan StraightFromTo(double length, double v, double a, const PathEndS
   const double least = 1e-9 * length;
   std::vector<double> s = {0}, x = {x0};
   if (rise > least && rise < length - least) s.push_back(rise), x.push_back(peak);
-  if (fall > least && length - fall > s.back() + least) s.push_back(length - fall), x.push_back(peak);
+  if (fall > least && length - fall > s.back() + least)
+    s.push_back(length - fall), x.push_back(peak);
   s.push_back(length), x.push_back(x1);
   double duration = 0;
   TimeOptimalPlan plan{ConstantAccelerationProfile(s, x, length, &duration)};
   plan.duration_s = plan.grid_duration_s = duration;
   plan.end_speed = std::sqrt(x1);
-  plan.max_start_speed = std::sqrt(std::min(cap, std::min(ends.end * ends.end, cap) + 2 * a * length));
+  plan.max_start_speed =
+      std::sqrt(std::min(cap, std::min(ends.end * ends.end, cap) + 2 * a * length));
   for (int k = 0; k <= 100; ++k) {
     const double at = length * k / 100;
-    plan.curve.push_back({at, v, std::sqrt(std::min({peak, x0 + 2 * a * at, x1 + 2 * a * (length - at)}))});
+    plan.curve.push_back(
+        {at, v, std::sqrt(std::min({peak, x0 + 2 * a * at, x1 + 2 * a * (length - at)}))});
   }
   return plan;
 }
@@ -637,8 +656,8 @@ void CheckEnds(const PathEndSpeeds& ends) {
 }
 
 // The closed form of a straight line (see PlanTimeOptimal), with direction `direction`.
-TimeOptimalPlan PlanStraightLine(const Point& direction, int axes, double length, const PathLimits& limits,
-                                 const PathEndSpeeds& ends) {
+TimeOptimalPlan PlanStraightLine(const Point& direction, int axes, double length,
+                                 const PathLimits& limits, const PathEndSpeeds& ends) {
   double v = limits.v_path, a = kInf, j = kInf;
   for (int i = 0; i < axes; ++i) {
     const double d = std::fabs(direction[i]);
@@ -653,7 +672,8 @@ TimeOptimalPlan PlanStraightLine(const Point& direction, int axes, double length
     plan.start_speed = ends.start;
     return plan;
   }
-  TimeOptimalPlan plan{j < kInf ? Profile::Scurve(length, v, a, j) : Profile::Trapezoid(length, v, a)};
+  TimeOptimalPlan plan{j < kInf ? Profile::Scurve(length, v, a, j)
+                                : Profile::Trapezoid(length, v, a)};
   plan.duration_s = plan.grid_duration_s = plan.profile.duration_s();
   plan.closed_form = true;
   plan.max_start_speed = std::sqrt(std::min(v * v, 2 * a * length));
@@ -661,7 +681,8 @@ TimeOptimalPlan PlanStraightLine(const Point& direction, int axes, double length
   const double peak = motion.peak_velocity;
   for (int k = 0; k <= 100; ++k) {
     const double s = length * k / 100;
-    plan.curve.push_back({s, v, std::min({peak, std::sqrt(2 * a * s), std::sqrt(2 * a * (length - s))})});
+    plan.curve.push_back(
+        {s, v, std::min({peak, std::sqrt(2 * a * s), std::sqrt(2 * a * (length - s))})});
   }
   return plan;
 }
@@ -697,24 +718,28 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
   return PlanTimeOptimal(path, table, limits, PathEndSpeeds{}, options);
 }
 
-TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
-                                const PathEndSpeeds& ends, const TimeOptimalOptions& options) {
+TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
+                                const PathLimits& limits, const PathEndSpeeds& ends,
+                                const TimeOptimalOptions& options) {
   const int axes = path.axis_count();
   CheckLimits(axes, limits);
   CheckEnds(ends);
   const bool flowing = ends.start > 0 || ends.end > 0;
   for (int i = 0; i < axes && flowing; ++i) {
-    if (limits.j_max[i] > 0) throw std::invalid_argument("a jerk-limited optimal profile runs from rest to rest");
+    if (limits.j_max[i] > 0)
+      throw std::invalid_argument("a jerk-limited optimal profile runs from rest to rest");
   }
   const double length = table.length();
   Point direction{};
-  if (StraightLine(path, &direction)) return PlanStraightLine(direction, axes, length, limits, ends);
+  if (StraightLine(path, &direction))
+    return PlanStraightLine(direction, axes, length, limits, ends);
   for (int i = 0; i < axes; ++i) {
     if (limits.j_max[i] > 0) return PlanJerkLimited(path, table, limits, options);
   }
   std::size_t refine = 1;
   std::vector<Node> nodes = BuildGrid(path, table, limits, ends, refine);
-  if (nodes.front().stop && ends.start > 0) throw std::invalid_argument("the path starts at a cusp: it cannot start moving");
+  if (nodes.front().stop && ends.start > 0)
+    throw std::invalid_argument("the path starts at a cusp: it cannot start moving");
   double room = 0;
   std::vector<double> x = SolveIntervals(nodes, AllCuts(nodes.size()), axes, limits, ends, &room);
   double fine = Duration(nodes, AllCuts(nodes.size()), x);
@@ -727,7 +752,8 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
     refine *= 2;
     std::vector<Node> finer = BuildGrid(path, table, limits, ends, refine);
     double finer_room = 0;
-    std::vector<double> xf = SolveIntervals(finer, AllCuts(finer.size()), axes, limits, ends, &finer_room);
+    std::vector<double> xf =
+        SolveIntervals(finer, AllCuts(finer.size()), axes, limits, ends, &finer_room);
     const double t = Duration(finer, AllCuts(finer.size()), xf);
     // A finer grid that finds no way through (an interval at rest at both ends, next to a cusp:
     // the 3-D cusp) would only be refined on to 2^19 intervals: keep the last grid that moves.
@@ -740,9 +766,10 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, c
     if (change < options.grid_tolerance) break;
   }
   if (!StartFits(ends, room)) {
-    throw std::invalid_argument("the start speed " + std::to_string(ends.start) + " is above what the path allows there (" +
-                                std::to_string(std::sqrt(room)) +
-                                ": the maximum-velocity curve, or the fastest that still slows to the end speed in time)");
+    throw std::invalid_argument(
+        "the start speed " + std::to_string(ends.start) + " is above what the path allows there (" +
+        std::to_string(std::sqrt(room)) +
+        ": the maximum-velocity curve, or the fastest that still slows to the end speed in time)");
   }
   std::vector<std::size_t> cuts;
   std::vector<double> coarse;

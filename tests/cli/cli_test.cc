@@ -61,11 +61,13 @@ TEST(Cli, PlanAndSimWriteTheirFiles) {
   // plan.h (written line by line) holds plan.bin's bytes, all of them, in order.
   const std::string blob = Slurp(dir / "plan.bin"), header_text = Slurp(dir / "plan.h");
   std::string from_header;
-  for (std::size_t at = header_text.find("0x"); at != std::string::npos; at = header_text.find("0x", at + 4)) {
+  for (std::size_t at = header_text.find("0x"); at != std::string::npos;
+       at = header_text.find("0x", at + 4)) {
     from_header.push_back(static_cast<char>(std::stoi(header_text.substr(at + 2, 2), nullptr, 16)));
   }
   EXPECT_EQ(from_header, blob);
-  EXPECT_NE(header_text.find("glidepath_plan_size = " + std::to_string(blob.size()) + ";"), std::string::npos);
+  EXPECT_NE(header_text.find("glidepath_plan_size = " + std::to_string(blob.size()) + ";"),
+            std::string::npos);
   const json report = json::parse(Slurp(dir / "report.json"));
   EXPECT_LE(report["certified"]["max_deviation_counts"].get<double>(), 0.75);
   EXPECT_EQ(report["moves"].size(), 2u);
@@ -386,12 +388,14 @@ TEST(Cli, ChunkWritesTheFramingAndRefusesBadInput) {
   ASSERT_EQ(Glidepath("plan " + scenario.string() + " -o " + plan_dir.string()).status, 0);
   const fs::path out = Work() / "chunk_out";
   fs::remove_all(out);
-  const CliRun run = Glidepath("chunk " + (plan_dir / "plan.bin").string() + " -o " + out.string() + " --chunk-bytes 100");
+  const CliRun run = Glidepath("chunk " + (plan_dir / "plan.bin").string() + " -o " + out.string() +
+                               " --chunk-bytes 100");
   ASSERT_EQ(run.status, 0) << run.err;
   const std::string plan = Slurp(plan_dir / "plan.bin"), chunks = Slurp(out / "plan.chunks");
   const auto u = [&](std::size_t at, int bytes) {
     uint32_t v = 0;
-    for (int i = 0; i < bytes; ++i) v |= static_cast<uint32_t>(static_cast<uint8_t>(chunks[at + i])) << (8 * i);
+    for (int i = 0; i < bytes; ++i)
+      v |= static_cast<uint32_t>(static_cast<uint8_t>(chunks[at + i])) << (8 * i);
     return v;
   };
   std::string payloads;
@@ -404,8 +408,10 @@ TEST(Cli, ChunkWritesTheFramingAndRefusesBadInput) {
     EXPECT_EQ(length, last ? plan.size() - payloads.size() : 100u);
     EXPECT_EQ(u(at + 10, 2), last ? 1u : 0u);
     glidepath::Crc32 crc;
-    crc.Update(glidepath::Span<const uint8_t>(reinterpret_cast<const uint8_t*>(chunks.data() + at), 12));
-    crc.Update(glidepath::Span<const uint8_t>(reinterpret_cast<const uint8_t*>(chunks.data() + at + 16), length));
+    crc.Update(
+        glidepath::Span<const uint8_t>(reinterpret_cast<const uint8_t*>(chunks.data() + at), 12));
+    crc.Update(glidepath::Span<const uint8_t>(
+        reinterpret_cast<const uint8_t*>(chunks.data() + at + 16), length));
     EXPECT_EQ(crc.Value(), u(at + 12, 4)) << "chunk " << count;
     payloads += chunks.substr(at + 16, length);
     at += 16 + length;
@@ -420,11 +426,11 @@ TEST(Cli, ChunkWritesTheFramingAndRefusesBadInput) {
   const fs::path blob = Write("chunk_bad.bin", bad);
   const fs::path bad_out = Work() / "chunk_bad_out";
   fs::remove_all(bad_out);
-  ExpectRefused(Glidepath("chunk " + blob.string() + " -o " + bad_out.string()), blob.string(), "/header/magic", bad_out,
-                "bad magic");
+  ExpectRefused(Glidepath("chunk " + blob.string() + " -o " + bad_out.string()), blob.string(),
+                "/header/magic", bad_out, "bad magic");
   for (const char* flag : {"0", "65536", "1e3"}) {
-    ExpectRefused(Glidepath("chunk " + (plan_dir / "plan.bin").string() + " -o " + bad_out.string() + " --chunk-bytes " +
-                            flag),
+    ExpectRefused(Glidepath("chunk " + (plan_dir / "plan.bin").string() + " -o " +
+                            bad_out.string() + " --chunk-bytes " + flag),
                   "--chunk-bytes", "", bad_out, flag);
   }
 }

@@ -97,11 +97,12 @@ void StreamChunks(Runner& runner, Span<const uint8_t> link_bytes, size_t step) {
   // The link never waits (it ends instead), so kUnavailable is not a documented answer here.
   const Status loaded = runner.LoadStream(stream, &error);
   if (!loaded.ok()) {
-    if (!Documented(loaded, {Status::CorruptData(), Status::Full(), Status::InvalidArgument(), Status::Overflow(),
-                             Status::OutOfRange()})) {
+    if (!Documented(loaded, {Status::CorruptData(), Status::Full(), Status::InvalidArgument(),
+                             Status::Overflow(), Status::OutOfRange()})) {
       Finding(std::string("LoadStream returned an undocumented status: ") + loaded.name());
     }
-    if (error.field == glidepath::PlanField::kChunk && stream.fault() == glidepath::ChunkFault::kNone) {
+    if (error.field == glidepath::PlanField::kChunk &&
+        stream.fault() == glidepath::ChunkFault::kNone) {
       Finding("a chunk error without the chunk fault");
     }
     return;

@@ -148,8 +148,9 @@ TEST(FlowWindow, TheDwellAfterAWindowedRunComesAfterItsLastWindow) {
   last["dwell_s"] = 0.2;
   last["trigger_pulse_s"] = 0.01;
   const Point& end = points.back();
-  scenario["moves"].push_back({{"path", {{"type", "polyline"}, {"points", {{end[0], end[1]}, {0, 0}}}}},
-                               {"profile", {{"type", "trapezoid"}, {"v_max", 100}, {"a_max", 1000}}}});
+  scenario["moves"].push_back(
+      {{"path", {{"type", "polyline"}, {"points", {{end[0], end[1]}, {0, 0}}}}},
+       {"profile", {{"type", "trapezoid"}, {"v_max", 100}, {"a_max", 1000}}}});
   const Program program = Plan(scenario);
   ASSERT_GT(program.moves.size(), 3u);
   const PlannedMove& run_end = program.moves[program.moves.size() - 2];

@@ -1,22 +1,22 @@
 // profiles/ jerk_limited: "optimal" moves on curved paths with j_max on the axes keep every axis's
 // velocity, acceleration and jerk within its limits at every tick, against the jerk-free optimum
 // of an independent fine grid (a lower bound); straight lines stay the closed-form scurve.
+#include "glidepath/host/profiles/jerk_limited.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <cstdio>
-#include <string>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "glidepath/host/arclength/arc_length_table.h"
 #include "glidepath/host/geometry/builders.h"
 #include "glidepath/host/planner/blend.h"
 #include "glidepath/host/planner/program.h"
-#include "glidepath/host/profiles/jerk_limited.h"
 #include "glidepath/host/profiles/time_optimal.h"
 #include "glidepath/host/reference/reference_move.h"
 #include "glidepath/host/scenario/scenario.h"
@@ -37,18 +37,35 @@ struct JerkCase {
 
 std::vector<JerkCase> Cases() {
   std::vector<JerkCase> cases;
-  cases.push_back({"quarter arc", MakeBezierPath(2, {{0, 0}, {27.614, 0}, {50, 22.386}, {50, 50}}), {300, 200},
-                   {3000, 2000}, {1e5, 5e4}, 1.17});
-  cases.push_back({"hairpin", MakeCatmullRomPath(2, {{0, 0}, {100, 0}, {103, 3}, {100, 6}, {0, 6}}), {300, 300},
-                   {3000, 3000}, {1e5, 1e5}, 1.30});
+  cases.push_back({"quarter arc",
+                   MakeBezierPath(2, {{0, 0}, {27.614, 0}, {50, 22.386}, {50, 50}}),
+                   {300, 200},
+                   {3000, 2000},
+                   {1e5, 5e4},
+                   1.17});
+  cases.push_back({"hairpin",
+                   MakeCatmullRomPath(2, {{0, 0}, {100, 0}, {103, 3}, {100, 6}, {0, 6}}),
+                   {300, 300},
+                   {3000, 3000},
+                   {1e5, 1e5},
+                   1.30});
   std::vector<Point> spiral;
   for (int k = 0; k <= 24; ++k) {
     const double angle = 0.5 * k, r = 5 + 2.0 * k;
     spiral.push_back({r * std::cos(angle), r * std::sin(angle), 1.5 * k});
   }
-  cases.push_back({"spiral", MakeCatmullRomPath(3, spiral), {250, 250, 50}, {2500, 2500, 500}, {5e4, 5e4, 1e4}, 2.12});
-  cases.push_back({"square, corners stop", MakePolylinePath(2, {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}}),
-                   {300, 300}, {3000, 3000}, {5e4, 5e4}, 1.16});
+  cases.push_back({"spiral",
+                   MakeCatmullRomPath(3, spiral),
+                   {250, 250, 50},
+                   {2500, 2500, 500},
+                   {5e4, 5e4, 1e4},
+                   2.12});
+  cases.push_back({"square, corners stop",
+                   MakePolylinePath(2, {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}}),
+                   {300, 300},
+                   {3000, 3000},
+                   {5e4, 5e4},
+                   1.16});
   return cases;
 }
 
@@ -150,7 +167,8 @@ TEST(JerkLimited, TheJerkLimitBindsOnTheseCases) {
 // points both on the corner: zero curvature at its ends, as on the lines), so the axis
 // acceleration never steps where a blend starts or ends.
 TEST(JerkLimited, BlendsBetweenStraightPiecesAreCurvatureContinuous) {
-  const Path blended = BlendCorners(MakePolylinePath(2, {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}}), 0.5);
+  const Path blended =
+      BlendCorners(MakePolylinePath(2, {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 0}}), 0.5);
   ASSERT_EQ(blended.piece_count(), 7u);
   for (std::size_t p = 0; p + 1 < blended.piece_count(); ++p) {
     const ArcDerivatives left = ArcDerivativesAt(blended.piece(p), 2, 1.0);
@@ -195,8 +213,10 @@ TEST(JerkLimited, BlendedCornersFlowWithinTheJerkLimitFasterThanStopping) {
     json stopping = scenario;
     stopping["moves"][0].erase("blend");
     const double stop_s = Plan(stopping).duration_s();
-    std::printf("%zu corners with j_max: blended 0.5 mm %.3f s (slowest %.2f mm/s), stopping at the corners %.3f s\n",
-                points.size() - 2, program.duration_s(), slowest, stop_s);
+    std::printf(
+        "%zu corners with j_max: blended 0.5 mm %.3f s (slowest %.2f mm/s), stopping at the "
+        "corners %.3f s\n",
+        points.size() - 2, program.duration_s(), slowest, stop_s);
     EXPECT_LT(program.duration_s(), stop_s);
   }
 }

@@ -66,13 +66,14 @@ inline double MvcX(const Geometry& g, int axes, const PathLimits& l) {
   return a;
 }
 
-// From path speed ends.start to ends.end (rest to rest by default), stopping at corners: forward pass at the largest u, backward at the smallest,
-// both clipped by the maximum-velocity curve, on `per_unit` grid points per unit of length (and
-// at least 400 per piece).
-// `caps` (optional): path speeds no motion may pass a place faster than, as (arc length, speed)
-// pairs, each applied at the grid point nearest it.
+// From path speed ends.start to ends.end (rest to rest by default), stopping at corners: forward
+// pass at the largest u, backward at the smallest, both clipped by the maximum-velocity curve, on
+// `per_unit` grid points per unit of length (and at least 400 per piece). `caps` (optional): path
+// speeds no motion may pass a place faster than, as (arc length, speed) pairs, each applied at the
+// grid point nearest it.
 inline double ReferenceDuration(const Path& path, const PathLimits& l, double per_unit,
-                                const std::vector<std::pair<double, double>>& caps = {}, const PathEndSpeeds& ends = {}) {
+                                const std::vector<std::pair<double, double>>& caps = {},
+                                const PathEndSpeeds& ends = {}) {
   const int axes = path.axis_count();
   const ArcLengthTable table(path);
   std::vector<double> s;
@@ -85,8 +86,10 @@ inline double ReferenceDuration(const Path& path, const PathLimits& l, double pe
       const double u = k == 0 ? 0 : (k == n ? 1 : table.PieceParamAt(p, sk));
       s.push_back(sk);
       geo.push_back(GeometryAt(path.piece(p), axes, u));
-      const bool stop = (k == 0 && ((p == 0 && ends.start == 0) || (p > 0 && IsCorner(path, p - 1)))) ||
-                        (k == n && ((p + 1 == path.piece_count() && ends.end == 0) || (p + 1 < path.piece_count() && IsCorner(path, p))));
+      const bool stop =
+          (k == 0 && ((p == 0 && ends.start == 0) || (p > 0 && IsCorner(path, p - 1)))) ||
+          (k == n && ((p + 1 == path.piece_count() && ends.end == 0) ||
+                      (p + 1 < path.piece_count() && IsCorner(path, p))));
       mvc.push_back(stop ? 0.0 : MvcX(geo.back(), axes, l));
     }
   }

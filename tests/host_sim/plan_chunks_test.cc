@@ -1,5 +1,7 @@
 // A plan streamed in checked chunks through a bounded buffer (ChunkStream, PlanRunner::LoadStream):
 // the whole-blob runner's stream bit for bit, a late link held as an underrun, every chunk fault.
+#include "glidepath/host/planner/plan_chunks.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include <memory>
 #include <vector>
 
-#include "glidepath/host/planner/plan_chunks.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/plan/chunk_stream.h"
 #include "glidepath/planner/plan_runner.h"
@@ -24,12 +25,14 @@ constexpr size_t kBufferBytes = 1024;
 // pieces), nothing past `limit` (a late link), and the end (kEmpty) once all are read.
 class ScriptedLink final : public ChunkLink {
  public:
-  ScriptedLink(std::vector<uint8_t> bytes, size_t per_read) : bytes_(std::move(bytes)), per_read_(per_read) {}
+  ScriptedLink(std::vector<uint8_t> bytes, size_t per_read)
+      : bytes_(std::move(bytes)), per_read_(per_read) {}
   Status Read(uint8_t* out, size_t max, size_t* got) override {
     if (at_ == bytes_.size()) return ends ? Status::Empty() : Status::Ok();
-    const size_t n = std::min({max, per_read_, std::min(limit, bytes_.size()) - std::min(limit, at_)});
-    std::copy(bytes_.begin() + static_cast<std::ptrdiff_t>(at_), bytes_.begin() + static_cast<std::ptrdiff_t>(at_ + n),
-              out);
+    const size_t n =
+        std::min({max, per_read_, std::min(limit, bytes_.size()) - std::min(limit, at_)});
+    std::copy(bytes_.begin() + static_cast<std::ptrdiff_t>(at_),
+              bytes_.begin() + static_cast<std::ptrdiff_t>(at_ + n), out);
     at_ += n;
     *got = n;
     return Status::Ok();
@@ -51,8 +54,10 @@ std::vector<uint8_t> EasedPlan(uint32_t moves, uint32_t ticks, uint32_t dwell) {
   plan.axes = {PlanAxis{}, PlanAxis{}};
   std::vector<double> at = {0, 0};
   for (uint32_t m = 0; m < moves; ++m) {
-    const std::vector<double> to = {std::round(20000 * std::sin(0.7 * m)), std::round(-9000 * std::cos(1.3 * m))};
-    EncodedMove move = testing::StraightMove(at, to, ticks, 16 + m % 7, dwell, m % 5 == 0 ? dwell / 4 : 0);
+    const std::vector<double> to = {std::round(20000 * std::sin(0.7 * m)),
+                                    std::round(-9000 * std::cos(1.3 * m))};
+    EncodedMove move =
+        testing::StraightMove(at, to, ticks, 16 + m % 7, dwell, m % 5 == 0 ? dwell / 4 : 0);
     const ProfileDesc profile = EncodeProfile(Profile::Ease(0.25, 0.75, ticks / 1000.0));
     move.profile_type = static_cast<ProfileType>(profile.type);
     move.profile_pieces.assign(profile.pieces, profile.pieces + profile.piece_count);
@@ -70,15 +75,17 @@ struct Ran {
   uint64_t underrun_ticks = 0;
   uint32_t underrun_events = 0;
   bool finished = false;
-  Status failure;             // the first failure of Fill() (kUnavailable is not one)
+  Status failure;  // the first failure of Fill() (kUnavailable is not one)
   uint64_t failure_tick = 0;
-  bool held_after_failure = true;  // every tick after the failure once dry: same position, velocity 0
+  bool held_after_failure =
+      true;  // every tick after the failure once dry: same position, velocity 0
   std::vector<int32_t> positions;  // axis 0, per tick (when kept)
 };
 
 // A firmware's loop: the planner stage before each tick; `each_tick` plays the link's timing.
 template <typename EachTick>
-Ran RunLoop(Runner& runner, uint64_t max_ticks, bool skip_underrun, bool keep_positions, EachTick each_tick) {
+Ran RunLoop(Runner& runner, uint64_t max_ticks, bool skip_underrun, bool keep_positions,
+            EachTick each_tick) {
   Ran ran;
   Fnv1a64 hash;
   AxisSetpoint out[2];
@@ -98,7 +105,8 @@ Ran RunLoop(Runner& runner, uint64_t max_ticks, bool skip_underrun, bool keep_po
     }
     if (dry_after_failure) {
       for (uint32_t a = 0; a < runner.axis_count(); ++a) {
-        if (out[a].position != held[a] || out[a].velocity.raw() != 0) ran.held_after_failure = false;
+        if (out[a].position != held[a] || out[a].velocity.raw() != 0)
+          ran.held_after_failure = false;
       }
     }
     if (keep_positions) ran.positions.push_back(out[0].position);
@@ -130,7 +138,8 @@ struct Streamed {
   ChunkStream stream;
   std::unique_ptr<Runner> runner = std::make_unique<Runner>();
   Streamed(std::vector<uint8_t> chunks, size_t per_read, size_t buffer_bytes = kBufferBytes)
-      : buffer(buffer_bytes), link(std::move(chunks), per_read),
+      : buffer(buffer_bytes),
+        link(std::move(chunks), per_read),
         stream(Span<uint8_t>(buffer.data(), buffer.size()), link) {}
   Status Load(PlanError* error = nullptr) {
     for (int tries = 0; tries < 10000; ++tries) {
@@ -143,10 +152,12 @@ struct Streamed {
 
 std::vector<uint8_t> ChunkHeaderAt(const std::vector<uint8_t>& chunks, size_t index, size_t* at) {
   size_t offset = 0;
-  for (size_t i = 0; i < index; ++i) offset += kChunkHeaderBytes + (chunks[offset + 8] | chunks[offset + 9] << 8);
+  for (size_t i = 0; i < index; ++i)
+    offset += kChunkHeaderBytes + (chunks[offset + 8] | chunks[offset + 9] << 8);
   *at = offset;
-  return std::vector<uint8_t>(chunks.begin() + static_cast<std::ptrdiff_t>(offset),
-                              chunks.begin() + static_cast<std::ptrdiff_t>(offset + kChunkHeaderBytes));
+  return std::vector<uint8_t>(
+      chunks.begin() + static_cast<std::ptrdiff_t>(offset),
+      chunks.begin() + static_cast<std::ptrdiff_t>(offset + kChunkHeaderBytes));
 }
 
 TEST(PlanChunks, AnHourThroughAOneKiBBufferGivesTheWholeBlobsStream) {
@@ -197,7 +208,8 @@ TEST(PlanChunks, ALateLinkUnderrunsHoldsAndResumesOnTheSameStream) {
 }
 
 // Runs the chunks until the runner fails; checks that it stopped on a fault and held still.
-Ran RunToFault(std::vector<uint8_t> chunks, const std::vector<uint8_t>& blob, ChunkFault fault, Streamed** keep) {
+Ran RunToFault(std::vector<uint8_t> chunks, const std::vector<uint8_t>& blob, ChunkFault fault,
+               Streamed** keep) {
   static std::unique_ptr<Streamed> s;
   s = std::make_unique<Streamed>(std::move(chunks), 97);
   *keep = s.get();
@@ -215,7 +227,8 @@ Ran RunToFault(std::vector<uint8_t> chunks, const std::vector<uint8_t>& blob, Ch
   const size_t common = std::min(ran.positions.size(), whole.positions.size());
   while (same < common && ran.positions[same] == whole.positions[same]) ++same;
   EXPECT_GT(same, ran.failure_tick);
-  for (size_t t = same; t < ran.positions.size(); ++t) EXPECT_EQ(ran.positions[t], ran.positions[same - 1]);
+  for (size_t t = same; t < ran.positions.size(); ++t)
+    EXPECT_EQ(ran.positions[t], ran.positions[same - 1]);
   return ran;
 }
 
@@ -251,8 +264,8 @@ TEST(PlanChunks, AShortChunkIsACrcFaultMidStreamAndTruncatedAtTheEnd) {
 
   // ... or between chunks, before the plan's end.
   ChunkHeaderAt(chunks, 25, &at);
-  RunToFault(std::vector<uint8_t>(chunks.begin(), chunks.begin() + static_cast<std::ptrdiff_t>(at)), blob,
-             ChunkFault::kTruncated, &s);
+  RunToFault(std::vector<uint8_t>(chunks.begin(), chunks.begin() + static_cast<std::ptrdiff_t>(at)),
+             blob, ChunkFault::kTruncated, &s);
 }
 
 TEST(PlanChunks, ABadLengthALostChunkOrLostFramingIsRefused) {
@@ -271,7 +284,8 @@ TEST(PlanChunks, ABadLengthALostChunkOrLostFramingIsRefused) {
   size_t next = 0;
   ChunkHeaderAt(chunks, 16, &next);
   std::vector<uint8_t> lost = chunks;  // chunk 15 never arrives
-  lost.erase(lost.begin() + static_cast<std::ptrdiff_t>(at), lost.begin() + static_cast<std::ptrdiff_t>(next));
+  lost.erase(lost.begin() + static_cast<std::ptrdiff_t>(at),
+             lost.begin() + static_cast<std::ptrdiff_t>(next));
   RunToFault(lost, blob, ChunkFault::kOffset, &s);
   std::vector<uint8_t> framing = chunks;
   framing[at + 1] = 'X';

@@ -112,15 +112,18 @@ TEST(TimeOptimal, StraightLineFromAStartSpeedIsTheTrapezoidFromThere) {
   // Too short to reach the end speed: the end is clamped to what accelerating all the way gives.
   const Path short_line = MakePolylinePath(2, {{0, 0}, {0.6, 0.8}});
   const ArcLengthTable short_table(short_line);
-  const TimeOptimalPlan clamped = PlanTimeOptimal(short_line, short_table, limits, PathEndSpeeds{v0, 300});
+  const TimeOptimalPlan clamped =
+      PlanTimeOptimal(short_line, short_table, limits, PathEndSpeeds{v0, 300});
   EXPECT_NEAR(clamped.end_speed, std::sqrt(v0 * v0 + 2 * a * 1), 1e-9);
   EXPECT_NEAR(PathSpeedAt(clamped, 1, 1), clamped.end_speed, 1e-9);
   EXPECT_NEAR(clamped.duration_s, (clamped.end_speed - v0) / a, 1e-12);
   // A start too fast to stop within the line, or above the cap, is refused.
   EXPECT_NEAR(clamped.max_start_speed, std::sqrt(300.0 * 300.0 + 2 * a * 1), 1e-9);
-  const TimeOptimalPlan at_rest_end = PlanTimeOptimal(short_line, short_table, limits, PathEndSpeeds{0, 0});
+  const TimeOptimalPlan at_rest_end =
+      PlanTimeOptimal(short_line, short_table, limits, PathEndSpeeds{0, 0});
   EXPECT_NEAR(at_rest_end.max_start_speed, std::sqrt(2 * a * 1), 1e-9);
-  EXPECT_THROW(PlanTimeOptimal(short_line, short_table, limits, PathEndSpeeds{v0, 0}), std::invalid_argument);
+  EXPECT_THROW(PlanTimeOptimal(short_line, short_table, limits, PathEndSpeeds{v0, 0}),
+               std::invalid_argument);
   EXPECT_THROW(PlanTimeOptimal(line, table, limits, PathEndSpeeds{376, 0}), std::invalid_argument);
   EXPECT_THROW(PlanTimeOptimal(line, table, limits, PathEndSpeeds{-1, 0}), std::invalid_argument);
   EXPECT_THROW(PlanTimeOptimal(line, table, limits, PathEndSpeeds{0, NAN}), std::invalid_argument);
@@ -138,8 +141,10 @@ TEST(TimeOptimal, CurvedPathsRunFromTheirStartSpeedToTheirEndSpeed) {
     const PathEndSpeeds ends{0.5 * rest.max_start_speed, 0.25 * rest.max_start_speed};
     const TimeOptimalPlan plan = PlanTimeOptimal(c.path, table, c.limits, ends);
     const double reference = ReferenceDuration(c.path, c.limits, 400.0, {}, ends);
-    std::printf("%-20s from %.3f to %.3f: %.6f s, reference %.6f s (gap %+.3f %%), at rest %.6f s\n", c.name, ends.start,
-                ends.end, plan.duration_s, reference, 100 * (plan.duration_s / reference - 1), rest.duration_s);
+    std::printf(
+        "%-20s from %.3f to %.3f: %.6f s, reference %.6f s (gap %+.3f %%), at rest %.6f s\n",
+        c.name, ends.start, ends.end, plan.duration_s, reference,
+        100 * (plan.duration_s / reference - 1), rest.duration_s);
     EXPECT_GT(rest.max_start_speed, 0) << c.name;
     EXPECT_NEAR(PathSpeedAt(plan, length, 0), ends.start, 1e-9 * ends.start) << c.name;
     EXPECT_NEAR(PathSpeedAt(plan, length, 1), ends.end, 1e-9 * ends.start) << c.name;
@@ -148,16 +153,20 @@ TEST(TimeOptimal, CurvedPathsRunFromTheirStartSpeedToTheirEndSpeed) {
     EXPECT_LT(plan.duration_s, rest.duration_s) << c.name;
     EXPECT_LT(std::fabs(plan.duration_s / reference - 1), 0.01) << c.name;
     EXPECT_GE(plan.duration_s, plan.grid_duration_s * (1 - 1e-12)) << c.name;
-    EXPECT_THROW(PlanTimeOptimal(c.path, table, c.limits, PathEndSpeeds{1.01 * rest.max_start_speed, 0}),
-                 std::invalid_argument)
+    EXPECT_THROW(
+        PlanTimeOptimal(c.path, table, c.limits, PathEndSpeeds{1.01 * rest.max_start_speed, 0}),
+        std::invalid_argument)
         << c.name;
-    const TimeOptimalPlan fastest = PlanTimeOptimal(c.path, table, c.limits, PathEndSpeeds{rest.max_start_speed, 0});
-    EXPECT_NEAR(PathSpeedAt(fastest, length, 0), rest.max_start_speed, 1e-9 * rest.max_start_speed) << c.name;
+    const TimeOptimalPlan fastest =
+        PlanTimeOptimal(c.path, table, c.limits, PathEndSpeeds{rest.max_start_speed, 0});
+    EXPECT_NEAR(PathSpeedAt(fastest, length, 0), rest.max_start_speed, 1e-9 * rest.max_start_speed)
+        << c.name;
     // An end speed beyond the maximum-velocity curve is clamped below it.
     const TimeOptimalPlan capped = PlanTimeOptimal(c.path, table, c.limits, PathEndSpeeds{0, 1e6});
     EXPECT_GT(capped.end_speed, 0) << c.name;
     EXPECT_LT(capped.end_speed, 1e6) << c.name;
-    EXPECT_NEAR(PathSpeedAt(capped, length, 1), capped.end_speed, 1e-9 * capped.end_speed) << c.name;
+    EXPECT_NEAR(PathSpeedAt(capped, length, 1), capped.end_speed, 1e-9 * capped.end_speed)
+        << c.name;
   }
 }
 
@@ -237,20 +246,26 @@ TEST(TimeOptimal, StopsAtCornersAndSharpBlendsKeepEveryTickWithinTheLimits) {
   for (int k = 0; k < 80; ++k) {
     const double heading = 0.3 * std::sin(0.2 * k), piece = k % 2 == 0 ? 3.0 : 0.5;
     const json& last = chain.back();
-    chain.push_back({last[0].get<double>() + piece * std::cos(heading), last[1].get<double>() + piece * std::sin(heading)});
+    chain.push_back({last[0].get<double>() + piece * std::cos(heading),
+                     last[1].get<double>() + piece * std::sin(heading)});
   }
   const json optimal = {{"type", "optimal"}};
   json sine_move = {{"path", {{"type", "polyline"}, {"points", sine}}}, {"profile", optimal}};
-  json chain_move = {{"path", {{"type", "polyline"}, {"points", chain}}}, {"profile", optimal}, {"blend", 0.01}};
+  json chain_move = {
+      {"path", {{"type", "polyline"}, {"points", chain}}}, {"profile", optimal}, {"blend", 0.01}};
   const PathLimits limits = Limits({300, 300}, {3000, 3000});
   for (const json& move : {sine_move, chain_move}) {
-    const json scenario = {{"tick_hz", 1000}, {"axes", {Axis("x", 300, 3000), Axis("y", 300, 3000)}}, {"moves", {move}}};
+    const json scenario = {{"tick_hz", 1000},
+                           {"axes", {Axis("x", 300, 3000), Axis("y", 300, 3000)}},
+                           {"moves", {move}}};
     const Program program = Plan(scenario);
     const PlannedMove& planned = program.moves[0];
-    for (int i = 0; i < 2; ++i) EXPECT_LE(planned.max_acceleration[i], 3000 * 1.001) << move.contains("blend");
+    for (int i = 0; i < 2; ++i)
+      EXPECT_LE(planned.max_acceleration[i], 3000 * 1.001) << move.contains("blend");
     const double reference = ReferenceDuration(*planned.path, limits, 2000.0);
     EXPECT_LT(planned.profile->duration_s() / reference - 1, 0.005) << move.contains("blend");
-    std::printf("%s: %.4f s, reference %.4f s\n", move.contains("blend") ? "chain, 0.01 mm blends" : "sine polyline",
+    std::printf("%s: %.4f s, reference %.4f s\n",
+                move.contains("blend") ? "chain, 0.01 mm blends" : "sine polyline",
                 planned.profile->duration_s(), reference);
   }
 }

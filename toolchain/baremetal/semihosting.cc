@@ -1,6 +1,6 @@
-// Console output, host file reads and exit over Arm semihosting. The calls are made directly (BKPT 0xAB, the
-// Angel interface that newlib's rdimon also uses): rdimon's own _write and _exit first run
-// newlib's stdio set-up (__sinit), which links malloc and free into every image, and the link
+// Console output, host file reads and exit over Arm semihosting. The calls are made directly (BKPT
+// 0xAB, the Angel interface that newlib's rdimon also uses): rdimon's own _write and _exit first
+// run newlib's stdio set-up (__sinit), which links malloc and free into every image, and the link
 // check must be able to prove that an image contains no heap at all.
 #include "semihosting.h"
 
@@ -66,7 +66,8 @@ int32_t OpenFileForReading(const char* path) {
 }
 
 int32_t ReadFile(int32_t handle, uint8_t* buffer, uint32_t length) {
-  const uint32_t block[3] = {static_cast<uint32_t>(handle), reinterpret_cast<uint32_t>(buffer), length};
+  const uint32_t block[3] = {static_cast<uint32_t>(handle), reinterpret_cast<uint32_t>(buffer),
+                             length};
   const uint32_t not_read = SemihostingCall(kSysRead, block);
   return not_read > length ? -1 : static_cast<int32_t>(length - not_read);
 }

@@ -1,4 +1,5 @@
-// Console output, host file reads and exit over Arm semihosting (newlib's rdimon), for programs run under QEMU.
+// Console output, host file reads and exit over Arm semihosting (newlib's rdimon), for programs run
+// under QEMU.
 #pragma once
 
 #include <stdint.h>

@@ -30,6 +30,7 @@ namespace glidepath {
 
 // __FILE_NAME__ (GCC 12, clang 9), not __FILE__: the path would depend on where the tree and
 // the build lie, and so would the flash the strings take.
-#define GLIDEPATH_ASSERT(condition)                                                             \
-  ((condition) ? static_cast<void>(0)                                                         \
-               : ::glidepath::AssertFailed(__FILE_NAME__, __LINE__, GLIDEPATH_ASSERT_TEXT(condition)))
+#define GLIDEPATH_ASSERT(condition) \
+  ((condition)                      \
+       ? static_cast<void>(0)       \
+       : ::glidepath::AssertFailed(__FILE_NAME__, __LINE__, GLIDEPATH_ASSERT_TEXT(condition)))

@@ -163,8 +163,9 @@ constexpr Int128 ShiftLeft(Int128 v, int shift) {
 constexpr Int128 ShiftRightRound(Int128 v, int shift) {
   if (shift <= 0) return v;
   const int half_bit = shift - 1;
-  const Int128 half = half_bit < 64 ? Int128{0, uint64_t{1} << half_bit}
-                                    : Int128{static_cast<int64_t>(uint64_t{1} << (half_bit - 64)), 0};
+  const Int128 half = half_bit < 64
+                          ? Int128{0, uint64_t{1} << half_bit}
+                          : Int128{static_cast<int64_t>(uint64_t{1} << (half_bit - 64)), 0};
   const Int128 bias = v.is_negative() ? Add(half, Int128{-1, ~uint64_t{0}}) : half;
   return ShiftRightFloor(Add(v, bias), shift);
 }

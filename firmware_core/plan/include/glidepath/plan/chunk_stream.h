@@ -43,7 +43,9 @@ class ChunkStream final : public PlanByteSource {
   [[nodiscard]] Status Require(size_t offset, size_t count) override;
   void Release(size_t offset) override;
   [[nodiscard]] Status Prefetch() override;
-  Span<const uint8_t> window() const override { return Span<const uint8_t>(storage_.data(), fill_); }
+  Span<const uint8_t> window() const override {
+    return Span<const uint8_t>(storage_.data(), fill_);
+  }
   size_t window_offset() const override { return base_; }
   bool EndsIntactAt(size_t total_bytes) const override;
 

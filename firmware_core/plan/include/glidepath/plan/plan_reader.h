@@ -107,8 +107,8 @@ class PlanReader {
   // the first timing field out of bounds (ticks 4, dwell 8, trigger 12), or 0 when all hold.
   static uint32_t TimingFieldError(const MoveFrame& frame);
   // Stores the frame's timing, the runs' place and the kind into `out`.
-  static void StoreMoveFrame(const MoveFrame& frame, uint32_t index, size_t runs_at, PlanMoveKind kind,
-                             MoveStorage& out);
+  static void StoreMoveFrame(const MoveFrame& frame, uint32_t index, size_t runs_at,
+                             PlanMoveKind kind, MoveStorage& out);
   // The rest of a segments move (plan_reader_segments.cc), after its frame at `offset`.
   Status DecodeSegmentsMove(size_t offset, uint32_t index, const MoveFrame& frame, MoveStorage& out,
                             size_t* record_bytes, PlanError* error) const;

@@ -1,4 +1,5 @@
-// PlanByteSource: where a streamed plan's bytes come from, and the chunk framing of plan.bin on a link.
+// PlanByteSource: where a streamed plan's bytes come from, and the chunk framing of plan.bin on a
+// link.
 #pragma once
 
 #include <stddef.h>

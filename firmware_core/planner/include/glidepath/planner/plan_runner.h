@@ -73,7 +73,8 @@ class PlanRunner {
   [[nodiscard]] Status LoadStream(PlanByteSource& source, PlanError* error = nullptr) {
     loaded_ = false;
     // A retry after kUnavailable for the first move keeps the header already read (and released).
-    if (!awaiting_first_move_ || reader_.source() != &source) GLIDEPATH_TRY(reader_.OpenStream(source, error));
+    if (!awaiting_first_move_ || reader_.source() != &source)
+      GLIDEPATH_TRY(reader_.OpenStream(source, error));
     const Status begun = Begin(error);
     awaiting_first_move_ = begun == Status::Unavailable();
     return begun;
@@ -107,7 +108,9 @@ class PlanRunner {
     const Status made = planner_.Next(interpolator_);
     // kFull is refused before the planner moved on, and kUnavailable (a streamed move that has
     // not arrived, or a stop requested since the check above) too: call again.
-    if (made.ok() || made == Status::Empty() || made == Status::Full() || made == Status::Unavailable()) return made;
+    if (made.ok() || made == Status::Empty() || made == Status::Full() ||
+        made == Status::Unavailable())
+      return made;
     planner_status_ = made;
     return made;
   }
@@ -184,7 +187,8 @@ class PlanRunner {
   bool loaded_ = false;
   uint32_t loaded_generation_ = 0;  // the interpolator's stop generation at Load
   bool finished_seen_ = false;
-  bool awaiting_first_move_ = false;  // LoadStream opened the stream; its first move had not arrived
+  bool awaiting_first_move_ =
+      false;  // LoadStream opened the stream; its first move had not arrived
   uint64_t next_tick_ = 0;
   Status planner_status_;
 };

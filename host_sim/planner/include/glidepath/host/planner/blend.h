@@ -40,7 +40,8 @@ Path BlendCorners(const Path& path, const std::vector<double>& tolerances,
 // neighbours (0 where the join is not blended: smooth, turning back on itself, or tolerance 0):
 // BlendCorners may then shorten it (to meet the tolerance on curved pieces, or to leave no
 // sliver), never lengthen it.
-double BlendCutBack(const Path& path, const ArcLengthTable& table, std::size_t corner, double tolerance);
+double BlendCutBack(const Path& path, const ArcLengthTable& table, std::size_t corner,
+                    double tolerance);
 
 // The smallest distance from `point` to the piece, by sampling and golden-section refinement.
 double DistanceToPiece(const CubicPiece& piece, int axes, const Point& point);

@@ -45,7 +45,8 @@ std::vector<uint8_t> EncodePlan(const PlanContents& plan);
 // and a `NAME_size` constant. NAME must be a C identifier.
 std::string PlanAsCHeader(const std::vector<uint8_t>& bytes, const std::string& name);
 // The same written to `out` as it is made (a large plan's header is never held as one string).
-void WritePlanAsCHeader(std::ostream& out, const std::vector<uint8_t>& bytes, const std::string& name);
+void WritePlanAsCHeader(std::ostream& out, const std::vector<uint8_t>& bytes,
+                        const std::string& name);
 
 // The FNV-1a 64-bit hash, the stream checksum of summary.json.
 class Fnv1a64 {

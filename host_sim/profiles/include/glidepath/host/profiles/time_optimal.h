@@ -63,8 +63,8 @@ struct TimeOptimalPlan {
   bool closed_form = false;         // a straight line: the trapezoid with the binding limit
   double jerk_free_duration_s = 0;  // with j_max on a curve: the optimum without it (a lower bound)
   std::vector<SpeedCurvePoint> curve;  // at most ~1000 points, ascending s
-  double start_speed = 0;  // the profile's path speed s'(0): PathEndSpeeds::start
-  double end_speed = 0;    // s'(T): PathEndSpeeds::end, or lower where it was clamped
+  double start_speed = 0;              // the profile's path speed s'(0): PathEndSpeeds::start
+  double end_speed = 0;                // s'(T): PathEndSpeeds::end, or lower where it was clamped
   // The largest start speed from which the path can still be followed to end_speed within the
   // limits (the look-ahead's bound for the junction before this move).
   double max_start_speed = 0;
@@ -118,8 +118,9 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 // Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path,
 // for end speeds outside PathEndSpeeds' domain, and for end speeds other than 0 where an axis
 // has j_max (the jerk-limited profile runs rest to rest).
-TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
-                                const PathEndSpeeds& ends, const TimeOptimalOptions& options = {});
+TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
+                                const PathLimits& limits, const PathEndSpeeds& ends,
+                                const TimeOptimalOptions& options = {});
 // Rest to rest.
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
                                 const TimeOptimalOptions& options = {});
