@@ -54,5 +54,8 @@ endif()
 add_test(NAME fuzz.corpus_size
          COMMAND ${CMAKE_COMMAND} -DFUZZ_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_corpus_size.cmake)
 
-# The core's plan loader and runtime: firmware code, so only the core library.
+# The core's plan loader and runtime: firmware code, so only the core library. ChunkStream is a
+# polymorphic class the core defines, and the core has no RTTI, so its typeinfo exists nowhere:
+# UBSan's vptr check, which needs it, is left out of the file that calls it.
 glidepath_add_fuzz_target(plan SOURCES plan_fuzz.cc LIBS glidepath::core)
+set_source_files_properties(plan_fuzz.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)

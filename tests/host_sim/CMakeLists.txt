@@ -4,4 +4,7 @@ if(host_test_sources)
   glidepath_add_gtest(host_sim_tests SOURCES ${host_test_sources} LIBS glidepath::host)
   target_compile_definitions(host_sim_tests PRIVATE
     GLIDEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLIDEPATH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # ChunkStream is a polymorphic class of the core, which has no RTTI: no typeinfo for UBSan's
+  # vptr check to compare with, so that check is left out of the file that uses it.
+  set_source_files_properties(plan_chunks_test.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
