@@ -48,8 +48,9 @@ Status ByteReader::ReadI32(int32_t* out) {
 Status ByteReader::ReadI64(int64_t* out) {
   uint64_t raw = 0;
   GLIDEPATH_TRY(ReadU64(&raw));
-  *out = raw <= 0x7FFFFFFFFFFFFFFFull ? static_cast<int64_t>(raw)
-                                      : static_cast<int64_t>(raw - 0x8000000000000000ull) + INT64_MIN;
+  *out = raw <= 0x7FFFFFFFFFFFFFFFull
+             ? static_cast<int64_t>(raw)
+             : static_cast<int64_t>(raw - 0x8000000000000000ull) + INT64_MIN;
   return Status::Ok();
 }
 

@@ -3,14 +3,15 @@
 
 #include "glidepath/base/byte_reader.h"
 #include "glidepath/plan/crc32.h"
-#include "plan_reader_fail.h"
 #include "glidepath/segment/axis_cubic.h"
+#include "plan_reader_fail.h"
 
 namespace glidepath {
 
 namespace {
 
-static_assert(kPlanCurveRecordBytes == kCurveRecordBytes && kPlanSpanRecordBytes == kArcSpanRecordBytes &&
+static_assert(kPlanCurveRecordBytes == kCurveRecordBytes &&
+                  kPlanSpanRecordBytes == kArcSpanRecordBytes &&
                   kPlanEntryRecordBytes == kArcEntryRecordBytes,
               "the plan's record sizes are the curve's and the table's");
 
@@ -19,7 +20,8 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
   PlanRun run;
   run.segment_ticks = LoadU32LE(blob.data() + offset);
   run.count = LoadU32LE(blob.data() + offset + 4);
-  if (run.segment_ticks < 1 || run.segment_ticks > kMaxSegmentTicks || run.count < 1) return Status::CorruptData();
+  if (run.segment_ticks < 1 || run.segment_ticks > kMaxSegmentTicks || run.count < 1)
+    return Status::CorruptData();
   *out = run;
   return Status::Ok();
 }
@@ -40,22 +42,38 @@ Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uin
 
 const char* PlanFieldName(PlanField field) {
   switch (field) {
-    case PlanField::kNone: return "none";
-    case PlanField::kSize: return "size";
-    case PlanField::kMagic: return "magic";
-    case PlanField::kVersion: return "version";
-    case PlanField::kHeader: return "header";
-    case PlanField::kChecksum: return "checksum";
-    case PlanField::kCapacity: return "capacity";
-    case PlanField::kAxis: return "axis";
-    case PlanField::kMoveRecord: return "record";
-    case PlanField::kCurve: return "curve";
-    case PlanField::kTable: return "table";
-    case PlanField::kProfile: return "profile";
-    case PlanField::kRuns: return "runs";
-    case PlanField::kJoin: return "join";
-    case PlanField::kTotals: return "totals";
-    case PlanField::kSegments: return "segments";
+    case PlanField::kNone:
+      return "none";
+    case PlanField::kSize:
+      return "size";
+    case PlanField::kMagic:
+      return "magic";
+    case PlanField::kVersion:
+      return "version";
+    case PlanField::kHeader:
+      return "header";
+    case PlanField::kChecksum:
+      return "checksum";
+    case PlanField::kCapacity:
+      return "capacity";
+    case PlanField::kAxis:
+      return "axis";
+    case PlanField::kMoveRecord:
+      return "record";
+    case PlanField::kCurve:
+      return "curve";
+    case PlanField::kTable:
+      return "table";
+    case PlanField::kProfile:
+      return "profile";
+    case PlanField::kRuns:
+      return "runs";
+    case PlanField::kJoin:
+      return "join";
+    case PlanField::kTotals:
+      return "totals";
+    case PlanField::kSegments:
+      return "segments";
     case PlanField::kChunk:
       return "chunk";
   }
@@ -177,7 +195,7 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
     offset += record_bytes;
   }
   // The header field that the moves contradict, by its byte.
-  const size_t bad_total = offset != crc_offset          ? offset
+  const size_t bad_total = offset != crc_offset           ? offset
                            : ticks != h.total_ticks       ? 24
                            : max_pieces != h.max_pieces   ? 32
                            : max_spans != h.max_spans     ? 36
@@ -239,8 +257,8 @@ Status PlanReader::ReadRun(const MoveStorage& move, uint32_t run, PlanRun* out) 
   return ReadRunAt(blob_, move.runs_offset_ + static_cast<size_t>(run) * kPlanRunBytes, out);
 }
 
-Status PlanReader::CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index, uint64_t* segments,
-                             PlanError* error) const {
+Status PlanReader::CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index,
+                             uint64_t* segments, PlanError* error) const {
   const Status corrupt = Status::CorruptData();
   uint64_t run_ticks = 0, run_segments = 0;
   for (uint32_t i = 0; i < count; ++i) {
@@ -295,17 +313,20 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   f.kind = frame[1];
   f.profile_pieces = static_cast<uint16_t>(frame[2] | frame[3] << 8);
   f.reserved = LoadU32LE(frame + 4);
-  if (f.kind == kPlanMoveKindSegments) return DecodeSegmentsMove(offset, index, f, out, record_bytes, error);
+  if (f.kind == kPlanMoveKindSegments)
+    return DecodeSegmentsMove(offset, index, f, out, record_bytes, error);
   const uint32_t bytes = f.bytes, ticks = f.ticks, pieces = f.pieces, spans = f.spans,
                  entries = f.entries, runs = f.runs, reserved32 = f.reserved;
   const uint8_t profile_type = f.profile_type, reserved8 = f.kind;
   const uint16_t profile_pieces = f.profile_pieces;
   const uint32_t axes = header_.axis_count;
   // The size the counts imply, in 64 bits so that no count can wrap it.
-  const uint64_t implied = kPlanMoveHeaderBytes + uint64_t{pieces} * axes * kPlanCurveRecordBytes +
-                           uint64_t{spans} * kPlanSpanRecordBytes + uint64_t{entries} * kPlanEntryRecordBytes +
-                           uint64_t{profile_pieces} * kPlanProfilePieceBytes + uint64_t{runs} * kPlanRunBytes;
-  if (implied != bytes || bytes > blob_.size() - offset) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  const uint64_t implied =
+      kPlanMoveHeaderBytes + uint64_t{pieces} * axes * kPlanCurveRecordBytes +
+      uint64_t{spans} * kPlanSpanRecordBytes + uint64_t{entries} * kPlanEntryRecordBytes +
+      uint64_t{profile_pieces} * kPlanProfilePieceBytes + uint64_t{runs} * kPlanRunBytes;
+  if (implied != bytes || bytes > blob_.size() - offset)
+    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
   // The field that is wrong, by its byte in the record.
   const uint32_t bad_timing = TimingFieldError(f);
   const uint32_t bad_field = bad_timing != 0      ? bad_timing
@@ -316,18 +337,21 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
                              : profile_pieces < 1 ? 34
                              : reserved32 != 0    ? 36
                                                   : 0;
-  if (bad_field != 0) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
+  if (bad_field != 0)
+    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
 
   // Curve and table records stay in the blob: views over them, checked where they lie, then the
   // joins between the curve's pieces.
   const size_t curve_at = r.position();
   const size_t curve_bytes = size_t{pieces} * axes * kPlanCurveRecordBytes;
   if (!r.Skip(curve_bytes).ok()) return Fail(error, corrupt, PlanField::kCurve, index, 0, curve_at);
-  const Result<Curve> curve = Curve::OverRecords(CurveDesc{pieces, axes}, blob_.subspan(curve_at, curve_bytes));
+  const Result<Curve> curve =
+      Curve::OverRecords(CurveDesc{pieces, axes}, blob_.subspan(curve_at, curve_bytes));
   if (!curve.ok()) return Fail(error, corrupt, PlanField::kCurve, index, 0, curve_at);
   for (uint32_t p = 0; p + 1 < pieces; ++p) {
     for (uint32_t a = 0; a < axes; ++a) {
-      const PositionQ32_32 end = EvaluatePosition(curve->coeffs(p, a), UnitQ2_30::FromRaw(kUnitOneRaw));
+      const PositionQ32_32 end =
+          EvaluatePosition(curve->coeffs(p, a), UnitQ2_30::FromRaw(kUnitOneRaw));
       const PositionQ32_32 start = EvaluatePosition(curve->coeffs(p + 1, a), UnitQ2_30::FromRaw(0));
       if (end != start) return Fail(error, corrupt, PlanField::kCurve, index, p + 1, curve_at);
     }
@@ -336,18 +360,22 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   const size_t table_at = r.position();
   const size_t span_bytes = size_t{spans} * kPlanSpanRecordBytes;
   const size_t entry_bytes = size_t{entries} * kPlanEntryRecordBytes;
-  if (!r.Skip(span_bytes + entry_bytes).ok()) return Fail(error, corrupt, PlanField::kTable, index, 0, table_at);
-  const Result<ArcTable> table = ArcTable::OverRecords(blob_.subspan(table_at, span_bytes),
-                                                       blob_.subspan(table_at + span_bytes, entry_bytes), pieces);
+  if (!r.Skip(span_bytes + entry_bytes).ok())
+    return Fail(error, corrupt, PlanField::kTable, index, 0, table_at);
+  const Result<ArcTable> table =
+      ArcTable::OverRecords(blob_.subspan(table_at, span_bytes),
+                            blob_.subspan(table_at + span_bytes, entry_bytes), pieces);
   if (!table.ok()) return Fail(error, corrupt, PlanField::kTable, index, 0, table_at);
 
   // The profile stays in the blob: a view over its records, checked where they lie.
   const size_t profile_at = r.position();
   const size_t profile_bytes = size_t{profile_pieces} * kPlanProfilePieceBytes;
-  if (!r.Skip(profile_bytes).ok()) return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
+  if (!r.Skip(profile_bytes).ok())
+    return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
   const ProfileView profile = ProfileView::OverRecords(static_cast<ProfileType>(profile_type),
                                                        blob_.subspan(profile_at, profile_bytes));
-  if (!ValidateProfile(profile).ok()) return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
+  if (!ValidateProfile(profile).ok())
+    return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
 
   // Runs stay in the blob; here they are only checked to add up to the move's ticks.
   const size_t runs_at = r.position();

@@ -76,7 +76,8 @@ class Interpolator {
   //   kInvalidArgument: start.size() is 0 or above MaxAxes.
   //   kOutOfRange: a position beyond +-kMaxPositionRaw.
   [[nodiscard]] Status Reset(Span<const PositionQ32_32> start) {
-    if (start.empty() || start.size() > static_cast<size_t>(MaxAxes)) return Status::InvalidArgument();
+    if (start.empty() || start.size() > static_cast<size_t>(MaxAxes))
+      return Status::InvalidArgument();
     for (const PositionQ32_32& p : start) {
       if (p.raw() > kMaxPositionRaw || p.raw() < -kMaxPositionRaw) return Status::OutOfRange();
     }
@@ -167,7 +168,8 @@ class Interpolator {
     StopAxis plan[kAxes];
     bool fits = true;
     for (int i = 0; i < n; ++i) {
-      const Result<StopAxis> axis = PlanStopAxis(step[i], a_max[static_cast<size_t>(i)].raw(), position(i).raw(), t);
+      const Result<StopAxis> axis =
+          PlanStopAxis(step[i], a_max[static_cast<size_t>(i)].raw(), position(i).raw(), t);
       if (!axis.ok()) {
         HoldNow();
         return axis.status();
@@ -184,7 +186,8 @@ class Interpolator {
       stop_switch_[i] = plan[i].switch_after;
       stop_slow_d2_[i] = plan[i].slow_d2;
       rest[i] = plan[i].rest;
-      if (plan[i].switch_after != 0 && plan[i].switch_after < first_phase) first_phase = plan[i].switch_after;
+      if (plan[i].switch_after != 0 && plan[i].switch_after < first_phase)
+        first_phase = plan[i].switch_after;
     }
     remaining_ = first_phase;
     stop_elapsed_ = first_phase;
@@ -231,7 +234,8 @@ class Interpolator {
   [[nodiscard]] Status TryPush(const SegmentType& segment) {
     if (stop_requested()) return Status::Unavailable();
     if (push_axis_ > 0) return Status::InvalidArgument();
-    if (!segment.IsWellFormed() || segment.axis_count != axis_count_) return Status::InvalidArgument();
+    if (!segment.IsWellFormed() || segment.axis_count != axis_count_)
+      return Status::InvalidArgument();
     bool wide = false;
     for (int i = 0; i < axis_count_; ++i) {
       const AxisCubic& axis = segment.axes[i];
@@ -435,7 +439,8 @@ class Interpolator {
   static constexpr uint64_t NonNegative(int64_t v) { return ~static_cast<uint64_t>(v) >> 63; }
 
   static constexpr int32_t RoundBiasedPosition(int64_t q) {
-    return static_cast<int32_t>(static_cast<uint32_t>((static_cast<uint64_t>(q) + NonNegative(q)) >> 32));
+    return static_cast<int32_t>(
+        static_cast<uint32_t>((static_cast<uint64_t>(q) + NonNegative(q)) >> 32));
   }
 
   // The feed-forward (s_prev + s_next) / 2 in Q16.16 is twice_step / 2^17, rounded the same way:
@@ -444,8 +449,9 @@ class Interpolator {
   // latter into an arithmetic shift, which SSE2 lacks.)
   static constexpr int32_t RoundFeedForward(int64_t twice_step) {
     // 2^16 - 1 + [v >= 0] written as 2^16 - [v < 0]: one subtract of the sign bit on ARMv7-M.
-    const uint64_t v = static_cast<uint64_t>(twice_step) +
-                       ((uint32_t{1} << 16) - static_cast<uint32_t>(static_cast<uint64_t>(twice_step) >> 63));
+    const uint64_t v =
+        static_cast<uint64_t>(twice_step) +
+        ((uint32_t{1} << 16) - static_cast<uint32_t>(static_cast<uint64_t>(twice_step) >> 63));
     return static_cast<int32_t>(static_cast<uint32_t>(v >> 17));
   }
 
@@ -513,7 +519,9 @@ class Interpolator {
   static Result<StopAxis> PlanStopAxis(int64_t step, int64_t a_raw, int64_t position, uint32_t t) {
     const uint64_t m = Magnitude(step);
     const bool negative = step < 0;
-    const auto signed_of = [negative](uint64_t v) { return negative ? -static_cast<int64_t>(v) : static_cast<int64_t>(v); };
+    const auto signed_of = [negative](uint64_t v) {
+      return negative ? -static_cast<int64_t>(v) : static_cast<int64_t>(v);
+    };
     StopAxis out;
     const uint64_t q = m / t;
     const uint64_t r = m - q * t;
@@ -541,8 +549,8 @@ class Interpolator {
     out.slow_d2 = -signed_of(q2);
     // Distance = T m - sum over k = 1..T of the falls so far F(k) = q2 k + min(k, r2), exact.
     const uint64_t tt = t;
-    const Int128 falls_sum = Add(MulU64(q2, tt * (tt + 1u) / 2u),
-                                 Int128{0, r2 * (r2 + 1u) / 2u + r2 * (tt - r2)});
+    const Int128 falls_sum =
+        Add(MulU64(q2, tt * (tt + 1u) / 2u), Int128{0, r2 * (r2 + 1u) / 2u + r2 * (tt - r2)});
     const Int128 distance = Sub(MulU64(m, tt), falls_sum);
     const Int128 rest = Add(Int128::FromInt64(position), negative ? Negate(distance) : distance);
     if (rest > Int128::FromInt64(kMaxPositionRaw) || rest < Int128::FromInt64(-kMaxPositionRaw)) {

@@ -29,7 +29,8 @@ class PlanReader {
   // Returns:
   //   kOk
   //   kCorruptData  anything wrong with the blob
-  [[nodiscard]] Status Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanError* error = nullptr);
+  [[nodiscard]] Status Open(Span<const uint8_t> blob, MoveStorage& scratch,
+                            PlanError* error = nullptr);
 
   // Opens a plan that arrives through `source` (a ChunkStream: plan_source.h), which must outlive
   // the reader. Checks the header and the axis records; each move is checked when NextMove reads
@@ -84,12 +85,14 @@ class PlanReader {
   // Returns: kOk; kInvalidArgument for a move that is not kSegments; kOutOfRange for a knot or
   // axis past the move's; kCorruptData when the knot is beyond the format's bounds (never for a
   // blob that passed Open).
-  [[nodiscard]] Status ReadKnot(const MoveStorage& move, uint32_t knot, uint32_t axis, PlanKnot* out) const;
+  [[nodiscard]] Status ReadKnot(const MoveStorage& move, uint32_t knot, uint32_t axis,
+                                PlanKnot* out) const;
 
  private:
   // A move record's fixed header, as read.
   struct MoveFrame {
-    uint32_t bytes = 0, ticks = 0, dwell = 0, trigger = 0, pieces = 0, spans = 0, entries = 0, runs = 0;
+    uint32_t bytes = 0, ticks = 0, dwell = 0, trigger = 0, pieces = 0, spans = 0, entries = 0,
+             runs = 0;
     uint8_t profile_type = 0, kind = 0;
     uint16_t profile_pieces = 0;
     uint32_t reserved = 0;
@@ -102,7 +105,8 @@ class PlanReader {
   // NextMove on a streamed plan; reached through streamed_next_ only, so that a firmware that
   // never streams does not link it (--gc-sections).
   static Status NextStreamedMove(PlanReader& self, MoveStorage& out, PlanError* error);
-  Status DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes, PlanError* error) const;
+  Status DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes,
+                    PlanError* error) const;
   // What both kinds of move check and store alike. TimingFieldError: the byte (in the record) of
   // the first timing field out of bounds (ticks 4, dwell 8, trigger 12), or 0 when all hold.
   static uint32_t TimingFieldError(const MoveFrame& frame);
@@ -113,8 +117,8 @@ class PlanReader {
   Status DecodeSegmentsMove(size_t offset, uint32_t index, const MoveFrame& frame, MoveStorage& out,
                             size_t* record_bytes, PlanError* error) const;
   // Validates runs [0, count) at `runs_at` against `ticks`; *segments gets the sum of their counts.
-  Status CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index, uint64_t* segments,
-                   PlanError* error) const;
+  Status CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index,
+                   uint64_t* segments, PlanError* error) const;
 
   Span<const uint8_t> blob_;  // streamed: the source's window when the current move was read
   PlanByteSource* source_ = nullptr;

@@ -17,11 +17,11 @@ namespace glidepath {
 
 // What one tick was, besides its setpoints.
 struct TickInfo {
-  uint64_t tick = 0;        // 0 for the start position, then 1, 2, ...
+  uint64_t tick = 0;  // 0 for the start position, then 1, 2, ...
   RunState state = RunState::kIdle;
-  uint32_t move = 0;        // the move (or the dwell after it) this tick belongs to
-  bool dwell = false;       // holding after a move
-  bool trigger = false;     // the camera-trigger output should be on
+  uint32_t move = 0;     // the move (or the dwell after it) this tick belongs to
+  bool dwell = false;    // holding after a move
+  bool trigger = false;  // the camera-trigger output should be on
 };
 
 // Everything a firmware needs to run a plan from flash, in fixed storage: the reader, one move's
@@ -135,7 +135,8 @@ class PlanRunner {
     const uint64_t tick = next_tick_++;
     if (tick == 0) {
       for (uint32_t a = 0; a < axis_count(); ++a) {
-        out[a].position = static_cast<int32_t>(interpolator_.position(static_cast<int>(a)).RoundToInteger());
+        out[a].position =
+            static_cast<int32_t>(interpolator_.position(static_cast<int>(a)).RoundToInteger());
         out[a].velocity = VelocityQ16_16::FromRaw(0);
       }
       return TickInfo{tick, interpolator_.state(), 0, false, false};

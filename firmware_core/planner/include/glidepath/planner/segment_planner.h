@@ -120,7 +120,8 @@ class SegmentPlanner {
       hold_left_ = move_->trigger_ticks();
       return Status::Ok();
     }
-    if ((phase_ == Phase::kMove || phase_ == Phase::kTrigger) && move_->dwell_ticks() > move_->trigger_ticks()) {
+    if ((phase_ == Phase::kMove || phase_ == Phase::kTrigger) &&
+        move_->dwell_ticks() > move_->trigger_ticks()) {
       phase_ = Phase::kDwell;
       hold_left_ = move_->dwell_ticks() - move_->trigger_ticks();
       return Status::Ok();
@@ -202,7 +203,7 @@ class SegmentPlanner {
   uint32_t run_ = 0;           // the next run to read
   uint32_t repeats_left_ = 0;  // segments left in the current run
   uint32_t run_ticks_ = 0;
-  uint32_t hold_left_ = 0;     // ticks left in the trigger pulse or the dwell
+  uint32_t hold_left_ = 0;  // ticks left in the trigger pulse or the dwell
   uint64_t planned_ticks_ = 0;
   // The velocity sampled at j_ (Start refuses more axes than MaxAxes). Where the last segment
   // ended is the sink's producer_end(), not held twice.
