@@ -238,8 +238,9 @@ class Planner {
     std::size_t count = 1;
     for (;; ++count) {
       const std::size_t size = window.window.pieces.size();
-      if (window.window.ends_run || jerk_limited || size < 2 ||
-          windows.CutNear(ThreeQuarters(size)) == size) {
+      const bool keep_all = window.window.ends_run || jerk_limited || size < 2;
+      const std::size_t cut = keep_all ? size : windows.CutNear(ThreeQuarters(size));
+      if (cut == size) {
         PlannedMove whole = PartOf(window, size, start_speed, std::nullopt);
         const bool done = window.window.ends_run;
         if (!done) windows.CommitUpTo(size);
@@ -251,7 +252,6 @@ class Planner {
         window = PlanWindow(NextWindow(windows, first), 0.0);
         continue;
       }
-      const std::size_t cut = windows.CutNear(ThreeQuarters(size));
       PlannedMove part = PartOf(window, cut, start_speed, std::nullopt);
       windows.CommitUpTo(cut);
       FlowWindow next = NextWindow(windows, first);
