@@ -1,6 +1,8 @@
 // AxisCubic builders: exact integer differences from end conditions, and the proven overflow bound.
 #include "glidepath/segment/axis_cubic.h"
 
+#include <stddef.h>
+
 #include "glidepath/base/wide.h"
 
 namespace glidepath {
@@ -19,66 +21,74 @@ int64_t Choose3(uint32_t n) {
   return static_cast<int64_t>(uint64_t{n} * (n - 1u) / 2u * (n - 2u) / 3u);
 }
 
-// P0 + k*d1 + C(k,2)*d2 + C(k,3)*d3 in 128 bits (no term can overflow for k <= 2^16).
-Int128 Evaluate(int64_t p0, int64_t d1, int64_t d2, int64_t d3, uint32_t k) {
-  Int128 sum = Wide(p0);
-  sum = Add(sum, MulS64(static_cast<int64_t>(k), d1));
-  sum = Add(sum, MulS64(Choose2(k), d2));
-  return Add(sum, MulS64(Choose3(k), d3));
+// The sum of coeff[i] * x[i], exact. Every quantity below is such a sum over x = (P0, d1, d2, d3)
+// with coefficients of at most 18 C(N,3) < 2^52 for N <= kMaxSegmentTicks, so each product is
+// below 2^115 and the sum of four fits 128 bits. One loop for every bound keeps FromDifferences
+// small: it was each formula written out in 128-bit steps, 1.7 KB on the Cortex-M4.
+Int128 Dot(const int64_t (&coeff)[4], const int64_t (&x)[4]) {
+  Int128 sum;
+  for (int i = 0; i < 4; ++i) {
+    if (coeff[i] == 1) {
+      sum = Add(sum, Wide(x[i]));
+    } else if (coeff[i] != 0) {
+      sum = Add(sum, MulS64(coeff[i], x[i]));
+    }
+  }
+  return sum;
 }
 
-// Largest magnitude of a real cubic over k in [0, N], bounded by its Bezier control points (the
-// curve lies in their convex hull), times 18 to keep them integer. With t = k/N the polynomial
-// is P0 + b1 t + b2 t^2 + b3 t^3, b1 = N(d1 - d2/2 + d3/3), b2 = N^2 (d2 - d3)/2, b3 = N^3 d3/6,
-// and the control points are P0, P0 + b1/3, P0 + (2 b1 + b2)/3, P(N).
-Int128 PositionBound18(int64_t p0, int64_t d1, int64_t d2, int64_t d3, uint32_t n) {
-  const int64_t wide_n = static_cast<int64_t>(n);
-  const Int128 p0_18 = MulS64(p0, 18);
-  // 6 b1 = N (6 d1 - 3 d2 + 2 d3); 6 b2 = 3 N^2 (d2 - d3).
-  const Int128 six_b1 =
-      MulS128S64(Add(Add(MulS64(d1, 6), MulS64(d2, -3)), MulS64(d3, 2)), wide_n);
-  const Int128 six_b2 = MulS128S64(Sub(Wide(d2), Wide(d3)), 3 * wide_n * wide_n);
-  const Int128 c1 = Add(p0_18, six_b1);
-  const Int128 c2 = Add(Add(p0_18, MulS128S64(six_b1, 2)), six_b2);
-  const Int128 c3 = MulS128S64(Evaluate(p0, d1, d2, d3, n), 18);
-  return Max(Max(Abs(p0_18), Abs(c1)), Max(Abs(c2), Abs(c3)));
+// The largest |Dot(row, x)| over the rows.
+Int128 LargestMagnitude(const int64_t (*rows)[4], size_t count, const int64_t (&x)[4]) {
+  Int128 largest;
+  for (size_t i = 0; i < count; ++i) largest = Max(largest, Abs(Dot(rows[i], x)));
+  return largest;
 }
 
-// Largest magnitude of the step D1(j) = d1 + j d2 + C(j,2) d3 over j in [0, N], from its quadratic
-// Bezier control points, times 4: 4 d1, 4 d1 + N (2 d2 - d3), 4 D1(N).
-Int128 StepBound4(int64_t d1, int64_t d2, int64_t d3, uint32_t n) {
-  const int64_t wide_n = static_cast<int64_t>(n);
-  const Int128 c0 = MulS64(d1, 4);
-  const Int128 c1 = Add(c0, MulS128S64(Sub(MulS64(d2, 2), Wide(d3)), wide_n));
-  const Int128 end = Add(Add(Wide(d1), MulS64(wide_n, d2)), MulS64(Choose2(n), d3));
-  const Int128 c2 = MulS128S64(end, 4);
-  return Max(Abs(c0), Max(Abs(c1), Abs(c2)));
-}
+// P(k) = P0 + k*d1 + C(k,2)*d2 + C(k,3)*d3 as a row of coefficients over x.
+struct PolynomialAt {
+  int64_t row[4];
+  explicit PolynomialAt(uint32_t k) : row{1, static_cast<int64_t>(k), Choose2(k), Choose3(k)} {}
+};
 
 bool ValidTicks(uint32_t ticks) { return ticks >= 1 && ticks <= kMaxSegmentTicks; }
 
 }  // namespace
 
+// The bounds, exact in 128 bits over x = (P0, d1, d2, d3):
+//   position: the largest magnitude of the real cubic over k in [0, N] is at most that of its
+//     Bezier control points (the curve lies in their convex hull). With t = k/N the polynomial is
+//     P0 + b1 t + b2 t^2 + b3 t^3, b1 = N(d1 - d2/2 + d3/3), b2 = N^2 (d2 - d3)/2, b3 = N^3 d3/6,
+//     and the control points are P0, P0 + b1/3, P0 + (2 b1 + b2)/3 and P(N) (the middle two
+//     times 18 to keep them integer);
+//   step: D1(j) = d1 + j d2 + C(j,2) d3 over j in [0, N], from its quadratic Bezier control
+//     points d1, d1 + N (2 d2 - d3)/4 (times 4) and D1(N);
+//   D2 is linear in k: its extremes are its ends, D2(0) = d2 and D2(N) = d2 + N d3.
 Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int64_t d2, int64_t d3,
                                              uint32_t ticks) {
   if (!ValidTicks(ticks)) return Status::InvalidArgument();
-  const int64_t p = p0.raw();
-  if (PositionBound18(p, d1, d2, d3, ticks) > MulS64(kMaxPositionRaw, 18)) {
+  const int64_t x[4] = {p0.raw(), d1, d2, d3};
+  const int64_t n = static_cast<int64_t>(ticks);
+  const int64_t n2 = n * n;
+  const int64_t choose2 = Choose2(ticks);
+  const Int128 end = Dot({1, n, choose2, Choose3(ticks)}, x);
+  const int64_t inner_points18[2][4] = {{18, 6 * n, -3 * n, 2 * n},
+                                        {18, 12 * n, 3 * n2 - 6 * n, 4 * n - 3 * n2}};
+  if (Max(Abs(Wide(x[0])), Abs(end)) > Wide(kMaxPositionRaw) ||
+      LargestMagnitude(inner_points18, 2, x) > MulS64(kMaxPositionRaw, 18)) {
     return Status::Overflow();
   }
-  const Int128 step_bound4 = StepBound4(d1, d2, d3, ticks);
+  const int64_t inner_step4[1][4] = {{0, 4, 2 * n, -n}};
+  const Int128 end_steps = Max(Abs(Wide(d1)), Abs(Dot({0, 1, n, choose2}, x)));
+  const Int128 step_bound4 = Max(ShiftLeft(end_steps, 2), LargestMagnitude(inner_step4, 1, x));
   if (step_bound4 >= MulS64(kMaxStepRaw, 4)) return Status::Overflow();
-  // D2 is linear in k: its extremes are its ends, D2(0) = d2 and D2(N) = d2 + N d3.
-  if (!Add(Wide(d2), MulS64(static_cast<int64_t>(ticks), d3)).FitsInt64()) {
-    return Status::Overflow();
-  }
+  if (!Dot({0, 0, 1, n}, x).FitsInt64()) return Status::Overflow();
   AxisCubic cubic;
-  cubic.p0_ = p;
+  cubic.p0_ = x[0];
   cubic.d1_ = d1;
   cubic.d2_ = d2;
   cubic.d3_ = d3;
   cubic.ticks_ = ticks;
-  cubic.end_ = Evaluate(p, d1, d2, d3, ticks).ToInt64Unchecked();
+  cubic.end_ = end.ToInt64Unchecked();
   cubic.feed_forward_fits_ = !(step_bound4 > MulS64(kMaxFeedForwardStepRaw, 4));
   return cubic;
 }
@@ -122,12 +132,10 @@ Result<AxisCubic> AxisCubic::FromHermite(PositionQ32_32 p0, VelocityQ32_32 v0, P
   if (!ValidTicks(ticks)) return Status::InvalidArgument();
   const int64_t n = static_cast<int64_t>(ticks);
   // In t = k/N: c1 = v0 N, c2 = 3 (p1 - p0) - (2 v0 + v1) N, c3 = -2 (p1 - p0) + (v0 + v1) N.
-  const Int128 delta = Sub(Wide(p1.raw()), Wide(p0.raw()));
-  const Int128 v0_n = MulS64(v0.raw(), n);
-  const Int128 v1_n = MulS64(v1.raw(), n);
-  const Int128 c1 = v0_n;
-  const Int128 c2 = Sub(MulS128S64(delta, 3), Add(MulS128S64(v0_n, 2), v1_n));
-  const Int128 c3 = Add(MulS128S64(delta, -2), Add(v0_n, v1_n));
+  const int64_t ends[4] = {p1.raw(), p0.raw(), v0.raw(), v1.raw()};
+  const Int128 c1 = Dot({0, 0, n, 0}, ends);
+  const Int128 c2 = Dot({3, -3, -2 * n, -n}, ends);
+  const Int128 c3 = Dot({-2, 2, n, n}, ends);
   return FromNormalized(p0.raw(), c1, c2, c3, ticks);
 }
 
@@ -138,7 +146,7 @@ Result<AxisCubic> AxisCubic::FromPowerBasis(PositionQ32_32 c0, PositionQ32_32 c1
 
 Result<PositionQ32_32> AxisCubic::PositionAt(uint32_t k) const {
   if (k > ticks_) return Status::OutOfRange();
-  const Int128 p = Evaluate(p0_, d1_, d2_, d3_, k);
+  const Int128 p = Dot(PolynomialAt(k).row, {p0_, d1_, d2_, d3_});
   GLIDEPATH_ASSERT(p.FitsInt64());  // guaranteed by the bound checked at construction
   return PositionQ32_32::FromRaw(p.ToInt64Unchecked());
 }

@@ -22,6 +22,16 @@ endif()
 list(GET qemu_machines 0 mps2_machine)
 set(cpu ${GLIDEPATH_ARM_CPU})
 
+# The most flash the linked core may take in the plan firmware (bytes, .text + .rodata of the
+# libglidepath_core.a objects in the map), checked by the link check of every plan_firmware_* and
+# plan_cost_* image: the figure the flash cut reached, so that it cannot grow back unnoticed (the
+# streamed image, plan_stream_long_program, links the chunk reader besides and is not held to
+# it). Issue 17's targets are 12288 on the Cortex-M4 and 13312 on the Cortex-M0+; lower these as
+# the core shrinks (toolchain/README.md).
+set(core_flash_ceiling_cortex-m4 14234)
+set(core_flash_ceiling_cortex-m0plus 15878)
+set(core_flash_ceiling "${core_flash_ceiling_${cpu}}")
+
 if(BUILD_TESTING)
   find_program(GLIDEPATH_ARM_NM NAMES arm-none-eabi-nm REQUIRED)
   find_program(GLIDEPATH_ARM_SIZE NAMES arm-none-eabi-size REQUIRED)
@@ -58,10 +68,14 @@ function(glidepath_add_firmware name)
   set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS
     ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/ld/${board_script} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/ld/sections.ld)
   if(BUILD_TESTING AND NOT ARG_NO_LINK_CHECK)
+    set(ceiling)
+    if(core_flash_ceiling AND name MATCHES "^plan_(firmware|cost)_")
+      set(ceiling --core-flash-max ${core_flash_ceiling})
+    endif()
     add_test(NAME ${cpu}.link_check.${name}
       COMMAND ${check_link} --nm ${GLIDEPATH_ARM_NM} --elf $<TARGET_FILE:${name}>
               --map $<TARGET_FILE_DIR:${name}>/${name}.map
-              --size ${GLIDEPATH_ARM_SIZE} --archive $<TARGET_FILE:glidepath::core>)
+              --size ${GLIDEPATH_ARM_SIZE} --archive $<TARGET_FILE:glidepath::core> ${ceiling})
   endif()
 endfunction()
 
@@ -115,6 +129,13 @@ if(BUILD_TESTING)
   add_test(NAME ${cpu}.link_check.rejects_rule_breaker
     COMMAND ${check_link} --nm ${GLIDEPATH_ARM_NM} --elf $<TARGET_FILE:rule_breaker>
             --expect-reject heap,new-delete,float)
+  # The flash ceiling's negative test: tick_cost's core (the interpolator's segment builder,
+  # some KB) against a ceiling of one byte must be rejected for it.
+  add_test(NAME ${cpu}.link_check.rejects_core_above_its_flash_ceiling
+    COMMAND ${check_link} --nm ${GLIDEPATH_ARM_NM} --elf $<TARGET_FILE:tick_cost>
+            --map $<TARGET_FILE_DIR:tick_cost>/tick_cost.map
+            --size ${GLIDEPATH_ARM_SIZE} --archive $<TARGET_FILE:glidepath::core>
+            --core-flash-max 1 --expect-reject core-flash)
 endif()
 
 # The firmware example: a plan made by the host's `glidepath plan` at build time (plan.h),
