@@ -12,8 +12,6 @@ Int128 Wide(int64_t v) { return Int128::FromInt64(v); }
 
 Int128 Abs(Int128 v) { return v.is_negative() ? Negate(v) : v; }
 
-Int128 Max(Int128 a, Int128 b) { return a < b ? b : a; }
-
 // C(n,2) and C(n,3) for n <= kMaxSegmentTicks (at most 2^31 and 2^47).
 int64_t Choose2(uint32_t n) { return static_cast<int64_t>(uint64_t{n} * (n - 1u) / 2u); }
 int64_t Choose3(uint32_t n) {
@@ -23,8 +21,9 @@ int64_t Choose3(uint32_t n) {
 
 // The sum of coeff[i] * x[i], exact. Every quantity below is such a sum over x = (P0, d1, d2, d3)
 // with coefficients of at most 18 C(N,3) < 2^52 for N <= kMaxSegmentTicks, so each product is
-// below 2^115 and the sum of four fits 128 bits. One loop for every bound keeps FromDifferences
-// small: it was each formula written out in 128-bit steps, 1.7 KB on the Cortex-M4.
+// below 2^115 and the sum of four fits 128 bits. One loop over rows of coefficients for every
+// bound keeps FromDifferences small: it was each formula written out in 128-bit steps, 1.7 KB on
+// the Cortex-M4.
 Int128 Dot(const int64_t (&coeff)[4], const int64_t (&x)[4]) {
   Int128 sum;
   for (int i = 0; i < 4; ++i) {
@@ -37,18 +36,21 @@ Int128 Dot(const int64_t (&coeff)[4], const int64_t (&x)[4]) {
   return sum;
 }
 
-// The largest |Dot(row, x)| over the rows.
-Int128 LargestMagnitude(const int64_t (*rows)[4], size_t count, const int64_t (&x)[4]) {
-  Int128 largest;
-  for (size_t i = 0; i < count; ++i) largest = Max(largest, Abs(Dot(rows[i], x)));
-  return largest;
-}
-
-// P(k) = P0 + k*d1 + C(k,2)*d2 + C(k,3)*d3 as a row of coefficients over x.
-struct PolynomialAt {
-  int64_t row[4];
-  explicit PolynomialAt(uint32_t k) : row{1, static_cast<int64_t>(k), Choose2(k), Choose3(k)} {}
+// The limits of FromDifferences' rows, for |Dot(row, x)|: a value above `refused` makes the cubic
+// overflow; one above `feed_forward` (a step's) makes its feed-forward saturate.
+struct Bound {
+  Int128 refused;
+  Int128 feed_forward;
 };
+enum BoundKind { kPosition, kPosition18, kStep, kStep4 };
+constexpr Int128 kUnbounded{INT64_MAX, UINT64_MAX};
+constexpr Bound kBounds[] = {
+    {Int128::FromInt64(kMaxPositionRaw), kUnbounded},
+    {MulS64(kMaxPositionRaw, 18), kUnbounded},
+    {Int128::FromInt64(kMaxStepRaw - 1), Int128::FromInt64(kMaxFeedForwardStepRaw)},
+    {Sub(MulS64(kMaxStepRaw, 4), Int128::FromInt64(1)), MulS64(kMaxFeedForwardStepRaw, 4)}};
+// The bound of each of FromDifferences' rows.
+constexpr BoundKind kRowBounds[] = {kPosition, kPosition18, kPosition18, kStep, kStep4};
 
 bool ValidTicks(uint32_t ticks) { return ticks >= 1 && ticks <= kMaxSegmentTicks; }
 
@@ -70,17 +72,29 @@ Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int6
   const int64_t n = static_cast<int64_t>(ticks);
   const int64_t n2 = n * n;
   const int64_t choose2 = Choose2(ticks);
-  const Int128 end = Dot({1, n, choose2, Choose3(ticks)}, x);
-  const int64_t inner_points18[2][4] = {{18, 6 * n, -3 * n, 2 * n},
-                                        {18, 12 * n, 3 * n2 - 6 * n, 4 * n - 3 * n2}};
-  if (Max(Abs(Wide(x[0])), Abs(end)) > Wide(kMaxPositionRaw) ||
-      LargestMagnitude(inner_points18, 2, x) > MulS64(kMaxPositionRaw, 18)) {
+  // P0 and d1, the first control points of the position and of the step, are int64 already:
+  // compared as such, they need no 128-bit row.
+  const int64_t p = x[0];
+  if (p > kMaxPositionRaw || p < -kMaxPositionRaw || d1 >= kMaxStepRaw || d1 <= -kMaxStepRaw) {
     return Status::Overflow();
   }
-  const int64_t inner_step4[1][4] = {{0, 4, 2 * n, -n}};
-  const Int128 end_steps = Max(Abs(Wide(d1)), Abs(Dot({0, 1, n, choose2}, x)));
-  const Int128 step_bound4 = Max(ShiftLeft(end_steps, 2), LargestMagnitude(inner_step4, 1, x));
-  if (step_bound4 >= MulS64(kMaxStepRaw, 4)) return Status::Overflow();
+  bool feed_forward_fits = d1 <= kMaxFeedForwardStepRaw && d1 >= -kMaxFeedForwardStepRaw;
+  const int64_t rows[][4] = {{1, n, choose2, Choose3(ticks)},  // P(N) first: the end, kept
+                             {18, 6 * n, -3 * n, 2 * n},
+                             {18, 12 * n, 3 * n2 - 6 * n, 4 * n - 3 * n2},
+                             {0, 1, n, choose2},
+                             {0, 4, 2 * n, -n}};
+  static_assert(sizeof(rows) / sizeof(rows[0]) == sizeof(kRowBounds) / sizeof(kRowBounds[0]),
+                "a bound for every row");
+  Int128 end;
+  for (size_t i = 0; i < sizeof(kRowBounds) / sizeof(kRowBounds[0]); ++i) {
+    const Int128 value = Dot(rows[i], x);
+    if (i == 0) end = value;
+    const Int128 magnitude = Abs(value);
+    const Bound& bound = kBounds[kRowBounds[i]];
+    if (magnitude > bound.refused) return Status::Overflow();
+    if (magnitude > bound.feed_forward) feed_forward_fits = false;
+  }
   if (!Dot({0, 0, 1, n}, x).FitsInt64()) return Status::Overflow();
   AxisCubic cubic;
   cubic.p0_ = x[0];
@@ -89,7 +103,7 @@ Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int6
   cubic.d3_ = d3;
   cubic.ticks_ = ticks;
   cubic.end_ = end.ToInt64Unchecked();
-  cubic.feed_forward_fits_ = !(step_bound4 > MulS64(kMaxFeedForwardStepRaw, 4));
+  cubic.feed_forward_fits_ = feed_forward_fits;
   return cubic;
 }
 
@@ -146,7 +160,7 @@ Result<AxisCubic> AxisCubic::FromPowerBasis(PositionQ32_32 c0, PositionQ32_32 c1
 
 Result<PositionQ32_32> AxisCubic::PositionAt(uint32_t k) const {
   if (k > ticks_) return Status::OutOfRange();
-  const Int128 p = Dot(PolynomialAt(k).row, {p0_, d1_, d2_, d3_});
+  const Int128 p = Dot({1, k, Choose2(k), Choose3(k)}, {p0_, d1_, d2_, d3_});
   GLIDEPATH_ASSERT(p.FitsInt64());  // guaranteed by the bound checked at construction
   return PositionQ32_32::FromRaw(p.ToInt64Unchecked());
 }
