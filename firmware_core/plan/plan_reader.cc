@@ -40,6 +40,14 @@ Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uin
   return status;
 }
 
+Status Corrupt(PlanError* error, PlanField field, uint32_t move, size_t offset) {
+  return Fail(error, Status::CorruptData(), field, move, 0, offset);
+}
+
+Status CorruptAt(PlanError* error, PlanField field, uint32_t move, uint32_t index, size_t offset) {
+  return Fail(error, Status::CorruptData(), field, move, index, offset);
+}
+
 const char* PlanFieldName(PlanField field) {
   switch (field) {
     case PlanField::kNone:
@@ -86,15 +94,13 @@ const char* PlanFieldName(PlanField field) {
 __attribute__((always_inline)) inline Status PlanReader::ReadHeaderStart(Span<const uint8_t> bytes,
                                                                          PlanHeader* h,
                                                                          PlanError* error) const {
-  const Status corrupt = Status::CorruptData();
   const uint8_t* const p = bytes.data();
   for (size_t i = 0; i < sizeof(kPlanMagic); ++i) {
-    if (p[i] != kPlanMagic[i]) return Fail(error, corrupt, PlanField::kMagic, 0, 0, 0);
+    if (p[i] != kPlanMagic[i]) return Corrupt(error, PlanField::kMagic, 0, 0);
   }
-  if (LoadU16LE(p + 4) != kPlanVersion) return Fail(error, corrupt, PlanField::kVersion, 0, 0, 4);
+  if (LoadU16LE(p + 4) != kPlanVersion) return Corrupt(error, PlanField::kVersion, 0, 4);
   h->total_bytes = LoadU32LE(p + 8);
-  if (LoadU16LE(p + 6) != kPlanHeaderBytes)
-    return Fail(error, corrupt, PlanField::kHeader, 0, 0, 6);
+  if (LoadU16LE(p + 6) != kPlanHeaderBytes) return Corrupt(error, PlanField::kHeader, 0, 6);
   return Status::Ok();
 }
 
@@ -103,7 +109,6 @@ __attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(Span<c
                                                                           PlanError* error) {
   // The fixed header's fields are loaded where they lie, each checked in the order it lies, so
   // that an error names its own byte.
-  const Status corrupt = Status::CorruptData();
   const uint8_t* const p = bytes.data();
   PlanHeader& h = *out;
   h.tick_hz = LoadU32LE(p + 12);
@@ -121,7 +126,7 @@ __attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(Span<c
                             : h.total_ticks < 2 || h.total_ticks > kMaxPlanTicks + 1 ? 24
                             : LoadU32LE(p + 44) != 0                                 ? 44
                                                                                      : 0;
-  if (bad_header != 0) return Fail(error, corrupt, PlanField::kHeader, 0, 0, bad_header);
+  if (bad_header != 0) return Corrupt(error, PlanField::kHeader, 0, bad_header);
   h.axis_count = axis_count;
 
   ByteReader r(bytes);
@@ -134,7 +139,7 @@ __attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(Span<c
     axis.max_counts = LoadI32LE(p + at + 4);
     const int64_t v_max = LoadI64LE(p + at + 8), a_max = LoadI64LE(p + at + 16);
     if (axis.min_counts > axis.max_counts || v_max < 0 || a_max < 0) {
-      return Fail(error, corrupt, PlanField::kAxis, 0, i, at);
+      return CorruptAt(error, PlanField::kAxis, 0, i, at);
     }
     axis.v_max = VelocityQ32_32::FromRaw(v_max);
     axis.a_max = AccelQ32_32::FromRaw(a_max);
@@ -148,17 +153,16 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   blob_ = Span<const uint8_t>();
   source_ = nullptr;
   streamed_next_ = nullptr;
-  const Status corrupt = Status::CorruptData();
   if (blob.size() < kPlanHeaderBytes + kPlanChecksumBytes)
-    return Fail(error, corrupt, PlanField::kSize, 0, 0, 0);
+    return Corrupt(error, PlanField::kSize, 0, 0);
   PlanHeader h;
   GLIDEPATH_TRY(ReadHeaderStart(blob, &h, error));
-  if (h.total_bytes != blob.size()) return Fail(error, corrupt, PlanField::kSize, 0, 0, 8);
+  if (h.total_bytes != blob.size()) return Corrupt(error, PlanField::kSize, 0, 8);
 
   // The checksum covers everything before it; check it before trusting any count.
   const size_t crc_offset = blob.size() - kPlanChecksumBytes;
   if (Crc32::Of(blob.first(crc_offset)) != LoadU32LE(blob.data() + crc_offset)) {
-    return Fail(error, corrupt, PlanField::kChecksum, 0, 0, crc_offset);
+    return Corrupt(error, PlanField::kChecksum, 0, crc_offset);
   }
   GLIDEPATH_TRY(ReadHeaderFields(blob, &h, error));
   const uint32_t axis_count = h.axis_count;
@@ -181,7 +185,7 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
     for (uint32_t a = 0; a < axis_count && m > 0; ++a) {
       if (scratch.start(a) != previous_end[a]) {
         blob_ = Span<const uint8_t>();
-        return Fail(error, corrupt, PlanField::kJoin, m, a, offset);
+        return CorruptAt(error, PlanField::kJoin, m, a, offset);
       }
     }
     for (uint32_t a = 0; a < axis_count; ++a) previous_end[a] = scratch.end(a);
@@ -203,7 +207,7 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
                                                           : 0;
   if (bad_total != 0) {
     blob_ = Span<const uint8_t>();
-    return Fail(error, corrupt, PlanField::kTotals, 0, 0, bad_total);
+    return Corrupt(error, PlanField::kTotals, 0, bad_total);
   }
   open_ = true;
   Rewind();
@@ -220,7 +224,7 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   PlanHeader h;
   GLIDEPATH_TRY(ReadHeaderStart(source.window(), &h, error));
   if (h.total_bytes < kPlanHeaderBytes + kPlanChecksumBytes) {
-    return Fail(error, Status::CorruptData(), PlanField::kSize, 0, 0, 8);
+    return Corrupt(error, PlanField::kSize, 0, 8);
   }
   // The axis records follow the header; the axis count is checked as they are read.
   const size_t axes_end = kPlanHeaderBytes + kMaxPlanAxes * kPlanAxisBytes;
@@ -259,18 +263,17 @@ Status PlanReader::ReadRun(const MoveStorage& move, uint32_t run, PlanRun* out) 
 
 Status PlanReader::CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index,
                              uint64_t* segments, PlanError* error) const {
-  const Status corrupt = Status::CorruptData();
   uint64_t run_ticks = 0, run_segments = 0;
   for (uint32_t i = 0; i < count; ++i) {
     PlanRun run;
     if (!ReadRunAt(blob_, runs_at + static_cast<size_t>(i) * kPlanRunBytes, &run).ok()) {
-      return Fail(error, corrupt, PlanField::kRuns, index, i, runs_at);
+      return CorruptAt(error, PlanField::kRuns, index, i, runs_at);
     }
     run_ticks += uint64_t{run.segment_ticks} * run.count;
     run_segments += run.count;
-    if (run_ticks > ticks) return Fail(error, corrupt, PlanField::kRuns, index, i, runs_at);
+    if (run_ticks > ticks) return CorruptAt(error, PlanField::kRuns, index, i, runs_at);
   }
-  if (run_ticks != ticks) return Fail(error, corrupt, PlanField::kRuns, index, count, runs_at);
+  if (run_ticks != ticks) return CorruptAt(error, PlanField::kRuns, index, count, runs_at);
   *segments = run_segments;
   return Status::Ok();
 }
@@ -295,12 +298,11 @@ void PlanReader::StoreMoveFrame(const MoveFrame& f, uint32_t index, size_t runs_
 
 Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes,
                               PlanError* error) const {
-  const Status corrupt = Status::CorruptData();
   ByteReader r(blob_);
-  if (!r.Seek(offset).ok()) return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+  if (!r.Seek(offset).ok()) return Corrupt(error, PlanField::kMoveRecord, index, offset);
   // The fixed header, its bounds checked once by the reader, then loaded field by field.
   if (!r.Skip(kPlanMoveHeaderBytes).ok())
-    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+    return Corrupt(error, PlanField::kMoveRecord, index, offset);
   const uint8_t* frame = blob_.data() + offset;
   MoveFrame f;
   uint32_t* const words[] = {&f.bytes,  &f.ticks, &f.dwell,   &f.trigger,
@@ -326,7 +328,7 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
       uint64_t{spans} * kPlanSpanRecordBytes + uint64_t{entries} * kPlanEntryRecordBytes +
       uint64_t{profile_pieces} * kPlanProfilePieceBytes + uint64_t{runs} * kPlanRunBytes;
   if (implied != bytes || bytes > blob_.size() - offset)
-    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+    return Corrupt(error, PlanField::kMoveRecord, index, offset);
   // The field that is wrong, by its byte in the record.
   const uint32_t bad_timing = TimingFieldError(f);
   const uint32_t bad_field = bad_timing != 0      ? bad_timing
@@ -337,23 +339,22 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
                              : profile_pieces < 1 ? 34
                              : reserved32 != 0    ? 36
                                                   : 0;
-  if (bad_field != 0)
-    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
+  if (bad_field != 0) return Corrupt(error, PlanField::kMoveRecord, index, offset + bad_field);
 
   // Curve and table records stay in the blob: views over them, checked where they lie, then the
   // joins between the curve's pieces.
   const size_t curve_at = r.position();
   const size_t curve_bytes = size_t{pieces} * axes * kPlanCurveRecordBytes;
-  if (!r.Skip(curve_bytes).ok()) return Fail(error, corrupt, PlanField::kCurve, index, 0, curve_at);
+  if (!r.Skip(curve_bytes).ok()) return Corrupt(error, PlanField::kCurve, index, curve_at);
   const Result<Curve> curve =
       Curve::OverRecords(CurveDesc{pieces, axes}, blob_.subspan(curve_at, curve_bytes));
-  if (!curve.ok()) return Fail(error, corrupt, PlanField::kCurve, index, 0, curve_at);
+  if (!curve.ok()) return Corrupt(error, PlanField::kCurve, index, curve_at);
   for (uint32_t p = 0; p + 1 < pieces; ++p) {
     for (uint32_t a = 0; a < axes; ++a) {
       const PositionQ32_32 end =
           EvaluatePosition(curve->coeffs(p, a), UnitQ2_30::FromRaw(kUnitOneRaw));
       const PositionQ32_32 start = EvaluatePosition(curve->coeffs(p + 1, a), UnitQ2_30::FromRaw(0));
-      if (end != start) return Fail(error, corrupt, PlanField::kCurve, index, p + 1, curve_at);
+      if (end != start) return CorruptAt(error, PlanField::kCurve, index, p + 1, curve_at);
     }
   }
 
@@ -361,21 +362,19 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   const size_t span_bytes = size_t{spans} * kPlanSpanRecordBytes;
   const size_t entry_bytes = size_t{entries} * kPlanEntryRecordBytes;
   if (!r.Skip(span_bytes + entry_bytes).ok())
-    return Fail(error, corrupt, PlanField::kTable, index, 0, table_at);
+    return Corrupt(error, PlanField::kTable, index, table_at);
   const Result<ArcTable> table =
       ArcTable::OverRecords(blob_.subspan(table_at, span_bytes),
                             blob_.subspan(table_at + span_bytes, entry_bytes), pieces);
-  if (!table.ok()) return Fail(error, corrupt, PlanField::kTable, index, 0, table_at);
+  if (!table.ok()) return Corrupt(error, PlanField::kTable, index, table_at);
 
   // The profile stays in the blob: a view over its records, checked where they lie.
   const size_t profile_at = r.position();
   const size_t profile_bytes = size_t{profile_pieces} * kPlanProfilePieceBytes;
-  if (!r.Skip(profile_bytes).ok())
-    return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
+  if (!r.Skip(profile_bytes).ok()) return Corrupt(error, PlanField::kProfile, index, profile_at);
   const ProfileView profile = ProfileView::OverRecords(static_cast<ProfileType>(profile_type),
                                                        blob_.subspan(profile_at, profile_bytes));
-  if (!ValidateProfile(profile).ok())
-    return Fail(error, corrupt, PlanField::kProfile, index, 0, profile_at);
+  if (!ValidateProfile(profile).ok()) return Corrupt(error, PlanField::kProfile, index, profile_at);
 
   // Runs stay in the blob; here they are only checked to add up to the move's ticks.
   const size_t runs_at = r.position();

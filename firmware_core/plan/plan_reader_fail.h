@@ -12,6 +12,13 @@ namespace glidepath {
 __attribute__((noinline)) Status Fail(PlanError* error, Status status, PlanField field,
                                       uint32_t move, uint32_t index, size_t offset);
 
+// Fail with kCorruptData, the reader's usual failure (index 0, or `index`): four or five arguments,
+// in registers but one, where Fail's six put two on the stack at each of some thirty call sites.
+__attribute__((noinline)) Status Corrupt(PlanError* error, PlanField field, uint32_t move,
+                                         size_t offset);
+__attribute__((noinline)) Status CorruptAt(PlanError* error, PlanField field, uint32_t move,
+                                           uint32_t index, size_t offset);
+
 // The source's failure as a plan error at `offset`: a chunk fault, a move too large for the
 // buffer, or (passed on as it is) bytes that have not arrived yet.
 inline Status SourceFail(PlanError* error, Status status, uint32_t move, size_t offset) {

@@ -27,13 +27,12 @@ Status ReadKnotAt(Span<const uint8_t> blob, size_t offset, PlanKnot* out) {
 Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveFrame& f,
                                       MoveStorage& out, size_t* record_bytes,
                                       PlanError* error) const {
-  const Status corrupt = Status::CorruptData();
   const uint32_t axes = header_.axis_count;
   // The size the counts imply, in 64 bits so that no count can wrap it.
   const uint64_t implied = kPlanMoveHeaderBytes + uint64_t{f.runs} * kPlanRunBytes +
                            (uint64_t{f.pieces} + 1) * axes * kPlanKnotBytes;
   if (implied != f.bytes || f.bytes > blob_.size() - offset) {
-    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset);
+    return Corrupt(error, PlanField::kMoveRecord, index, offset);
   }
   // The field that is wrong, by its byte in the record (field 16 is the segment count N).
   const uint32_t bad_timing = TimingFieldError(f);
@@ -46,14 +45,12 @@ Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveF
                              : f.profile_pieces != 0 ? 34
                              : f.reserved != 0       ? 36
                                                      : 0;
-  if (bad_field != 0)
-    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + bad_field);
+  if (bad_field != 0) return Corrupt(error, PlanField::kMoveRecord, index, offset + bad_field);
 
   const size_t runs_at = offset + kPlanMoveHeaderBytes;
   uint64_t segments = 0;
   GLIDEPATH_TRY(CheckRuns(runs_at, f.runs, f.ticks, index, &segments, error));
-  if (segments != f.pieces)
-    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, offset + 16);
+  if (segments != f.pieces) return Corrupt(error, PlanField::kMoveRecord, index, offset + 16);
 
   // Every knot within the format's bounds, each error naming its own knot's byte.
   const size_t knots_at = runs_at + size_t{f.runs} * kPlanRunBytes;
@@ -62,7 +59,7 @@ Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveF
     const size_t at = knots_at + static_cast<size_t>(k) * kPlanKnotBytes;
     PlanKnot knot;
     if (!ReadKnotAt(blob_, at, &knot).ok()) {
-      return Fail(error, corrupt, PlanField::kSegments, index, static_cast<uint32_t>(k), at);
+      return CorruptAt(error, PlanField::kSegments, index, static_cast<uint32_t>(k), at);
     }
     const uint32_t axis = static_cast<uint32_t>(k % axes);
     if (k < axes) out.start_[axis] = knot.position;

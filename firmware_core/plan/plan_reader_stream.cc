@@ -8,19 +8,18 @@ namespace glidepath {
 Status PlanReader::NextStreamedMove(PlanReader& self, MoveStorage& out, PlanError* error) {
   if (self.next_move_ >= self.header_.move_count) return Status::Empty();
   PlanByteSource& source = *self.source_;
-  const Status corrupt = Status::CorruptData();
   const size_t at = self.next_offset_;
   const uint32_t index = self.next_move_;
   const bool final_move = index + 1 == self.header_.move_count;
   if (at + kPlanMoveHeaderBytes > self.header_.total_bytes) {
-    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, at);
+    return Corrupt(error, PlanField::kMoveRecord, index, at);
   }
   source.Release(at);  // the move before is finished with: its views die here
   Status got = source.Require(at, kPlanMoveHeaderBytes);
   if (!got.ok()) return SourceFail(error, got, index, at);
   const uint32_t bytes = LoadU32LE(source.window().data() + (at - source.window_offset()));
   if (bytes < kPlanMoveHeaderBytes || bytes > self.header_.total_bytes - at) {
-    return Fail(error, corrupt, PlanField::kMoveRecord, index, 0, at);
+    return Corrupt(error, PlanField::kMoveRecord, index, at);
   }
   // The last move waits for the plan's CRC too, so that the stream's end is checked with it.
   got = source.Require(at, size_t{bytes} + (final_move ? kPlanChecksumBytes : 0));
@@ -37,12 +36,11 @@ Status PlanReader::NextStreamedMove(PlanReader& self, MoveStorage& out, PlanErro
     return decoded;
   }
   for (uint32_t a = 0; a < self.header_.axis_count && index > 0; ++a) {
-    if (out.start(a) != previous_end[a])
-      return Fail(error, corrupt, PlanField::kJoin, index, a, at);
+    if (out.start(a) != previous_end[a]) return CorruptAt(error, PlanField::kJoin, index, a, at);
   }
   if (final_move && (at + record_bytes + kPlanChecksumBytes != self.header_.total_bytes ||
                      !source.EndsIntactAt(self.header_.total_bytes))) {
-    return Fail(error, corrupt, PlanField::kChecksum, index, 0, at + record_bytes);
+    return Corrupt(error, PlanField::kChecksum, index, at + record_bytes);
   }
   self.next_offset_ = at + record_bytes;
   ++self.next_move_;

@@ -52,6 +52,18 @@ constexpr Bound kBounds[] = {
 // The bound of each of FromDifferences' rows.
 constexpr BoundKind kRowBounds[] = {kPosition, kPosition18, kPosition18, kStep, kStep4};
 
+// *sum += a * k, exact: FromNormalized's products and sums fit 128 bits.
+void MulAdd(Int128* sum, const Int128& a, int64_t k) {
+  *sum = Add(*sum, k == 1 ? a : MulS128S64(a, k));
+}
+
+// *quotient = num / den rounded by the project's rule; false when that leaves int64.
+bool RoundedQuotient(Int128 num, uint64_t den, int64_t* quotient) {
+  const Int128 q = DivRound(num, den);
+  *quotient = q.ToInt64Unchecked();
+  return q.FitsInt64();
+}
+
 bool ValidTicks(uint32_t ticks) { return ticks >= 1 && ticks <= kMaxSegmentTicks; }
 
 }  // namespace
@@ -120,25 +132,32 @@ Result<AxisCubic> AxisCubic::FromNormalized(int64_t c0, Int128 c1, Int128 c2, In
   const int64_t n = static_cast<int64_t>(ticks);
   const uint64_t n3 = uint64_t{ticks} * ticks * ticks;
 
-  const Int128 six_c3 = MulS128S64(c3, 6);
-  const Int128 d3 = DivRound(six_c3, n3);
-  if (!d3.FitsInt64()) return Status::Overflow();
+  Int128 six_c3;
+  MulAdd(&six_c3, c3, 6);
+  int64_t d3 = 0;
+  if (!RoundedQuotient(six_c3, n3, &d3)) return Status::Overflow();
 
   // 2 N^3 (d2* + e3 (1 - N/2)) = 2 (2 c2 N + 6 c3) + (d3 N^3 - 6 c3)(2 - N).
-  const Int128 ideal_d2_n3 = Add(MulS128S64(c2, 2 * n), six_c3);
-  const Int128 e3_n3 = Sub(MulS64(d3.ToInt64Unchecked(), static_cast<int64_t>(n3)), six_c3);
-  const Int128 d2_2n3 = Add(MulS128S64(ideal_d2_n3, 2), MulS128S64(e3_n3, 2 - n));
-  const Int128 d2 = DivRound(d2_2n3, 2 * n3);
-  if (!d2.FitsInt64()) return Status::Overflow();
+  Int128 ideal_d2_n3 = six_c3;
+  MulAdd(&ideal_d2_n3, c2, 2 * n);
+  Int128 e3_n3 = Negate(six_c3);
+  MulAdd(&e3_n3, Wide(d3), static_cast<int64_t>(n3));
+  Int128 d2_2n3;
+  MulAdd(&d2_2n3, ideal_d2_n3, 2);
+  MulAdd(&d2_2n3, e3_n3, 2 - n);
+  int64_t d2 = 0;
+  if (!RoundedQuotient(d2_2n3, 2 * n3, &d2)) return Status::Overflow();
 
-  const Int128 displacement = Add(Add(c1, c2), c3);
-  const Int128 rest = Sub(Sub(displacement, MulS64(d2.ToInt64Unchecked(), Choose2(ticks))),
-                          MulS64(d3.ToInt64Unchecked(), Choose3(ticks)));
-  const Int128 d1 = DivRound(rest, static_cast<uint64_t>(n));
-  if (!d1.FitsInt64()) return Status::Overflow();
+  // The displacement c1 + c2 + c3 less what d2 and d3 cover.
+  Int128 rest = c1;
+  MulAdd(&rest, c2, 1);
+  MulAdd(&rest, c3, 1);
+  MulAdd(&rest, Wide(d2), -Choose2(ticks));
+  MulAdd(&rest, Wide(d3), -Choose3(ticks));
+  int64_t d1 = 0;
+  if (!RoundedQuotient(rest, static_cast<uint64_t>(n), &d1)) return Status::Overflow();
 
-  return FromDifferences(PositionQ32_32::FromRaw(c0), d1.ToInt64Unchecked(), d2.ToInt64Unchecked(),
-                         d3.ToInt64Unchecked(), ticks);
+  return FromDifferences(PositionQ32_32::FromRaw(c0), d1, d2, d3, ticks);
 }
 
 Result<AxisCubic> AxisCubic::FromHermite(PositionQ32_32 p0, VelocityQ32_32 v0, PositionQ32_32 p1,
