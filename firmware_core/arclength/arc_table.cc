@@ -137,6 +137,7 @@ Status ValidateTable(const Table& table, uint32_t piece_count) {
   if (span_count == 0) return Status::CorruptData();
   uint64_t expected_entries = 0;
   ArcTableSpanDesc before{};
+  int32_t last_u_before = 0;  // u of the previous span's last entry
   for (uint32_t i = 0; i < span_count; ++i) {
     const ArcTableSpanDesc span = table.span(i);
     GLIDEPATH_TRY(span.Validate());
@@ -145,22 +146,26 @@ Status ValidateTable(const Table& table, uint32_t piece_count) {
     if (expected_entries > entry_count) return Status::CorruptData();
     if (span.piece >= piece_count) return Status::CorruptData();
     if (i == 0 ? span.s_begin != 0 : span.s_begin != before.s_end) return Status::CorruptData();
-    // expected_entries <= entry_count above: every index below is in range.
-    for (uint32_t e = span.first_entry; e <= LastEntry(span); ++e)
-      GLIDEPATH_TRY(table.entry(e).Validate());
-    for (uint32_t e = span.first_entry; e < LastEntry(span); ++e) {
-      const ArcTableEntry e0 = table.entry(e);
-      const ArcTableEntry e1 = table.entry(e + 1);
-      if (e1.u < e0.u) return Status::CorruptData();
-      const int64_t bound = 3 * static_cast<int64_t>(e1.u - e0.u) * (int64_t{1} << kExtraBits);
-      if (ArcIntervalTangent(e0.du_ds, span.interval_width) > bound ||
-          ArcIntervalTangent(e1.du_ds, span.interval_width) > bound) {
-        return Status::CorruptData();
+    // expected_entries <= entry_count above: every index below is in range. Each entry is read
+    // once, checked, and compared with the one before it in the span.
+    ArcTableEntry e0{};
+    int32_t first_u = 0;
+    for (uint32_t e = span.first_entry; e <= LastEntry(span); ++e) {
+      const ArcTableEntry e1 = table.entry(e);
+      GLIDEPATH_TRY(e1.Validate());
+      if (e == span.first_entry) {
+        first_u = e1.u;
+      } else {
+        if (e1.u < e0.u) return Status::CorruptData();
+        const int64_t bound = 3 * static_cast<int64_t>(e1.u - e0.u) * (int64_t{1} << kExtraBits);
+        if (ArcIntervalTangent(e0.du_ds, span.interval_width) > bound ||
+            ArcIntervalTangent(e1.du_ds, span.interval_width) > bound) {
+          return Status::CorruptData();
+        }
       }
+      e0 = e1;
     }
-    const int32_t first_u = table.entry(span.first_entry).u;
     if (i > 0) {
-      const int32_t last_u_before = table.entry(LastEntry(before)).u;
       if (span.piece == before.piece) {
         if (first_u != last_u_before) return Status::CorruptData();
       } else if (span.piece < before.piece || last_u_before != kUnitOneRaw || first_u != 0) {
@@ -170,10 +175,10 @@ Status ValidateTable(const Table& table, uint32_t piece_count) {
       return Status::CorruptData();
     }
     before = span;
+    last_u_before = e0.u;
   }
   if (expected_entries != entry_count) return Status::CorruptData();
-  if (before.s_end != kUnitOneRaw || table.entry(LastEntry(before)).u != kUnitOneRaw)
-    return Status::CorruptData();
+  if (before.s_end != kUnitOneRaw || last_u_before != kUnitOneRaw) return Status::CorruptData();
   return Status::Ok();
 }
 

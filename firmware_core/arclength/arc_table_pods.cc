@@ -14,10 +14,12 @@ Status ArcTableEntry::Validate() const {
 
 namespace {
 
-// |a - b| <= limit for 128-bit a, b.
-bool WithinOf(Int128 a, Int128 b, uint64_t limit) {
-  const Int128 difference = a < b ? Sub(b, a) : Sub(a, b);
-  return difference <= Int128{0, limit};
+// |a - b| <= limit for 128-bit a, b (both below 2^127 in magnitude here). Out of line: inlined
+// twice, it was 0.2 KB more on the Cortex-M0+.
+__attribute__((noinline)) bool WithinOf(Int128 a, Int128 b, uint64_t limit) {
+  const Int128 difference = Sub(a, b);
+  const Int128 magnitude = difference.is_negative() ? Negate(difference) : difference;
+  return magnitude <= Int128{0, limit};
 }
 
 }  // namespace
