@@ -19,19 +19,21 @@ int64_t Choose3(uint32_t n) {
   return static_cast<int64_t>(uint64_t{n} * (n - 1u) / 2u * (n - 2u) / 3u);
 }
 
+// *sum += a * k, exact: every product and sum of this file fits 128 bits.
+void MulAdd(Int128* sum, const Int128& a, int64_t k) {
+  *sum = Add(*sum, k == 1 ? a : MulS128S64(a, k));
+}
+
 // The sum of coeff[i] * x[i], exact. Every quantity below is such a sum over x = (P0, d1, d2, d3)
 // with coefficients of at most 18 C(N,3) < 2^52 for N <= kMaxSegmentTicks, so each product is
 // below 2^115 and the sum of four fits 128 bits. One loop over rows of coefficients for every
 // bound keeps FromDifferences small: it was each formula written out in 128-bit steps, 1.7 KB on
 // the Cortex-M4.
+// Through MulAdd, this file's one 128-bit product (MulS64 inlined into this loop was 0.2 KB more).
 Int128 Dot(const int64_t (&coeff)[4], const int64_t (&x)[4]) {
   Int128 sum;
   for (int i = 0; i < 4; ++i) {
-    if (coeff[i] == 1) {
-      sum = Add(sum, Wide(x[i]));
-    } else if (coeff[i] != 0) {
-      sum = Add(sum, MulS64(coeff[i], x[i]));
-    }
+    if (coeff[i] != 0) MulAdd(&sum, Wide(x[i]), coeff[i]);
   }
   return sum;
 }
@@ -51,11 +53,6 @@ constexpr Bound kBounds[] = {
     {Sub(MulS64(kMaxStepRaw, 4), Int128::FromInt64(1)), MulS64(kMaxFeedForwardStepRaw, 4)}};
 // The bound of each of FromDifferences' rows.
 constexpr BoundKind kRowBounds[] = {kPosition, kPosition18, kPosition18, kStep, kStep4};
-
-// *sum += a * k, exact: FromNormalized's products and sums fit 128 bits.
-void MulAdd(Int128* sum, const Int128& a, int64_t k) {
-  *sum = Add(*sum, k == 1 ? a : MulS128S64(a, k));
-}
 
 // *quotient = num / den rounded by the project's rule; false when that leaves int64.
 bool RoundedQuotient(Int128 num, uint64_t den, int64_t* quotient) {
