@@ -65,18 +65,14 @@ ProfileSample EvaluateProfile(ProfileView profile, UnitQ2_30 tau) {
       slope = MulShift(MulShift(3 * c[3], x, 32) + 2 * c[2], x, 32) + c[1];
       break;
     }
-    case PieceShape::kSineRise: {
-      const int64_t cosine = QuarterSine(LocalQ32_32::FromRaw(kOneQ32 - x)).raw();
-      const int64_t sine = QuarterSine(LocalQ32_32::FromRaw(x)).raw();
-      s = c[0] + MulShift(c[1], kOneQ40 - cosine, 40);
-      slope = MulShift(MulShift(c[1], kHalfPiQ40, 40), sine, 40);
-      break;
-    }
+    case PieceShape::kSineRise:
     case PieceShape::kSineFall: {
+      // A rise is 1 - cos with slope sin, a fall is sin with slope cos: one copy for both.
+      const bool rise = at.piece.shape == static_cast<uint8_t>(PieceShape::kSineRise);
       const int64_t sine = QuarterSine(LocalQ32_32::FromRaw(x)).raw();
       const int64_t cosine = QuarterSine(LocalQ32_32::FromRaw(kOneQ32 - x)).raw();
-      s = c[0] + MulShift(c[1], sine, 40);
-      slope = MulShift(MulShift(c[1], kHalfPiQ40, 40), cosine, 40);
+      s = c[0] + MulShift(c[1], rise ? kOneQ40 - cosine : sine, 40);
+      slope = MulShift(MulShift(c[1], kHalfPiQ40, 40), rise ? sine : cosine, 40);
       break;
     }
   }

@@ -75,8 +75,9 @@ bool CubicNonDecreasing(const int64_t c[4]) {
   return true;
 }
 
+// *end_value gets the piece's value at its end, where the next piece must start.
 Status ValidatePiece(ProfileType type, const ProfilePiece& piece, int32_t width,
-                     int64_t next_start_value) {
+                     int64_t* end_value_out) {
   if (!ShapeAllowed(type, piece.shape)) return Status::CorruptData();
   if (piece.reserved[0] != 0 || piece.reserved[1] != 0 || piece.reserved[2] != 0) {
     return Status::CorruptData();
@@ -99,8 +100,8 @@ Status ValidatePiece(ProfileType type, const ProfilePiece& piece, int32_t width,
     end_value = c[0] + c[1];
     slope_bound = 2 * c[1];
   }
-  if (end_value != next_start_value) return Status::CorruptData();
   if (!SlopeFits(slope_bound, piece.inv_width)) return Status::CorruptData();
+  *end_value_out = end_value;
   return Status::Ok();
 }
 
@@ -150,23 +151,20 @@ int32_t ProfileView::tau_start(uint32_t i) const {
 Status ValidateProfile(ProfileView profile) {
   const uint32_t count = profile.piece_count();
   if (count == 0 || count > MaxPieces(profile.type())) return Status::CorruptData();
-  // One piece decoded at a time (each with the start of the next), so that a profile in flash is
-  // checked where it lies.
-  ProfilePiece piece = profile.piece(0);
-  if (piece.tau_start != 0 || piece.coeff[0] != 0) return Status::CorruptData();
+  // One piece decoded at a time, so that a profile in flash is checked where it lies. Each piece
+  // starts where the one before it ended (the first at tau 0 and value 0) and is as wide as the
+  // gap to the next one's start; the last ends at tau 1 and value 1.
+  int64_t start_value = 0;
   for (uint32_t i = 0; i < count; ++i) {
-    const bool last = i + 1 == count;
-    ProfilePiece next{};
-    if (!last) next = profile.piece(i + 1);
-    const int32_t end = last ? kTauOne : next.tau_start;
-    if (piece.tau_start < 0 || end <= piece.tau_start || end > kTauOne) {
+    const ProfilePiece piece = profile.piece(i);
+    const int32_t end = i + 1 == count ? kTauOne : profile.tau_start(i + 1);
+    if ((i == 0 && piece.tau_start != 0) || piece.tau_start < 0 || end <= piece.tau_start ||
+        end > kTauOne || piece.coeff[0] != start_value) {
       return Status::CorruptData();
     }
-    const int64_t next_start_value = last ? kCoeffOne : next.coeff[0];
-    GLIDEPATH_TRY(ValidatePiece(profile.type(), piece, end - piece.tau_start, next_start_value));
-    piece = next;
+    GLIDEPATH_TRY(ValidatePiece(profile.type(), piece, end - piece.tau_start, &start_value));
   }
-  return Status::Ok();
+  return start_value == kCoeffOne ? Status::Ok() : Status::CorruptData();
 }
 
 Status ProfileDesc::Validate() const {
