@@ -26,6 +26,18 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
   return Status::Ok();
 }
 
+// Field by field: GCC (12, -Os) copies the whole struct a byte at a time for ARMv6-M, 0.2 KB more.
+void CopyHeader(const PlanHeader& h, PlanHeader* out) {
+  out->total_bytes = h.total_bytes;
+  out->tick_hz = h.tick_hz;
+  out->move_count = h.move_count;
+  out->axis_count = h.axis_count;
+  out->total_ticks = h.total_ticks;
+  out->max_pieces = h.max_pieces;
+  out->max_spans = h.max_spans;
+  out->max_entries = h.max_entries;
+}
+
 }  // namespace
 
 Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index,
@@ -168,7 +180,7 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   const uint32_t axis_count = h.axis_count;
 
   // Every move, decoded and checked; the totals follow from them.
-  header_ = h;
+  CopyHeader(h, &header_);
   blob_ = blob;
   size_t offset = kPlanHeaderBytes + size_t{axis_count} * kPlanAxisBytes;
   first_move_offset_ = offset;
@@ -231,7 +243,7 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   const Status axes = source.Require(0, axes_end < h.total_bytes ? axes_end : h.total_bytes);
   if (!axes.ok()) return SourceFail(error, axes, 0, kPlanHeaderBytes);
   GLIDEPATH_TRY(ReadHeaderFields(source.window(), &h, error));
-  header_ = h;
+  CopyHeader(h, &header_);
   first_move_offset_ = kPlanHeaderBytes + size_t{h.axis_count} * kPlanAxisBytes;
   source_ = &source;
   streamed_next_ = &PlanReader::NextStreamedMove;
