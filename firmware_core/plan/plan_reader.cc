@@ -361,11 +361,13 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   const Result<Curve> curve =
       Curve::OverRecords(CurveDesc{pieces, axes}, blob_.subspan(curve_at, curve_bytes));
   if (!curve.ok()) return Corrupt(error, PlanField::kCurve, index, curve_at);
+  const Curve& checked_curve = *curve;  // one checked access, not one per use
   for (uint32_t p = 0; p + 1 < pieces; ++p) {
     for (uint32_t a = 0; a < axes; ++a) {
       const PositionQ32_32 end =
-          EvaluatePosition(curve->coeffs(p, a), UnitQ2_30::FromRaw(kUnitOneRaw));
-      const PositionQ32_32 start = EvaluatePosition(curve->coeffs(p + 1, a), UnitQ2_30::FromRaw(0));
+          EvaluatePosition(checked_curve.coeffs(p, a), UnitQ2_30::FromRaw(kUnitOneRaw));
+      const PositionQ32_32 start =
+          EvaluatePosition(checked_curve.coeffs(p + 1, a), UnitQ2_30::FromRaw(0));
       if (end != start) return CorruptAt(error, PlanField::kCurve, index, p + 1, curve_at);
     }
   }

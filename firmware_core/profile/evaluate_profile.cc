@@ -4,8 +4,13 @@
 #include "glidepath/base/assert.h"
 #include "glidepath/base/wide.h"
 #include "glidepath/profile/quarter_sine.h"
+#include "mul_shift.h"
 
 namespace glidepath {
+
+int64_t profile_detail::MulShift(int64_t a, int64_t b, int shift) {
+  return ShiftRightRound(MulS64(a, b), shift).ToInt64Unchecked();
+}
 
 namespace {
 
@@ -15,10 +20,8 @@ constexpr int64_t kOneQ40 = int64_t{1} << 40;
 // pi / 2 in Q24.40.
 constexpr int64_t kHalfPiQ40 = 1727108826179;
 
-// a * b / 2^shift, rounded; validation keeps every use within int64.
-int64_t MulShift(int64_t a, int64_t b, int shift) {
-  return ShiftRightRound(MulS64(a, b), shift).ToInt64Unchecked();
-}
+// Validation keeps every product's rounded result within int64.
+using profile_detail::MulShift;
 
 // The last piece starting at or before tau.
 uint32_t FindPiece(ProfileView profile, int32_t tau) {

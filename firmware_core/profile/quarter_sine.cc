@@ -1,7 +1,7 @@
 // QuarterSine: an odd degree-11 polynomial, Horner in x^2, every product rounded to Q24.40.
 #include "glidepath/profile/quarter_sine.h"
 
-#include "glidepath/base/wide.h"
+#include "mul_shift.h"
 
 namespace glidepath {
 
@@ -14,10 +14,8 @@ constexpr int64_t kCoeff[6] = {1727108825938, -710245027487, 87622901310,
 
 constexpr int64_t kOneQ32 = int64_t{1} << 32;
 
-// a * b / 2^shift, rounded; every operand here is below 2^42, so the result fits.
-int64_t MulShift(int64_t a, int64_t b, int shift) {
-  return ShiftRightRound(MulS64(a, b), shift).ToInt64Unchecked();
-}
+// Every operand of a product here is below 2^42, so each rounded result fits.
+using profile_detail::MulShift;
 
 }  // namespace
 
