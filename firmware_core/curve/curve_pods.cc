@@ -21,12 +21,9 @@ Status CurveCoeffs::Validate() const {
   // Control points times three, exact in integers: 3 P0 = 3d, 3 P1 = 3d + c, 3 P2 = 3d + 2c + b,
   // 3 P3 = 3 (a + b + c + d). With |coefficient| <= 2^59 none of these leaves int64.
   const int64_t three_p0 = 3 * d;
-  const int64_t three_p1 = three_p0 + c;
-  const int64_t three_p2 = three_p1 + c + b;
-  const int64_t three_p3 = 3 * (a + b + c + d);
-  if (!WithinThreeTimesInt32(three_p0) || !WithinThreeTimesInt32(three_p1) || !WithinThreeTimesInt32(three_p2) ||
-      !WithinThreeTimesInt32(three_p3)) {
-    return Status::CorruptData();
+  const int64_t three_p[4] = {three_p0, three_p0 + c, three_p0 + 2 * c + b, 3 * (a + b + c + d)};
+  for (int64_t v : three_p) {
+    if (!WithinThreeTimesInt32(v)) return Status::CorruptData();
   }
   return Status::Ok();
 }

@@ -28,8 +28,8 @@ set(cpu ${GLIDEPATH_ARM_CPU})
 # streamed image, plan_stream_long_program, links the chunk reader besides and is not held to
 # it). Issue 17's targets are 12288 on the Cortex-M4 and 13312 on the Cortex-M0+; lower these as
 # the core shrinks (toolchain/README.md).
-set(core_flash_ceiling_cortex-m4 12995)
-set(core_flash_ceiling_cortex-m0plus 14165)
+set(core_flash_ceiling_cortex-m4 12967)
+set(core_flash_ceiling_cortex-m0plus 14121)
 set(core_flash_ceiling "${core_flash_ceiling_${cpu}}")
 
 if(BUILD_TESTING)
