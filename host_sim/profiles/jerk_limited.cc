@@ -493,7 +493,11 @@ ArcDerivatives ArcDerivativesAt(const CubicPiece& piece, int axes, double u) {
 }
 
 TimeOptimalPlan PlanJerkLimited(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
-                                const TimeOptimalOptions& options) {
+                                const TimeOptimalOptions& given) {
+  // The speed caps are sampled on the grid: the finer first grid the caps were measured with
+  // (0.02 rad a interval left the hairpin 7 points slower).
+  TimeOptimalOptions options = given;
+  options.max_turn_per_interval = std::min(options.max_turn_per_interval, 0.01);
   if (!(limits.tick_s > 0 && std::isfinite(limits.tick_s))) throw std::invalid_argument("a jerk-limited profile needs the tick period");
   const int axes = path.axis_count();
   double jerk_time = 0;

@@ -20,7 +20,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMinIntervalsPerPiece = 8;
 constexpr std::size_t kBaseIntervals = 2000;
-constexpr double kMaxTurnPerInterval = 0.01;  // radians
 constexpr std::size_t kCurvePoints = 1000;
 // The merge's first try: a profile this small is what most paths need (a few bends).
 constexpr std::size_t kCompactPieces = 64;
@@ -90,15 +89,15 @@ struct GridPoint {
 };
 
 // The grid points of one piece (GridPoint), from its start to its end: spaced evenly in a
-// budget that grows by kBaseIntervals per path length and by 1 / kMaxTurnPerInterval per radian
-// turned (the larger of the two rates at each pair of neighbouring samples), so each interval
-// turns at most about kMaxTurnPerInterval and the grid is fine only where the path bends (a grid
+// budget that grows by kBaseIntervals per path length and by 1 / max_turn per radian turned (the
+// larger of the two rates at each pair of neighbouring samples), so each interval turns at most
+// about max_turn (TimeOptimalOptions::max_turn_per_interval) and the grid is fine only where the path bends (a grid
 // uniform in arc length at the sharpest spot's spacing spent thousands of points on each blend of
 // a short-segment chain); at least kMinIntervalsPerPiece; times `refine`. The points are placed
 // in u and measured by Gauss-Legendre over each half interval, scaled to the table's piece length
 // (inverting the arc length per point cost more than the rest of the grid).
 std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p,
-                                 std::size_t refine) {
+                                 double max_turn, std::size_t refine) {
   const int axes = path.axis_count();
   const CubicPiece& piece = path.piece(p);
   const PathLimits unlimited{};
@@ -111,7 +110,7 @@ std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, 
     const Sample sample = MakeSample(piece, axes, u, unlimited, &cusp);
     const double turn_rate = cusp ? 0.0 : std::sqrt(Dot(sample.curvature, sample.curvature, axes));
     bends = bends || turn_rate > 0;
-    per_u[j] = PieceSpeed(piece, axes, u) * std::max(base_density, turn_rate / kMaxTurnPerInterval);
+    per_u[j] = PieceSpeed(piece, axes, u) * std::max(base_density, turn_rate / max_turn);
   }
   budget[0] = 0;
   for (int j = 0; j < kTurnSamples; ++j) budget[j + 1] = budget[j] + std::max(per_u[j], per_u[j + 1]) / kTurnSamples;
@@ -150,12 +149,12 @@ std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, 
 // The path's grid: each piece's points (PieceGrid), joins shared, a stop at every corner and at
 // every cusp, and at each end that `ends` has at rest.
 std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
-                            const PathEndSpeeds& ends, std::size_t refine) {
+                            const PathEndSpeeds& ends, double max_turn, std::size_t refine) {
   const int axes = path.axis_count();
   std::vector<std::vector<GridPoint>> grids(path.piece_count());
   std::size_t count = 1;
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
-    grids[p] = PieceGrid(path, table, p, refine);
+    grids[p] = PieceGrid(path, table, p, max_turn, refine);
     count += grids[p].size() - 1;
   }
   std::vector<Node> nodes;
@@ -737,7 +736,8 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
     if (limits.j_max[i] > 0) return PlanJerkLimited(path, table, limits, options);
   }
   std::size_t refine = 1;
-  std::vector<Node> nodes = BuildGrid(path, table, limits, ends, refine);
+  std::vector<Node> nodes =
+      BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine);
   if (nodes.front().stop && ends.start > 0)
     throw std::invalid_argument("the path starts at a cusp: it cannot start moving");
   double room = 0;
@@ -750,7 +750,8 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
   double change = 1;
   while (nodes.size() * 2 <= options.max_grid_intervals) {
     refine *= 2;
-    std::vector<Node> finer = BuildGrid(path, table, limits, ends, refine);
+    std::vector<Node> finer =
+        BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine);
     double finer_room = 0;
     std::vector<double> xf =
         SolveIntervals(finer, AllCuts(finer.size()), axes, limits, ends, &finer_room);

@@ -79,6 +79,11 @@ struct TimeOptimalOptions {
   // grid's error is first order (it halves with each doubling), so the last grid is within about
   // this of the continuous optimum: with target_gap, inside the 0.5 % asked of the profile.
   double grid_tolerance = 2e-3;
+  // The first grid turns at most about this much (radians) per interval where the path bends.
+  // The refinement above makes the grid as fine as the duration needs; a finer start (0.01, the
+  // jerk-limited profile's, whose speed caps are sampled on the grid) only spent a doubling more
+  // on paths that had converged already (a chain of blends planned 1.5 times slower).
+  double max_turn_per_interval = 0.02;
   std::size_t max_grid_intervals = std::size_t{1} << 19;
 };
 
@@ -99,8 +104,9 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   solved exactly by clipping a polygon), then a forward pass accelerates as hard as those sets
 //   allow (each interval's programme solved by Newton steps along its binding rows, linear in
 //   its rows). Every corner of the path (IsCorner) is a stop. The grid is spaced per piece by
-//   arc length and turning (about 2000 intervals over the path, at most about 0.01 rad of
-//   turning per interval, fine only where the path bends), at least 8 intervals per piece, and
+//   arc length and turning (about 2000 intervals over the path, at most about 0.02 rad of
+//   turning per interval (max_turn_per_interval), fine only where the path bends), at least 8
+//   intervals per piece, and
 //   is doubled until the duration converges (grid_tolerance). The limits are checked at both
 //   ends of every interval and, on a piece that bends, at its middle in u (the curvature peaks
 //   between points), scaled by kOptimalLimitMargin.
