@@ -460,9 +460,35 @@ void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fin
   }
 }
 
+// A compact merge this far from the fine solution (its tolerance, the speed's relative gap to it
+// somewhere) is not worth its coarse solve: it loses far more than the target (on a chain of
+// blends, 64 pieces for 64 blends lost 470 to 880 % at tolerance 0.6 to 0.75), and that solve,
+// over intervals of hundreds of grid points, cost as much as the final one.
+constexpr double kHopelessMergeTolerance = 0.1;
+// The time a merge loses, per unit of its tolerance, where the tolerance is small (measured on
+// optimal_bench's blended chains: 15 to 30).
+constexpr double kLossPerTolerance = 16;
+
+// Where the compact cuts (at *tolerance) are hopeless: the cuts at the tolerance that
+// kLossPerTolerance says loses kMergeAim of the target, in *cuts and *tolerance, if they fit in
+// max_pieces. Returns whether it changed them.
+bool FirstCutsForTheGap(const std::vector<Node>& nodes, const std::vector<double>& x,
+                        const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
+                        double* tolerance) {
+  if (!(*tolerance > kHopelessMergeTolerance)) return false;
+  const double aimed =
+      std::max(kMinMergeTolerance, kMergeAim * options.target_gap / kLossPerTolerance);
+  std::vector<std::size_t> trial = MergeCuts(nodes, x, aimed);
+  if (trial.size() - 1 > options.max_pieces) return false;
+  *cuts = std::move(trial);
+  *tolerance = aimed;
+  return true;
+}
+
 // The fewest coarse pieces (within max_pieces) whose profile is within target_gap of the grid's
 // optimum `fine`: first the fewest that fit kCompactPieces (or the coarsest merge, with many
-// stops), improved by exchanges; while that
+// stops), improved by exchanges, unless those are hopeless (FirstCutsForTheGap: then the cuts
+// aimed at the target at once); while that
 // loses more than the target, the merge tolerance shrinks in proportion to the time lost, aiming
 // at half the target (more pieces only where x bends).
 // The last try (the finest tolerance, or the piece cap) is kept even if it misses the target;
@@ -475,8 +501,9 @@ void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, do
   double tolerance = 0, room = 0;
   *cuts = FittingCuts(nodes, x, std::min(kCompactPieces, options.max_pieces), &tolerance);
   if (cuts->size() - 1 > options.max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
+  const bool aimed = FirstCutsForTheGap(nodes, x, options, cuts, &tolerance);
   *coarse = SolveIntervals(nodes, *cuts, axes, limits, ends, &room);
-  if (StartFits(ends, room)) ExchangeCuts(nodes, x, axes, limits, ends, cuts, coarse);
+  if (!aimed && StartFits(ends, room)) ExchangeCuts(nodes, x, axes, limits, ends, cuts, coarse);
   const auto gap = [&] { return Duration(nodes, *cuts, *coarse) / fine - 1; };
   for (double lost = gap();
        (lost > options.target_gap || !StartFits(ends, room)) && tolerance > kMinMergeTolerance;

@@ -117,7 +117,10 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   duration_s >= grid_duration_s). The first try is the fewest pieces up to 64, improved by up
 //   to 32 exchanges of cuts (split the interval that loses most time, drop the cut whose
 //   neighbours lose least, while the duration shrinks; on grids of at most 10000 points, as the
-//   exchanges' cost grows fast with the grid); while it misses the target, the merge tolerance is
+//   exchanges' cost grows fast with the grid). Where those 64 need a merge tolerance above 0.1
+//   (far off the target: a chain of many blends), the first try is instead the merge at the
+//   tolerance that loses about half the target (the loss per tolerance measured on such chains,
+//   16), so that no coarse solve is spent on them. While it misses the target, the merge tolerance is
 //   scaled down by the time lost, aiming at half the target (to 1e-6 at the finest): more pieces
 //   only where x bends.
 // * With j_max on a path that is not a straight line: PlanJerkLimited (jerk_limited.h).
