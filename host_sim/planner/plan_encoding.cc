@@ -2,17 +2,34 @@
 #include "glidepath/host/planner/plan_encoding.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
-#include "glidepath/base/span.h"
-#include "glidepath/plan/crc32.h"
 
 namespace glidepath::host {
 
 namespace {
+
+// kSlicedCrcTables[k][b]: the CRC register after byte b followed by k zero bytes.
+using SlicedCrcTables = std::array<std::array<uint32_t, 256>, 8>;
+SlicedCrcTables MakeSlicedCrcTables() {
+  SlicedCrcTables tables{};
+  for (uint32_t b = 0; b < 256; ++b) {
+    uint32_t crc = b;
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    tables[0][b] = crc;
+  }
+  for (std::size_t k = 1; k < 8; ++k) {
+    for (uint32_t b = 0; b < 256; ++b) {
+      const uint32_t before = tables[k - 1][b];
+      tables[k][b] = (before >> 8) ^ tables[0][before & 0xFFu];
+    }
+  }
+  return tables;
+}
 
 class ByteWriter {
  public:
@@ -164,9 +181,24 @@ std::vector<uint8_t> EncodePlan(const PlanContents& plan) {
   std::vector<uint8_t>& bytes = w.bytes();
   const uint32_t total = Checked32(bytes.size() + kPlanChecksumBytes, "bytes");
   for (int i = 0; i < 4; ++i) bytes[8 + i] = static_cast<uint8_t>(total >> (8 * i));
-  const uint32_t crc = Crc32::Of(Span<const uint8_t>(bytes.data(), bytes.size()));
+  const uint32_t crc = PlanCrc32(bytes.data(), bytes.size());
   w.U32(crc);
   return bytes;
+}
+
+uint32_t PlanCrc32(const uint8_t* data, std::size_t size) {
+  static const SlicedCrcTables t = MakeSlicedCrcTables();
+  uint32_t crc = 0xFFFFFFFFu;
+  std::size_t i = 0;
+  for (; i + 8 <= size; i += 8) {
+    const uint32_t low = crc ^ (uint32_t{data[i]} | uint32_t{data[i + 1]} << 8 |
+                                uint32_t{data[i + 2]} << 16 | uint32_t{data[i + 3]} << 24);
+    crc = t[7][low & 0xFFu] ^ t[6][(low >> 8) & 0xFFu] ^ t[5][(low >> 16) & 0xFFu] ^
+          t[4][low >> 24] ^ t[3][data[i + 4]] ^ t[2][data[i + 5]] ^ t[1][data[i + 6]] ^
+          t[0][data[i + 7]];
+  }
+  for (; i < size; ++i) crc = (crc >> 8) ^ t[0][(crc ^ data[i]) & 0xFFu];
+  return ~crc;
 }
 
 void WritePlanAsCHeader(std::ostream& out, const std::vector<uint8_t>& bytes,

@@ -9,6 +9,7 @@
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/stream.h"
 #include "glidepath/common/input_error.h"
+#include "glidepath/plan/crc32.h"
 #include "glidepath/plan/plan_reader.h"
 #include "glidepath/planner/plan_runner.h"
 #include "plan_blob_helpers.h"
@@ -27,6 +28,22 @@ Status OpenBlob(const std::vector<uint8_t>& blob, PlanError* error) {
   static auto* scratch = new MoveStorage();
   PlanReader reader;
   return reader.Open(Span<const uint8_t>(blob.data(), blob.size()), *scratch, error);
+}
+
+// The host's sliced CRC (EncodePlan's) is the core's: the check value, and random bytes of every
+// length 0..600 from every offset into a buffer mod 8 (the eight-byte steps and the tail).
+TEST(PlanBlob, HostCrcIsTheCoresCrc) {
+  const uint8_t check[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  EXPECT_EQ(PlanCrc32(check, sizeof check), 0xCBF43926u);
+  std::mt19937 random(17);
+  std::vector<uint8_t> bytes(608);
+  for (uint8_t& b : bytes) b = static_cast<uint8_t>(random());
+  for (std::size_t offset = 0; offset < 8; ++offset) {
+    for (std::size_t size = 0; size + offset <= 600; ++size) {
+      const uint8_t* data = bytes.data() + offset;
+      ASSERT_EQ(PlanCrc32(data, size), Crc32::Of(Span<const uint8_t>(data, size))) << offset << " " << size;
+    }
+  }
 }
 
 TEST(PlanBlob, StreamsStraightMovesExactly) {

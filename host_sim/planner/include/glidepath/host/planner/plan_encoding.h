@@ -41,6 +41,12 @@ struct PlanContents {
 // Throws std::length_error when the plan exceeds the format's 32-bit sizes.
 std::vector<uint8_t> EncodePlan(const PlanContents& plan);
 
+// The plan's CRC-32 (the core's Crc32: reflected polynomial 0xEDB88320, initial and final
+// complement), eight bytes at a time against eight 256-entry tables: the host encodes a move's
+// records again for each sampler pass, and the core's nibble-table CRC, kept small for flash,
+// took a tenth of the planning time of a long chain.
+uint32_t PlanCrc32(const uint8_t* data, std::size_t size);
+
 // The same bytes as a C header for firmware: a `static const uint8_t NAME[]` aligned to 8 bytes
 // and a `NAME_size` constant. NAME must be a C identifier.
 std::string PlanAsCHeader(const std::vector<uint8_t>& bytes, const std::string& name);
