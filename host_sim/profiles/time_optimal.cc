@@ -469,13 +469,11 @@ constexpr double kHopelessMergeTolerance = 0.1;
 // optimal_bench's blended chains: 15 to 30).
 constexpr double kLossPerTolerance = 16;
 
-// Where the compact cuts (at *tolerance) are hopeless: the cuts at the tolerance that
-// kLossPerTolerance says loses kMergeAim of the target, in *cuts and *tolerance, if they fit in
-// max_pieces. Returns whether it changed them.
-bool FirstCutsForTheGap(const std::vector<Node>& nodes, const std::vector<double>& x,
-                        const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
-                        double* tolerance) {
-  if (!(*tolerance > kHopelessMergeTolerance)) return false;
+// The cuts at the tolerance that kLossPerTolerance says loses kMergeAim of the target, in *cuts
+// and *tolerance, if they fit in max_pieces. Returns whether it set them.
+bool AimedCuts(const std::vector<Node>& nodes, const std::vector<double>& x,
+               const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
+               double* tolerance) {
   const double aimed =
       std::max(kMinMergeTolerance, kMergeAim * options.target_gap / kLossPerTolerance);
   std::vector<std::size_t> trial = MergeCuts(nodes, x, aimed);
@@ -487,8 +485,8 @@ bool FirstCutsForTheGap(const std::vector<Node>& nodes, const std::vector<double
 
 // The fewest coarse pieces (within max_pieces) whose profile is within target_gap of the grid's
 // optimum `fine`: first the fewest that fit kCompactPieces (or the coarsest merge, with many
-// stops), improved by exchanges, unless those are hopeless (FirstCutsForTheGap: then the cuts
-// aimed at the target at once); while that
+// stops), improved by exchanges, unless those are hopeless (kHopelessMergeTolerance: then the
+// cuts aimed at the target at once, AimedCuts); while that
 // loses more than the target, the merge tolerance shrinks in proportion to the time lost, aiming
 // at half the target (more pieces only where x bends).
 // The last try (the finest tolerance, or the piece cap) is kept even if it misses the target;
@@ -499,9 +497,16 @@ void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, do
                 const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
                 std::vector<double>* coarse) {
   double tolerance = 0, room = 0;
-  *cuts = FittingCuts(nodes, x, std::min(kCompactPieces, options.max_pieces), &tolerance);
-  if (cuts->size() - 1 > options.max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
-  const bool aimed = FirstCutsForTheGap(nodes, x, options, cuts, &tolerance);
+  const std::size_t compact = std::min(kCompactPieces, options.max_pieces);
+  // Hopeless at once where even kHopelessMergeTolerance needs more than the compact pieces (the
+  // pieces only grow as the tolerance shrinks): FittingCuts' 18 merges are not made.
+  bool aimed = MergeCuts(nodes, x, kHopelessMergeTolerance).size() - 1 > compact &&
+               AimedCuts(nodes, x, options, cuts, &tolerance);
+  if (!aimed) {
+    *cuts = FittingCuts(nodes, x, compact, &tolerance);
+    if (cuts->size() - 1 > options.max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
+    aimed = tolerance > kHopelessMergeTolerance && AimedCuts(nodes, x, options, cuts, &tolerance);
+  }
   *coarse = SolveIntervals(nodes, *cuts, axes, limits, ends, &room);
   if (!aimed && StartFits(ends, room)) ExchangeCuts(nodes, x, axes, limits, ends, cuts, coarse);
   const auto gap = [&] { return Duration(nodes, *cuts, *coarse) / fine - 1; };
