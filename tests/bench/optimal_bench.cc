@@ -7,6 +7,9 @@
 // Each plan runs in a child process (fork), so that its peak RSS is its own (wait4's rusage) and
 // not the largest of every case before it; the time is the child's CPU time (the benchmark's
 // manual time), which a machine shared with other work disturbs less than the wall clock.
+// The time splits at the certification run's first tick (seen by a TickObserver): planning_s
+// before it (parsing, look-ahead windows, profiles, tables, segment runs, the blob), certify_s
+// from it to the end (the core's stream against the reference at every tick).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -22,6 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glidepath/host/certifier/certifier.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/scenario/scenario.h"
 
@@ -65,9 +69,22 @@ double CpuSeconds() {
 
 // What one plan in a child measured.
 struct ChildRun {
-  double cpu_s = -1;     // parsing and planning, the child's CPU time (-1: the child failed)
+  double cpu_s = -1;     // parsing, planning and certifying, the child's CPU time (-1: failed)
   double motion_s = 0;   // the plan's duration
+  double certify_s = 0;  // of cpu_s, from the certification run's first tick on
   double peak_rss_mib = 0;
+};
+
+// Notes the CPU time of the certification run's first tick.
+class FirstTickClock : public TickObserver {
+ public:
+  void OnTick(const TickView&) override {
+    if (first_tick_s_ < 0) first_tick_s_ = CpuSeconds();
+  }
+  double first_tick_s() const { return first_tick_s_; }
+
+ private:
+  double first_tick_s_ = -1;
 };
 
 ChildRun PlanInChild(const std::string& text) {
@@ -76,12 +93,17 @@ ChildRun PlanInChild(const std::string& text) {
   const pid_t child = fork();
   if (child == 0) {
     close(fds[0]);
-    double figures[2] = {-1, 0};
+    double figures[3] = {-1, 0, 0};
     try {
+      FirstTickClock clock;
+      PlanOptions options;
+      options.observer = &clock;
       const double start = CpuSeconds();
-      const Program program = PlanScenario(ParseScenario(text, "chain.json"));
-      figures[0] = CpuSeconds() - start;
+      const Program program = PlanScenario(ParseScenario(text, "chain.json"), options);
+      const double end = CpuSeconds();
+      figures[0] = end - start;
       figures[1] = program.duration_s();
+      figures[2] = clock.first_tick_s() < 0 ? 0.0 : end - clock.first_tick_s();
     } catch (const std::exception& e) {
       std::fprintf(stderr, "optimal_bench: the plan failed: %s\n", e.what());
     }
@@ -89,7 +111,7 @@ ChildRun PlanInChild(const std::string& text) {
     _exit(written == static_cast<ssize_t>(sizeof figures) ? 0 : 1);
   }
   close(fds[1]);
-  double figures[2] = {-1, 0};
+  double figures[3] = {-1, 0, 0};
   const ssize_t got = child > 0 ? read(fds[0], figures, sizeof figures) : -1;
   close(fds[0]);
   int status = 0;
@@ -99,6 +121,7 @@ ChildRun PlanInChild(const std::string& text) {
   if (got == static_cast<ssize_t>(sizeof figures) && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
     run.cpu_s = figures[0];
     run.motion_s = figures[1];
+    run.certify_s = figures[2];
   }
   run.peak_rss_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
   if (WIFSIGNALED(status)) std::fprintf(stderr, "optimal_bench: the plan died of signal %d\n", WTERMSIG(status));
@@ -110,7 +133,7 @@ void PlanChain(benchmark::State& state, bool blended) {
   const int segments = static_cast<int>(state.range(0));
   const std::string text = ChainScenario(segments, blended);
   ChildRun run;
-  double cpu_s = 0;
+  double cpu_s = 0, certify_s = 0;
   for (auto _ : state) {
     run = PlanInChild(text);
     if (run.cpu_s < 0) {
@@ -119,6 +142,7 @@ void PlanChain(benchmark::State& state, bool blended) {
     }
     state.SetIterationTime(run.cpu_s);
     cpu_s += run.cpu_s;
+    certify_s += run.certify_s;
   }
   const double runs = static_cast<double>(state.iterations());
   state.counters["segments_per_s"] = segments * runs / cpu_s;
@@ -126,6 +150,8 @@ void PlanChain(benchmark::State& state, bool blended) {
   state.counters["motion_s"] = run.motion_s;
   state.counters["motion_s_per_s"] = run.motion_s * runs / cpu_s;
   state.counters["peak_rss_MiB"] = run.peak_rss_mib;
+  state.counters["planning_s"] = (cpu_s - certify_s) / runs;
+  state.counters["certify_s"] = certify_s / runs;
 }
 
 // The case: every junction blended, the chain flowing through them.
