@@ -26,6 +26,15 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
   return Status::Ok();
 }
 
+PlanAxis LoadAxisRecord(const uint8_t* p) {
+  PlanAxis axis;
+  axis.min_counts = LoadI32LE(p);
+  axis.max_counts = LoadI32LE(p + 4);
+  axis.v_max = VelocityQ32_32::FromRaw(LoadI64LE(p + 8));
+  axis.a_max = AccelQ32_32::FromRaw(LoadI64LE(p + 16));
+  return axis;
+}
+
 }  // namespace
 
 Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index,
@@ -100,7 +109,8 @@ __attribute__((always_inline)) inline Status PlanReader::ReadHeaderStart(Span<co
 
 __attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(Span<const uint8_t> bytes,
                                                                           PlanHeader* out,
-                                                                          PlanError* error) {
+                                                                          PlanAxis* keep,
+                                                                          PlanError* error) const {
   // The fixed header's fields are loaded where they lie, each checked in the order it lies, so
   // that an error names its own byte.
   const Status corrupt = Status::CorruptData();
@@ -129,16 +139,11 @@ __attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(Span<c
   for (uint32_t i = 0; i < axis_count; ++i) {
     const size_t at = r.position();
     GLIDEPATH_TRY(r.Skip(kPlanAxisBytes));
-    PlanAxis axis;
-    axis.min_counts = LoadI32LE(p + at);
-    axis.max_counts = LoadI32LE(p + at + 4);
-    const int64_t v_max = LoadI64LE(p + at + 8), a_max = LoadI64LE(p + at + 16);
-    if (axis.min_counts > axis.max_counts || v_max < 0 || a_max < 0) {
+    const PlanAxis axis = LoadAxisRecord(p + at);
+    if (axis.min_counts > axis.max_counts || axis.v_max.raw() < 0 || axis.a_max.raw() < 0) {
       return Fail(error, corrupt, PlanField::kAxis, 0, i, at);
     }
-    axis.v_max = VelocityQ32_32::FromRaw(v_max);
-    axis.a_max = AccelQ32_32::FromRaw(a_max);
-    axes_[i] = axis;
+    if (keep != nullptr) keep[i] = axis;
   }
   return Status::Ok();
 }
@@ -160,7 +165,7 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   if (Crc32::Of(blob.first(crc_offset)) != LoadU32LE(blob.data() + crc_offset)) {
     return Fail(error, corrupt, PlanField::kChecksum, 0, 0, crc_offset);
   }
-  GLIDEPATH_TRY(ReadHeaderFields(blob, &h, error));
+  GLIDEPATH_TRY(ReadHeaderFields(blob, &h, nullptr, error));
   const uint32_t axis_count = h.axis_count;
 
   // Every move, decoded and checked; the totals follow from them.
@@ -226,7 +231,7 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   const size_t axes_end = kPlanHeaderBytes + kMaxPlanAxes * kPlanAxisBytes;
   const Status axes = source.Require(0, axes_end < h.total_bytes ? axes_end : h.total_bytes);
   if (!axes.ok()) return SourceFail(error, axes, 0, kPlanHeaderBytes);
-  GLIDEPATH_TRY(ReadHeaderFields(source.window(), &h, error));
+  GLIDEPATH_TRY(ReadHeaderFields(source.window(), &h, source.kept().axes, error));
   header_ = h;
   first_move_offset_ = kPlanHeaderBytes + size_t{h.axis_count} * kPlanAxisBytes;
   source_ = &source;
@@ -234,6 +239,12 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   open_ = true;
   Rewind();
   return Status::Ok();
+}
+
+PlanAxis PlanReader::axis(uint32_t i) const {
+  GLIDEPATH_ASSERT(open_ && i < header_.axis_count);
+  if (source_ != nullptr) return source_->kept().axes[i];
+  return LoadAxisRecord(blob_.data() + kPlanHeaderBytes + size_t{i} * kPlanAxisBytes);
 }
 
 void PlanReader::Rewind() {
@@ -283,7 +294,7 @@ uint32_t PlanReader::TimingFieldError(const MoveFrame& f) {
 }
 
 void PlanReader::StoreMoveFrame(const MoveFrame& f, uint32_t index, size_t runs_at,
-                                PlanMoveKind kind, MoveStorage& out) {
+                                PlanMoveKind kind, MoveStorage& out) const {
   out.index_ = index;
   out.ticks_ = f.ticks;
   out.dwell_ticks_ = f.dwell;
@@ -291,6 +302,7 @@ void PlanReader::StoreMoveFrame(const MoveFrame& f, uint32_t index, size_t runs_
   out.run_count_ = f.runs;
   out.runs_offset_ = runs_at;
   out.kind_ = kind;
+  out.axis_count_ = static_cast<uint8_t>(header_.axis_count);
 }
 
 Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes,
@@ -384,16 +396,30 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
 
   StoreMoveFrame(f, index, runs_at, PlanMoveKind::kCurve, out);
   out.segment_count_ = 0;
-  out.knots_offset_ = 0;
+  out.knots_ = nullptr;
   out.curve_ = *curve;
   out.profile_ = profile;
   out.table_ = *table;
-  for (uint32_t a = 0; a < axes; ++a) {
-    out.start_[a] = EvaluatePosition(curve->coeffs(0, a), UnitQ2_30::FromRaw(0));
-    out.end_[a] = EvaluatePosition(curve->coeffs(pieces - 1, a), UnitQ2_30::FromRaw(kUnitOneRaw));
-  }
   *record_bytes = bytes;
   return Status::Ok();
+}
+
+// A move's start and end are read where they lie rather than held: 16 bytes an axis less RAM.
+PositionQ32_32 MoveStorage::start(uint32_t axis) const {
+  GLIDEPATH_ASSERT(axis < axis_count_);
+  if (kind_ == PlanMoveKind::kSegments)
+    return PositionQ32_32::FromRaw(LoadI64LE(knots_ + size_t{axis} * kPlanKnotBytes));
+  return EvaluatePosition(curve_.coeffs(0, axis), UnitQ2_30::FromRaw(0));
+}
+
+PositionQ32_32 MoveStorage::end(uint32_t axis) const {
+  GLIDEPATH_ASSERT(axis < axis_count_);
+  if (kind_ == PlanMoveKind::kSegments) {
+    const size_t knot = size_t{segment_count_} * axis_count_ + axis;
+    return PositionQ32_32::FromRaw(LoadI64LE(knots_ + knot * kPlanKnotBytes));
+  }
+  return EvaluatePosition(curve_.coeffs(curve_.piece_count() - 1, axis),
+                          UnitQ2_30::FromRaw(kUnitOneRaw));
 }
 
 }  // namespace glidepath

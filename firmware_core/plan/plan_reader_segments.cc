@@ -64,14 +64,11 @@ Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveF
     if (!ReadKnotAt(blob_, at, &knot).ok()) {
       return Fail(error, corrupt, PlanField::kSegments, index, static_cast<uint32_t>(k), at);
     }
-    const uint32_t axis = static_cast<uint32_t>(k % axes);
-    if (k < axes) out.start_[axis] = knot.position;
-    if (k + axes >= knots) out.end_[axis] = knot.position;
   }
 
   StoreMoveFrame(f, index, runs_at, PlanMoveKind::kSegments, out);
   out.segment_count_ = f.pieces;
-  out.knots_offset_ = knots_at;
+  out.knots_ = blob_.data() + knots_at;
   out.curve_ = Curve();
   out.table_ = ArcTable();
   out.profile_ = ProfileView();
@@ -83,8 +80,8 @@ Status PlanReader::ReadKnot(const MoveStorage& move, uint32_t knot, uint32_t axi
                             PlanKnot* out) const {
   if (move.kind() != PlanMoveKind::kSegments) return Status::InvalidArgument();
   if (knot > move.segment_count() || axis >= header_.axis_count) return Status::OutOfRange();
-  const size_t at =
-      move.knots_offset_ + (size_t{knot} * header_.axis_count + axis) * kPlanKnotBytes;
+  const size_t at = static_cast<size_t>(move.knots_ - blob_.data()) +
+                    (size_t{knot} * header_.axis_count + axis) * kPlanKnotBytes;
   return ReadKnotAt(blob_, at, out);
 }
 

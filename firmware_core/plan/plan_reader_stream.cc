@@ -26,8 +26,8 @@ Status PlanReader::NextStreamedMove(PlanReader& self, MoveStorage& out, PlanErro
   got = source.Require(at, size_t{bytes} + (final_move ? kPlanChecksumBytes : 0));
   if (!got.ok()) return SourceFail(error, got, index, at);
 
-  PositionQ32_32 previous_end[kMaxPlanAxes];
-  for (uint32_t a = 0; a < self.header_.axis_count; ++a) previous_end[a] = out.end(a);
+  // Where the move before ended was kept when it was read: its records may be gone by now.
+  PositionQ32_32* const previous_end = source.kept().previous_end;
   self.blob_ = source.window();
   size_t record_bytes = 0;
   const Status decoded =
@@ -44,6 +44,7 @@ Status PlanReader::NextStreamedMove(PlanReader& self, MoveStorage& out, PlanErro
                      !source.EndsIntactAt(self.header_.total_bytes))) {
     return Fail(error, corrupt, PlanField::kChecksum, index, 0, at + record_bytes);
   }
+  for (uint32_t a = 0; a < self.header_.axis_count; ++a) previous_end[a] = out.end(a);
   self.next_offset_ = at + record_bytes;
   ++self.next_move_;
   // The next move's chunks come in behind this one while it runs; a fault found here is

@@ -48,6 +48,7 @@ class ChunkStream final : public PlanByteSource {
   }
   size_t window_offset() const override { return base_; }
   bool EndsIntactAt(size_t total_bytes) const override;
+  PlanStreamKept& kept() override { return kept_; }
 
   // Why the stream stopped (kNone while it is good), the plan offset at which the faulty chunk
   // starts, and the chunks accepted so far.
@@ -79,6 +80,7 @@ class ChunkStream final : public PlanByteSource {
   ChunkFault fault_ = ChunkFault::kNone;
   size_t fault_offset_ = 0;
   uint32_t chunks_ = 0;
+  PlanStreamKept kept_;
 };
 
 }  // namespace glidepath

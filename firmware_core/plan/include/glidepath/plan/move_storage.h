@@ -37,15 +37,10 @@ class MoveStorage {
   // segment_count() fitted segments whose knots PlanReader::ReadKnot reads in the blob.
   PlanMoveKind kind() const { return kind_; }
   uint32_t segment_count() const { return segment_count_; }
-  // Where the move starts and ends, exactly (C at piece 0, u = 0 and at the last piece, u = 1).
-  PositionQ32_32 start(uint32_t axis) const {
-    GLIDEPATH_ASSERT(axis < kMaxPlanAxes);
-    return start_[axis];
-  }
-  PositionQ32_32 end(uint32_t axis) const {
-    GLIDEPATH_ASSERT(axis < kMaxPlanAxes);
-    return end_[axis];
-  }
+  // Where the move starts and ends on an axis of the plan's, exactly (C at piece 0, u = 0 and at
+  // the last piece, u = 1; a segments move's start and last knots), read in the records.
+  PositionQ32_32 start(uint32_t axis) const;
+  PositionQ32_32 end(uint32_t axis) const;
 
  private:
   friend class PlanReader;
@@ -57,13 +52,12 @@ class MoveStorage {
   uint32_t run_count_ = 0;
   size_t runs_offset_ = 0;  // byte offset of the first run in the blob
   PlanMoveKind kind_ = PlanMoveKind::kCurve;
-  uint32_t segment_count_ = 0;  // kSegments only
-  size_t knots_offset_ = 0;     // kSegments: byte offset of the start knots in the blob
+  uint8_t axis_count_ = 0;
+  uint32_t segment_count_ = 0;       // kSegments only
+  const uint8_t* knots_ = nullptr;  // kSegments: the start knots, in the blob
   Curve curve_;
   ArcTable table_;
   ProfileView profile_;
-  PositionQ32_32 start_[kMaxPlanAxes];
-  PositionQ32_32 end_[kMaxPlanAxes];
 };
 
 }  // namespace glidepath

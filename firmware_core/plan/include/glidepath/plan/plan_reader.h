@@ -46,10 +46,8 @@ class PlanReader {
 
   bool is_open() const { return open_; }
   const PlanHeader& header() const { return header_; }
-  const PlanAxis& axis(uint32_t i) const {
-    GLIDEPATH_ASSERT(open_ && i < header_.axis_count);
-    return axes_[i];
-  }
+  // Axis i's limits, read in the blob's axis records (a streamed plan's: kept by the source).
+  PlanAxis axis(uint32_t i) const;
   Span<const uint8_t> blob() const { return blob_; }
   // The source of a streamed plan (OpenStream), or null for a whole blob.
   const PlanByteSource* source() const { return source_; }
@@ -99,9 +97,11 @@ class PlanReader {
   };
 
   // The header's fields from the magic to the total size, and from the tick rate through the
-  // axis records (Open checks the CRC between the two).
+  // axis records (Open checks the CRC between the two), the axis limits also copied to `keep`
+  // when given (a streamed plan's).
   Status ReadHeaderStart(Span<const uint8_t> bytes, PlanHeader* h, PlanError* error) const;
-  Status ReadHeaderFields(Span<const uint8_t> bytes, PlanHeader* h, PlanError* error);
+  Status ReadHeaderFields(Span<const uint8_t> bytes, PlanHeader* h, PlanAxis* keep,
+                          PlanError* error) const;
   // NextMove on a streamed plan; reached through streamed_next_ only, so that a firmware that
   // never streams does not link it (--gc-sections).
   static Status NextStreamedMove(PlanReader& self, MoveStorage& out, PlanError* error);
@@ -110,9 +110,9 @@ class PlanReader {
   // What both kinds of move check and store alike. TimingFieldError: the byte (in the record) of
   // the first timing field out of bounds (ticks 4, dwell 8, trigger 12), or 0 when all hold.
   static uint32_t TimingFieldError(const MoveFrame& frame);
-  // Stores the frame's timing, the runs' place and the kind into `out`.
-  static void StoreMoveFrame(const MoveFrame& frame, uint32_t index, size_t runs_at,
-                             PlanMoveKind kind, MoveStorage& out);
+  // Stores the frame's timing, the runs' place, the kind and the axis count into `out`.
+  void StoreMoveFrame(const MoveFrame& frame, uint32_t index, size_t runs_at, PlanMoveKind kind,
+                      MoveStorage& out) const;
   // The rest of a segments move (plan_reader_segments.cc), after its frame at `offset`.
   Status DecodeSegmentsMove(size_t offset, uint32_t index, const MoveFrame& frame, MoveStorage& out,
                             size_t* record_bytes, PlanError* error) const;
@@ -120,15 +120,16 @@ class PlanReader {
   Status CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index,
                    uint64_t* segments, PlanError* error) const;
 
+  // No copy of the axis records: a whole blob's are read where they lie, a streamed plan's are
+  // kept by its source (PlanStreamKept).
   Span<const uint8_t> blob_;  // streamed: the source's window when the current move was read
   PlanByteSource* source_ = nullptr;
   Status (*streamed_next_)(PlanReader&, MoveStorage&, PlanError*) = nullptr;
-  bool open_ = false;
   PlanHeader header_{};
-  PlanAxis axes_[kMaxPlanAxes];
   size_t first_move_offset_ = 0;
   size_t next_offset_ = 0;
   uint32_t next_move_ = 0;
+  bool open_ = false;
 };
 
 }  // namespace glidepath

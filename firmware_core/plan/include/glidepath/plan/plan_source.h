@@ -7,8 +7,18 @@
 
 #include "glidepath/base/span.h"
 #include "glidepath/base/status.h"
+#include "glidepath/plan/plan_format.h"
 
 namespace glidepath {
+
+// What the reader of a streamed plan keeps of bytes that have left the window: the axis limits
+// (read with the header, which the first move releases) and where the move before ended (its
+// records are released when the next move is asked for, which may take several calls). The
+// source holds it, so that a runner of a whole blob, which reads both where they lie, has none.
+struct PlanStreamKept {
+  PlanAxis axes[kMaxPlanAxes];
+  PositionQ32_32 previous_end[kMaxPlanAxes];
+};
 
 // A plan reaches PlanRunner in one of two ways: the whole blob in memory or flash (a Span, read
 // in place: PlanRunner::Load, today's case, untouched by this interface), or bytes that arrive
@@ -41,6 +51,8 @@ class PlanByteSource {
   // Whether the stream ended after exactly `total_bytes` plan bytes whose CRC-32 (the plan's
   // last four bytes, over all before them) holds; call once those bytes are Require()d.
   virtual bool EndsIntactAt(size_t total_bytes) const = 0;
+  // The reader's keepings (PlanStreamKept), the source's for as long as the plan is read.
+  virtual PlanStreamKept& kept() = 0;
 
  protected:
   ~PlanByteSource() = default;  // not deleted through the interface (no heap in the core)

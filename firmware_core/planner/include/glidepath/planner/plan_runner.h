@@ -154,7 +154,7 @@ class PlanRunner {
 
   uint32_t axis_count() const { return reader_.header().axis_count; }
   const PlanHeader& header() const { return reader_.header(); }
-  const PlanAxis& axis(uint32_t i) const { return reader_.axis(i); }
+  PlanAxis axis(uint32_t i) const { return reader_.axis(i); }
   // The last tick of the program (header().total_ticks - 1); Tick() beyond it holds the end.
   uint64_t last_tick() const { return reader_.header().total_ticks - 1; }
   uint64_t next_tick() const { return next_tick_; }
@@ -185,13 +185,13 @@ class PlanRunner {
   MoveStorage move_;
   SegmentPlanner<MaxAxes> planner_;
   InterpolatorType interpolator_;
-  bool loaded_ = false;
-  uint32_t loaded_generation_ = 0;  // the interpolator's stop generation at Load
-  bool finished_seen_ = false;
-  bool awaiting_first_move_ =
-      false;  // LoadStream opened the stream; its first move had not arrived
+  // Widest first, so that no padding lies between them.
   uint64_t next_tick_ = 0;
+  uint32_t loaded_generation_ = 0;  // the interpolator's stop generation at Load
   Status planner_status_;
+  bool loaded_ = false;
+  bool finished_seen_ = false;
+  bool awaiting_first_move_ = false;  // LoadStream opened the stream; its first move had not arrived
 };
 
 }  // namespace glidepath
