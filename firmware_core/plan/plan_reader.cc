@@ -26,7 +26,8 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
   return Status::Ok();
 }
 
-PlanAxis LoadAxisRecord(const uint8_t* p) {
+// Inlined into Open (as its own lines were) and into axis(), which a firmware links only if it calls it.
+__attribute__((always_inline)) inline PlanAxis LoadAxisRecord(const uint8_t* p) {
   PlanAxis axis;
   axis.min_counts = LoadI32LE(p);
   axis.max_counts = LoadI32LE(p + 4);

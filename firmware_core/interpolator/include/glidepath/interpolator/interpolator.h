@@ -184,7 +184,6 @@ class Interpolator {
       axes_[i].d2 = plan[i].d2;
       axes_[i].d3 = 0;
       stop_switch_[i] = plan[i].switch_after;
-      stop_slow_d2_[i] = plan[i].slow_d2;
       rest[i] = plan[i].rest;
       if (plan[i].switch_after != 0 && plan[i].switch_after < first_phase)
         first_phase = plan[i].switch_after;
@@ -503,12 +502,12 @@ class Interpolator {
   }
 
   // One axis's controlled stop: its differences at the start, when its fall changes (after that
-  // many ticks of the stop; 0: never) and to what, and where it comes to rest.
+  // many ticks of the stop; 0: never; it changes to one less, SlowerFall), and where it comes to
+  // rest.
   struct StopAxis {
     int64_t d1 = 0;
     int64_t d2 = 0;
     uint32_t switch_after = 0;
-    int64_t slow_d2 = 0;
     int64_t rest = 0;
     bool feed_forward_fits = true;
   };
@@ -546,7 +545,7 @@ class Interpolator {
     out.d1 = signed_of(m - q2 - (r2 > 0 ? 1u : 0u));
     out.d2 = -signed_of(r2 >= 2 ? q2 + 1u : q2);
     out.switch_after = r2 >= 2 ? static_cast<uint32_t>(r2 - 1u) : 0u;
-    out.slow_d2 = -signed_of(q2);
+    // After the switch the fall is q2, -signed_of(q2): SlowerFall(d2), not held per axis.
     // Distance = T m - sum over k = 1..T of the falls so far F(k) = q2 k + min(k, r2), exact.
     const uint64_t tt = t;
     const Int128 falls_sum =
@@ -561,6 +560,9 @@ class Interpolator {
     return out;
   }
 
+  // A spread stop's d2 after its switch: the fall q2 + 1 (never 0 where there is a switch) less one.
+  static constexpr int64_t SlowerFall(int64_t d2) { return d2 < 0 ? d2 + 1 : d2 - 1; }
+
   // The next phase of a spread stop: the axes whose fall changes now take their slower fall,
   // and the phase runs to the next such change or the stop's end. Always true (a stop phase is
   // always there while stop_left_ > 0, and Tick() calls this only then).
@@ -569,7 +571,7 @@ class Interpolator {
     GLIDEPATH_ASSERT(stop_left_ > 0);
     uint32_t next = stop_elapsed_ + stop_left_;
     for (int i = 0; i < axis_count_; ++i) {
-      if (stop_switch_[i] == stop_elapsed_) axes_[i].d2 = stop_slow_d2_[i];
+      if (stop_switch_[i] == stop_elapsed_) axes_[i].d2 = SlowerFall(axes_[i].d2);
       if (stop_switch_[i] > stop_elapsed_ && stop_switch_[i] < next) next = stop_switch_[i];
     }
     remaining_ = next - stop_elapsed_;
@@ -671,11 +673,10 @@ class Interpolator {
   AxisState axes_[kAxes] = {};
   uint32_t remaining_ = 0;  // ticks left in the running segment or stop phase
   // A spread stop's phases: ticks of the stop done at the current phase's end, ticks after it,
-  // and per axis when its fall changes (ticks into the stop; 0: never) and to which d2.
+  // and per axis when its fall changes (ticks into the stop; 0: never; to SlowerFall of its d2).
   uint32_t stop_elapsed_ = 0;
   uint32_t stop_left_ = 0;
   uint32_t stop_switch_[kAxes] = {};
-  int64_t stop_slow_d2_[kAxes] = {};
   int axis_count_ = 0;
   bool last_ = false;
   AdvanceFn advance_ = nullptr;  // the loop for the running motion (set when it starts)

@@ -41,13 +41,10 @@ class SegmentPlanner {
     reader_ = &reader;
     move_ = &move;
     axis_count_ = reader.header().axis_count;
-    planned_ticks_ = 0;
     reader.Rewind();
     return BeginMove();
   }
   uint32_t axis_count() const { return axis_count_; }
-  // Ticks covered by the segments made so far.
-  uint64_t planned_ticks() const { return planned_ticks_; }
   bool done() const { return phase_ == Phase::kDone; }
 
   // Makes the next segment into `sink`, which has Interpolator's producer calls: BeginPush(),
@@ -168,7 +165,6 @@ class SegmentPlanner {
     KeepBoundaryVelocity(next);
     j_ = end_tick;
     --repeats_left_;
-    planned_ticks_ += run_ticks_;
     const bool move_done = j_ == move_->ticks();
     const bool last = move_done && NothingFollows(true);
     if (move_done) GLIDEPATH_TRY(FinishPart());
@@ -187,7 +183,6 @@ class SegmentPlanner {
     const uint32_t tag = (move_->index() & kSegmentTagMoveMask) | kSegmentTagDwell |
                          (phase_ == Phase::kTrigger ? kSegmentTagTrigger : 0u);
     hold_left_ -= ticks;
-    planned_ticks_ += ticks;
     const bool last = hold_left_ == 0 && NothingFollows(false);
     if (hold_left_ == 0) GLIDEPATH_TRY(FinishPart());
     return sink.CommitPush(tag, last);
@@ -204,7 +199,6 @@ class SegmentPlanner {
   uint32_t repeats_left_ = 0;  // segments left in the current run
   uint32_t run_ticks_ = 0;
   uint32_t hold_left_ = 0;  // ticks left in the trigger pulse or the dwell
-  uint64_t planned_ticks_ = 0;
   // The velocity sampled at j_ (Start refuses more axes than MaxAxes). Where the last segment
   // ended is the sink's producer_end(), not held twice.
   VelocityQ32_32 boundary_velocity_[static_cast<unsigned>(MaxAxes)] = {};
