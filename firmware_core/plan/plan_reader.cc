@@ -266,7 +266,8 @@ Status PlanReader::NextMove(MoveStorage& out, PlanError* error) {
 
 Status PlanReader::ReadRun(const MoveStorage& move, uint32_t run, PlanRun* out) const {
   if (run >= move.run_count()) return Status::OutOfRange();
-  return ReadRunAt(blob_, move.runs_offset_ + static_cast<size_t>(run) * kPlanRunBytes, out);
+  const size_t runs_at = static_cast<size_t>(move.runs_ - blob_.data());
+  return ReadRunAt(blob_, runs_at + static_cast<size_t>(run) * kPlanRunBytes, out);
 }
 
 Status PlanReader::CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index,
@@ -301,7 +302,7 @@ void PlanReader::StoreMoveFrame(const MoveFrame& f, uint32_t index, size_t runs_
   out.dwell_ticks_ = f.dwell;
   out.trigger_ticks_ = f.trigger;
   out.run_count_ = f.runs;
-  out.runs_offset_ = runs_at;
+  out.runs_ = blob_.data() + runs_at;
   out.kind_ = kind;
   out.axis_count_ = static_cast<uint8_t>(header_.axis_count);
 }
@@ -397,7 +398,6 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
 
   StoreMoveFrame(f, index, runs_at, PlanMoveKind::kCurve, out);
   out.segment_count_ = 0;
-  out.knots_ = nullptr;
   out.curve_ = *curve;
   out.profile_ = profile;
   out.table_ = *table;
@@ -409,7 +409,7 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
 PositionQ32_32 MoveStorage::start(uint32_t axis) const {
   GLIDEPATH_ASSERT(axis < axis_count_);
   if (kind_ == PlanMoveKind::kSegments)
-    return PositionQ32_32::FromRaw(LoadI64LE(knots_ + size_t{axis} * kPlanKnotBytes));
+    return PositionQ32_32::FromRaw(LoadI64LE(knots() + size_t{axis} * kPlanKnotBytes));
   return EvaluatePosition(curve_.coeffs(0, axis), UnitQ2_30::FromRaw(0));
 }
 
@@ -417,7 +417,7 @@ PositionQ32_32 MoveStorage::end(uint32_t axis) const {
   GLIDEPATH_ASSERT(axis < axis_count_);
   if (kind_ == PlanMoveKind::kSegments) {
     const size_t knot = size_t{segment_count_} * axis_count_ + axis;
-    return PositionQ32_32::FromRaw(LoadI64LE(knots_ + knot * kPlanKnotBytes));
+    return PositionQ32_32::FromRaw(LoadI64LE(knots() + knot * kPlanKnotBytes));
   }
   return EvaluatePosition(curve_.coeffs(curve_.piece_count() - 1, axis),
                           UnitQ2_30::FromRaw(kUnitOneRaw));

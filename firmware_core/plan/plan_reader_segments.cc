@@ -68,7 +68,6 @@ Status PlanReader::DecodeSegmentsMove(size_t offset, uint32_t index, const MoveF
 
   StoreMoveFrame(f, index, runs_at, PlanMoveKind::kSegments, out);
   out.segment_count_ = f.pieces;
-  out.knots_ = blob_.data() + knots_at;
   out.curve_ = Curve();
   out.table_ = ArcTable();
   out.profile_ = ProfileView();
@@ -80,7 +79,7 @@ Status PlanReader::ReadKnot(const MoveStorage& move, uint32_t knot, uint32_t axi
                             PlanKnot* out) const {
   if (move.kind() != PlanMoveKind::kSegments) return Status::InvalidArgument();
   if (knot > move.segment_count() || axis >= header_.axis_count) return Status::OutOfRange();
-  const size_t at = static_cast<size_t>(move.knots_ - blob_.data()) +
+  const size_t at = static_cast<size_t>(move.knots() - blob_.data()) +
                     (size_t{knot} * header_.axis_count + axis) * kPlanKnotBytes;
   return ReadKnotAt(blob_, at, out);
 }

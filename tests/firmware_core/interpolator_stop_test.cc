@@ -406,5 +406,41 @@ TEST(InterpolatorStop, ProducerAcknowledgesAndResumesFromRest) {
   EXPECT_EQ(out[0].position, *resume.axes[0].SetpointAt(1));
 }
 
+// A push begun before a stop may land after it (the consumer's discard came between the
+// producer's check and its commit): it is never run, whether the consumer ticks before the
+// producer acknowledges the stop or after; the first segment pushed after the acknowledgement runs.
+TEST(InterpolatorStop, APushBegunBeforeAStopNeverRunsWhereverItLands) {
+  for (const bool tick_before_acknowledging : {true, false}) {
+    std::mt19937_64 rng(61007);
+    Interp interp;
+    testing::ResetAt(interp, {0, 0, 0, 0});
+    RunFor(interp, rng, 200, false);
+    AxisSetpoint out[kAxes];
+    while (interp.free_slots() < 2) ASSERT_EQ(interp.Tick(out), RunState::kMoving);
+    const Segment<kAxes> in_flight = testing::RandomChainedSegment(interp, rng, 40, false);
+    ASSERT_TRUE(interp.BeginPush().ok());
+    for (int a = 0; a < kAxes; ++a) ASSERT_TRUE(interp.PushAxis(in_flight.axes[a]).ok());
+    interp.HoldNow();  // two stops while the push is in flight
+    interp.HoldNow();
+    const int64_t here = interp.position(0).raw();
+    ASSERT_TRUE(interp.CommitPush(99, false).ok());  // lands after the stops' discards
+    if (tick_before_acknowledging) {
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(interp.Tick(out), RunState::kStopped);
+        EXPECT_EQ(interp.position(0).raw(), here);
+      }
+    }
+    PositionQ32_32 rest[kAxes];
+    ASSERT_TRUE(interp.AcknowledgeStop(Span<PositionQ32_32>(rest, kAxes)).ok());
+    EXPECT_EQ(rest[0].raw(), here);
+    Segment<kAxes> resume = testing::RandomChainedSegment(interp, rng, 30, false);
+    resume.tag = 7;
+    ASSERT_TRUE(interp.TryPush(resume).ok());
+    EXPECT_EQ(interp.Tick(out), RunState::kMoving) << tick_before_acknowledging;
+    EXPECT_EQ(interp.tag(), 7u);
+    EXPECT_EQ(out[0].position, *resume.axes[0].SetpointAt(1));
+  }
+}
+
 }  // namespace
 }  // namespace glidepath

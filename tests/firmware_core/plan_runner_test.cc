@@ -160,8 +160,14 @@ TEST(PlanRunner, EndsThePlanAtAStop) {
 }
 
 TEST(PlanRunner, KeepsNoMoveRecordsInRam) {
-  EXPECT_LE(sizeof(MoveStorage), 384u);
-  EXPECT_LE(sizeof(PlanRunner<6, 8>) - sizeof(PlanRunner<6, 8>::InterpolatorType), 1536u);
+  // On the Cortex-M (32-bit pointers) the bounds are 2048 and 1024 bytes, static_assert'd in
+  // toolchain/baremetal/plan_firmware.cc; a 64-bit host's pointers and sizes make six axes 2144
+  // (2040 on the Cortex-M4). No copy of a move's records, of its start and end or of the axis
+  // records: MoveStorage is views and timing only.
+  constexpr bool kIlp32 = sizeof(void*) == 4;
+  EXPECT_LE(sizeof(PlanRunner<6, 16>), kIlp32 ? 2048u : 2144u);
+  EXPECT_LE(sizeof(PlanRunner<1, 16>), 1024u);
+  EXPECT_LE(sizeof(MoveStorage), kIlp32 ? 104u : 168u);
 }
 
 TEST(PlanRunner, RefusesAHeaderItsMovesContradict) {

@@ -49,6 +49,12 @@ constexpr uint32_t kQueueSegments = 16;  // slots: a segment takes one (two when
 using Runner = PlanRunner<kAxes, kQueueSegments>;
 Runner g_runner;
 
+// The RAM bound of issue 17, whatever the plan, checked where sizeof is the Cortex-M's (a 64-bit
+// host's pointers make it larger; tests/firmware_core/plan_runner_test.cc bounds that one):
+// six axes with a 16-slot queue in 2 KiB, one axis in 1 KiB (toolchain/README.md's RAM table).
+static_assert(sizeof(PlanRunner<6, 16>) <= 2048, "PlanRunner<6, 16> must fit 2048 bytes of RAM");
+static_assert(sizeof(PlanRunner<1, 16>) <= 1024, "PlanRunner<1, 16> must fit 1024 bytes of RAM");
+
 #if defined(GLIDEPATH_PLAN_CHUNKS)
 // The link: the chunk file on the host, read as a firmware reads a UART or an SD card.
 class SemihostingLink final : public ChunkLink {

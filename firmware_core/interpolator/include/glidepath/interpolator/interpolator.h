@@ -97,6 +97,8 @@ class Interpolator {
     underrun_events_ = 0;
     queue_.DiscardAll();
     producer_generation_ = generation_;
+    NoteAcknowledged(generation_);
+    fresh_ = true;
     return Status::Ok();
   }
 
@@ -351,6 +353,7 @@ class Interpolator {
     }
     push_axis_ = kNoPush;
     producer_generation_ = generation;
+    NoteAcknowledged(generation);
     return Status::Ok();
   }
 
@@ -370,8 +373,8 @@ class Interpolator {
   // A queued segment as the tick needs it, in 12 bytes per axis: its start step D1 as the change
   // from the step the previous segment leaves (what the consumer's d1 holds when it loads this
   // one; 0 after a stop or Reset), D2 and D3, each as its low 32 bits, and the segment's ticks,
-  // flags, tag and stop generation (the start and end positions were checked at push and are not
-  // needed again). A segment whose values all fit int32 (every real axis at 1 kHz or more: the
+  // flags and tag (the start and end positions were checked at push and are not needed again;
+  // which slots a stop left stale, the producer's acknowledgement says: DropStale). A segment whose values all fit int32 (every real axis at 1 kHz or more: the
   // change of step and D2 are an acceleration per tick^2, D3 a jerk per tick^3, raw 2^-32 counts)
   // takes one slot; otherwise it is wide and the next slot holds the high 32 bits of each value.
   // Either way Load() gets the same int64 differences back, exactly.
@@ -379,7 +382,6 @@ class Interpolator {
     uint32_t words[kAxes][3];
     uint32_t ticks_flags = 0;  // ticks (bits 0..16) and the k*Flag bits below
     uint32_t tag = 0;
-    uint32_t generation = 0;  // the stop generation the producer had acknowledged
   };
   static constexpr uint32_t kTicksMask = (uint32_t{1} << 17) - 1;
   static constexpr uint32_t kLastFlag = uint32_t{1} << 31;
@@ -419,7 +421,6 @@ class Interpolator {
     first.ticks_flags =
         ticks | (last ? kLastFlag : 0u) | (fits ? kFitsFlag : 0u) | (wide ? kWideFlag : 0u);
     first.tag = tag;
-    first.generation = producer_generation_;
     push_axis_ = kNoPush;
     queue_.Commit(wide ? 2u : 1u);
   }
@@ -593,24 +594,42 @@ class Interpolator {
     }
   }
 
-  // Takes the next segment of the current stop generation, dropping stale ones (each drop is one
-  // index store, and there are at most QueueCapacity of them).
+  // Takes the next segment, once the slots a stop left stale are dropped.
   bool StartNext() {
-    for (;;) {
-      const Result<const Queued*> front = queue_.Peek();
-      if (!front.ok()) return false;
-      const Queued& queued = **front;
-      const uint32_t slots = (queued.ticks_flags & kWideFlag) != 0 ? 2u : 1u;
-      const bool current = queued.generation == generation_;
-      if (current) {
-        const Result<const Queued*> high = queue_.Peek(1);
-        GLIDEPATH_ASSERT(slots == 1 || high.ok());  // published together
-        Load(queued, slots == 2 ? *high : nullptr);
-      }
-      const Status dropped = queue_.DiscardFront(slots);  // the slots are the producer's again
-      GLIDEPATH_ASSERT(dropped.ok());
-      if (current) return true;
-    }
+    if (!fresh_ && !DropStale()) return false;
+    const Result<const Queued*> front = queue_.Peek();
+    if (!front.ok()) return false;
+    const Queued& queued = **front;
+    const uint32_t slots = (queued.ticks_flags & kWideFlag) != 0 ? 2u : 1u;
+    const Result<const Queued*> high = queue_.Peek(1);
+    GLIDEPATH_ASSERT(slots == 1 || high.ok());  // published together
+    Load(queued, slots == 2 ? *high : nullptr);
+    const Status dropped = queue_.DiscardFront(slots);  // the slots are the producer's again
+    GLIDEPATH_ASSERT(dropped.ok());
+    return true;
+  }
+
+  // Producer: every slot published before this point is stale for `generation` and later ones,
+  // every one after it current for `generation` (a push begun before a stop may land after the
+  // stop's DiscardAll, but never after the acknowledgement, which abandons any push begun).
+  void NoteAcknowledged(uint32_t generation) {
+    acked_published_.store(queue_.published_count(), std::memory_order_relaxed);
+    acked_generation_.store(generation, std::memory_order_release);
+  }
+
+  // Consumer, after a stop: drops the slots published before the producer acknowledged it; true
+  // once the acknowledgement of the current generation is seen (every slot after it is current).
+  // What was published is read first: if the acknowledgement is not seen after it, none of it
+  // came after the acknowledgement (its release is ordered before any later publication).
+  [[gnu::noinline, gnu::cold]] bool DropStale() {
+    const uint32_t published = queue_.published_count();
+    const bool acknowledged = acked_generation_.load(std::memory_order_acquire) == generation_;
+    const uint32_t stale_end =
+        acknowledged ? acked_published_.load(std::memory_order_relaxed) : published;
+    const Status dropped = queue_.DiscardFront(stale_end - queue_.dropped_count());
+    GLIDEPATH_ASSERT(dropped.ok());
+    fresh_ = acknowledged;
+    return acknowledged;
   }
 
   // The segment's differences back, exactly: the start step from the step the consumer's d1
@@ -665,12 +684,16 @@ class Interpolator {
       rest_hi_[i].store(static_cast<uint32_t>(raw >> 32), std::memory_order_relaxed);
     }
     generation_ += 2u;
+    fresh_ = false;  // until the producer acknowledges this generation (DropStale)
     published_generation_.store(generation_, std::memory_order_release);
   }
 
   // Consumer state. Each axis's forward-difference state lies together, so that the inner loop
   // walks one pointer (four double-word loads at fixed offsets on ARMv7-M).
   AxisState axes_[kAxes] = {};
+  // The 64-bit counters next, so that no padding lies between the members.
+  uint64_t tick_count_ = 0;
+  uint64_t underrun_ticks_ = 0;
   uint32_t remaining_ = 0;  // ticks left in the running segment or stop phase
   // A spread stop's phases: ticks of the stop done at the current phase's end, ticks after it,
   // and per axis when its fall changes (ticks into the stop; 0: never; to SlowerFall of its d2).
@@ -679,16 +702,19 @@ class Interpolator {
   uint32_t stop_switch_[kAxes] = {};
   int axis_count_ = 0;
   bool last_ = false;
-  AdvanceFn advance_ = nullptr;  // the loop for the running motion (set when it starts)
   RunState state_ = RunState::kIdle;
+  bool fresh_ = true;  // the producer's acknowledgement of the last stop seen (DropStale)
+  AdvanceFn advance_ = nullptr;  // the loop for the running motion (set when it starts)
   uint32_t tag_ = 0;
-  uint64_t tick_count_ = 0;
-  uint64_t underrun_ticks_ = 0;
   uint32_t underrun_events_ = 0;
   uint32_t generation_ = 0;  // even; +2 per stop
 
-  // Shared: the stop generation and rest position, as 32-bit atomics only (Cortex-M0+).
+  // Shared, as 32-bit atomics only (Cortex-M0+): the stop generation and rest position (the
+  // consumer's), the generation last acknowledged and the queue's published count then (the
+  // producer's).
   std::atomic<uint32_t> published_generation_{0};
+  std::atomic<uint32_t> acked_generation_{0};
+  std::atomic<uint32_t> acked_published_{0};
   std::atomic<uint32_t> rest_lo_[kAxes] = {};
   std::atomic<uint32_t> rest_hi_[kAxes] = {};
 

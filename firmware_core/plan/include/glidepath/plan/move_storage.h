@@ -45,16 +45,18 @@ class MoveStorage {
  private:
   friend class PlanReader;
 
+  // A segments move's knot records, in the blob: they follow its runs.
+  const uint8_t* knots() const { return runs_ + size_t{run_count_} * kPlanRunBytes; }
+
   uint32_t index_ = 0;
   uint32_t ticks_ = 0;
   uint32_t dwell_ticks_ = 0;
   uint32_t trigger_ticks_ = 0;
   uint32_t run_count_ = 0;
-  size_t runs_offset_ = 0;  // byte offset of the first run in the blob
+  const uint8_t* runs_ = nullptr;  // the first run, in the blob (a segments move's knots follow)
   PlanMoveKind kind_ = PlanMoveKind::kCurve;
   uint8_t axis_count_ = 0;
-  uint32_t segment_count_ = 0;       // kSegments only
-  const uint8_t* knots_ = nullptr;  // kSegments: the start knots, in the blob
+  uint32_t segment_count_ = 0;  // kSegments only
   Curve curve_;
   ArcTable table_;
   ProfileView profile_;

@@ -98,6 +98,10 @@ class SpscQueue {
     return write_.load(std::memory_order_acquire) - read;
   }
   uint32_t capacity() const { return capacity_; }
+  // The free-running counts (modulo 2^32) of slots published (exact from the producer's side) and
+  // of slots dropped (the consumer's): where a run of items begins, to drop up to it.
+  uint32_t published_count() const { return write_.load(std::memory_order_acquire); }
+  uint32_t dropped_count() const { return read_.load(std::memory_order_relaxed); }
 
  protected:
   SpscQueue(T* slots, uint32_t capacity) : slots_(slots), mask_(capacity - 1u), capacity_(capacity) {}
