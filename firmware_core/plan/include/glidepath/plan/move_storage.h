@@ -39,12 +39,13 @@ class MoveStorage {
   uint32_t segment_count() const { return segment_count_; }
   // Where the move starts and ends on an axis of the plan's, exactly (C at piece 0, u = 0 and at
   // the last piece, u = 1; a segments move's start and last knots), read in the records.
-  PositionQ32_32 start(uint32_t axis) const;
-  PositionQ32_32 end(uint32_t axis) const;
+  PositionQ32_32 start(uint32_t axis) const { return Endpoint(axis, 0); }
+  PositionQ32_32 end(uint32_t axis) const { return Endpoint(axis, 1); }
 
  private:
   friend class PlanReader;
 
+  PositionQ32_32 Endpoint(uint32_t axis, uint32_t at_end) const;
   // A segments move's knot records, in the blob: they follow its runs.
   const uint8_t* knots() const { return runs_ + size_t{run_count_} * kPlanRunBytes; }
 
