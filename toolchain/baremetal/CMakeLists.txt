@@ -28,8 +28,8 @@ set(cpu ${GLIDEPATH_ARM_CPU})
 # streamed image, plan_stream_long_program, links the chunk reader besides and is not held to
 # it). Issue 17's targets are 12288 on the Cortex-M4 and 13312 on the Cortex-M0+; lower these as
 # the core shrinks (toolchain/README.md).
-set(core_flash_ceiling_cortex-m4 13385)
-set(core_flash_ceiling_cortex-m0plus 14815)
+set(core_flash_ceiling_cortex-m4 13334)
+set(core_flash_ceiling_cortex-m0plus 14692)
 set(core_flash_ceiling "${core_flash_ceiling_${cpu}}")
 
 if(BUILD_TESTING)
