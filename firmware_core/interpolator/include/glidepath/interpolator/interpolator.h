@@ -97,6 +97,8 @@ class Interpolator {
     underrun_events_ = 0;
     queue_.DiscardAll();
     producer_generation_ = generation_;
+    NoteAcknowledged(generation_);
+    fresh_ = true;
     return Status::Ok();
   }
 
@@ -184,7 +186,6 @@ class Interpolator {
       axes_[i].d2 = plan[i].d2;
       axes_[i].d3 = 0;
       stop_switch_[i] = plan[i].switch_after;
-      stop_slow_d2_[i] = plan[i].slow_d2;
       rest[i] = plan[i].rest;
       if (plan[i].switch_after != 0 && plan[i].switch_after < first_phase)
         first_phase = plan[i].switch_after;
@@ -352,6 +353,7 @@ class Interpolator {
     }
     push_axis_ = kNoPush;
     producer_generation_ = generation;
+    NoteAcknowledged(generation);
     return Status::Ok();
   }
 
@@ -371,8 +373,8 @@ class Interpolator {
   // A queued segment as the tick needs it, in 12 bytes per axis: its start step D1 as the change
   // from the step the previous segment leaves (what the consumer's d1 holds when it loads this
   // one; 0 after a stop or Reset), D2 and D3, each as its low 32 bits, and the segment's ticks,
-  // flags, tag and stop generation (the start and end positions were checked at push and are not
-  // needed again). A segment whose values all fit int32 (every real axis at 1 kHz or more: the
+  // flags and tag (the start and end positions were checked at push and are not needed again;
+  // which slots a stop left stale, the producer's acknowledgement says: DropStale). A segment whose values all fit int32 (every real axis at 1 kHz or more: the
   // change of step and D2 are an acceleration per tick^2, D3 a jerk per tick^3, raw 2^-32 counts)
   // takes one slot; otherwise it is wide and the next slot holds the high 32 bits of each value.
   // Either way Load() gets the same int64 differences back, exactly.
@@ -380,7 +382,6 @@ class Interpolator {
     uint32_t words[kAxes][3];
     uint32_t ticks_flags = 0;  // ticks (bits 0..16) and the k*Flag bits below
     uint32_t tag = 0;
-    uint32_t generation = 0;  // the stop generation the producer had acknowledged
   };
   static constexpr uint32_t kTicksMask = (uint32_t{1} << 17) - 1;
   static constexpr uint32_t kLastFlag = uint32_t{1} << 31;
@@ -420,7 +421,6 @@ class Interpolator {
     first.ticks_flags =
         ticks | (last ? kLastFlag : 0u) | (fits ? kFitsFlag : 0u) | (wide ? kWideFlag : 0u);
     first.tag = tag;
-    first.generation = producer_generation_;
     push_axis_ = kNoPush;
     queue_.Commit(wide ? 2u : 1u);
   }
@@ -503,12 +503,12 @@ class Interpolator {
   }
 
   // One axis's controlled stop: its differences at the start, when its fall changes (after that
-  // many ticks of the stop; 0: never) and to what, and where it comes to rest.
+  // many ticks of the stop; 0: never; it changes to one less, SlowerFall), and where it comes to
+  // rest.
   struct StopAxis {
     int64_t d1 = 0;
     int64_t d2 = 0;
     uint32_t switch_after = 0;
-    int64_t slow_d2 = 0;
     int64_t rest = 0;
     bool feed_forward_fits = true;
   };
@@ -546,7 +546,7 @@ class Interpolator {
     out.d1 = signed_of(m - q2 - (r2 > 0 ? 1u : 0u));
     out.d2 = -signed_of(r2 >= 2 ? q2 + 1u : q2);
     out.switch_after = r2 >= 2 ? static_cast<uint32_t>(r2 - 1u) : 0u;
-    out.slow_d2 = -signed_of(q2);
+    // After the switch the fall is q2, -signed_of(q2): SlowerFall(d2), not held per axis.
     // Distance = T m - sum over k = 1..T of the falls so far F(k) = q2 k + min(k, r2), exact.
     const uint64_t tt = t;
     const Int128 falls_sum =
@@ -561,6 +561,9 @@ class Interpolator {
     return out;
   }
 
+  // A spread stop's d2 after its switch: the fall q2 + 1 (never 0 where there is a switch) less one.
+  static constexpr int64_t SlowerFall(int64_t d2) { return d2 < 0 ? d2 + 1 : d2 - 1; }
+
   // The next phase of a spread stop: the axes whose fall changes now take their slower fall,
   // and the phase runs to the next such change or the stop's end. Always true (a stop phase is
   // always there while stop_left_ > 0, and Tick() calls this only then).
@@ -569,7 +572,7 @@ class Interpolator {
     GLIDEPATH_ASSERT(stop_left_ > 0);
     uint32_t next = stop_elapsed_ + stop_left_;
     for (int i = 0; i < axis_count_; ++i) {
-      if (stop_switch_[i] == stop_elapsed_) axes_[i].d2 = stop_slow_d2_[i];
+      if (stop_switch_[i] == stop_elapsed_) axes_[i].d2 = SlowerFall(axes_[i].d2);
       if (stop_switch_[i] > stop_elapsed_ && stop_switch_[i] < next) next = stop_switch_[i];
     }
     remaining_ = next - stop_elapsed_;
@@ -591,24 +594,42 @@ class Interpolator {
     }
   }
 
-  // Takes the next segment of the current stop generation, dropping stale ones (each drop is one
-  // index store, and there are at most QueueCapacity of them).
+  // Takes the next segment, once the slots a stop left stale are dropped.
   bool StartNext() {
-    for (;;) {
-      const Result<const Queued*> front = queue_.Peek();
-      if (!front.ok()) return false;
-      const Queued& queued = **front;
-      const uint32_t slots = (queued.ticks_flags & kWideFlag) != 0 ? 2u : 1u;
-      const bool current = queued.generation == generation_;
-      if (current) {
-        const Result<const Queued*> high = queue_.Peek(1);
-        GLIDEPATH_ASSERT(slots == 1 || high.ok());  // published together
-        Load(queued, slots == 2 ? *high : nullptr);
-      }
-      const Status dropped = queue_.DiscardFront(slots);  // the slots are the producer's again
-      GLIDEPATH_ASSERT(dropped.ok());
-      if (current) return true;
-    }
+    if (!fresh_ && !DropStale()) return false;
+    const Result<const Queued*> front = queue_.Peek();
+    if (!front.ok()) return false;
+    const Queued& queued = **front;
+    const uint32_t slots = (queued.ticks_flags & kWideFlag) != 0 ? 2u : 1u;
+    const Result<const Queued*> high = queue_.Peek(1);
+    GLIDEPATH_ASSERT(slots == 1 || high.ok());  // published together
+    Load(queued, slots == 2 ? *high : nullptr);
+    const Status dropped = queue_.DiscardFront(slots);  // the slots are the producer's again
+    GLIDEPATH_ASSERT(dropped.ok());
+    return true;
+  }
+
+  // Producer: every slot published before this point is stale for `generation` and later ones,
+  // every one after it current for `generation` (a push begun before a stop may land after the
+  // stop's DiscardAll, but never after the acknowledgement, which abandons any push begun).
+  void NoteAcknowledged(uint32_t generation) {
+    acked_published_.store(queue_.published_count(), std::memory_order_relaxed);
+    acked_generation_.store(generation, std::memory_order_release);
+  }
+
+  // Consumer, after a stop: drops the slots published before the producer acknowledged it; true
+  // once the acknowledgement of the current generation is seen (every slot after it is current).
+  // What was published is read first: if the acknowledgement is not seen after it, none of it
+  // came after the acknowledgement (its release is ordered before any later publication).
+  [[gnu::noinline, gnu::cold]] bool DropStale() {
+    const uint32_t published = queue_.published_count();
+    const bool acknowledged = acked_generation_.load(std::memory_order_acquire) == generation_;
+    const uint32_t stale_end =
+        acknowledged ? acked_published_.load(std::memory_order_relaxed) : published;
+    const Status dropped = queue_.DiscardFront(stale_end - queue_.dropped_count());
+    GLIDEPATH_ASSERT(dropped.ok());
+    fresh_ = acknowledged;
+    return acknowledged;
   }
 
   // The segment's differences back, exactly: the start step from the step the consumer's d1
@@ -663,31 +684,37 @@ class Interpolator {
       rest_hi_[i].store(static_cast<uint32_t>(raw >> 32), std::memory_order_relaxed);
     }
     generation_ += 2u;
+    fresh_ = false;  // until the producer acknowledges this generation (DropStale)
     published_generation_.store(generation_, std::memory_order_release);
   }
 
   // Consumer state. Each axis's forward-difference state lies together, so that the inner loop
   // walks one pointer (four double-word loads at fixed offsets on ARMv7-M).
   AxisState axes_[kAxes] = {};
+  // The 64-bit counters next, so that no padding lies between the members.
+  uint64_t tick_count_ = 0;
+  uint64_t underrun_ticks_ = 0;
   uint32_t remaining_ = 0;  // ticks left in the running segment or stop phase
   // A spread stop's phases: ticks of the stop done at the current phase's end, ticks after it,
-  // and per axis when its fall changes (ticks into the stop; 0: never) and to which d2.
+  // and per axis when its fall changes (ticks into the stop; 0: never; to SlowerFall of its d2).
   uint32_t stop_elapsed_ = 0;
   uint32_t stop_left_ = 0;
   uint32_t stop_switch_[kAxes] = {};
-  int64_t stop_slow_d2_[kAxes] = {};
   int axis_count_ = 0;
   bool last_ = false;
-  AdvanceFn advance_ = nullptr;  // the loop for the running motion (set when it starts)
   RunState state_ = RunState::kIdle;
+  bool fresh_ = true;  // the producer's acknowledgement of the last stop seen (DropStale)
+  AdvanceFn advance_ = nullptr;  // the loop for the running motion (set when it starts)
   uint32_t tag_ = 0;
-  uint64_t tick_count_ = 0;
-  uint64_t underrun_ticks_ = 0;
   uint32_t underrun_events_ = 0;
   uint32_t generation_ = 0;  // even; +2 per stop
 
-  // Shared: the stop generation and rest position, as 32-bit atomics only (Cortex-M0+).
+  // Shared, as 32-bit atomics only (Cortex-M0+): the stop generation and rest position (the
+  // consumer's), the generation last acknowledged and the queue's published count then (the
+  // producer's).
   std::atomic<uint32_t> published_generation_{0};
+  std::atomic<uint32_t> acked_generation_{0};
+  std::atomic<uint32_t> acked_published_{0};
   std::atomic<uint32_t> rest_lo_[kAxes] = {};
   std::atomic<uint32_t> rest_hi_[kAxes] = {};
 
