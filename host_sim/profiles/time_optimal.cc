@@ -20,7 +20,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMinIntervalsPerPiece = 8;
 constexpr std::size_t kBaseIntervals = 2000;
-constexpr double kMaxTurnPerInterval = 0.01;  // radians
 constexpr std::size_t kCurvePoints = 1000;
 // The merge's first try: a profile this small is what most paths need (a few bends).
 constexpr std::size_t kCompactPieces = 64;
@@ -90,15 +89,15 @@ struct GridPoint {
 };
 
 // The grid points of one piece (GridPoint), from its start to its end: spaced evenly in a
-// budget that grows by kBaseIntervals per path length and by 1 / kMaxTurnPerInterval per radian
-// turned (the larger of the two rates at each pair of neighbouring samples), so each interval
-// turns at most about kMaxTurnPerInterval and the grid is fine only where the path bends (a grid
+// budget that grows by kBaseIntervals per path length and by 1 / max_turn per radian turned (the
+// larger of the two rates at each pair of neighbouring samples), so each interval turns at most
+// about max_turn (TimeOptimalOptions::max_turn_per_interval) and the grid is fine only where the path bends (a grid
 // uniform in arc length at the sharpest spot's spacing spent thousands of points on each blend of
 // a short-segment chain); at least kMinIntervalsPerPiece; times `refine`. The points are placed
 // in u and measured by Gauss-Legendre over each half interval, scaled to the table's piece length
 // (inverting the arc length per point cost more than the rest of the grid).
 std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p,
-                                 std::size_t refine) {
+                                 double max_turn, std::size_t refine) {
   const int axes = path.axis_count();
   const CubicPiece& piece = path.piece(p);
   const PathLimits unlimited{};
@@ -111,7 +110,7 @@ std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, 
     const Sample sample = MakeSample(piece, axes, u, unlimited, &cusp);
     const double turn_rate = cusp ? 0.0 : std::sqrt(Dot(sample.curvature, sample.curvature, axes));
     bends = bends || turn_rate > 0;
-    per_u[j] = PieceSpeed(piece, axes, u) * std::max(base_density, turn_rate / kMaxTurnPerInterval);
+    per_u[j] = PieceSpeed(piece, axes, u) * std::max(base_density, turn_rate / max_turn);
   }
   budget[0] = 0;
   for (int j = 0; j < kTurnSamples; ++j) budget[j + 1] = budget[j] + std::max(per_u[j], per_u[j + 1]) / kTurnSamples;
@@ -150,12 +149,12 @@ std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, 
 // The path's grid: each piece's points (PieceGrid), joins shared, a stop at every corner and at
 // every cusp, and at each end that `ends` has at rest.
 std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
-                            const PathEndSpeeds& ends, std::size_t refine) {
+                            const PathEndSpeeds& ends, double max_turn, std::size_t refine) {
   const int axes = path.axis_count();
   std::vector<std::vector<GridPoint>> grids(path.piece_count());
   std::size_t count = 1;
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
-    grids[p] = PieceGrid(path, table, p, refine);
+    grids[p] = PieceGrid(path, table, p, max_turn, refine);
     count += grids[p].size() - 1;
   }
   std::vector<Node> nodes;
@@ -461,9 +460,33 @@ void ExchangeCuts(const std::vector<Node>& nodes, const std::vector<double>& fin
   }
 }
 
+// A compact merge this far from the fine solution (its tolerance, the speed's relative gap to it
+// somewhere) is not worth its coarse solve: it loses far more than the target (on a chain of
+// blends, 64 pieces for 64 blends lost 470 to 880 % at tolerance 0.6 to 0.75), and that solve,
+// over intervals of hundreds of grid points, cost as much as the final one.
+constexpr double kHopelessMergeTolerance = 0.1;
+// The time a merge loses, per unit of its tolerance, where the tolerance is small (measured on
+// optimal_bench's blended chains: 15 to 30).
+constexpr double kLossPerTolerance = 16;
+
+// The cuts at the tolerance that kLossPerTolerance says loses kMergeAim of the target, in *cuts
+// and *tolerance, if they fit in max_pieces. Returns whether it set them.
+bool AimedCuts(const std::vector<Node>& nodes, const std::vector<double>& x,
+               const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
+               double* tolerance) {
+  const double aimed =
+      std::max(kMinMergeTolerance, kMergeAim * options.target_gap / kLossPerTolerance);
+  std::vector<std::size_t> trial = MergeCuts(nodes, x, aimed);
+  if (trial.size() - 1 > options.max_pieces) return false;
+  *cuts = std::move(trial);
+  *tolerance = aimed;
+  return true;
+}
+
 // The fewest coarse pieces (within max_pieces) whose profile is within target_gap of the grid's
 // optimum `fine`: first the fewest that fit kCompactPieces (or the coarsest merge, with many
-// stops), improved by exchanges; while that
+// stops), improved by exchanges, unless those are hopeless (kHopelessMergeTolerance: then the
+// cuts aimed at the target at once, AimedCuts); while that
 // loses more than the target, the merge tolerance shrinks in proportion to the time lost, aiming
 // at half the target (more pieces only where x bends).
 // The last try (the finest tolerance, or the piece cap) is kept even if it misses the target;
@@ -474,10 +497,18 @@ void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, do
                 const TimeOptimalOptions& options, std::vector<std::size_t>* cuts,
                 std::vector<double>* coarse) {
   double tolerance = 0, room = 0;
-  *cuts = FittingCuts(nodes, x, std::min(kCompactPieces, options.max_pieces), &tolerance);
-  if (cuts->size() - 1 > options.max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
+  const std::size_t compact = std::min(kCompactPieces, options.max_pieces);
+  // Hopeless at once where even kHopelessMergeTolerance needs more than the compact pieces (the
+  // pieces only grow as the tolerance shrinks): FittingCuts' 18 merges are not made.
+  bool aimed = MergeCuts(nodes, x, kHopelessMergeTolerance).size() - 1 > compact &&
+               AimedCuts(nodes, x, options, cuts, &tolerance);
+  if (!aimed) {
+    *cuts = FittingCuts(nodes, x, compact, &tolerance);
+    if (cuts->size() - 1 > options.max_pieces) throw std::invalid_argument("the path has more stops than a profile holds pieces");
+    aimed = tolerance > kHopelessMergeTolerance && AimedCuts(nodes, x, options, cuts, &tolerance);
+  }
   *coarse = SolveIntervals(nodes, *cuts, axes, limits, ends, &room);
-  if (StartFits(ends, room)) ExchangeCuts(nodes, x, axes, limits, ends, cuts, coarse);
+  if (!aimed && StartFits(ends, room)) ExchangeCuts(nodes, x, axes, limits, ends, cuts, coarse);
   const auto gap = [&] { return Duration(nodes, *cuts, *coarse) / fine - 1; };
   for (double lost = gap();
        (lost > options.target_gap || !StartFits(ends, room)) && tolerance > kMinMergeTolerance;
@@ -737,7 +768,8 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
     if (limits.j_max[i] > 0) return PlanJerkLimited(path, table, limits, options);
   }
   std::size_t refine = 1;
-  std::vector<Node> nodes = BuildGrid(path, table, limits, ends, refine);
+  std::vector<Node> nodes =
+      BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine);
   if (nodes.front().stop && ends.start > 0)
     throw std::invalid_argument("the path starts at a cusp: it cannot start moving");
   double room = 0;
@@ -750,7 +782,8 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
   double change = 1;
   while (nodes.size() * 2 <= options.max_grid_intervals) {
     refine *= 2;
-    std::vector<Node> finer = BuildGrid(path, table, limits, ends, refine);
+    std::vector<Node> finer =
+        BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine);
     double finer_room = 0;
     std::vector<double> xf =
         SolveIntervals(finer, AllCuts(finer.size()), axes, limits, ends, &finer_room);

@@ -79,6 +79,11 @@ struct TimeOptimalOptions {
   // grid's error is first order (it halves with each doubling), so the last grid is within about
   // this of the continuous optimum: with target_gap, inside the 0.5 % asked of the profile.
   double grid_tolerance = 2e-3;
+  // The first grid turns at most about this much (radians) per interval where the path bends.
+  // The refinement above makes the grid as fine as the duration needs; a finer start (0.01, the
+  // jerk-limited profile's, whose speed caps are sampled on the grid) only spent a doubling more
+  // on paths that had converged already (a chain of blends planned 1.5 times slower).
+  double max_turn_per_interval = 0.02;
   std::size_t max_grid_intervals = std::size_t{1} << 19;
 };
 
@@ -99,8 +104,9 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   solved exactly by clipping a polygon), then a forward pass accelerates as hard as those sets
 //   allow (each interval's programme solved by Newton steps along its binding rows, linear in
 //   its rows). Every corner of the path (IsCorner) is a stop. The grid is spaced per piece by
-//   arc length and turning (about 2000 intervals over the path, at most about 0.01 rad of
-//   turning per interval, fine only where the path bends), at least 8 intervals per piece, and
+//   arc length and turning (about 2000 intervals over the path, at most about 0.02 rad of
+//   turning per interval (max_turn_per_interval), fine only where the path bends), at least 8
+//   intervals per piece, and
 //   is doubled until the duration converges (grid_tolerance). The limits are checked at both
 //   ends of every interval and, on a piece that bends, at its middle in u (the curvature peaks
 //   between points), scaled by kOptimalLimitMargin.
@@ -111,7 +117,10 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   duration_s >= grid_duration_s). The first try is the fewest pieces up to 64, improved by up
 //   to 32 exchanges of cuts (split the interval that loses most time, drop the cut whose
 //   neighbours lose least, while the duration shrinks; on grids of at most 10000 points, as the
-//   exchanges' cost grows fast with the grid); while it misses the target, the merge tolerance is
+//   exchanges' cost grows fast with the grid). Where those 64 need a merge tolerance above 0.1
+//   (far off the target: a chain of many blends), the first try is instead the merge at the
+//   tolerance that loses about half the target (the loss per tolerance measured on such chains,
+//   16), so that no coarse solve is spent on them. While it misses the target, the merge tolerance is
 //   scaled down by the time lost, aiming at half the target (to 1e-6 at the finest): more pieces
 //   only where x bends.
 // * With j_max on a path that is not a straight line: PlanJerkLimited (jerk_limited.h).
