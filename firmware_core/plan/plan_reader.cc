@@ -26,6 +26,18 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
   return Status::Ok();
 }
 
+// Field by field: GCC (12, -Os) copies the whole struct a byte at a time for ARMv6-M, 0.2 KB more.
+void CopyHeader(const PlanHeader& h, PlanHeader* out) {
+  out->total_bytes = h.total_bytes;
+  out->tick_hz = h.tick_hz;
+  out->move_count = h.move_count;
+  out->axis_count = h.axis_count;
+  out->total_ticks = h.total_ticks;
+  out->max_pieces = h.max_pieces;
+  out->max_spans = h.max_spans;
+  out->max_entries = h.max_entries;
+}
+
 // Inlined into Open (as its own lines were) and into axis(), which a firmware links only if it calls it.
 __attribute__((always_inline)) inline PlanAxis LoadAxisRecord(const uint8_t* p) {
   PlanAxis axis;
@@ -174,7 +186,7 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   const uint32_t axis_count = h.axis_count;
 
   // Every move, decoded and checked; the totals follow from them.
-  header_ = h;
+  CopyHeader(h, &header_);
   blob_ = blob;
   size_t offset = kPlanHeaderBytes + size_t{axis_count} * kPlanAxisBytes;
   first_move_offset_ = offset;
@@ -237,7 +249,7 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   const Status axes = source.Require(0, axes_end < h.total_bytes ? axes_end : h.total_bytes);
   if (!axes.ok()) return SourceFail(error, axes, 0, kPlanHeaderBytes);
   GLIDEPATH_TRY(ReadHeaderFields(source.window(), &h, source.kept().axes, error));
-  header_ = h;
+  CopyHeader(h, &header_);
   first_move_offset_ = kPlanHeaderBytes + size_t{h.axis_count} * kPlanAxisBytes;
   source_ = &source;
   streamed_next_ = &PlanReader::NextStreamedMove;
@@ -363,11 +375,13 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   const Result<Curve> curve =
       Curve::OverRecords(CurveDesc{pieces, axes}, blob_.subspan(curve_at, curve_bytes));
   if (!curve.ok()) return Corrupt(error, PlanField::kCurve, index, curve_at);
+  const Curve& checked_curve = *curve;  // one checked access, not one per use
   for (uint32_t p = 0; p + 1 < pieces; ++p) {
     for (uint32_t a = 0; a < axes; ++a) {
       const PositionQ32_32 end =
-          EvaluatePosition(curve->coeffs(p, a), UnitQ2_30::FromRaw(kUnitOneRaw));
-      const PositionQ32_32 start = EvaluatePosition(curve->coeffs(p + 1, a), UnitQ2_30::FromRaw(0));
+          EvaluatePosition(checked_curve.coeffs(p, a), UnitQ2_30::FromRaw(kUnitOneRaw));
+      const PositionQ32_32 start =
+          EvaluatePosition(checked_curve.coeffs(p + 1, a), UnitQ2_30::FromRaw(0));
       if (end != start) return CorruptAt(error, PlanField::kCurve, index, p + 1, curve_at);
     }
   }

@@ -4,8 +4,13 @@
 #include "glidepath/base/assert.h"
 #include "glidepath/base/wide.h"
 #include "glidepath/profile/quarter_sine.h"
+#include "mul_shift.h"
 
 namespace glidepath {
+
+int64_t profile_detail::MulShift(int64_t a, int64_t b, int shift) {
+  return ShiftRightRound(MulS64(a, b), shift).ToInt64Unchecked();
+}
 
 namespace {
 
@@ -15,10 +20,8 @@ constexpr int64_t kOneQ40 = int64_t{1} << 40;
 // pi / 2 in Q24.40.
 constexpr int64_t kHalfPiQ40 = 1727108826179;
 
-// a * b / 2^shift, rounded; validation keeps every use within int64.
-int64_t MulShift(int64_t a, int64_t b, int shift) {
-  return ShiftRightRound(MulS64(a, b), shift).ToInt64Unchecked();
-}
+// Validation keeps every product's rounded result within int64.
+using profile_detail::MulShift;
 
 // The last piece starting at or before tau.
 uint32_t FindPiece(ProfileView profile, int32_t tau) {
@@ -65,18 +68,14 @@ ProfileSample EvaluateProfile(ProfileView profile, UnitQ2_30 tau) {
       slope = MulShift(MulShift(3 * c[3], x, 32) + 2 * c[2], x, 32) + c[1];
       break;
     }
-    case PieceShape::kSineRise: {
-      const int64_t cosine = QuarterSine(LocalQ32_32::FromRaw(kOneQ32 - x)).raw();
-      const int64_t sine = QuarterSine(LocalQ32_32::FromRaw(x)).raw();
-      s = c[0] + MulShift(c[1], kOneQ40 - cosine, 40);
-      slope = MulShift(MulShift(c[1], kHalfPiQ40, 40), sine, 40);
-      break;
-    }
+    case PieceShape::kSineRise:
     case PieceShape::kSineFall: {
+      // A rise is 1 - cos with slope sin, a fall is sin with slope cos: one copy for both.
+      const bool rise = at.piece.shape == static_cast<uint8_t>(PieceShape::kSineRise);
       const int64_t sine = QuarterSine(LocalQ32_32::FromRaw(x)).raw();
       const int64_t cosine = QuarterSine(LocalQ32_32::FromRaw(kOneQ32 - x)).raw();
-      s = c[0] + MulShift(c[1], sine, 40);
-      slope = MulShift(MulShift(c[1], kHalfPiQ40, 40), cosine, 40);
+      s = c[0] + MulShift(c[1], rise ? kOneQ40 - cosine : sine, 40);
+      slope = MulShift(MulShift(c[1], kHalfPiQ40, 40), rise ? sine : cosine, 40);
       break;
     }
   }
