@@ -1,4 +1,5 @@
-// Certify: one pass over every tick, the core's stream beside the reference.
+// Certify: one pass over every tick, the core's stream beside the reference; StreamCertifier:
+// the same pass as the plan is written.
 #include "glidepath/host/certifier/certifier.h"
 
 #include <algorithm>
@@ -75,6 +76,100 @@ void CertifyAgainst(Program& program, const std::function<void(uint64_t, double*
     if (observer != nullptr) observer->OnTick(view);
   }
   c.stream_fnv1a64 = hash.Hex();
+}
+
+// The plan's bytes as the planner writes them, for the core's streamed reader: each added record
+// waits until the reader asks for bytes past the window, which it does only after it has
+// released the move before (PlanReader::NextStreamedMove), so the window's bytes move (the
+// buffer grows, the released part is dropped) only when no view into them is alive.
+class GrowingPlanSource final : public PlanByteSource {
+ public:
+  explicit GrowingPlanSource(const std::vector<uint8_t>& head) : window_(head) {}
+
+  void Add(const std::vector<uint8_t>& record) { pending_.insert(pending_.end(), record.begin(), record.end()); }
+
+  Status Require(size_t offset, size_t count) override {
+    if (offset < base_) return Status::InvalidArgument();
+    if (offset + count <= base_ + window_.size()) return Status::Ok();
+    window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(released_ - base_));
+    base_ = released_;
+    window_.insert(window_.end(), pending_.begin(), pending_.end());
+    pending_.clear();
+    return offset + count <= base_ + window_.size() ? Status::Ok() : Status::Unavailable();
+  }
+  void Release(size_t offset) override { released_ = std::max(released_, offset); }
+  Status Prefetch() override { return Status::Ok(); }
+  Span<const uint8_t> window() const override { return Span<const uint8_t>(window_.data(), window_.size()); }
+  size_t window_offset() const override { return base_; }
+  // The provisional header names no last move, so the reader never asks.
+  bool EndsIntactAt(size_t) const override { return false; }
+
+ private:
+  std::vector<uint8_t> window_;   // plan bytes [base_, base_ + size)
+  std::vector<uint8_t> pending_;  // the bytes after the window, added but not asked for yet
+  size_t base_ = 0, released_ = 0;
+};
+
+StreamCertifier::StreamCertifier(const Program& program, const std::vector<uint8_t>& provisional_head,
+                                 TickObserver* observer)
+    : program_(program),
+      observer_(observer),
+      source_(std::make_unique<GrowingPlanSource>(provisional_head)),
+      exact_(program.axis_count()),
+      reference_(program.axis_count()) {
+  certification_.bound_counts = 0.5 + program.tolerance_counts;
+}
+
+StreamCertifier::~StreamCertifier() = default;
+
+void StreamCertifier::Add(PlannedMove& move, const std::vector<uint8_t>& record) {
+  source_->Add(record);
+  if (!stream_) {
+    stream_ = std::make_unique<Stream>(*source_, program_.file + " (plan)");
+    if (stream_->axis_count() != program_.axis_count()) throw std::logic_error("certify: the plan's axes");
+  }
+  // The move's ticks start_tick + 1 .. its end (tick 0 too for the first), as Certify walks them.
+  ReferenceCursor cursor(*move.reference);
+  ReferenceState state = cursor.Advance(0);
+  move.max_deviation_counts = move.max_unrounded_deviation_counts = 0;
+  const uint64_t end = move.start_tick + move.ticks + move.dwell_ticks;
+  const uint32_t axes = static_cast<uint32_t>(program_.axis_count());
+  Certification& c = certification_;
+  TickView view;
+  view.setpoints = &out_;
+  view.exact_counts = exact_.data();
+  view.reference_counts = reference_.data();
+  for (; next_tick_ <= end; ++next_tick_) {
+    view.info = stream_->Tick(out_);
+    view.tick = view.info.tick;
+    if (view.info.move != next_move_) throw std::logic_error("certify: a tick of another move");
+    const uint64_t j = next_tick_ - move.start_tick;
+    if (j > 0 && j <= move.ticks) state = cursor.Advance(static_cast<double>(j) / move.ticks);
+    for (uint32_t a = 0; a < axes; ++a) {
+      reference_[a] = state.position[a] * program_.counts_per_unit[a];
+      exact_[a] = stream_->ExactPosition(a);
+      hash_.UpdateInt32(out_[a].position);
+      const double deviation = std::fabs(out_[a].position - reference_[a]);
+      const double unrounded = std::fabs(exact_[a] - reference_[a]);
+      move.max_deviation_counts = std::max(move.max_deviation_counts, deviation);
+      move.max_unrounded_deviation_counts = std::max(move.max_unrounded_deviation_counts, unrounded);
+      c.max_unrounded_deviation_counts = std::max(c.max_unrounded_deviation_counts, unrounded);
+      if (deviation > c.max_deviation_counts) {
+        c.max_deviation_counts = deviation;
+        c.worst_tick = view.tick;
+        c.worst_axis = a;
+      }
+    }
+    ++c.ticks;
+    if (observer_ != nullptr) observer_->OnTick(view);
+  }
+  ++next_move_;
+}
+
+Certification StreamCertifier::Finish(uint64_t last_tick) {
+  if (next_tick_ != last_tick + 1) throw std::logic_error("certify: the moves do not reach the program's end");
+  certification_.stream_fnv1a64 = hash_.Hex();
+  return certification_;
 }
 
 }  // namespace glidepath::host

@@ -33,8 +33,8 @@ namespace {
 void PrintSummary(const Program& program) {
   const Certification& c = program.certification;
   std::printf("%zu %s, %zu axes, %llu ticks at %u Hz (%.6g s); plan %zu bytes; certified: max deviation %.4f counts (bound %.4f)\n",
-              program.moves.size(), program.moves.size() == 1 ? "move" : "moves", program.axis_count(), static_cast<unsigned long long>(program.last_tick + 1),
-              program.tick_hz, program.duration_s(), program.blob.size(), c.max_deviation_counts, c.bound_counts);
+              program.move_count, program.move_count == 1 ? "move" : "moves", program.axis_count(), static_cast<unsigned long long>(program.last_tick + 1),
+              program.tick_hz, program.duration_s(), static_cast<std::size_t>(program.plan_bytes), c.max_deviation_counts, c.bound_counts);
   for (const std::string& note : program.notes) std::printf("note: %s\n", note.c_str());
 }
 
@@ -55,6 +55,48 @@ void WritePlanFiles(OutputDir& out, const Program& program) {
   WritePlanBin(out, program);
   WritePlanAsCHeader(out.Open("plan.h"), program.blob, "glidepath_plan");
   out.WriteFile("report.json", PlanReportJson(program).dump(2) + "\n");
+}
+
+// plan.bin as the planner makes it, into its temporary in `out`; the header rewritten at the end.
+class PlanFileSink final : public PlanBytesSink {
+ public:
+  explicit PlanFileSink(OutputDir& out) : out_(out), file_(out.Open("plan.bin")) {}
+  void Append(const uint8_t* data, std::size_t size) override {
+    file_.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  void RewriteHeader(const std::vector<uint8_t>& header) override { out_.RewriteAt("plan.bin", 0, header); }
+
+ private:
+  OutputDir& out_;
+  std::ostream& file_;
+};
+
+// Whether the program plans move by move into its files (PlanIntoFiles): all but a shaped one,
+// which is convolved as a whole.
+bool PlansAsItGoes(const Scenario& scenario) {
+  for (const AxisSpec& axis : scenario.axes) {
+    if (axis.shaper) return false;
+  }
+  return true;
+}
+
+// `glidepath plan`'s files written as the program is planned, so that its memory does not grow
+// with the program: plan.bin move by move, each move's report.json row to a temporary; then
+// plan.h from plan.bin and report.json around the rows. `notes` go first in the report.
+Program PlanIntoFiles(OutputDir& out, const Scenario& scenario, PlanOptions options,
+                      const std::vector<std::string>& notes) {
+  PlanFileSink plan_bin(out);
+  PlanReportRows rows;
+  options.plan_sink = &plan_bin;
+  options.keep_moves = false;
+  options.on_move = [&rows](const Program& program, const PlannedMove& move) { rows.Add(program, move); };
+  Program program = PlanLoaded(scenario, options);
+  program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
+  PlanCHeaderWriter plan_h(out.Open("plan.h"), program.plan_bytes, "glidepath_plan");
+  out.ReadBack("plan.bin", [&plan_h](const uint8_t* data, std::size_t size) { plan_h.Bytes(data, size); });
+  plan_h.Finish();
+  rows.Write(out.Open("report.json"), program);
+  return program;
 }
 
 std::vector<Path> Paths(const Scenario& scenario) {
@@ -107,10 +149,15 @@ bool OutputChoice::Wants(const std::string& name) const {
 int RunPlan(const PlanArgs& args) {
   std::vector<std::string> notes;
   const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
-  Program program = PlanLoaded(scenario, Options(args));
-  program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
   OutputDir out(args.out_dir);
-  WritePlanFiles(out, program);
+  Program program;
+  if (PlansAsItGoes(scenario)) {
+    program = PlanIntoFiles(out, scenario, Options(args), notes);
+  } else {
+    program = PlanLoaded(scenario, Options(args));
+    program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
+    WritePlanFiles(out, program);
+  }
   out.Commit();
   PrintSummary(program);
   std::printf("wrote %s, %s, %s\n", out.PathOf("plan.bin").c_str(), out.PathOf("plan.h").c_str(),

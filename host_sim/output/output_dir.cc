@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <functional>
+#include <stdexcept>
 #include <system_error>
 
 #include "glidepath/common/input_error.h"
@@ -28,6 +30,23 @@ class CheckedFileBuf final : public std::streambuf {
  public:
   explicit CheckedFileBuf(int fd) : fd_(fd), buffer_(1 << 16) { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
   int error() const { return error_; }
+
+  // Writes `size` bytes over the file at `offset` (after what is buffered has gone out).
+  bool WriteAt(off_t offset, const char* data, std::size_t size) {
+    if (!Drain()) return false;
+    while (size > 0) {
+      const ssize_t n = ::pwrite(fd_, data, size, offset);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        error_ = n < 0 ? errno : EIO;
+        return false;
+      }
+      data += n;
+      size -= static_cast<std::size_t>(n);
+      offset += n;
+    }
+    return true;
+  }
 
  protected:
   int_type overflow(int_type c) override {
@@ -111,6 +130,29 @@ class OutputDir::File {
 
   std::ostream& stream() { return *stream_; }
   const std::string& final_path() const { return final_; }
+  const std::string& name() const { return name_; }
+
+  void RewriteAt(uint64_t offset, const uint8_t* data, std::size_t size) {
+    stream_->flush();
+    if (!buf_->WriteAt(static_cast<off_t>(offset), reinterpret_cast<const char*>(data), size)) {
+      throw InputError(final_, "", "cannot write: " + Reason(buf_->error()));
+    }
+  }
+
+  // Calls `chunk` with the file's bytes so far, in order, a buffer at a time.
+  void ReadBack(const std::function<void(const uint8_t*, std::size_t)>& chunk) {
+    stream_->flush();
+    if (buf_->error() != 0) throw InputError(final_, "", "cannot write: " + Reason(buf_->error()));
+    std::vector<uint8_t> buffer(1 << 16);
+    for (off_t offset = 0;;) {
+      const ssize_t n = ::pread(fd_, buffer.data(), buffer.size(), offset);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw InputError(final_, "", "cannot read back: " + Reason(errno));
+      if (n == 0) return;
+      chunk(buffer.data(), static_cast<std::size_t>(n));
+      offset += n;
+    }
+  }
 
   // The first write error of this file as a message, or "" when every write went through.
   std::string Failure() {
@@ -243,6 +285,21 @@ std::string OutputDir::PathOf(const std::string& name) const { return (fs::path(
 std::ostream& OutputDir::Open(const std::string& name) {
   files_.push_back(std::make_unique<File>(name, PathOf(name), dir_));
   return files_.back()->stream();
+}
+
+OutputDir::File& OutputDir::Find(const std::string& name) const {
+  for (const std::unique_ptr<File>& file : files_) {
+    if (file->name() == name) return *file;
+  }
+  throw std::logic_error("OutputDir: " + name + " was not opened");
+}
+
+void OutputDir::RewriteAt(const std::string& name, uint64_t offset, const std::vector<uint8_t>& bytes) {
+  Find(name).RewriteAt(offset, bytes.data(), bytes.size());
+}
+
+void OutputDir::ReadBack(const std::string& name, const std::function<void(const uint8_t*, std::size_t)>& chunk) {
+  Find(name).ReadBack(chunk);
 }
 
 void OutputDir::WriteFile(const std::string& name, const std::string& content) {

@@ -2,7 +2,11 @@
 #include "glidepath/host/output/plan_reports.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
 
+#include "glidepath/common/input_error.h"
 #include "glidepath/profile/profile_desc.h"
 #include "glidepath/common/message_text.h"
 #include "glidepath/host/shaping/shaper.h"
@@ -83,53 +87,112 @@ json ShapingJson(const Program& program) {
 
 }  // namespace
 
-json PlanReportJson(const Program& program) {
-  json moves = json::array();
-  for (const PlannedMove& move : program.moves) {
-    json runs = json::array();
-    for (const PlanRun& run : move.runs) runs.push_back(json::array({run.segment_ticks, run.count}));
-    json pieces = json::array();
-    for (std::size_t p = 0; p < move.path->piece_count(); ++p) pieces.push_back(move.table->PieceLength(p));
-    json entry = {{"index", move.index},
-                  {"last_index", move.last_index},
-                  {"start_tick", move.start_tick},
-                  {"ticks", move.ticks},
-                  {"duration_s", move.duration_s()},
-                  {"requested_duration_s", move.requested_duration_s},
-                  {"fit", move.fit},
-                  {"stretched", move.stretched},
-                  {"dwell_ticks", move.dwell_ticks},
-                  {"trigger_ticks", move.trigger_ticks},
-                  {"length", move.table->length()},
-                  {"piece_lengths", pieces},
-                  {"curve_pieces", move.curve.desc.piece_count},
-                  {"profile", {{"type", ProfileName(move)}, {"pieces", move.profile_pieces.pieces.size()}}},
-                  {"segments", move.segments},
-                  {"segment_runs", runs},
-                  {"table", TableJson(move)},
-                  {"max_deviation_counts", move.max_deviation_counts},
-                  {"max_unrounded_deviation_counts", move.max_unrounded_deviation_counts},
-                  {"axes", MoveAxesJson(program, move)}};
-    if (move.optimal) entry["optimal"] = OptimalJson(*move.optimal);
-    moves.push_back(std::move(entry));
-  }
+json MoveReportJson(const Program& program, const PlannedMove& move) {
+  json runs = json::array();
+  for (const PlanRun& run : move.runs) runs.push_back(json::array({run.segment_ticks, run.count}));
+  json pieces = json::array();
+  for (std::size_t p = 0; p < move.path->piece_count(); ++p) pieces.push_back(move.table->PieceLength(p));
+  json entry = {{"index", move.index},
+                {"last_index", move.last_index},
+                {"start_tick", move.start_tick},
+                {"ticks", move.ticks},
+                {"duration_s", move.duration_s()},
+                {"requested_duration_s", move.requested_duration_s},
+                {"fit", move.fit},
+                {"stretched", move.stretched},
+                {"dwell_ticks", move.dwell_ticks},
+                {"trigger_ticks", move.trigger_ticks},
+                {"length", move.table->length()},
+                {"piece_lengths", pieces},
+                {"curve_pieces", move.curve.desc.piece_count},
+                {"profile", {{"type", ProfileName(move)}, {"pieces", move.profile_pieces.pieces.size()}}},
+                {"segments", move.segments},
+                {"segment_runs", runs},
+                {"table", TableJson(move)},
+                {"max_deviation_counts", move.max_deviation_counts},
+                {"max_unrounded_deviation_counts", move.max_unrounded_deviation_counts},
+                {"axes", MoveAxesJson(program, move)}};
+  if (move.optimal) entry["optimal"] = OptimalJson(*move.optimal);
+  return entry;
+}
+
+namespace {
+
+// report.json around its move rows.
+json PlanReportAround(const Program& program, json moves) {
   json axes = json::array();
   for (const AxisSpec& axis : program.axes) {
     axes.push_back({{"name", axis.name}, {"unit", axis.unit}, {"counts_per_unit", axis.counts_per_unit}});
   }
+  const double plan_bytes = static_cast<double>(program.plan_bytes);
   json report = json{{"format", "glidepath plan v1"},
-              {"plan_bytes", program.blob.size()},
-              {"plan_bytes_per_s", program.duration_s() > 0 ? program.blob.size() / program.duration_s() : 0.0},
+              {"plan_bytes", program.plan_bytes},
+              {"plan_bytes_per_s", program.duration_s() > 0 ? plan_bytes / program.duration_s() : 0.0},
               {"tick_hz", program.tick_hz},
               {"ticks", program.last_tick + 1},
               {"duration_s", program.duration_s()},
               {"tolerance_counts", program.tolerance_counts},
               {"axes", axes},
-              {"moves", moves},
+              {"moves", std::move(moves)},
               {"certified", CertificationJson(program)},
               {"notes", program.notes}};
   if (!program.shaping.empty()) report["shaping"] = ShapingJson(program);
   return report;
+}
+
+// The rows' text where a value stands at depth 2 of a dump(2): every line 4 spaces in.
+std::string IndentedRow(const json& row) {
+  const std::string text = row.dump(2);
+  std::string out = "    ";
+  for (const char c : text) {
+    out += c;
+    if (c == '\n') out += "    ";
+  }
+  return out;
+}
+
+}  // namespace
+
+json PlanReportJson(const Program& program) {
+  json moves = json::array();
+  for (const PlannedMove& move : program.moves) moves.push_back(MoveReportJson(program, move));
+  return PlanReportAround(program, std::move(moves));
+}
+
+PlanReportRows::PlanReportRows() : rows_(std::tmpfile()) {
+  if (rows_ == nullptr) throw InputError("report.json", "", std::string("cannot make a temporary file: ") + std::strerror(errno));
+}
+
+PlanReportRows::~PlanReportRows() { std::fclose(rows_); }
+
+void PlanReportRows::Add(const Program& program, const PlannedMove& move) {
+  const std::string row = (count_ == 0 ? "" : ",\n") + IndentedRow(MoveReportJson(program, move));
+  if (std::fwrite(row.data(), 1, row.size(), rows_) != row.size()) {
+    throw InputError("report.json", "", std::string("cannot write a temporary file: ") + std::strerror(errno));
+  }
+  ++count_;
+}
+
+void PlanReportRows::Write(std::ostream& out, const Program& program) {
+  // The report with a marker for its moves, dumped as PlanReportJson's, and the rows put there.
+  static const std::string kMarker = "glidepath: the move rows";
+  const std::string text = PlanReportAround(program, kMarker).dump(2);
+  const std::string quoted = "\"" + kMarker + "\"";
+  const std::size_t at = text.find(quoted);
+  if (at == std::string::npos || count_ == 0) throw std::logic_error("report.json: no move rows");
+  out.write(text.data(), static_cast<std::streamsize>(at));
+  out << "[\n";
+  if (std::fflush(rows_) != 0 || std::fseek(rows_, 0, SEEK_SET) != 0) {
+    throw InputError("report.json", "", std::string("cannot read a temporary file: ") + std::strerror(errno));
+  }
+  std::vector<char> buffer(1 << 16);
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), rows_)) > 0;) {
+    out.write(buffer.data(), static_cast<std::streamsize>(n));
+  }
+  if (std::ferror(rows_) != 0) throw InputError("report.json", "", "cannot read a temporary file");
+  out << "\n  ]";
+  out.write(text.data() + at + quoted.size(), static_cast<std::streamsize>(text.size() - at - quoted.size()));
+  out << "\n";
 }
 
 json SimSummaryJson(const Program& program) {
@@ -163,9 +226,9 @@ json SimSummaryJson(const Program& program) {
               {"bound_counts", c.bound_counts},
               {"max_unrounded_deviation_counts", c.max_unrounded_deviation_counts},
               {"stream_fnv1a64", c.stream_fnv1a64},
-              {"moves", program.moves.size()},
+              {"moves", program.move_count},
               {"move_list", moves},
-              {"plan_bytes", program.blob.size()},
+              {"plan_bytes", program.plan_bytes},
               {"axes", axes},
               {"notes", program.notes}};
 }

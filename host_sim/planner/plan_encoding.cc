@@ -126,25 +126,26 @@ void WriteMove(ByteWriter& w, const EncodedMove& move, uint32_t axis_count) {
 }  // namespace
 
 std::vector<uint8_t> EncodePlan(const PlanContents& plan) {
-  if (plan.axes.empty() || plan.axes.size() > kMaxPlanAxes) throw std::logic_error("plan: 1 to 8 axes");
-  if (plan.moves.empty()) throw std::logic_error("plan: no moves");
-  const uint32_t axis_count = static_cast<uint32_t>(plan.axes.size());
-  uint64_t total_ticks = 1;
-  uint32_t max_pieces = 0, max_spans = 0, max_entries = 0;
-  for (const EncodedMove& move : plan.moves) {
-    total_ticks += uint64_t{move.ticks} + move.dwell_ticks;
-    max_pieces = std::max(max_pieces, move.piece_count);
-    max_spans = std::max(max_spans, Checked32(move.spans.size(), "table spans"));
-    max_entries = std::max(max_entries, Checked32(move.entries.size(), "table entries"));
-  }
+  PlanBytesInMemory memory;
+  PlanWriter writer(plan.tick_hz, plan.axes, memory);
+  for (const EncodedMove& move : plan.moves) writer.Add(move);
+  writer.Finish();
+  return std::move(memory.bytes);
+}
 
+namespace {
+
+// The plan header (plan_format.h) with the given totals.
+std::vector<uint8_t> PlanHeaderBytes(uint32_t total_bytes, uint32_t tick_hz, uint32_t moves, uint32_t axis_count,
+                                     uint64_t total_ticks, uint32_t max_pieces, uint32_t max_spans,
+                                     uint32_t max_entries) {
   ByteWriter w;
   for (uint8_t byte : kPlanMagic) w.U8(byte);
   w.U16(kPlanVersion);
   w.U16(static_cast<uint16_t>(kPlanHeaderBytes));
-  w.U32(0);  // total bytes, patched below
-  w.U32(plan.tick_hz);
-  w.U32(Checked32(plan.moves.size(), "moves"));
+  w.U32(total_bytes);
+  w.U32(tick_hz);
+  w.U32(moves);
   w.U8(static_cast<uint8_t>(axis_count));
   w.U8(0);
   w.U16(0);
@@ -153,46 +154,121 @@ std::vector<uint8_t> EncodePlan(const PlanContents& plan) {
   w.U32(max_spans);
   w.U32(max_entries);
   w.U32(0);
-  for (const PlanAxis& axis : plan.axes) {
+  return std::move(w.bytes());
+}
+
+// CRC-32 arithmetic on the reflected register (bit 31 is x^0): a * b mod the polynomial.
+uint32_t MultiplyModPolynomial(uint32_t a, uint32_t b) {
+  uint32_t product = 0;
+  for (uint32_t bit = 0x80000000u; bit != 0; bit >>= 1) {
+    if ((a & bit) != 0) product ^= b;
+    b = (b & 1u) != 0 ? (b >> 1) ^ 0xEDB88320u : b >> 1;  // b * x
+  }
+  return product;
+}
+
+// x^(8 n) mod the polynomial: what n zero bytes do to the register.
+uint32_t ZeroBytesOperator(uint64_t n) {
+  uint32_t result = 0x80000000u, power = 0x80000000u >> 8;  // x^0, x^8
+  for (; n != 0; n >>= 1) {
+    if ((n & 1) != 0) result = MultiplyModPolynomial(result, power);
+    power = MultiplyModPolynomial(power, power);
+  }
+  return result;
+}
+
+}  // namespace
+
+uint32_t Crc32Concat(uint32_t crc_a, uint32_t crc_b, uint64_t length_b) {
+  // The pre- and post-inversions cancel: A's CRC pushed through B's length of zeros, plus B's.
+  return MultiplyModPolynomial(ZeroBytesOperator(length_b), crc_a) ^ crc_b;
+}
+
+PlanWriter::PlanWriter(uint32_t tick_hz, const std::vector<PlanAxis>& axes, PlanBytesSink& sink)
+    : sink_(sink), tick_hz_(tick_hz), axis_count_(static_cast<uint32_t>(axes.size())) {
+  if (axes.empty() || axes.size() > kMaxPlanAxes) throw std::logic_error("plan: 1 to 8 axes");
+  head_ = PlanHeaderBytes(UINT32_MAX, tick_hz, UINT32_MAX, axis_count_, kMaxPlanTicks + 1, 0, 0, 0);
+  ByteWriter w;
+  for (const PlanAxis& axis : axes) {
     w.I32(axis.min_counts);
     w.I32(axis.max_counts);
     w.I64(axis.v_max.raw());
     w.I64(axis.a_max.raw());
   }
-  for (const EncodedMove& move : plan.moves) WriteMove(w, move, axis_count);
+  const std::vector<uint8_t>& axis_bytes = w.bytes();
+  head_.insert(head_.end(), axis_bytes.begin(), axis_bytes.end());
+  sink_.Append(head_.data(), head_.size());
+  crc_after_header_.Update(Span<const uint8_t>(head_.data() + kPlanHeaderBytes, axis_bytes.size()));
+  written_ = head_.size();
+}
 
-  std::vector<uint8_t>& bytes = w.bytes();
-  const uint32_t total = Checked32(bytes.size() + kPlanChecksumBytes, "bytes");
-  for (int i = 0; i < 4; ++i) bytes[8 + i] = static_cast<uint8_t>(total >> (8 * i));
-  const uint32_t crc = Crc32::Of(Span<const uint8_t>(bytes.data(), bytes.size()));
+const std::vector<uint8_t>& PlanWriter::Add(const EncodedMove& move) {
+  ByteWriter w;
+  WriteMove(w, move, axis_count_);
+  record_ = std::move(w.bytes());
+  total_ticks_ += uint64_t{move.ticks} + move.dwell_ticks;
+  max_pieces_ = std::max(max_pieces_, move.piece_count);
+  max_spans_ = std::max(max_spans_, Checked32(move.spans.size(), "table spans"));
+  max_entries_ = std::max(max_entries_, Checked32(move.entries.size(), "table entries"));
+  moves_ = Checked32(uint64_t{moves_} + 1, "moves");
+  Checked32(written_ + record_.size() + kPlanChecksumBytes, "bytes");
+  sink_.Append(record_.data(), record_.size());
+  crc_after_header_.Update(Span<const uint8_t>(record_.data(), record_.size()));
+  written_ += record_.size();
+  return record_;
+}
+
+void PlanWriter::Finish() {
+  if (moves_ == 0) throw std::logic_error("plan: no moves");
+  const uint32_t total = Checked32(written_ + kPlanChecksumBytes, "bytes");
+  const std::vector<uint8_t> header = PlanHeaderBytes(total, tick_hz_, moves_, axis_count_, total_ticks_,
+                                                      max_pieces_, max_spans_, max_entries_);
+  const uint32_t crc = Crc32Concat(Crc32::Of(Span<const uint8_t>(header.data(), header.size())),
+                                   crc_after_header_.Value(), written_ - kPlanHeaderBytes);
+  ByteWriter w;
   w.U32(crc);
-  return bytes;
+  sink_.Append(w.bytes().data(), w.bytes().size());
+  written_ += kPlanChecksumBytes;
+  sink_.RewriteHeader(header);
 }
 
 void WritePlanAsCHeader(std::ostream& out, const std::vector<uint8_t>& bytes,
                         const std::string& name) {
+  PlanCHeaderWriter writer(out, bytes.size(), name);
+  writer.Bytes(bytes.data(), bytes.size());
+  writer.Finish();
+}
+
+PlanCHeaderWriter::PlanCHeaderWriter(std::ostream& out, uint64_t size, const std::string& name) : out_(out) {
   out << "// Generated by `glidepath plan`: the plan.bin bytes for firmware, to pass to "
          "PlanRunner::Load().\n";
   out << "#pragma once\n\n#include <stddef.h>\n#include <stdint.h>\n\n";
   out << "#if defined(__cplusplus)\n#define GLIDEPATH_PLAN_ALIGNED alignas(8)\n#else\n";
   out << "#define GLIDEPATH_PLAN_ALIGNED _Alignas(8)\n#endif\n\n";
-  out << "static const size_t " << name << "_size = " << bytes.size() << ";\n";
-  out << "GLIDEPATH_PLAN_ALIGNED static const uint8_t " << name << "[" << bytes.size() << "] = {";
-  // A line at a time, so that a large plan is never held twice as text; formatted by hand:
-  // snprintf per byte was a fifth of `glidepath plan` on a long program.
-  static constexpr char kDigits[] = "0123456789abcdef";
-  char line[4 + 16 * 6];
-  for (std::size_t i = 0; i < bytes.size(); i += 16) {
-    std::size_t used = 0;
-    for (const char c : {'\n', ' ', ' ', ' '}) line[used++] = c;
-    for (std::size_t k = i; k < std::min(bytes.size(), i + 16); ++k) {
-      for (const char c : {' ', '0', 'x', kDigits[bytes[k] >> 4], kDigits[bytes[k] & 15], ','})
-        line[used++] = c;
-    }
-    out.write(line, static_cast<std::streamsize>(used));
-  }
-  out << "\n};\n";
+  out << "static const size_t " << name << "_size = " << size << ";\n";
+  out << "GLIDEPATH_PLAN_ALIGNED static const uint8_t " << name << "[" << size << "] = {";
 }
+
+void PlanCHeaderWriter::Bytes(const uint8_t* data, std::size_t size) {
+  // A line of 16 at a time, formatted by hand: snprintf per byte was a fifth of `glidepath plan`
+  // on a long program.
+  static constexpr char kDigits[] = "0123456789abcdef";
+  char text[4 + 16 * 6];
+  for (std::size_t i = 0; i < size;) {
+    std::size_t used = 0;
+    do {  // to the end of the line
+      if (written_ % 16 == 0) {
+        for (const char c : {'\n', ' ', ' ', ' '}) text[used++] = c;
+      }
+      for (const char c : {' ', '0', 'x', kDigits[data[i] >> 4], kDigits[data[i] & 15], ','}) text[used++] = c;
+      ++i;
+      ++written_;
+    } while (i < size && written_ % 16 != 0);
+    out_.write(text, static_cast<std::streamsize>(used));
+  }
+}
+
+void PlanCHeaderWriter::Finish() { out_ << "\n};\n"; }
 
 std::string PlanAsCHeader(const std::vector<uint8_t>& bytes, const std::string& name) {
   std::ostringstream out;

@@ -109,12 +109,13 @@ using HostMoveBuffer = MoveStorage;
 
 class Planner {
  public:
-  Planner(const Scenario& scenario, const PlanOptions& options) : scenario_(scenario), observer_(options.observer) {
-    program_.file = scenario.file;
-    program_.tick_hz = options.tick_hz.value_or(scenario.tick_hz);
-    program_.tolerance_counts = scenario.tolerance_counts;
-    program_.axes = scenario.axes;
-    for (const AxisSpec& axis : scenario.axes) program_.counts_per_unit.push_back(axis.counts_per_unit);
+  Planner(const Scenario& scenario, const PlanOptions& options)
+      : scenario_(scenario),
+        options_(options),
+        program_(ProgramHead(scenario, options)),
+        sink_(options.plan_sink != nullptr ? options.plan_sink : &memory_),
+        writer_(program_.tick_hz, PlanAxes(program_), *sink_),
+        certifier_(program_, writer_.provisional_head(), options.observer) {
     buffer_.reset(new HostMoveBuffer);  // default-initialized: see Stream
   }
 
@@ -137,13 +138,11 @@ class Planner {
       Commit(std::move(move), rest_after);
     }
     program_.last_tick = next_start_;
-    PlanContents contents;
-    contents.tick_hz = program_.tick_hz;
-    contents.axes = PlanAxes(program_, &program_.notes);
-    for (const PlannedMove& move : program_.moves) contents.moves.push_back(Encode(move));
-    program_.blob = EncodePlan(contents);
-
-    Certify(program_, observer_);
+    PlanAxes(program_, &program_.notes);  // its notes, after the moves' as ever
+    writer_.Finish();
+    program_.plan_bytes = writer_.bytes_written();
+    if (sink_ == &memory_) program_.blob = std::move(memory_.bytes);
+    program_.certification = certifier_.Finish(program_.last_tick);
     RequireCertified(program_, "reference");
     return std::move(program_);
   }
@@ -151,6 +150,17 @@ class Planner {
  private:
   [[noreturn]] void Fail(const std::string& pointer, const std::string& message) const {
     throw InputError(program_.file, pointer, message);
+  }
+
+  // The program before its moves: file, tick rate, axes.
+  static Program ProgramHead(const Scenario& scenario, const PlanOptions& options) {
+    Program program;
+    program.file = scenario.file;
+    program.tick_hz = options.tick_hz.value_or(scenario.tick_hz);
+    program.tolerance_counts = scenario.tolerance_counts;
+    program.axes = scenario.axes;
+    for (const AxisSpec& axis : scenario.axes) program.counts_per_unit.push_back(axis.counts_per_unit);
+    return program;
   }
 
   // Whether move k flows into move k + 1 as one chain: both "optimal" with one feed rate, and
@@ -213,7 +223,11 @@ class Planner {
                              std::to_string(kMaxPlanTicks) + " a plan may hold");
     }
     for (uint32_t a = 0; a < axes; ++a) velocity_before_[a] = rest_after ? 0.0 : velocity_end_[a];
-    program_.moves.push_back(std::move(move));
+    // Final now: into the plan, certified, reported; kept only if the caller wants the moves.
+    certifier_.Add(move, writer_.Add(Encode(move)));
+    ++program_.move_count;
+    if (options_.on_move) options_.on_move(program_, move);
+    if (options_.keep_moves) program_.moves.push_back(std::move(move));
   }
 
   // A flowing run too long for one window (moves first..last): planned window by window, each to
@@ -701,8 +715,12 @@ class Planner {
   }
 
   const Scenario& scenario_;
-  TickObserver* observer_;
+  const PlanOptions& options_;
   Program program_;
+  PlanBytesInMemory memory_;  // the plan's bytes unless options_.plan_sink takes them
+  PlanBytesSink* sink_;
+  PlanWriter writer_;
+  StreamCertifier certifier_;
   std::unique_ptr<HostMoveBuffer> buffer_;
   PlanReader reader_;
   std::vector<uint8_t> decode_blob_;

@@ -172,6 +172,7 @@ void ShapePlannedProgram(Program& program, const std::vector<std::optional<Shape
   }
   program.last_tick = reference.last_tick();
   program.blob = EncodePlan(contents);
+  program.plan_bytes = program.blob.size();
   program.shaping = shaped.figures;
 
   CertifyAgainst(
@@ -189,6 +190,10 @@ Program PlanWithShapers(const Scenario& scenario, const std::vector<std::optiona
   if (shapers.size() != scenario.axes.size()) throw std::invalid_argument("PlanWithShapers: one shaper entry per axis");
   PlanOptions plain_options = options;
   plain_options.observer = nullptr;  // the shaped certification is the run that outputs ride on
+  // Shaping convolves the whole program: its moves and blob are held (see PlanOptions).
+  plain_options.plan_sink = nullptr;
+  plain_options.on_move = nullptr;
+  plain_options.keep_moves = true;
   Program program = PlanScenario(WithoutShapers(scenario), plain_options);
   bool any = false;
   for (std::size_t a = 0; a < shapers.size(); ++a) {

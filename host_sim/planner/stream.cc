@@ -74,10 +74,18 @@ Stream::Stream(std::vector<uint8_t> blob, const std::string& file)
     : blob_(std::move(blob)), runner_(new HostPlanRunner) {
   PlanError error;
   const Status loaded = runner_->Load(Span<const uint8_t>(blob_.data(), blob_.size()), &error);
-  if (!loaded.ok()) {
-    if (error.field == PlanField::kNone) throw InputError(file, "", std::string("invalid plan: ") + loaded.name());
-    throw InputError(file, PlanErrorPointer(error), PlanErrorMessage(error));
-  }
+  if (!loaded.ok()) Refuse(loaded, error, file);
+}
+
+Stream::Stream(PlanByteSource& source, const std::string& file) : runner_(new HostPlanRunner) {
+  PlanError error;
+  const Status loaded = runner_->LoadStream(source, &error);
+  if (!loaded.ok()) Refuse(loaded, error, file);
+}
+
+void Stream::Refuse(Status status, const PlanError& error, const std::string& file) {
+  if (error.field == PlanField::kNone) throw InputError(file, "", std::string("invalid plan: ") + status.name());
+  throw InputError(file, PlanErrorPointer(error), PlanErrorMessage(error));
 }
 
 Stream::~Stream() = default;

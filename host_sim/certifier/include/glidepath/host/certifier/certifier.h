@@ -3,9 +3,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "glidepath/devices/setpoint.h"
+#include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/planner/plan_runner.h"
 
@@ -39,5 +42,43 @@ void Certify(Program& program, TickObserver* observer = nullptr);
 // move the stream says it belongs to (TickInfo::move). The shaped program is certified so.
 void CertifyAgainst(Program& program, const std::function<void(uint64_t, double*)>& reference_at,
                     TickObserver* observer = nullptr);
+
+class GrowingPlanSource;
+class Stream;
+
+// Certify as the plan is written, move by move, so that no move is held longer than it takes to
+// plan it: the core's stream reads the plan through a PlanByteSource that holds the bytes of the
+// move it runs and the next (PlanRunner::LoadStream), from a header whose totals are not known yet
+// (PlanWriter::provisional_head: the setpoints follow from the move records alone), and ticks as
+// far as the moves added so far reach. Each tick is what Certify would see at it, against the
+// same reference, so the figures and the stream hash equal Certify's on the finished blob.
+class StreamCertifier {
+ public:
+  // `program` gives the file, axes, scale and tolerance; it must outlive the certifier.
+  StreamCertifier(const Program& program, const std::vector<uint8_t>& provisional_head,
+                  TickObserver* observer);
+  ~StreamCertifier();
+  StreamCertifier(const StreamCertifier&) = delete;
+  StreamCertifier& operator=(const StreamCertifier&) = delete;
+
+  // The plan's next move (the core's record `record`, as PlanWriter::Add wrote it): its ticks and
+  // dwell run and are compared with its reference; sets its max_deviation_counts and
+  // max_unrounded_deviation_counts. The move may be dropped once this returns.
+  void Add(PlannedMove& move, const std::vector<uint8_t>& record);
+  // After the last move (the program's last_tick): the certification of every tick 0..last_tick.
+  Certification Finish(uint64_t last_tick);
+
+ private:
+  const Program& program_;
+  TickObserver* observer_;
+  std::unique_ptr<GrowingPlanSource> source_;
+  std::unique_ptr<Stream> stream_;
+  Certification certification_;
+  Fnv1a64 hash_;
+  uint64_t next_tick_ = 0;
+  uint32_t next_move_ = 0;
+  std::vector<AxisSetpoint> out_;
+  std::vector<double> exact_, reference_;
+};
 
 }  // namespace glidepath::host

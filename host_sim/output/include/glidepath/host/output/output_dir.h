@@ -2,6 +2,8 @@
 // place together at the end, so that a failed run leaves no partial file and no half-new set.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -33,6 +35,12 @@ class OutputDir {
 
   // A stream for NAME (a plain file name). Stays valid until Commit() or destruction.
   std::ostream& Open(const std::string& name);
+  // Writes `bytes` over NAME's temporary at `offset` (a header patched once its totals are
+  // known). Throws InputError for a write that fails.
+  void RewriteAt(const std::string& name, uint64_t offset, const std::vector<uint8_t>& bytes);
+  // Calls `chunk` with what NAME's temporary holds so far, in order, a buffer at a time (a file
+  // made from another: plan.h from plan.bin). Throws InputError for a write or read that failed.
+  void ReadBack(const std::string& name, const std::function<void(const uint8_t*, std::size_t)>& chunk);
   // Writes NAME in one go.
   void WriteFile(const std::string& name, const std::string& content);
   // Flushes and closes every file, checks them and their targets, then renames each into place.
@@ -47,6 +55,7 @@ class OutputDir {
 
  private:
   class File;
+  File& Find(const std::string& name) const;
 
   void Lock();
   void RemoveStaleTemporaries() const;

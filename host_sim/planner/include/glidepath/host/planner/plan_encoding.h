@@ -1,6 +1,7 @@
 // Plan encoding: the host's side of plan.bin (firmware_core/plan/plan_format.h), and plan.h.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "glidepath/arclength/arc_table_pods.h"
 #include "glidepath/curve/curve_pods.h"
+#include "glidepath/plan/crc32.h"
 #include "glidepath/plan/plan_format.h"
 #include "glidepath/profile/profile_desc.h"
 
@@ -41,12 +43,82 @@ struct PlanContents {
 // Throws std::length_error when the plan exceeds the format's 32-bit sizes.
 std::vector<uint8_t> EncodePlan(const PlanContents& plan);
 
+// Where PlanWriter puts a plan's bytes: appended in order, and the header (the first
+// kPlanHeaderBytes) written over once its totals are known.
+class PlanBytesSink {
+ public:
+  virtual ~PlanBytesSink() = default;
+  virtual void Append(const uint8_t* data, std::size_t size) = 0;
+  virtual void RewriteHeader(const std::vector<uint8_t>& header) = 0;
+};
+
+// A sink that holds the plan in memory.
+class PlanBytesInMemory final : public PlanBytesSink {
+ public:
+  void Append(const uint8_t* data, std::size_t size) override { bytes.insert(bytes.end(), data, data + size); }
+  void RewriteHeader(const std::vector<uint8_t>& header) override {
+    std::copy(header.begin(), header.end(), bytes.begin());
+  }
+  std::vector<uint8_t> bytes;
+};
+
+// plan.bin written move by move, so that no more than one move's records are held: the header
+// (its totals zero until Finish) and the axes at once, each move's record as it comes, and at
+// the end the header's totals and the CRC-32 (of the header's final bytes and, computed as they
+// went out, every byte after them). The bytes equal EncodePlan's for the same moves.
+class PlanWriter {
+ public:
+  PlanWriter(uint32_t tick_hz, const std::vector<PlanAxis>& axes, PlanBytesSink& sink);
+  // The header and axes as written first: their totals (bytes, moves, ticks, maxima) are not
+  // known yet and read as the format's largest (bytes, moves, ticks) or 0 (maxima), so that a
+  // streamed reader (PlanReader::OpenStream) can open the plan before it is complete.
+  const std::vector<uint8_t>& provisional_head() const { return head_; }
+  // Appends one move. Returns its record's bytes (valid until the next call). Throws
+  // std::length_error when the move or the plan exceeds the format's 32-bit sizes.
+  const std::vector<uint8_t>& Add(const EncodedMove& move);
+  // The CRC-32 after the last move, then the header's totals. Throws std::logic_error without
+  // moves, std::length_error when the plan exceeds the format's sizes.
+  void Finish();
+  uint64_t bytes_written() const { return written_; }
+  uint32_t move_count() const { return moves_; }
+
+ private:
+  PlanBytesSink& sink_;
+  uint32_t tick_hz_;
+  uint32_t axis_count_;
+  std::vector<uint8_t> head_;
+  std::vector<uint8_t> record_;
+  uint64_t written_ = 0;  // bytes appended so far
+  uint32_t moves_ = 0;
+  uint64_t total_ticks_ = 1;
+  uint32_t max_pieces_ = 0, max_spans_ = 0, max_entries_ = 0;
+  Crc32 crc_after_header_;  // of every byte after the header's kPlanHeaderBytes
+};
+
+// The CRC-32 of A followed by B from the CRC-32s of A and B and B's length.
+uint32_t Crc32Concat(uint32_t crc_a, uint32_t crc_b, uint64_t length_b);
+
 // The same bytes as a C header for firmware: a `static const uint8_t NAME[]` aligned to 8 bytes
 // and a `NAME_size` constant. NAME must be a C identifier.
 std::string PlanAsCHeader(const std::vector<uint8_t>& bytes, const std::string& name);
 // The same written to `out` as it is made (a large plan's header is never held as one string).
 void WritePlanAsCHeader(std::ostream& out, const std::vector<uint8_t>& bytes,
                         const std::string& name);
+
+// The same, a piece of the plan at a time (plan.h made from a plan.bin written as it was planned).
+class PlanCHeaderWriter {
+ public:
+  // The text before the bytes, for a plan of `size` bytes.
+  PlanCHeaderWriter(std::ostream& out, uint64_t size, const std::string& name);
+  // The plan's next bytes.
+  void Bytes(const uint8_t* data, std::size_t size);
+  // The text after them.
+  void Finish();
+
+ private:
+  std::ostream& out_;
+  uint64_t written_ = 0;
+};
 
 // The FNV-1a 64-bit hash, the stream checksum of summary.json.
 class Fnv1a64 {

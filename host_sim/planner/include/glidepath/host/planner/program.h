@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -87,9 +88,11 @@ struct Program {
   double tolerance_counts = 0;
   std::vector<AxisSpec> axes;
   std::vector<double> counts_per_unit;
-  std::vector<PlannedMove> moves;
+  std::vector<PlannedMove> moves;  // every move, unless PlanOptions::keep_moves is false
+  std::size_t move_count = 0;      // the moves planned (and in the plan)
   uint64_t last_tick = 0;  // ticks run 0 .. last_tick
-  std::vector<uint8_t> blob;
+  std::vector<uint8_t> blob;  // the plan's bytes, unless PlanOptions::plan_sink took them
+  uint64_t plan_bytes = 0;    // the plan's size
   Certification certification;
   std::vector<std::string> notes;  // what the planner did on its own ("fit" stretches)
   // Per axis when any axis has a shaper (empty otherwise): T_n and the peak acceleration unshaped
@@ -101,12 +104,24 @@ struct Program {
 };
 
 class TickObserver;
+class PlanBytesSink;
 
+// How PlanScenario delivers its outcome. By default everything is held in the Program; a caller
+// that writes it out as it comes (plan_sink, on_move, keep_moves false) plans in memory that
+// does not grow with the program: each move is dropped once it is in the plan, certified and
+// reported.
 struct PlanOptions {
   std::optional<uint32_t> tick_hz;  // overrides the scenario's (the CLI's --tick-hz)
-  // Sees every tick of the certification run (setpoints.csv rides on it). If planning fails
-  // after it has seen ticks, the caller discards what it wrote.
+  // Sees every tick of the certification run (setpoints.csv rides on it), which runs move by
+  // move as the moves are planned. If planning fails after it has seen ticks, the caller
+  // discards what it wrote.
   TickObserver* observer = nullptr;
+  // Takes the plan's bytes as they are made (PlanWriter); Program::blob then stays empty.
+  PlanBytesSink* plan_sink = nullptr;
+  // Sees each move once it is planned and certified, in order (its figures are final).
+  std::function<void(const Program&, const PlannedMove&)> on_move;
+  // Whether Program::moves holds the moves at the end.
+  bool keep_moves = true;
 };
 
 // Plans a scenario and certifies it: every path and profile parsed and built, the axis limits

@@ -36,6 +36,10 @@ class Stream {
   // Validates the blob (kept inside). Throws InputError(file, pointer, message) for a corrupt,
   // truncated or inconsistent blob, or one beyond the host's capacities.
   Stream(std::vector<uint8_t> blob, const std::string& file);
+  // Over a plan that arrives through `source` (which must outlive the stream) while it runs:
+  // PlanRunner::LoadStream, once the header and the first move are there. Throws InputError as
+  // the other constructor does, and for a first move that has not arrived.
+  Stream(PlanByteSource& source, const std::string& file);
   ~Stream();
   Stream(const Stream&) = delete;
   Stream& operator=(const Stream&) = delete;
@@ -57,6 +61,8 @@ class Stream {
   const std::vector<uint8_t>& blob() const { return blob_; }
 
  private:
+  [[noreturn]] static void Refuse(Status status, const PlanError& error, const std::string& file);
+
   std::vector<uint8_t> blob_;
   std::unique_ptr<HostPlanRunner> runner_;
 };
