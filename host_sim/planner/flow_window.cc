@@ -38,16 +38,27 @@ std::vector<bool> StableStarts(const Path& chain, const std::vector<double>& tol
 
 }  // namespace
 
-FlowWindows::FlowWindows(const Scenario& scenario, std::size_t first, std::size_t last)
-    : scenario_(scenario),
+FlowWindows::FlowWindows(MoveAt move_at, FlowsOn flows_on, std::size_t first)
+    : move_at_(std::move(move_at)),
+      flows_on_(std::move(flows_on)),
       first_(first),
-      last_(last),
-      axes_(scenario.moves[first].path->axis_count()) {
+      axes_(move_at_(first).path->axis_count()) {
   start_ = RunPiece{first, 0};
 }
 
+FlowWindows::FlowWindows(const Scenario& scenario, std::size_t first, std::size_t last)
+    : FlowWindows([&scenario](std::size_t k) -> const MoveSpec& { return scenario.moves.at(k); },
+                  [last](std::size_t k) { return k < last; }, first) {}
+
 const CubicPiece& FlowWindows::Original(const RunPiece& p) const {
-  return scenario_.moves[p.move].path->piece(p.piece);
+  return move_at_(p.move).path->piece(p.piece);
+}
+
+std::size_t FlowWindows::OldestMove() const {
+  RunPiece p = start_;
+  for (std::size_t k = 0; k < kContextPieces && Previous(p); ++k) {
+  }
+  return p.move;
 }
 
 bool FlowWindows::Previous(RunPiece& p) const {
@@ -57,16 +68,16 @@ bool FlowWindows::Previous(RunPiece& p) const {
   }
   if (p.move == first_) return false;
   --p.move;
-  p.piece = scenario_.moves[p.move].path->piece_count() - 1;
+  p.piece = move_at_(p.move).path->piece_count() - 1;
   return true;
 }
 
 bool FlowWindows::Following(RunPiece& p) const {
-  if (p.piece + 1 < scenario_.moves[p.move].path->piece_count()) {
+  if (p.piece + 1 < move_at_(p.move).path->piece_count()) {
     ++p.piece;
     return true;
   }
-  if (p.move == last_) return false;
+  if (!flows_on_(p.move)) return false;
   ++p.move;
   p.piece = 0;
   return true;
@@ -117,7 +128,7 @@ FlowWindow FlowWindows::Next(std::size_t max_pieces, std::size_t max_corners,
   for (std::size_t j = 0; j < originals.size(); ++j) {
     pieces.push_back(Original(originals[j]));
     if (j + 1 < originals.size()) {
-      tolerances.push_back(scenario_.moves[originals[j].move].blend.value_or(0.0));
+      tolerances.push_back(move_at_(originals[j].move).blend.value_or(0.0));
       blends = blends || tolerances.back() > 0;
     }
   }

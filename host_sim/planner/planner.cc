@@ -11,6 +11,7 @@
 #include "glidepath/host/planner/blend.h"
 #include "glidepath/host/planner/flow_window.h"
 #include "glidepath/host/planner/move_pass.h"
+#include "glidepath/host/planner/move_source.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/shaped_program.h"
@@ -109,8 +110,9 @@ using HostMoveBuffer = MoveStorage;
 
 class Planner {
  public:
-  Planner(const Scenario& scenario, const PlanOptions& options)
-      : scenario_(scenario),
+  // `scenario` gives the file, tick rate, tolerance and axes; `moves` the moves.
+  Planner(const Scenario& scenario, MoveSource& moves, const PlanOptions& options)
+      : feed_(moves),
         options_(options),
         program_(ProgramHead(scenario, options)),
         sink_(options.plan_sink != nullptr ? options.plan_sink : &memory_),
@@ -120,12 +122,10 @@ class Planner {
   }
 
   Program Run() {
-    for (std::size_t i = 0; i < scenario_.moves.size();) {
+    for (std::size_t i = 0; feed_.Has(i); feed_.ForgetBefore(i)) {
       const std::size_t run_end = RunEnd(i);
-      const std::size_t run_last = RunLast(run_end);
-      if (run_last > run_end) {
-        PlanInWindows(i, run_last);
-        i = run_last + 1;
+      if (FlowsOn(run_end)) {  // a flowing run longer than one window
+        i = PlanInWindows(i) + 1;
         continue;
       }
       PlannedMove move = Prepare(i, run_end);
@@ -134,7 +134,7 @@ class Planner {
                                  ": planned as one optimal chain that flows through their junctions");
       }
       i = run_end + 1;
-      const bool rest_after = i == scenario_.moves.size() || move.dwell_ticks > 0;
+      const bool rest_after = !feed_.Has(i) || move.dwell_ticks > 0;
       Commit(std::move(move), rest_after);
     }
     program_.last_tick = next_start_;
@@ -166,9 +166,9 @@ class Planner {
   // Whether move k flows into move k + 1 as one chain: both "optimal" with one feed rate, and
   // nothing (dwell, trigger) holds the motion between them.
   bool FlowsOn(std::size_t k) const {
-    if (k + 1 >= scenario_.moves.size()) return false;
-    const MoveSpec& a = scenario_.moves[k];
-    const MoveSpec& b = scenario_.moves[k + 1];
+    if (!feed_.Has(k + 1)) return false;
+    const MoveSpec& a = feed_.At(k);
+    const MoveSpec& b = feed_.At(k + 1);
     const bool held = DwellTicks(a.dwell_s, program_.tick_hz, program_.file, a.pointer + "/dwell_s") > 0 ||
                       a.trigger_pulse_s.has_value();
     return a.profile.optimal && b.profile.optimal && a.profile.v_path == b.profile.v_path && !held;
@@ -177,11 +177,11 @@ class Planner {
   // The corners of move k, its junction with the next included: each is a slow (or stopping)
   // place of the profile and costs it a few pieces, blended or not.
   std::size_t Corners(std::size_t k) const {
-    const Path& path = *scenario_.moves[k].path;
+    const Path& path = *feed_.At(k).path;
     std::size_t corners = 0;
     for (std::size_t p = 0; p + 1 < path.piece_count(); ++p) corners += IsCorner(path, p) ? 1 : 0;
     if (FlowsOn(k)) {
-      const CubicPiece& next = scenario_.moves[k + 1].path->piece(0);
+      const CubicPiece& next = feed_.At(k + 1).path->piece(0);
       corners += JoinAngle(path.piece(path.piece_count() - 1), next, path.axis_count()) > kCornerAngle ? 1 : 0;
     }
     return corners;
@@ -192,9 +192,9 @@ class Planner {
   // window's end.
   std::size_t RunEnd(std::size_t first) const {
     std::size_t last = first;
-    std::size_t pieces = scenario_.moves[first].path->piece_count(), corners = Corners(first);
+    std::size_t pieces = feed_.At(first).path->piece_count(), corners = Corners(first);
     while (FlowsOn(last)) {
-      const std::size_t more = scenario_.moves[last + 1].path->piece_count();
+      const std::size_t more = feed_.At(last + 1).path->piece_count();
       const std::size_t more_corners = Corners(last + 1);
       if (pieces + more > kFlowWindowPieces || corners + more_corners > kFlowWindowCorners) break;
       pieces += more;
@@ -202,12 +202,6 @@ class Planner {
       ++last;
     }
     return last;
-  }
-
-  // The last move of the flowing run that move k is in.
-  std::size_t RunLast(std::size_t k) const {
-    while (FlowsOn(k)) ++k;
-    return k;
   }
 
   // Segments and certifies a prepared move that starts where the program stands, and appends it.
@@ -241,8 +235,11 @@ class Planner {
   // tighter), the part is planned again to end no faster than the next window can start.
   static std::size_t ThreeQuarters(std::size_t pieces) { return pieces - pieces / 4; }
 
-  void PlanInWindows(std::size_t first, std::size_t last) {
-    FlowWindows windows(scenario_, first, last);
+  // Returns the run's last move.
+  std::size_t PlanInWindows(std::size_t first) {
+    FlowWindows windows([this](std::size_t k) -> const MoveSpec& { return feed_.At(k); },
+                        [this](std::size_t k) { return FlowsOn(k); }, first);
+    std::size_t last = first;
     // A jerk-limited profile runs rest to rest: its windows stop where they end.
     bool jerk_limited = false;
     for (const AxisSpec& axis : program_.axes)
@@ -251,6 +248,8 @@ class Planner {
     WindowPlan window = PlanWindow(NextWindow(windows, first), start_speed);
     std::size_t count = 1;
     for (;; ++count) {
+      // What the windows from here on look at: the moves before it are done with.
+      feed_.ForgetBefore(std::min(window.window.moves.front(), windows.OldestMove()));
       const std::size_t size = window.window.pieces.size();
       const bool keep_all = window.window.ends_run || jerk_limited || size < 2;
       const std::size_t cut = keep_all ? size : windows.CutNear(ThreeQuarters(size));
@@ -258,8 +257,8 @@ class Planner {
         PlannedMove whole = PartOf(window, size, start_speed, std::nullopt);
         const bool done = window.window.ends_run;
         if (!done) windows.CommitUpTo(size);
-        const bool rest_after =
-            !done || last + 1 == scenario_.moves.size() || whole.dwell_ticks > 0;
+        last = whole.last_index;
+        const bool rest_after = !done || !feed_.Has(last + 1) || whole.dwell_ticks > 0;
         Commit(std::move(whole), rest_after);
         if (done) break;
         start_speed = 0;
@@ -292,6 +291,7 @@ class Planner {
         ": planned as one optimal chain in " + std::to_string(count) + " look-ahead windows" +
         (jerk_limited ? " (jerk-limited: each comes to rest at its end)"
                       : ", each going on at the speed the one before ends at"));
+    return last;
   }
 
   // A look-ahead window and its plan, from its start speed to rest at its end.
@@ -307,7 +307,7 @@ class Planner {
     try {
       return windows.Next(kFlowWindowPieces, kFlowWindowCorners, &failing);
     } catch (const std::invalid_argument& e) {
-      Fail(scenario_.moves[failing].pointer + "/blend",
+      Fail(feed_.At(failing).pointer + "/blend",
            std::string("cannot blend the path's corners: ") + e.what());
     }
   }
@@ -322,7 +322,7 @@ class Planner {
     ends.start = start_speed;
     try {
       out.plan.emplace(PlanTimeOptimal(*out.path, *out.table,
-                                       OptimalLimits(scenario_.moves[window.moves.front()].profile),
+                                       OptimalLimits(feed_.At(window.moves.front()).profile),
                                        ends));
     } catch (const std::invalid_argument&) {
       if (start_speed == 0) throw;
@@ -336,7 +336,7 @@ class Planner {
       std::optional<WindowPlan> plan = TryPlanWindow(window, start_speed);
       if (plan) return std::move(*plan);
     } catch (const std::invalid_argument& e) {
-      Fail(scenario_.moves[window.moves.front()].pointer + "/profile", e.what());
+      Fail(feed_.At(window.moves.front()).pointer + "/profile", e.what());
     }
     throw std::logic_error("a look-ahead window refused its start speed");
   }
@@ -357,7 +357,7 @@ class Planner {
   PlannedMove PartOf(const WindowPlan& window, std::size_t cut, double start_speed,
                      std::optional<double> end_cap) {
     const FlowWindow& w = window.window;
-    const MoveSpec& spec = scenario_.moves[w.moves.front()];
+    const MoveSpec& spec = feed_.At(w.moves.front());
     const bool whole = cut == w.pieces.size();
     PlannedMove move = NewMove(
         w.moves.front(), w.moves[cut - 1],
@@ -393,7 +393,7 @@ class Planner {
                         figures.curve.end());
     move.optimal = std::move(figures);
     move.profile = std::make_unique<Profile>(part ? std::move(*part) : std::move(plan.profile));
-    Finish(move, spec, scenario_.moves[move.last_index], whole && w.ends_run);
+    Finish(move, spec, feed_.At(move.last_index), whole && w.ends_run);
     return move;
   }
 
@@ -401,17 +401,17 @@ class Planner {
   // next) blended by its own "blend".
   Path ChainPath(std::size_t first, std::size_t last) const {
     if (first == last) {
-      const MoveSpec& m = scenario_.moves[first];
+      const MoveSpec& m = feed_.At(first);
       return m.blend ? BlendCorners(*m.path, *m.blend) : *m.path;
     }
     std::vector<CubicPiece> pieces;
     std::vector<double> tolerances;  // one per join: the blend of the move the join ends
     for (std::size_t k = first; k <= last; ++k) {
-      const MoveSpec& m = scenario_.moves[k];
+      const MoveSpec& m = feed_.At(k);
       for (const CubicPiece& piece : m.path->pieces()) {
         if (!pieces.empty())
           tolerances.push_back(
-              scenario_.moves[&piece == &m.path->pieces().front() ? k - 1 : k].blend.value_or(0.0));
+              feed_.At(&piece == &m.path->pieces().front() ? k - 1 : k).blend.value_or(0.0));
         pieces.push_back(piece);
       }
     }
@@ -427,7 +427,7 @@ class Planner {
     PlannedMove move;
     move.index = first;
     move.last_index = last;
-    move.pointer = scenario_.moves[first].pointer;
+    move.pointer = feed_.At(first).pointer;
     move.path = std::make_unique<Path>(std::move(path));
     if (move.path->piece_count() > kHostMaxPieces) {
       Fail(move.pointer + "/path", "has " + std::to_string(move.path->piece_count()) +
@@ -440,7 +440,7 @@ class Planner {
   // Reference, timing and core records of moves first..last (one move unless they flow), before
   // segmentation.
   PlannedMove Prepare(std::size_t first, std::size_t last_move) {
-    const MoveSpec& spec = scenario_.moves[first];
+    const MoveSpec& spec = feed_.At(first);
     std::optional<Path> path;
     try {
       path.emplace(ChainPath(first, last_move));
@@ -459,7 +459,7 @@ class Planner {
     } catch (const std::invalid_argument& e) {
       Fail(spec.pointer + "/profile", e.what());
     }
-    Finish(move, spec, scenario_.moves[last_move], true);
+    Finish(move, spec, feed_.At(last_move), true);
     return move;
   }
 
@@ -685,7 +685,7 @@ class Planner {
                           " s into the move)";
     if (!v.where.empty()) message += " " + v.where;
     message += (v.quantity == "position" ? " is beyond " : " exceeds ") + limit_name + " " + Number(v.limit) + " " + unit;
-    const std::vector<Keyframe>& keyframes = scenario_.moves[move.index].keyframes;
+    const std::vector<Keyframe>& keyframes = feed_.At(move.index).keyframes;
     if (!keyframes.empty()) throw KeyframeLimitError(program_.file, move.pointer, keyframes, v.tick, message);
     if (v.quantity == "position") {
       Fail(move.pointer + "/path", message);
@@ -714,7 +714,8 @@ class Planner {
                            Number(program_.tolerance_counts) + " (a path too fast or too long for the core's resolution)");
   }
 
-  const Scenario& scenario_;
+  // Pulling the next move from the source changes nothing the planner has decided.
+  mutable MoveFeed feed_;
   const PlanOptions& options_;
   Program program_;
   PlanBytesInMemory memory_;  // the plan's bytes unless options_.plan_sink takes them
@@ -745,7 +746,15 @@ Program PlanScenario(const Scenario& scenario, const PlanOptions& options) {
   for (const AxisSpec& axis : scenario.axes) {
     if (axis.shaper) return PlanWithShapers(scenario, ShapersOf(scenario), options);
   }
-  Planner planner(scenario, options);
+  ScenarioMoves moves(scenario);
+  return PlanMoves(scenario, moves, options);
+}
+
+Program PlanMoves(const Scenario& head, MoveSource& moves, const PlanOptions& options) {
+  for (const AxisSpec& axis : head.axes) {
+    if (axis.shaper) throw std::invalid_argument("PlanMoves: shaped axes need the whole scenario (PlanScenario)");
+  }
+  Planner planner(head, moves, options);
   return planner.Run();
 }
 

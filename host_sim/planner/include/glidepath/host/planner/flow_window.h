@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -29,6 +30,12 @@ struct FlowWindow {
 // chain is smooth (or a corner it stops at), which the motion may stop at.
 class FlowWindows {
  public:
+  // The moves by index (each reference valid while a window may reach it: from OldestMove() on),
+  // and whether move k flows on into move k + 1 (the run goes on).
+  using MoveAt = std::function<const MoveSpec&(std::size_t)>;
+  using FlowsOn = std::function<bool(std::size_t)>;
+  FlowWindows(MoveAt move_at, FlowsOn flows_on, std::size_t first);
+  // Moves first..last of a scenario in memory.
   FlowWindows(const Scenario& scenario, std::size_t first, std::size_t last);
 
   // The window from the current start with at most max_pieces pieces of the moves' own paths
@@ -45,6 +52,10 @@ class FlowWindows {
   // piece count where there is none).
   std::size_t CutNear(std::size_t piece) const;
 
+  // The first move the next window may look at (its start's, or a move before it that the
+  // blends around the start reach).
+  std::size_t OldestMove() const;
+
  private:
   // A piece of a move's own path: scenario move `move`, its piece `piece`.
   struct RunPiece {
@@ -54,8 +65,9 @@ class FlowWindows {
   bool Previous(RunPiece& p) const;
   bool Following(RunPiece& p) const;
 
-  const Scenario& scenario_;
-  std::size_t first_, last_;
+  MoveAt move_at_;
+  FlowsOn flows_on_;
+  std::size_t first_;
   int axes_;
   // The window's start: the piece that the blends leave of start_ (bridge_: the blend after it).
   RunPiece start_;

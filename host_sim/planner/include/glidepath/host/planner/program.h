@@ -132,6 +132,13 @@ struct PlanOptions {
 // be certified.
 Program PlanScenario(const Scenario& scenario, const PlanOptions& options = {});
 
+class MoveSource;
+// The same for moves pulled from `moves` (move_source.h) as the planner reaches them, `head`
+// giving the file, tick rate, tolerance and axes (its own moves are not read): the planner holds
+// only the moves of its look-ahead window. Its axes may have no shaper (shaping needs the whole
+// program: PlanScenario); throws std::invalid_argument if one has.
+Program PlanMoves(const Scenario& head, MoveSource& moves, const PlanOptions& options = {});
+
 // Throws InputError ("cannot certify the plan: at tick T axis "A" is D counts from the
 // `reference` (bound B)") when the program's certification is past its bound.
 void RequireCertified(const Program& program, const std::string& reference);
