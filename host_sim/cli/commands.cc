@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -80,18 +81,19 @@ bool PlansAsItGoes(const Scenario& scenario) {
   return true;
 }
 
-// `glidepath plan`'s files written as the program is planned, so that its memory does not grow
-// with the program: plan.bin move by move, each move's report.json row to a temporary; then
-// plan.h from plan.bin and report.json around the rows. `notes` go first in the report.
-Program PlanIntoFiles(OutputDir& out, const Scenario& scenario, PlanOptions options,
-                      const std::vector<std::string>& notes) {
+// `glidepath plan`'s files written as the program is planned by `plan` (with the options it is
+// given), so that its memory does not grow with the program: plan.bin move by move, each move's
+// report.json row to a temporary; then plan.h from plan.bin and report.json around the rows.
+// `notes()` (the loader's, known once the program is read) go first in the report.
+Program PlanIntoFiles(OutputDir& out, PlanOptions options, const PlanWith& plan, const LoaderNotes& notes) {
   PlanFileSink plan_bin(out);
   PlanReportRows rows;
   options.plan_sink = &plan_bin;
   options.keep_moves = false;
   options.on_move = [&rows](const Program& program, const PlannedMove& move) { rows.Add(program, move); };
-  Program program = PlanLoaded(scenario, options);
-  program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
+  Program program = plan(options);
+  const std::vector<std::string> loader_notes = notes();
+  program.notes.insert(program.notes.begin(), loader_notes.begin(), loader_notes.end());
   PlanCHeaderWriter plan_h(out.Open("plan.h"), program.plan_bytes, "glidepath_plan");
   out.ReadBack("plan.bin", [&plan_h](const uint8_t* data, std::size_t size) { plan_h.Bytes(data, size); });
   plan_h.Finish();
@@ -147,21 +149,30 @@ bool OutputChoice::Wants(const std::string& name) const {
 }
 
 int RunPlan(const PlanArgs& args) {
-  std::vector<std::string> notes;
-  const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
-  OutputDir out(args.out_dir);
-  Program program;
-  if (PlansAsItGoes(scenario)) {
-    program = PlanIntoFiles(out, scenario, Options(args), notes);
-  } else {
-    program = PlanLoaded(scenario, Options(args));
-    program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
-    WritePlanFiles(out, program);
+  std::optional<OutputDir> out;
+  std::optional<Program> program;
+  program = WithGcodeAsItGoes(args.scenario, args.machine, args.tick_hz,
+                              [&](const PlanWith& plan, const LoaderNotes& notes) {
+                                out.emplace(args.out_dir);
+                                return PlanIntoFiles(*out, Options(args), plan, notes);
+                              });
+  if (!program) {
+    std::vector<std::string> notes;
+    const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
+    out.emplace(args.out_dir);
+    if (PlansAsItGoes(scenario)) {
+      const PlanWith plan = [&scenario](const PlanOptions& options) { return PlanLoaded(scenario, options); };
+      program = PlanIntoFiles(*out, Options(args), plan, [&notes] { return notes; });
+    } else {
+      program = PlanLoaded(scenario, Options(args));
+      program->notes.insert(program->notes.begin(), notes.begin(), notes.end());
+      WritePlanFiles(*out, *program);
+    }
   }
-  out.Commit();
-  PrintSummary(program);
-  std::printf("wrote %s, %s, %s\n", out.PathOf("plan.bin").c_str(), out.PathOf("plan.h").c_str(),
-              out.PathOf("report.json").c_str());
+  out->Commit();
+  PrintSummary(*program);
+  std::printf("wrote %s, %s, %s\n", out->PathOf("plan.bin").c_str(), out->PathOf("plan.h").c_str(),
+              out->PathOf("report.json").c_str());
   return 0;
 }
 

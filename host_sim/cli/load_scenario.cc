@@ -16,6 +16,11 @@ void RequireMachine(const std::string& file, const std::string& machine) {
   if (machine.empty()) throw InputError(file, "", "a G-code program needs --machine MACHINE.json");
 }
 
+Machine ReadGcodeMachine(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz) {
+  RequireMachine(file, machine);
+  return ReadMachineFile(machine, tick_hz);
+}
+
 }  // namespace
 
 Scenario LoadScenario(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
@@ -24,10 +29,27 @@ Scenario LoadScenario(const std::string& file, const std::string& machine, std::
     if (!machine.empty()) throw InputError("--machine", "", "is for G-code programs (.ngc .nc .gcode .g .tap), not " + file);
     return ReadScenarioFile(file, tick_hz);
   }
-  RequireMachine(file, machine);
-  GcodeScenario program = ReadGcodeScenario(file, ReadMachineFile(machine, tick_hz), false);
+  GcodeScenario program = ReadGcodeScenario(file, ReadGcodeMachine(file, machine, tick_hz), false);
   if (notes) *notes = program.notes;
   return std::move(program.scenario);
+}
+
+std::optional<Program> WithGcodeAsItGoes(const std::string& file, const std::string& machine_file,
+                                         std::optional<uint32_t> tick_hz, const PlanUse& use) {
+  if (!IsGcodeFile(file)) return std::nullopt;
+  const Machine machine = ReadGcodeMachine(file, machine_file, tick_hz);
+  for (const AxisSpec& axis : machine.scenario.axes) {
+    if (axis.shaper) return std::nullopt;
+  }
+  GcodeMoves moves(file, machine);
+  const PlanWith plan = [&moves](const PlanOptions& options) {
+    try {
+      return PlanMoves(moves.head(), moves, options);
+    } catch (const InputError& e) {
+      throw moves.AtMove(e);
+    }
+  };
+  return use(plan, [&moves] { return moves.notes(); });
 }
 
 Program PlanLoaded(const Scenario& scenario, const PlanOptions& options) {

@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <deque>
 #include <fstream>
+#include <functional>
+#include <memory>
 
 #include "glidepath/common/input_error.h"
 #include "glidepath/common/message_text.h"
@@ -51,11 +54,14 @@ bool IsGcodeFile(const std::string& file) {
 
 namespace {
 
-// Holds back the latest move so that the dwells and triggers after it can join it.
+// Holds back the latest move so that the dwells and triggers after it can join it; hands each
+// finished move (parsed as ParseScenario would, "/moves/N") to `take`, whose InputError is
+// named by the move's block.
 class Assembler {
  public:
-  Assembler(const std::string& file, const Machine& machine, GcodeScenario& out, bool keep_json)
-      : file_(file), machine_(machine), out_(out), keep_json_(keep_json) {}
+  using Take = std::function<void(MoveSpec, SourcePosition, const json&)>;
+  Assembler(const std::string& file, const Machine& machine, std::vector<std::string>& notes, Take take)
+      : file_(file), machine_(machine), notes_(notes), take_(std::move(take)) {}
 
   void Add(const ToolpathMove& move) {
     if (move.kind == ToolpathKind::kRapid || move.kind == ToolpathKind::kFeed) {
@@ -67,8 +73,8 @@ class Assembler {
     }
     const std::string where = file_ + ":" + std::to_string(move.line);
     if (pending_.is_null()) {
-      out_.notes.push_back(where + ": " + (move.kind == ToolpathKind::kTrigger ? "M240" : "a dwell") +
-                           " before any motion has no move to hold: dropped");
+      notes_.push_back(where + ": " + (move.kind == ToolpathKind::kTrigger ? "M240" : "a dwell") +
+                       " before any motion has no move to hold: dropped");
       return;
     }
     double dwell = pending_.value("dwell_s", 0.0);
@@ -86,47 +92,128 @@ class Assembler {
 
   void Flush() {
     if (pending_.is_null()) return;
-    const std::size_t index = out_.scenario.moves.size();
     try {
-      MoveSpec spec = ParseMove(pending_, machine_.scenario.file, JsonPointerAppend("/moves", index),
+      MoveSpec spec = ParseMove(pending_, machine_.scenario.file, JsonPointerAppend("/moves", moves_),
                                 machine_.gcode.axis_count, machine_.scenario.tick_hz);
-      AppendMove(out_.scenario, std::move(spec));
+      take_(std::move(spec), SourcePosition{line_, column_}, pending_);
     } catch (const InputError& e) {
       GcodeFail(file_, line_, column_, e.message());
     }
-    out_.scenario.move_sources.push_back({line_, column_});
-    if (keep_json_) out_.moves_json.push_back(pending_);
+    ++moves_;
     pending_ = json();
   }
+
+  std::size_t moves() const { return moves_; }
 
  private:
   const std::string& file_;
   const Machine& machine_;
-  GcodeScenario& out_;
-  bool keep_json_;
+  std::vector<std::string>& notes_;
+  Take take_;
   json pending_;
   int line_ = 0, column_ = 0;
+  std::size_t moves_ = 0;
 };
+
+std::unique_ptr<std::ifstream> OpenProgram(const std::string& program_file) {
+  auto in = std::make_unique<std::ifstream>(program_file, std::ios::binary);
+  if (!*in) throw InputError(program_file, "", "cannot open");
+  return in;
+}
 
 }  // namespace
 
 GcodeScenario ReadGcodeScenario(const std::string& program_file, const Machine& machine, bool keep_json) {
-  std::ifstream in(program_file, std::ios::binary);
-  if (!in) throw InputError(program_file, "", "cannot open");
+  const std::unique_ptr<std::ifstream> in = OpenProgram(program_file);
   GcodeScenario out;
   out.scenario = machine.scenario;
   out.scenario.file = program_file;
   out.moves_json = json::array();
-  GcodeReader reader(in, program_file, machine.gcode);
-  Assembler assembler(program_file, machine, out, keep_json);
+  GcodeReader reader(*in, program_file, machine.gcode);
+  Assembler assembler(program_file, machine, out.notes, [&](MoveSpec spec, SourcePosition at, const json& move) {
+    AppendMove(out.scenario, std::move(spec));
+    out.scenario.move_sources.push_back(at);
+    if (keep_json) out.moves_json.push_back(move);
+  });
   while (const std::optional<ToolpathMove> move = reader.Next()) assembler.Add(*move);
-  if (in.bad()) throw InputError(program_file, "", "cannot read");
+  if (in->bad()) throw InputError(program_file, "", "cannot read");
   assembler.Flush();
   if (out.scenario.moves.empty()) throw InputError(program_file, "", "the program moves nothing");
   std::vector<std::string> notes = reader.notes();
   notes.insert(notes.end(), out.notes.begin(), out.notes.end());
   out.notes = std::move(notes);
   return out;
+}
+
+// The moves handed out and not yet pulled, and the blocks of the latest, for AtMove.
+struct GcodeMoves::State {
+  std::unique_ptr<std::ifstream> in;
+  std::optional<GcodeReader> reader;
+  std::optional<Assembler> assembler;
+  Scenario checked;  // the machine's, with the latest move: each new one is checked against it
+  std::deque<MoveSpec> ready;
+  std::deque<SourcePosition> sources;  // of moves first_source .. first_source + size - 1
+  std::size_t first_source = 0;
+  std::vector<std::string> notes;  // the conversion's
+  bool ended = false;
+};
+
+// The blocks remembered: more moves than a look-ahead window holds (planner.cc).
+constexpr std::size_t kRememberedSources = std::size_t{1} << 16;
+
+GcodeMoves::GcodeMoves(const std::string& program_file, const Machine& machine)
+    : file_(program_file), machine_(machine), state_(std::make_unique<State>()) {
+  head_ = machine.scenario;
+  head_.file = program_file;
+  State& s = *state_;
+  s.in = OpenProgram(program_file);
+  s.reader.emplace(*s.in, program_file, machine_.gcode);
+  s.checked = head_;
+  s.assembler.emplace(file_, machine_, s.notes, [this](MoveSpec spec, SourcePosition at, const json&) {
+    State& st = *state_;
+    AppendMove(st.checked, spec);  // joins, limits, trigger: as for a scenario's moves
+    if (st.checked.moves.size() > 1) st.checked.moves.erase(st.checked.moves.begin());
+    st.ready.push_back(std::move(spec));
+    st.sources.push_back(at);
+    if (st.sources.size() > kRememberedSources) {
+      st.sources.pop_front();
+      ++st.first_source;
+    }
+  });
+}
+
+GcodeMoves::~GcodeMoves() = default;
+
+std::optional<MoveSpec> GcodeMoves::Next() {
+  State& s = *state_;
+  while (s.ready.empty() && !s.ended) {
+    if (const std::optional<ToolpathMove> move = s.reader->Next()) {
+      s.assembler->Add(*move);
+      continue;
+    }
+    if (s.in->bad()) throw InputError(file_, "", "cannot read");
+    s.assembler->Flush();
+    s.ended = true;
+    if (s.assembler->moves() == 0) throw InputError(file_, "", "the program moves nothing");
+  }
+  if (s.ready.empty()) return std::nullopt;
+  MoveSpec move = std::move(s.ready.front());
+  s.ready.pop_front();
+  return move;
+}
+
+InputError GcodeMoves::AtMove(const InputError& error) const {
+  const State& s = *state_;
+  return AtMoveSource(file_, [&s](std::size_t index) -> const SourcePosition* {
+    if (index < s.first_source || index >= s.first_source + s.sources.size()) return nullptr;
+    return &s.sources[index - s.first_source];
+  }, error);
+}
+
+std::vector<std::string> GcodeMoves::notes() const {
+  std::vector<std::string> notes = state_->reader->notes();
+  notes.insert(notes.end(), state_->notes.begin(), state_->notes.end());
+  return notes;
 }
 
 }  // namespace glidepath::host

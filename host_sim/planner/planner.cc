@@ -11,7 +11,7 @@
 #include "glidepath/host/planner/blend.h"
 #include "glidepath/host/planner/flow_window.h"
 #include "glidepath/host/planner/move_pass.h"
-#include "glidepath/host/planner/move_source.h"
+#include "glidepath/host/planner/move_feed.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/shaped_program.h"

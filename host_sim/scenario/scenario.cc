@@ -253,21 +253,29 @@ void AppendMove(Scenario& scenario, MoveSpec move) {
 }
 
 InputError AtMoveSource(const Scenario& scenario, const InputError& error) {
+  if (scenario.move_sources.empty()) return error;
+  return AtMoveSource(scenario.file, [&scenario](std::size_t index) -> const SourcePosition* {
+    return index < scenario.move_sources.size() ? &scenario.move_sources[index] : nullptr;
+  }, error);
+}
+
+InputError AtMoveSource(const std::string& file,
+                        const std::function<const SourcePosition*(std::size_t)>& source_of,
+                        const InputError& error) {
   static const std::string kMoves = "/moves/";
   const std::string& pointer = error.pointer();
-  if (scenario.move_sources.empty() || error.file() != scenario.file || pointer.compare(0, kMoves.size(), kMoves) != 0) {
-    return error;
-  }
+  if (error.file() != file || pointer.compare(0, kMoves.size(), kMoves) != 0) return error;
   std::size_t index = 0, at = kMoves.size();
   for (; at < pointer.size() && std::isdigit(static_cast<unsigned char>(pointer[at])); ++at) {
     index = index * 10 + static_cast<std::size_t>(pointer[at] - '0');
-    if (index >= scenario.move_sources.size()) return error;
+    if (index > (std::size_t{1} << 40)) return error;
   }
   if (at == kMoves.size() || (at < pointer.size() && pointer[at] != '/')) return error;
-  const SourcePosition& source = scenario.move_sources[index];
+  const SourcePosition* source = source_of(index);
+  if (source == nullptr) return error;
   // What of the move was wrong (its dwell_s, its profile), as the scenario would have named it.
   const std::string what = at < pointer.size() ? pointer.substr(at + 1) + ": " : "";
-  return InputError(scenario.file + ":" + std::to_string(source.line) + ":" + std::to_string(source.column), "",
+  return InputError(file + ":" + std::to_string(source->line) + ":" + std::to_string(source->column), "",
                     what + error.message());
 }
 

@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "glidepath/host/planner/move_source.h"
+#include "glidepath/host/scenario/move_source.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/scenario/scenario.h"

@@ -1,6 +1,8 @@
 // A G-code program as a scenario: toolpath moves turned into scenario moves, one function deciding how.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,6 +10,7 @@
 
 #include "glidepath/host/gcode/machine.h"
 #include "glidepath/host/gcode/toolpath.h"
+#include "glidepath/host/scenario/move_source.h"
 #include "glidepath/host/scenario/scenario.h"
 
 namespace glidepath::host {
@@ -29,6 +32,32 @@ struct GcodeScenario {
 // move to hold and is dropped with a note. Throws InputError "FILE:LINE:COLUMN" for the
 // program's errors (GcodeReader), and for a program without motion.
 GcodeScenario ReadGcodeScenario(const std::string& program_file, const Machine& machine, bool keep_json);
+
+// The same program's moves read block by block as the planner pulls them (PlanMoves), so that a
+// program of any length plans in memory that does not grow with it; each checked as
+// ReadGcodeScenario checks it (the reader's errors thrown by Next, "FILE:LINE:COLUMN").
+class GcodeMoves final : public MoveSource {
+ public:
+  // Throws InputError (PROGRAM: cannot open).
+  GcodeMoves(const std::string& program_file, const Machine& machine);
+  ~GcodeMoves() override;
+
+  std::optional<MoveSpec> Next() override;
+  // The machine's scenario, named after the program, without moves: PlanMoves's head.
+  const Scenario& head() const { return head_; }
+  // An error the planner threw at "/moves/N..." named by move N's block, as AtMoveSource does
+  // (for the latest 65,536 moves, more than the planner holds).
+  InputError AtMove(const InputError& error) const;
+  // The reader's notes and the conversion's, once the program has been read.
+  std::vector<std::string> notes() const;
+
+ private:
+  struct State;
+  std::string file_;
+  Machine machine_;
+  Scenario head_;
+  std::unique_ptr<State> state_;
+};
 
 // Whether `file` names a G-code program by its extension (.ngc .nc .gcode .g .tap, any case).
 bool IsGcodeFile(const std::string& file);

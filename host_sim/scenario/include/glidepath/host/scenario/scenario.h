@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,6 +90,10 @@ void AppendMove(Scenario& scenario, MoveSpec move);
 // dwell_s, when there is one), as the G-code reader's own errors are.
 // Any other error is returned as it is.
 InputError AtMoveSource(const Scenario& scenario, const InputError& error);
+// The same with move N's block from source_of(N) (nullptr: not known, the error as it is).
+InputError AtMoveSource(const std::string& file,
+                        const std::function<const SourcePosition*(std::size_t)>& source_of,
+                        const InputError& error);
 // Reads and parses the file.
 Scenario ReadScenarioFile(const std::string& file, std::optional<uint32_t> tick_hz = std::nullopt);
 

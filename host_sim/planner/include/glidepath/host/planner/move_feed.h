@@ -1,38 +1,16 @@
-// MoveSource and MoveFeed: a program's moves pulled by the planner one at a time, so that a long
-// program is never held whole: only the few moves its look-ahead window reaches.
+// MoveFeed: the moves the planner holds of a program it pulls from a MoveSource: only the few
+// its look-ahead window reaches.
 #pragma once
 
 #include <cstddef>
 #include <deque>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
-#include "glidepath/host/scenario/scenario.h"
+#include "glidepath/host/scenario/move_source.h"
 
 namespace glidepath::host {
-
-// Where a program's moves come from, in order: a scenario in memory, a generator, a reader that
-// parses them as they are asked for.
-class MoveSource {
- public:
-  virtual ~MoveSource() = default;
-  // The next move, checked as ParseScenario checks a scenario's moves (its pointer set), or
-  // nothing after the last. May throw InputError for a bad move.
-  virtual std::optional<MoveSpec> Next() = 0;
-};
-
-// A scenario's own moves.
-class ScenarioMoves final : public MoveSource {
- public:
-  explicit ScenarioMoves(const Scenario& scenario) : scenario_(scenario) {}
-  std::optional<MoveSpec> Next() override {
-    if (next_ == scenario_.moves.size()) return std::nullopt;
-    return scenario_.moves[next_++];
-  }
-
- private:
-  const Scenario& scenario_;
-  std::size_t next_ = 0;
-};
 
 // The moves the planner holds, by their index in the program: pulled from the source as far as
 // it looks ahead, dropped once it will not look back at them.
