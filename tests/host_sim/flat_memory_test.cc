@@ -8,16 +8,21 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "glidepath/host/scenario/move_source.h"
+#include "glidepath/common/input_error.h"
+#include "glidepath/host/gcode/gcode_scenario.h"
+#include "glidepath/host/gcode/machine.h"
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/scenario/scenario.h"
-#include "glidepath/plan/crc32.h"
+#include "test_files.h"
 
 namespace glidepath::host {
 namespace {
@@ -77,21 +82,21 @@ class CountingSink final : public PlanBytesSink {
 
 Scenario Head() { return ParseMachineScenario(MachineJson().dump(), "generated.json", std::nullopt, nullptr); }
 
-// Plans `count` generated moves as glidepath plan does (nothing held), in a child process.
+// Plans the moves of `make_source()` as glidepath plan does (nothing held), in a child process.
 // Returns the child's peak RSS in KiB (-1 when the plan failed).
-long PeakRssOfPlanning(std::size_t count) {
+long PeakRssOfPlanning(const std::function<std::unique_ptr<MoveSource>()>& make_source, const Scenario& head) {
   const pid_t child = fork();
   if (child == 0) {
     int code = 1;
     try {
-      GeneratedChain moves(count);
+      const std::unique_ptr<MoveSource> moves = make_source();
       CountingSink sink;
       PlanOptions options;
       options.plan_sink = &sink;
       options.keep_moves = false;
       std::size_t rows = 0;
       options.on_move = [&rows](const Program&, const PlannedMove&) { ++rows; };
-      const Program program = PlanMoves(Head(), moves, options);
+      const Program program = PlanMoves(head, *moves, options);
       code = program.moves.empty() && rows == program.move_count && sink.bytes == program.plan_bytes ? 0 : 2;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "flat_memory_test: %s\n", e.what());
@@ -141,13 +146,89 @@ TEST(FlatMemory, TenTimesTheMovesPlanInTheSamePeakRss) {
   // holds; the release and aarch64 builds check the bound.
   GTEST_SKIP() << "peak RSS means nothing under AddressSanitizer";
 #endif
-  const long small = PeakRssOfPlanning(1000);
-  const long large = PeakRssOfPlanning(10000);
+  const auto chain = [](std::size_t count) {
+    return [count] { return std::unique_ptr<MoveSource>(new GeneratedChain(count)); };
+  };
+  const long small = PeakRssOfPlanning(chain(1000), Head());
+  const long large = PeakRssOfPlanning(chain(10000), Head());
   ASSERT_GT(small, 0) << "the plan of 1,000 moves failed";
   ASSERT_GT(large, 0) << "the plan of 10,000 moves failed";
   std::printf("  peak RSS: 1,000 moves %ld KiB, 10,000 moves %ld KiB\n", small, large);
   // With the moves held (keep_moves true) the 9,000 more cost 15 MiB here (10,304 -> 25,328 KiB).
   EXPECT_LT(large - small, 2048) << "KiB of growth";
+}
+
+// A G-code program of `blocks` short G1 moves in random directions under G61 (one flowing run
+// that stops at each corner), `bad_block` (1-based, 0: none) leaving the X axis's range.
+std::string GcodeProgram(std::size_t blocks, std::size_t bad_block = 0) {
+  GeneratedChain chain(blocks);
+  std::string text = "G21 G90 G61\n";
+  for (std::size_t k = 1; k <= blocks; ++k) {
+    const json to = chain.MoveJson()["path"]["points"][1];
+    char line[160];
+    std::snprintf(line, sizeof line, "G1 X%.4f Y%.4f Z%.4f F6000\n",
+                  k == bad_block ? 5000.0 : to[0].get<double>(), to[1].get<double>(), to[2].get<double>());
+    text += line;
+  }
+  return text + "M2\n";
+}
+
+Machine XyzMachine() {
+  json machine = MachineJson();
+  for (json& axis : machine["axes"]) {
+    axis["name"] = axis["name"].get<std::string>() == "x" ? "X" : axis["name"].get<std::string>() == "y" ? "Y" : "Z";
+    axis["min"] = -1000;
+    axis["max"] = 1000;
+  }
+  return ParseMachine(machine.dump(), "xyz.json", std::nullopt);
+}
+
+TEST(FlatMemory, AGcodeProgramOfTenTimesTheBlocksPlansInTheSamePeakRss) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "peak RSS means nothing under AddressSanitizer";
+#endif
+  const Machine machine = XyzMachine();
+  const std::string small_file = WriteTestFile("flat_memory_test", "small.ngc", GcodeProgram(1000));
+  const std::string large_file = WriteTestFile("flat_memory_test", "large.ngc", GcodeProgram(10000));
+  const auto program = [&machine](const std::string& file) {
+    return [&machine, file] { return std::unique_ptr<MoveSource>(new GcodeMoves(file, machine)); };
+  };
+  const long small = PeakRssOfPlanning(program(small_file), GcodeMoves(small_file, machine).head());
+  const long large = PeakRssOfPlanning(program(large_file), GcodeMoves(large_file, machine).head());
+  ASSERT_GT(small, 0) << "the plan of 1,000 blocks failed";
+  ASSERT_GT(large, 0) << "the plan of 10,000 blocks failed";
+  std::printf("  peak RSS: 1,000 blocks %ld KiB, 10,000 blocks %ld KiB\n", small, large);
+  EXPECT_LT(large - small, 2048) << "KiB of growth";
+}
+
+TEST(FlatMemory, AStreamedGcodeProgramPlansAsTheWholeScenarioAndNamesTheBlockOfAnError) {
+  const Machine machine = XyzMachine();
+  const std::string file = WriteTestFile("flat_memory_test", "part.ngc", GcodeProgram(300));
+  GcodeMoves moves(file, machine);
+  PlanBytesInMemory bytes;
+  PlanOptions options;
+  options.plan_sink = &bytes;
+  options.keep_moves = false;
+  const Program streamed = PlanMoves(moves.head(), moves, options);
+  const Program whole = PlanScenario(ReadGcodeScenario(file, machine, false).scenario);
+  EXPECT_EQ(bytes.bytes, whole.blob);
+  EXPECT_EQ(streamed.certification.stream_fnv1a64, whole.certification.stream_fnv1a64);
+
+  // The planner's error at move 250 is named by its block: line 252 (line 1 is G21 G90 G61).
+  const std::string named = moves.AtMove(InputError(file, "/moves/250/profile", "too fast")).what();
+  EXPECT_EQ(named, file + ":252:1: profile: too fast");
+
+  // Block 250 (line 251) leaves X's range: the reader says so when the planner pulls it, long
+  // after planning began.
+  const std::string bad = WriteTestFile("flat_memory_test", "bad.ngc", GcodeProgram(300, 250));
+  GcodeMoves bad_moves(bad, machine);
+  try {
+    PlanMoves(bad_moves.head(), bad_moves);
+    FAIL() << "a path beyond max planned";
+  } catch (const InputError& e) {
+    const std::string what = bad_moves.AtMove(e).what();
+    EXPECT_EQ(what.rfind(bad + ":251:1: ", 0), 0u) << what;
+  }
 }
 
 }  // namespace
