@@ -85,12 +85,25 @@ bool PlansAsItGoes(const Scenario& scenario) {
 // given), so that its memory does not grow with the program: plan.bin move by move, each move's
 // report.json row to a temporary; then plan.h from plan.bin and report.json around the rows.
 // `notes()` (the loader's, known once the program is read) go first in the report.
-Program PlanIntoFiles(OutputDir& out, PlanOptions options, const PlanWith& plan, const LoaderNotes& notes) {
+// A stop signal while `glidepath plan` plans: the run ends after the move being planned.
+struct PlanInterrupted {
+  int signal = 0;
+};
+
+void ThrowIfSignalled(const SignalCounter& signals) {
+  if (signals.count.load() > 0) throw PlanInterrupted{signals.first.load()};
+}
+
+Program PlanIntoFiles(OutputDir& out, PlanOptions options, const PlanWith& plan, const LoaderNotes& notes,
+                      const SignalCounter& signals) {
   PlanFileSink plan_bin(out);
   PlanReportRows rows;
   options.plan_sink = &plan_bin;
   options.keep_moves = false;
-  options.on_move = [&rows](const Program& program, const PlannedMove& move) { rows.Add(program, move); };
+  options.on_move = [&rows, &signals](const Program& program, const PlannedMove& move) {
+    rows.Add(program, move);
+    ThrowIfSignalled(signals);
+  };
   Program program = plan(options);
   const std::vector<std::string> loader_notes = notes();
   program.notes.insert(program.notes.begin(), loader_notes.begin(), loader_notes.end());
@@ -149,25 +162,35 @@ bool OutputChoice::Wants(const std::string& name) const {
 }
 
 int RunPlan(const PlanArgs& args) {
+  // A signal ends the run between moves; the temporaries (and DIR, if the run made it) go with
+  // `out` (exit 130, 143), as plain `sim`'s.
+  const SignalCounter& signals = InstallStopSignals();
   std::optional<OutputDir> out;
   std::optional<Program> program;
-  program = WithGcodeAsItGoes(args.scenario, args.machine, args.tick_hz,
-                              [&](const PlanWith& plan, const LoaderNotes& notes) {
-                                out.emplace(args.out_dir);
-                                return PlanIntoFiles(*out, Options(args), plan, notes);
-                              });
-  if (!program) {
-    std::vector<std::string> notes;
-    const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
-    out.emplace(args.out_dir);
-    if (PlansAsItGoes(scenario)) {
-      const PlanWith plan = [&scenario](const PlanOptions& options) { return PlanLoaded(scenario, options); };
-      program = PlanIntoFiles(*out, Options(args), plan, [&notes] { return notes; });
-    } else {
-      program = PlanLoaded(scenario, Options(args));
-      program->notes.insert(program->notes.begin(), notes.begin(), notes.end());
-      WritePlanFiles(*out, *program);
+  try {
+    program = WithGcodeAsItGoes(args.scenario, args.machine, args.tick_hz,
+                                [&](const PlanWith& plan, const LoaderNotes& notes) {
+                                  out.emplace(args.out_dir);
+                                  return PlanIntoFiles(*out, Options(args), plan, notes, signals);
+                                });
+    if (!program) {
+      std::vector<std::string> notes;
+      const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
+      out.emplace(args.out_dir);
+      if (PlansAsItGoes(scenario)) {
+        const PlanWith plan = [&scenario](const PlanOptions& options) { return PlanLoaded(scenario, options); };
+        program = PlanIntoFiles(*out, Options(args), plan, [&notes] { return notes; }, signals);
+      } else {
+        program = PlanLoaded(scenario, Options(args));
+        program->notes.insert(program->notes.begin(), notes.begin(), notes.end());
+        WritePlanFiles(*out, *program);
+      }
     }
+    ThrowIfSignalled(signals);
+  } catch (const PlanInterrupted& stop) {
+    out.reset();
+    std::fprintf(stderr, "glidepath: interrupted: %s while planning; nothing written\n", SignalName(stop.signal).c_str());
+    return 128 + stop.signal;
   }
   out->Commit();
   PrintSummary(*program);

@@ -238,6 +238,43 @@ void ExpectPlainSimInterrupted(int signal, int status) {
   EXPECT_TRUE(!fs::exists(dir) || fs::is_empty(dir)) << "files left in " << dir;
 }
 
+// glidepath plan writes its files as it plans (plan.bin's temporary from the first move): a
+// signal ends it between moves, and neither the temporaries nor the directory it made remain.
+void ExpectPlanInterrupted(int signal, int status) {
+  const fs::path work = TestWorkDir("one_loop_test_work");
+  const fs::path dir = work / "plan_out";
+  fs::remove_all(dir);
+  json axes = json::array();
+  for (const char* name : {"X", "Y"}) {
+    axes.push_back({{"name", name}, {"unit", "mm"}, {"counts_per_unit", 1000}, {"v_max", 200}, {"a_max", 2000}});
+  }
+  const fs::path machine = WriteText(work / "plan_machine.json", json{{"tick_hz", 1000}, {"axes", axes}}.dump());
+  std::string program = "G21 G90 G61\n";
+  for (int k = 1; k <= 100000; ++k) {  // seconds to plan: long enough to be signalled mid-way
+    program += "G1 X" + std::to_string(k % 2 == 0 ? 0 : 1) + " Y" + std::to_string(k) + " F6000\n";
+  }
+  const fs::path file = WriteText(work / "long.ngc", program + "M2\n");
+  BackgroundGlidepath plan("plan " + file.string() + " --machine " + machine.string() + " -o " + dir.string(), work);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  bool started = false;
+  while (!started && std::chrono::steady_clock::now() < deadline) {
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(dir, error)) {
+      started = started || entry.path().filename().string().find("plan.bin.partial") != std::string::npos;
+    }
+    if (!started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(started);
+  plan.Signal(signal);
+  const CliRun ended = plan.Wait();
+  EXPECT_EQ(ended.status, status) << ended.err;
+  EXPECT_EQ(ended.err.rfind("glidepath: interrupted: ", 0), 0u) << ended.err;
+  EXPECT_FALSE(fs::exists(dir)) << "the run made " << dir << " and should have taken it away";
+}
+
+TEST(Signals, PlanRemovesItsTemporariesAndExits130OnSigint) { GLIDEPATH_NATIVE_ONLY(); ExpectPlanInterrupted(SIGINT, 130); }
+TEST(Signals, PlanRemovesItsTemporariesAndExits143OnSigterm) { GLIDEPATH_NATIVE_ONLY(); ExpectPlanInterrupted(SIGTERM, 143); }
+
 TEST(Signals, PlainSimRemovesItsTemporariesAndExits130OnSigint) { GLIDEPATH_NATIVE_ONLY(); ExpectPlainSimInterrupted(SIGINT, 130); }
 TEST(Signals, PlainSimRemovesItsTemporariesAndExits143OnSigterm) { GLIDEPATH_NATIVE_ONLY(); ExpectPlainSimInterrupted(SIGTERM, 143); }
 
