@@ -2,17 +2,34 @@
 #include "glidepath/host/planner/plan_encoding.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
-#include "glidepath/base/span.h"
-#include "glidepath/plan/crc32.h"
 
 namespace glidepath::host {
 
 namespace {
+
+// kSlicedCrcTables[k][b]: the CRC register after byte b followed by k zero bytes.
+using SlicedCrcTables = std::array<std::array<uint32_t, 256>, 8>;
+SlicedCrcTables MakeSlicedCrcTables() {
+  SlicedCrcTables tables{};
+  for (uint32_t b = 0; b < 256; ++b) {
+    uint32_t crc = b;
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    tables[0][b] = crc;
+  }
+  for (std::size_t k = 1; k < 8; ++k) {
+    for (uint32_t b = 0; b < 256; ++b) {
+      const uint32_t before = tables[k - 1][b];
+      tables[k][b] = (before >> 8) ^ tables[0][before & 0xFFu];
+    }
+  }
+  return tables;
+}
 
 class ByteWriter {
  public:
@@ -198,8 +215,12 @@ PlanWriter::PlanWriter(uint32_t tick_hz, const std::vector<PlanAxis>& axes, Plan
   const std::vector<uint8_t>& axis_bytes = w.bytes();
   head_.insert(head_.end(), axis_bytes.begin(), axis_bytes.end());
   sink_.Append(head_.data(), head_.size());
-  crc_after_header_.Update(Span<const uint8_t>(head_.data() + kPlanHeaderBytes, axis_bytes.size()));
+  AddToCrc(head_.data() + kPlanHeaderBytes, axis_bytes.size());
   written_ = head_.size();
+}
+
+void PlanWriter::AddToCrc(const uint8_t* data, std::size_t size) {
+  crc_after_header_ = Crc32Concat(crc_after_header_, PlanCrc32(data, size), size);
 }
 
 const std::vector<uint8_t>& PlanWriter::Add(const EncodedMove& move) {
@@ -213,7 +234,7 @@ const std::vector<uint8_t>& PlanWriter::Add(const EncodedMove& move) {
   moves_ = Checked32(uint64_t{moves_} + 1, "moves");
   Checked32(written_ + record_.size() + kPlanChecksumBytes, "bytes");
   sink_.Append(record_.data(), record_.size());
-  crc_after_header_.Update(Span<const uint8_t>(record_.data(), record_.size()));
+  AddToCrc(record_.data(), record_.size());
   written_ += record_.size();
   return record_;
 }
@@ -223,13 +244,28 @@ void PlanWriter::Finish() {
   const uint32_t total = Checked32(written_ + kPlanChecksumBytes, "bytes");
   const std::vector<uint8_t> header = PlanHeaderBytes(total, tick_hz_, moves_, axis_count_, total_ticks_,
                                                       max_pieces_, max_spans_, max_entries_);
-  const uint32_t crc = Crc32Concat(Crc32::Of(Span<const uint8_t>(header.data(), header.size())),
-                                   crc_after_header_.Value(), written_ - kPlanHeaderBytes);
+  const uint32_t crc = Crc32Concat(PlanCrc32(header.data(), header.size()), crc_after_header_,
+                                   written_ - kPlanHeaderBytes);
   ByteWriter w;
   w.U32(crc);
   sink_.Append(w.bytes().data(), w.bytes().size());
   written_ += kPlanChecksumBytes;
   sink_.RewriteHeader(header);
+}
+
+uint32_t PlanCrc32(const uint8_t* data, std::size_t size) {
+  static const SlicedCrcTables t = MakeSlicedCrcTables();
+  uint32_t crc = 0xFFFFFFFFu;
+  std::size_t i = 0;
+  for (; i + 8 <= size; i += 8) {
+    const uint32_t low = crc ^ (uint32_t{data[i]} | uint32_t{data[i + 1]} << 8 |
+                                uint32_t{data[i + 2]} << 16 | uint32_t{data[i + 3]} << 24);
+    crc = t[7][low & 0xFFu] ^ t[6][(low >> 8) & 0xFFu] ^ t[5][(low >> 16) & 0xFFu] ^
+          t[4][low >> 24] ^ t[3][data[i + 4]] ^ t[2][data[i + 5]] ^ t[1][data[i + 6]] ^
+          t[0][data[i + 7]];
+  }
+  for (; i < size; ++i) crc = (crc >> 8) ^ t[0][(crc ^ data[i]) & 0xFFu];
+  return ~crc;
 }
 
 void WritePlanAsCHeader(std::ostream& out, const std::vector<uint8_t>& bytes,

@@ -9,7 +9,6 @@
 
 #include "glidepath/arclength/arc_table_pods.h"
 #include "glidepath/curve/curve_pods.h"
-#include "glidepath/plan/crc32.h"
 #include "glidepath/plan/plan_format.h"
 #include "glidepath/profile/profile_desc.h"
 
@@ -42,6 +41,12 @@ struct PlanContents {
 // The plan.bin bytes: header (totals and maxima computed here), axes, moves, CRC-32.
 // Throws std::length_error when the plan exceeds the format's 32-bit sizes.
 std::vector<uint8_t> EncodePlan(const PlanContents& plan);
+
+// The plan's CRC-32 (the core's Crc32: reflected polynomial 0xEDB88320, initial and final
+// complement), eight bytes at a time against eight 256-entry tables: the host encodes a move's
+// records again for each sampler pass, and the core's nibble-table CRC, kept small for flash,
+// took a tenth of the planning time of a long chain.
+uint32_t PlanCrc32(const uint8_t* data, std::size_t size);
 
 // Where PlanWriter puts a plan's bytes: appended in order, and the header (the first
 // kPlanHeaderBytes) written over once its totals are known.
@@ -92,7 +97,10 @@ class PlanWriter {
   uint32_t moves_ = 0;
   uint64_t total_ticks_ = 1;
   uint32_t max_pieces_ = 0, max_spans_ = 0, max_entries_ = 0;
-  Crc32 crc_after_header_;  // of every byte after the header's kPlanHeaderBytes
+  // The CRC-32 of every byte after the header's kPlanHeaderBytes (of none: 0), each record's
+  // (PlanCrc32) joined on.
+  uint32_t crc_after_header_ = 0;
+  void AddToCrc(const uint8_t* data, std::size_t size);
 };
 
 // The CRC-32 of A followed by B from the CRC-32s of A and B and B's length.
