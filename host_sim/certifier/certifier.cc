@@ -103,8 +103,10 @@ class GrowingPlanSource final : public PlanByteSource {
   size_t window_offset() const override { return base_; }
   // The provisional header names no last move, so the reader never asks.
   bool EndsIntactAt(size_t) const override { return false; }
+  PlanStreamKept& kept() override { return kept_; }
 
  private:
+  PlanStreamKept kept_;
   std::vector<uint8_t> window_;   // plan bytes [base_, base_ + size)
   std::vector<uint8_t> pending_;  // the bytes after the window, added but not asked for yet
   size_t base_ = 0, released_ = 0;
