@@ -11,6 +11,29 @@
 #include "glidepath/host/planner/stream.h"
 
 namespace glidepath::host {
+namespace {
+
+// Hashes one tick's setpoints and keeps the worst deviations from the reference, the move's and
+// the program's (the count of ticks too).
+void RecordTick(const TickView& view, PlannedMove& move, Certification& c, Fnv1a64& hash) {
+  const std::vector<AxisSetpoint>& out = *view.setpoints;
+  for (uint32_t a = 0; a < out.size(); ++a) {
+    hash.UpdateInt32(out[a].position);
+    const double deviation = std::fabs(out[a].position - view.reference_counts[a]);
+    const double unrounded = std::fabs(view.exact_counts[a] - view.reference_counts[a]);
+    move.max_deviation_counts = std::max(move.max_deviation_counts, deviation);
+    move.max_unrounded_deviation_counts = std::max(move.max_unrounded_deviation_counts, unrounded);
+    c.max_unrounded_deviation_counts = std::max(c.max_unrounded_deviation_counts, unrounded);
+    if (deviation > c.max_deviation_counts) {
+      c.max_deviation_counts = deviation;
+      c.worst_tick = view.tick;
+      c.worst_axis = a;
+    }
+  }
+  ++c.ticks;
+}
+
+}  // namespace
 
 void Certify(Program& program, TickObserver* observer) {
   // The reference along the timeline: move m's tick j at tau = j / K (its tick 0 shared with the
@@ -57,22 +80,8 @@ void CertifyAgainst(Program& program, const std::function<void(uint64_t, double*
     view.info = stream.Tick(out);
     view.tick = view.info.tick;
     reference_at(tick, reference.data());
-    PlannedMove& move = program.moves.at(view.info.move);
-    for (uint32_t a = 0; a < axes; ++a) {
-      exact[a] = stream.ExactPosition(a);
-      hash.UpdateInt32(out[a].position);
-      const double deviation = std::fabs(out[a].position - reference[a]);
-      const double unrounded = std::fabs(exact[a] - reference[a]);
-      move.max_deviation_counts = std::max(move.max_deviation_counts, deviation);
-      move.max_unrounded_deviation_counts = std::max(move.max_unrounded_deviation_counts, unrounded);
-      c.max_unrounded_deviation_counts = std::max(c.max_unrounded_deviation_counts, unrounded);
-      if (deviation > c.max_deviation_counts) {
-        c.max_deviation_counts = deviation;
-        c.worst_tick = view.tick;
-        c.worst_axis = a;
-      }
-    }
-    ++c.ticks;
+    for (uint32_t a = 0; a < axes; ++a) exact[a] = stream.ExactPosition(a);
+    RecordTick(view, program.moves.at(view.info.move), c, hash);
     if (observer != nullptr) observer->OnTick(view);
   }
   c.stream_fnv1a64 = hash.Hex();
@@ -150,19 +159,8 @@ void StreamCertifier::Add(PlannedMove& move, const std::vector<uint8_t>& record)
     for (uint32_t a = 0; a < axes; ++a) {
       reference_[a] = state.position[a] * program_.counts_per_unit[a];
       exact_[a] = stream_->ExactPosition(a);
-      hash_.UpdateInt32(out_[a].position);
-      const double deviation = std::fabs(out_[a].position - reference_[a]);
-      const double unrounded = std::fabs(exact_[a] - reference_[a]);
-      move.max_deviation_counts = std::max(move.max_deviation_counts, deviation);
-      move.max_unrounded_deviation_counts = std::max(move.max_unrounded_deviation_counts, unrounded);
-      c.max_unrounded_deviation_counts = std::max(c.max_unrounded_deviation_counts, unrounded);
-      if (deviation > c.max_deviation_counts) {
-        c.max_deviation_counts = deviation;
-        c.worst_tick = view.tick;
-        c.worst_axis = a;
-      }
     }
-    ++c.ticks;
+    RecordTick(view, move, c, hash_);
     if (observer_ != nullptr) observer_->OnTick(view);
   }
   ++next_move_;

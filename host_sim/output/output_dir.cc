@@ -33,19 +33,7 @@ class CheckedFileBuf final : public std::streambuf {
 
   // Writes `size` bytes over the file at `offset` (after what is buffered has gone out).
   bool WriteAt(off_t offset, const char* data, std::size_t size) {
-    if (!Drain()) return false;
-    while (size > 0) {
-      const ssize_t n = ::pwrite(fd_, data, size, offset);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        error_ = n < 0 ? errno : EIO;
-        return false;
-      }
-      data += n;
-      size -= static_cast<std::size_t>(n);
-      offset += n;
-    }
-    return true;
+    return Drain() && WriteAll(data, size, offset);
   }
 
  protected:
@@ -74,10 +62,11 @@ class CheckedFileBuf final : public std::streambuf {
     setp(buffer_.data(), buffer_.data() + buffer_.size());
     return ok;
   }
-  bool WriteAll(const char* data, std::size_t size) {
+  // Writes every byte, at `offset` when it is given (pwrite), else at the file's position.
+  bool WriteAll(const char* data, std::size_t size, off_t offset = -1) {
     if (error_ != 0) return false;
     while (size > 0) {
-      const ssize_t n = ::write(fd_, data, size);
+      const ssize_t n = offset < 0 ? ::write(fd_, data, size) : ::pwrite(fd_, data, size, offset);
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) {
         error_ = n < 0 ? errno : EIO;
@@ -85,6 +74,7 @@ class CheckedFileBuf final : public std::streambuf {
       }
       data += n;
       size -= static_cast<std::size_t>(n);
+      if (offset >= 0) offset += n;
     }
     return true;
   }
