@@ -93,6 +93,12 @@ glidepath_add_qemu_test(icount_calibration ${mps2_machine} "^icount calibration:
 
 # The interpolator's instructions per tick (the cost report of toolchain/size_report.sh).
 glidepath_add_firmware(tick_cost SOURCES tick_cost.cc instruction_counter.cc)
+# Issue 17's targets per axis-tick (six-axis tick / 6): above them the image fails, and this test.
+if(cpu STREQUAL "cortex-m4")
+  target_compile_definitions(tick_cost PRIVATE GLIDEPATH_AXIS_TICK_BUDGET=36)
+elseif(cpu STREQUAL "cortex-m0plus")
+  target_compile_definitions(tick_cost PRIVATE GLIDEPATH_AXIS_TICK_BUDGET=80)
+endif()
 glidepath_add_qemu_test(tick_cost ${mps2_machine} "^tick_cost: per axis-tick: [0-9]+" ICOUNT)
 
 # The synthetic program streamed as firmware streams a plan: producer in the main loop,

@@ -10,6 +10,9 @@
 #include "glidepath/base/wide.h"
 #include "glidepath/devices/setpoint.h"
 #include "glidepath/devices/setpoint_sink.h"
+#include "glidepath/interpolator/interpolator.h"
+#include "glidepath/segment/axis_cubic.h"
+#include "glidepath/segment/segment.h"
 #include "semihosting.h"
 
 namespace {
@@ -119,12 +122,48 @@ void CheckDevices() {
   Check("SetpointSink checksum", sink.sum(), (5 + 3 + 65536) * 31 + 5 - 7 - 2);
 }
 
+// One tick of the interpolator from `start` with step `step` (raw Q32.32): the position and the
+// feed-forward its inner loop writes (on ARMv7-M the rounding is the loop's own carry-flag code),
+// each rounded to nearest with ties away from zero.
+glidepath::AxisSetpoint OneTick(int64_t start, int64_t step) {
+  using namespace glidepath;
+  static Interpolator<1, 4> interpolator;
+  const PositionQ32_32 from = PositionQ32_32::FromRaw(start);
+  AxisSetpoint out[1];
+  Segment<1> segment;
+  segment.ticks = 1;
+  segment.axis_count = 1;
+  const Result<AxisCubic> axis = AxisCubic::FromDifferences(from, step, 0, 0, 1);
+  if (!interpolator.Reset(Span<const PositionQ32_32>(&from, 1)).ok() || !axis.ok()) return out[0];
+  segment.axes[0] = *axis;
+  if (!interpolator.TryPush(segment).ok()) return out[0];
+  interpolator.Tick(Span<AxisSetpoint>(out, 1));
+  return out[0];
+}
+
+void CheckInterpolatorRounding() {
+  const int64_t half = g_half_q32;  // 0.5 count; 2^15 raw per tick is 0.5 of the feed-forward's unit
+  Check("Tick position -0.5", OneTick(-half, 0).position, -1);
+  Check("Tick position 0.5", OneTick(half - 1, 1).position, 1);
+  Check("Tick position -1.5", OneTick(-3 * half, 0).position, -2);
+  Check("Tick position -0.5 + 1 raw", OneTick(-half + 1, 0).position, 0);
+  Check("Tick position -1 raw", OneTick(0, -1).position, 0);
+  Check("Tick position 2.5", OneTick(4 * half, half).position, 3);
+  Check("Tick feed-forward 0.5", OneTick(0, half >> 16).velocity.raw(), 1);
+  Check("Tick feed-forward -0.5", OneTick(0, -(half >> 16)).velocity.raw(), -1);
+  Check("Tick feed-forward below 0.5", OneTick(0, (half >> 16) - 1).velocity.raw(), 0);
+  Check("Tick feed-forward above -0.5", OneTick(0, 1 - (half >> 16)).velocity.raw(), 0);
+  Check("Tick feed-forward -1.5", OneTick(0, -3 * (half >> 16)).velocity.raw(), -2);
+  Check("Tick feed-forward 40000.5", OneTick(0, 80001 * (half >> 16)).velocity.raw(), 80001 / 2 + 1);
+}
+
 }  // namespace
 
 int main() {
   CheckWideArithmetic();
   CheckFixedPoint();
   CheckDevices();
+  CheckInterpolatorRounding();
   Write("core selftest: ");
   WriteInt(g_failures == 0 ? g_checks : g_checks - g_failures);
   Write(" of ");

@@ -122,5 +122,16 @@ int main() {
   Write(" instructions (six-axis tick / 6); each added axis: ");
   WriteTenths(six->total_instructions - one->total_instructions, uint64_t{six->ticks} * (kMaxAxes - 1));
   Write("\n");
+#if defined(GLIDEPATH_AXIS_TICK_BUDGET)
+  // The cost target on this CPU (CMakeLists.txt): a regression fails the stage.
+  const uint64_t per_axis_tick_tenths =
+      (six->total_instructions * 10u + uint64_t{six->ticks} * kMaxAxes / 2u) / (uint64_t{six->ticks} * kMaxAxes);
+  if (per_axis_tick_tenths > uint64_t{GLIDEPATH_AXIS_TICK_BUDGET} * 10u) {
+    Write("tick_cost: FAILED: above the budget of ");
+    WriteUint(GLIDEPATH_AXIS_TICK_BUDGET);
+    Write(" instructions per axis-tick\n");
+    return 1;
+  }
+#endif
   return 0;
 }

@@ -124,7 +124,8 @@ class Interpolator {
         state_ = RunState::kFinished;
       }
     }
-    return advance_(*this, out.data());
+    advance_(axes_, axis_count_, out.data());
+    return state_;
   }
 
   // Starts a controlled stop (e-stop, limit switch): discards every queued segment and brings all
@@ -455,6 +456,40 @@ class Interpolator {
     return static_cast<int32_t>(static_cast<uint32_t>(v >> 17));
   }
 
+#if defined(__thumb2__)
+  // The two roundings on ARMv7-M with the carry flag: `subs` of the high word from 2^31 - 1 (in a
+  // register: no such immediate) sets carry exactly when the value is >= 0, and `adcs` adds that
+  // [v >= 0] in the same instruction as the bias, one instruction fewer each than the compiler's
+  // sign extraction. Same results bit for bit (every stream hash of the Cortex-M stages).
+  static int32_t LoopRoundBiasedPosition(int64_t q) {
+    const uint32_t lo = static_cast<uint32_t>(static_cast<uint64_t>(q));
+    const uint32_t hi = static_cast<uint32_t>(static_cast<uint64_t>(q) >> 32);
+    uint32_t scratch, rounded;
+    __asm__("subs %[t], %[k], %[hi]\n\t"
+            "adcs %[t], %[lo], #0\n\t"
+            "adc %[r], %[hi], #0"
+            : [t] "=&r"(scratch), [r] "=r"(rounded)
+            : [k] "r"(uint32_t{INT32_MAX}), [hi] "r"(hi), [lo] "r"(lo)
+            : "cc");
+    return static_cast<int32_t>(rounded);
+  }
+  static int32_t LoopRoundFeedForward(int64_t twice_step) {
+    uint32_t lo = static_cast<uint32_t>(static_cast<uint64_t>(twice_step));
+    uint32_t hi = static_cast<uint32_t>(static_cast<uint64_t>(twice_step) >> 32);
+    uint32_t scratch;
+    __asm__("subs %[t], %[k], %[hi]\n\t"
+            "adcs %[lo], %[lo], %[m]\n\t"
+            "adc %[hi], %[hi], #0"
+            : [t] "=&r"(scratch), [lo] "+r"(lo), [hi] "+r"(hi)
+            : [k] "r"(uint32_t{INT32_MAX}), [m] "r"((uint32_t{1} << 16) - 1u)
+            : "cc");
+    return static_cast<int32_t>((lo >> 17) | (hi << 15));
+  }
+#else
+  static constexpr int32_t LoopRoundBiasedPosition(int64_t q) { return RoundBiasedPosition(q); }
+  static constexpr int32_t LoopRoundFeedForward(int64_t v) { return RoundFeedForward(v); }
+#endif
+
   static int32_t SaturatedFeedForward(int64_t twice_step) {
     const int64_t v = RoundShift(twice_step, 17);
     if (v > INT32_MAX) return INT32_MAX;
@@ -475,29 +510,42 @@ class Interpolator {
   // unaliased (a GCC/Clang extension). One loop whatever the axis count, one copy per
   // feed-forward kind: under -Os GCC keeps a loop even for a constant count, so a copy per count
   // (2 x MaxAxes of them, as before) costs flash and gains nothing (measured under QEMU -icount,
-  // toolchain/README.md).
+  // toolchain/README.md). The loop's shape is the one each architecture runs shortest.
   template <bool kSaturate>
-  static RunState AdvanceAxes(Interpolator& self, AxisSetpoint* __restrict out) {
-    AxisState* __restrict axis = self.axes_;
-    const AxisState* const end = axis + self.axis_count_;
+  [[gnu::always_inline]] static void AdvanceAxis(AxisState& __restrict axis,
+                                                 AxisSetpoint& __restrict out) {
+    const int64_t p = axis.position, step = axis.d1, change = axis.d2, jerk = axis.d3;
+    const int64_t next_position = p + step;
+    const int64_t next_step = step + change;
+    axis.position = next_position;
+    axis.d1 = next_step;
+    axis.d2 = change + jerk;
+    out.position = LoopRoundBiasedPosition(next_position);
+    out.velocity = VelocityQ16_16::FromRaw(kSaturate ? SaturatedFeedForward(step + next_step)
+                                                     : LoopRoundFeedForward(step + next_step));
+  }
+
+  template <bool kSaturate>
+  static void AdvanceAxes(AxisState* __restrict axes, int count, AxisSetpoint* __restrict out) {
+#if defined(__thumb2__)
+    // Counting down leaves ARMv7-M a register for the rounding constants: 30 instructions an
+    // axis, where walking up by pointer spills (33).
     do {
-      const int64_t p = axis->position, step = axis->d1, change = axis->d2, jerk = axis->d3;
-      const int64_t next_position = p + step;
-      const int64_t next_step = step + change;
-      axis->position = next_position;
-      axis->d1 = next_step;
-      axis->d2 = change + jerk;
-      out->position = RoundBiasedPosition(next_position);
-      out->velocity = VelocityQ16_16::FromRaw(kSaturate ? SaturatedFeedForward(step + next_step)
-                                                        : RoundFeedForward(step + next_step));
-      ++axis;
-      ++out;
-    } while (axis != end);
-    return self.state_;
+      --count;
+      AdvanceAxis<kSaturate>(axes[count], out[count]);
+    } while (count != 0);
+#else
+    // Walking up by pointer is the shorter loop elsewhere (ARMv6-M: 75.7 instructions per
+    // axis-tick, against 82.2 counting down).
+    const AxisState* const end = axes + count;
+    do {
+      AdvanceAxis<kSaturate>(*axes++, *out++);
+    } while (axes != end);
+#endif
   }
 
   // The loop for a motion, picked when it starts: constant work per tick.
-  using AdvanceFn = RunState (*)(Interpolator&, AxisSetpoint*);
+  using AdvanceFn = void (*)(AxisState*, int, AxisSetpoint*);
   static AdvanceFn PickAdvance(bool feed_forward_fits) {
     return feed_forward_fits ? &AdvanceAxes<false> : &AdvanceAxes<true>;
   }
