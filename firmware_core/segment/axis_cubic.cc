@@ -57,20 +57,70 @@ Int128 StepBound4(int64_t d1, int64_t d2, int64_t d3, uint32_t n) {
 
 bool ValidTicks(uint32_t ticks) { return ticks >= 1 && ticks <= kMaxSegmentTicks; }
 
+// Upper bounds in 64 bits for the common case, so that the exact 128-bit bounds above (some 2 000
+// instructions per axis on a Cortex-M4) run only near the limits. Every value is below 2^63;
+// kSaturated stands for "2^63 or more", and a product saturates whenever its factors' bit
+// lengths reach 64 (x < 2^bits(x)), which is conservative but never wrong.
+constexpr uint64_t kSaturated = uint64_t{1} << 63;
+constexpr uint64_t kFeedForwardStepBound4 = static_cast<uint64_t>(kMaxFeedForwardStepRaw) * 4u;
+
+int BitLength(uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
+
+uint64_t BoundMul(uint64_t a, uint64_t b) {
+  return BitLength(a) + BitLength(b) <= 63 ? a * b : kSaturated;
+}
+
+uint64_t BoundAdd(uint64_t a, uint64_t b) {
+  if (a >= kSaturated || b >= kSaturated) return kSaturated;
+  const uint64_t sum = a + b;  // both below 2^63: no wrap
+  return sum < kSaturated ? sum : kSaturated;
+}
+
+uint64_t Magnitude(int64_t v) {
+  return v < 0 ? ~static_cast<uint64_t>(v) + 1u : static_cast<uint64_t>(v);
+}
+
+// True when the segment surely passes every check of FromDifferences and its feed-forward fits,
+// from bounds on the exact ones with a = |d1|, b = |d2|, c = |d3|, P = |p0|:
+//   StepBound4 <= 4a + 4Nb + (4 C(N,2) + N) c (each control point's terms, by magnitude),
+//     and at most 4 kMaxFeedForwardStepRaw (< 4 kMaxStepRaw) here;
+//   PositionBound18 <= 18P + 30Na + (6N + 3N^2 + 18 C(N,2)) b + (4N + 3N^2 + 18 C(N,3)) c (the
+//     sum of the bounds on c1, c2 and 18 |P(N)|), below 2^63 here, and 18 kMaxPositionRaw > 2^67;
+//   |d2 + N d3| <= b + Nc < 2^63.
+// Otherwise (or when a bound saturates) the exact check decides, so the outcome is the same.
+[[gnu::noinline]] bool SurelyFitsAndFeedsForward(int64_t p0, int64_t d1, int64_t d2, int64_t d3,
+                                                 uint32_t n) {
+  const uint64_t a = Magnitude(d1), b = Magnitude(d2), c = Magnitude(d3), p = Magnitude(p0);
+  const uint64_t n64 = n, nn = n64 * n64;  // n <= 2^16: every coefficient below fits 64 bits
+  const uint64_t choose2 = static_cast<uint64_t>(Choose2(n));
+  const uint64_t choose3 = static_cast<uint64_t>(Choose3(n));
+  const uint64_t step4 =
+      BoundAdd(BoundAdd(BoundMul(4, a), BoundMul(4 * n64, b)), BoundMul(4 * choose2 + n64, c));
+  if (step4 > kFeedForwardStepBound4) return false;
+  const uint64_t position18 = BoundAdd(BoundAdd(BoundMul(18, p), BoundMul(30 * n64, a)),
+                                       BoundAdd(BoundMul(6 * n64 + 3 * nn + 18 * choose2, b),
+                                                BoundMul(4 * n64 + 3 * nn + 18 * choose3, c)));
+  return position18 < kSaturated && BoundAdd(b, BoundMul(n64, c)) < kSaturated;
+}
+
 }  // namespace
 
 Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int64_t d2, int64_t d3,
                                              uint32_t ticks) {
   if (!ValidTicks(ticks)) return Status::InvalidArgument();
   const int64_t p = p0.raw();
-  if (PositionBound18(p, d1, d2, d3, ticks) > MulS64(kMaxPositionRaw, 18)) {
-    return Status::Overflow();
-  }
-  const Int128 step_bound4 = StepBound4(d1, d2, d3, ticks);
-  if (step_bound4 >= MulS64(kMaxStepRaw, 4)) return Status::Overflow();
-  // D2 is linear in k: its extremes are its ends, D2(0) = d2 and D2(N) = d2 + N d3.
-  if (!Add(Wide(d2), MulS64(static_cast<int64_t>(ticks), d3)).FitsInt64()) {
-    return Status::Overflow();
+  bool feed_forward_fits = true;
+  if (!SurelyFitsAndFeedsForward(p, d1, d2, d3, ticks)) {
+    if (PositionBound18(p, d1, d2, d3, ticks) > MulS64(kMaxPositionRaw, 18)) {
+      return Status::Overflow();
+    }
+    const Int128 step_bound4 = StepBound4(d1, d2, d3, ticks);
+    if (step_bound4 >= MulS64(kMaxStepRaw, 4)) return Status::Overflow();
+    // D2 is linear in k: its extremes are its ends, D2(0) = d2 and D2(N) = d2 + N d3.
+    if (!Add(Wide(d2), MulS64(static_cast<int64_t>(ticks), d3)).FitsInt64()) {
+      return Status::Overflow();
+    }
+    feed_forward_fits = !(step_bound4 > MulS64(kMaxFeedForwardStepRaw, 4));
   }
   AxisCubic cubic;
   cubic.p0_ = p;
@@ -78,8 +128,14 @@ Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int6
   cubic.d2_ = d2;
   cubic.d3_ = d3;
   cubic.ticks_ = ticks;
-  cubic.end_ = Evaluate(p, d1, d2, d3, ticks).ToInt64Unchecked();
-  cubic.feed_forward_fits_ = !(step_bound4 > MulS64(kMaxFeedForwardStepRaw, 4));
+  // P(N) fits int64 (the position bound), so the wrapping 64-bit sum is exact: it is the low
+  // word of Evaluate's 128-bit one.
+  const uint64_t n = ticks;
+  cubic.end_ =
+      static_cast<int64_t>(static_cast<uint64_t>(p) + n * static_cast<uint64_t>(d1) +
+                           static_cast<uint64_t>(Choose2(ticks)) * static_cast<uint64_t>(d2) +
+                           static_cast<uint64_t>(Choose3(ticks)) * static_cast<uint64_t>(d3));
+  cubic.feed_forward_fits_ = feed_forward_fits;
   return cubic;
 }
 

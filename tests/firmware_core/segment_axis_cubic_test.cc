@@ -1,6 +1,7 @@
 // segment/AxisCubic: bit-exact forward differencing, exact ends, the deviation bound, overflow refusal.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -16,6 +17,7 @@ using testing::Build;
 using testing::HermiteInputs;
 using testing::NativePositionAt;
 using testing::RandomHermite;
+using testing::RandomMagnitude;
 using testing::RandomTicks;
 
 __int128 Abs(__int128 v) { return v < 0 ? -v : v; }
@@ -236,6 +238,106 @@ TEST(AxisCubic, RefusalsAreNearARealLimit) {
     const bool near = worst_position * 8 >= kMaxPositionRaw || worst_step * 8 >= kMaxStepRaw;
     ASSERT_TRUE(near) << "n=" << n << " position " << static_cast<double>(worst_position)
                       << " step " << static_cast<double>(worst_step);
+  }
+}
+
+// The documented construction and its exact checks, in native 128-bit arithmetic: the reference
+// for AxisCubic's 64-bit fast paths, which must give the same integers, flag and status.
+struct ReferenceCubic {
+  Status status = Status::Ok();
+  int64_t d1 = 0, d2 = 0, d3 = 0, end = 0;
+  bool feed_forward_fits = true;
+};
+
+__int128 RoundDiv(__int128 num, __int128 den) {
+  const __int128 m = Abs(num);
+  __int128 q = m / den;
+  if (2 * (m % den) >= den) ++q;
+  return num < 0 ? -q : q;
+}
+
+bool Fits64(__int128 v) { return v >= INT64_MIN && v <= INT64_MAX; }
+
+ReferenceCubic ReferenceDifferences(int64_t p0, int64_t d1, int64_t d2, int64_t d3,
+                                    uint32_t ticks) {
+  const __int128 n = ticks, c2n = n * (n - 1) / 2, c3n = n * (n - 1) * (n - 2) / 6;
+  const __int128 end = p0 + n * d1 + c2n * d2 + c3n * d3;
+  const __int128 six_b1 = n * (6 * static_cast<__int128>(d1) - 3 * static_cast<__int128>(d2) +
+                               2 * static_cast<__int128>(d3));
+  const __int128 six_b2 = 3 * n * n * (static_cast<__int128>(d2) - d3);
+  const __int128 p18 = 18 * static_cast<__int128>(p0);
+  const __int128 position18 =
+      std::max({Abs(p18), Abs(p18 + six_b1), Abs(p18 + 2 * six_b1 + six_b2), Abs(18 * end)});
+  const __int128 step_end = d1 + n * d2 + c2n * d3;
+  const __int128 step4 =
+      std::max({Abs(4 * static_cast<__int128>(d1)),
+                Abs(4 * static_cast<__int128>(d1) + n * (2 * static_cast<__int128>(d2) - d3)),
+                Abs(4 * step_end)});
+  ReferenceCubic out;
+  if (position18 > 18 * static_cast<__int128>(kMaxPositionRaw) ||
+      step4 >= 4 * static_cast<__int128>(kMaxStepRaw) || !Fits64(d2 + n * d3)) {
+    out.status = Status::Overflow();
+    return out;
+  }
+  out.d1 = d1, out.d2 = d2, out.d3 = d3, out.end = static_cast<int64_t>(end);
+  out.feed_forward_fits = step4 <= 4 * static_cast<__int128>(kMaxFeedForwardStepRaw);
+  return out;
+}
+
+ReferenceCubic ReferenceHermite(int64_t p0, int64_t v0, int64_t p1, int64_t v1, uint32_t ticks) {
+  const __int128 n = ticks, n3 = n * n * n, delta = static_cast<__int128>(p1) - p0;
+  const __int128 c1 = v0 * n, c2 = 3 * delta - (2 * static_cast<__int128>(v0) + v1) * n;
+  const __int128 c3 = -2 * delta + (static_cast<__int128>(v0) + v1) * n;
+  ReferenceCubic overflow;
+  overflow.status = Status::Overflow();
+  const __int128 d3 = RoundDiv(6 * c3, n3);
+  if (!Fits64(d3)) return overflow;
+  const __int128 d2 = RoundDiv(2 * (2 * c2 * n + 6 * c3) + (d3 * n3 - 6 * c3) * (2 - n), 2 * n3);
+  if (!Fits64(d2)) return overflow;
+  const __int128 d1 =
+      RoundDiv(c1 + c2 + c3 - d2 * (n * (n - 1) / 2) - d3 * (n * (n - 1) * (n - 2) / 6), n);
+  if (!Fits64(d1)) return overflow;
+  return ReferenceDifferences(p0, static_cast<int64_t>(d1), static_cast<int64_t>(d2),
+                              static_cast<int64_t>(d3), ticks);
+}
+
+void ExpectAsReference(const Result<AxisCubic>& got, const ReferenceCubic& want) {
+  ASSERT_EQ(got.status(), want.status);
+  if (!got.ok()) return;
+  EXPECT_EQ(got->d1(), want.d1);
+  EXPECT_EQ(got->d2(), want.d2);
+  EXPECT_EQ(got->d3(), want.d3);
+  EXPECT_EQ(got->end_position().raw(), want.end);
+  EXPECT_EQ(got->feed_forward_fits(), want.feed_forward_fits);
+}
+
+// The 64-bit fast paths (taken when bounds on the magnitudes show that nothing needs 128 bits)
+// give what the exact construction and checks give, for inputs of every size: 200,000 Hermite
+// segments and 200,000 difference sets, lengths 1 .. 65,536.
+TEST(AxisCubic, FastPathsAgreeWithTheExactConstruction) {
+  std::mt19937_64 rng(17004);
+  int admitted = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const uint32_t n = RandomTicks(rng, 1, kMaxSegmentTicks);
+    const int64_t p0 = RandomMagnitude(rng, 63), p1 = RandomMagnitude(rng, 63);
+    const int64_t v0 = RandomMagnitude(rng, 63), v1 = RandomMagnitude(rng, 63);
+    const ReferenceCubic want = ReferenceHermite(p0, v0, p1, v1, n);
+    admitted += want.status.ok() ? 1 : 0;
+    ASSERT_NO_FATAL_FAILURE(ExpectAsReference(
+        AxisCubic::FromHermite(PositionQ32_32::FromRaw(p0), VelocityQ32_32::FromRaw(v0),
+                               PositionQ32_32::FromRaw(p1), VelocityQ32_32::FromRaw(v1), n),
+        want))
+        << "n=" << n << " p0=" << p0 << " v0=" << v0 << " p1=" << p1 << " v1=" << v1;
+  }
+  EXPECT_GT(admitted, 20000);
+  for (int i = 0; i < 200000; ++i) {
+    const uint32_t n = RandomTicks(rng, 1, kMaxSegmentTicks);
+    const int64_t p0 = RandomMagnitude(rng, 63), d1 = RandomMagnitude(rng, 63);
+    const int64_t d2 = RandomMagnitude(rng, 63), d3 = RandomMagnitude(rng, 63);
+    ASSERT_NO_FATAL_FAILURE(
+        ExpectAsReference(AxisCubic::FromDifferences(PositionQ32_32::FromRaw(p0), d1, d2, d3, n),
+                          ReferenceDifferences(p0, d1, d2, d3, n)))
+        << "n=" << n << " p0=" << p0 << " d1=" << d1 << " d2=" << d2 << " d3=" << d3;
   }
 }
 

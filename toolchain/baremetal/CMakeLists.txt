@@ -184,6 +184,11 @@ else()
       set(cost_image plan_cost_${plan_name})
       plan_image(${cost_image} ${plan_dir} ${plan_name} instruction_counter.cc)
       target_compile_definitions(${cost_image} PRIVATE GLIDEPATH_PLAN_COST)
+      # Issue 17's target for the whole runtime, six axes at 10 kHz on the Cortex-M4: above it the
+      # image fails, and with it this test.
+      if(plan_name STREQUAL "six_axis_10khz" AND cpu STREQUAL "cortex-m4")
+        target_compile_definitions(${cost_image} PRIVATE GLIDEPATH_RUNTIME_BUDGET=350)
+      endif()
       if(BUILD_TESTING AND GLIDEPATH_QEMU_SYSTEM_ARM)
         add_test(NAME ${cpu}.qemu.${mps2_machine}.${cost_image}.sim_hash
           COMMAND ${check_plan_stream} ${GLIDEPATH_QEMU_SYSTEM_ARM} ${mps2_machine} $<TARGET_FILE:${cost_image}>

@@ -251,6 +251,15 @@ int main() {
   Write(".");
   WriteUint(per_tick_tenths % 10u);
   Write(" instructions on average\n");
+#if defined(GLIDEPATH_RUNTIME_BUDGET)
+  // The cost target of this plan on this CPU (CMakeLists.txt): a regression fails the stage.
+  if (per_tick_tenths > uint64_t{GLIDEPATH_RUNTIME_BUDGET} * 10u) {
+    Write("plan_cost: FAILED: above the budget of ");
+    WriteUint(GLIDEPATH_RUNTIME_BUDGET);
+    Write(" instructions per tick\n");
+    return 1;
+  }
+#endif
 #endif
   Write("plan_firmware: done\n");
   return 0;
