@@ -103,6 +103,64 @@ uint64_t Magnitude(int64_t v) {
   return position18 < kSaturated && BoundAdd(b, BoundMul(n64, c)) < kSaturated;
 }
 
+// num / den rounded as DivRound does (to nearest, ties away from zero), in 64 bits; den > 0.
+[[gnu::noinline]] int64_t DivRound64(int64_t num, uint64_t den) {
+  const uint64_t m = Magnitude(num);
+  uint64_t q = m / den;
+  const uint64_t r = m % den;
+  if (r >= den - r) ++q;
+  return num < 0 ? static_cast<int64_t>(~q + 1u) : static_cast<int64_t>(q);
+}
+
+// FromNormalized's d1, d2, d3 in 64 bits, when each value a division needs provably fits int64
+// (then those values are the 128-bit path's, and so are the quotients). Sums and products wrap
+// mod 2^64, which is exact for every value whose true magnitude is below 2^63. The bounds, with
+// |e3 N^3| = |d3 N^3 - 6 c3| <= N^3 / 2 and |2 - N| <= N:
+//   |6 c3| <= 12 |c3|;  |d2 * 2N^3| <= 4N |c2| + 12 |c3| + N^4;
+//   |rest| <= |c1| + |c2| + |c3| + C(N,2) |d2| + C(N,3) |d3|.
+// Returns false, writing nothing, when a bound reaches 2^63: the 128-bit path decides then.
+bool NormalizedIn64Bits(int64_t a1, int64_t a2, int64_t a3, uint32_t ticks, int64_t d[3]) {
+  const uint64_t n = ticks, n3 = n * n * n;  // n <= 2^16: n^3 <= 2^48
+  const uint64_t m1 = Magnitude(a1), m2 = Magnitude(a2), m3 = Magnitude(a3);
+  const uint64_t twelve_c3 = BoundMul(12, m3);
+  if (BoundAdd(BoundAdd(BoundMul(4 * n, m2), twelve_c3), BoundMul(n3, n)) >= kSaturated)
+    return false;
+  const uint64_t six_c3 = 6u * static_cast<uint64_t>(a3);
+  const int64_t d3 = DivRound64(static_cast<int64_t>(six_c3), n3);
+  const uint64_t e3_n3 = static_cast<uint64_t>(d3) * n3 - six_c3;
+  const uint64_t d2_2n3 = 2u * (2u * n * static_cast<uint64_t>(a2) + six_c3) + e3_n3 * (2u - n);
+  const int64_t d2 = DivRound64(static_cast<int64_t>(d2_2n3), 2u * n3);
+  const uint64_t choose2 = static_cast<uint64_t>(Choose2(ticks));
+  const uint64_t choose3 = static_cast<uint64_t>(Choose3(ticks));
+  const uint64_t rest_bound =
+      BoundAdd(BoundAdd(BoundAdd(m1, m2), m3),
+               BoundAdd(BoundMul(choose2, Magnitude(d2)), BoundMul(choose3, Magnitude(d3))));
+  if (rest_bound >= kSaturated) return false;
+  const uint64_t rest = static_cast<uint64_t>(a1) + static_cast<uint64_t>(a2) +
+                        static_cast<uint64_t>(a3) - static_cast<uint64_t>(d2) * choose2 -
+                        static_cast<uint64_t>(d3) * choose3;
+  d[0] = DivRound64(static_cast<int64_t>(rest), n);
+  d[1] = d2;
+  d[2] = d3;
+  return true;
+}
+
+// FromHermite's coefficients (there) in 64 bits, when the bound 3 (|p0| + |p1|) +
+// (2 |v0| + |v1|) N on |c2|, which bounds |c1| and |c3| too, stays below 2^63; then
+// NormalizedIn64Bits.
+// Returns false, writing nothing, otherwise (the 128-bit path decides).
+bool HermiteIn64Bits(int64_t p0, int64_t v0, int64_t p1, int64_t v1, uint32_t ticks, int64_t d[3]) {
+  const uint64_t bound =
+      BoundAdd(BoundMul(3, BoundAdd(Magnitude(p0), Magnitude(p1))),
+               BoundMul(BoundAdd(BoundMul(2, Magnitude(v0)), Magnitude(v1)), ticks));
+  if (bound >= kSaturated) return false;
+  const uint64_t n = ticks, u0 = static_cast<uint64_t>(v0), u1 = static_cast<uint64_t>(v1);
+  const uint64_t delta = static_cast<uint64_t>(p1) - static_cast<uint64_t>(p0);
+  const uint64_t c1 = u0 * n, c2 = 3u * delta - (2u * u0 + u1) * n, c3 = (u0 + u1) * n - 2u * delta;
+  return NormalizedIn64Bits(static_cast<int64_t>(c1), static_cast<int64_t>(c2),
+                            static_cast<int64_t>(c3), ticks, d);
+}
+
 }  // namespace
 
 Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int64_t d2, int64_t d3,
@@ -176,8 +234,12 @@ Result<AxisCubic> AxisCubic::FromNormalized(int64_t c0, Int128 c1, Int128 c2, In
 Result<AxisCubic> AxisCubic::FromHermite(PositionQ32_32 p0, VelocityQ32_32 v0, PositionQ32_32 p1,
                                          VelocityQ32_32 v1, uint32_t ticks) {
   if (!ValidTicks(ticks)) return Status::InvalidArgument();
-  const int64_t n = static_cast<int64_t>(ticks);
+  int64_t d[3];
+  if (HermiteIn64Bits(p0.raw(), v0.raw(), p1.raw(), v1.raw(), ticks, d)) {
+    return FromDifferences(p0, d[0], d[1], d[2], ticks);
+  }
   // In t = k/N: c1 = v0 N, c2 = 3 (p1 - p0) - (2 v0 + v1) N, c3 = -2 (p1 - p0) + (v0 + v1) N.
+  const int64_t n = static_cast<int64_t>(ticks);
   const Int128 delta = Sub(Wide(p1.raw()), Wide(p0.raw()));
   const Int128 v0_n = MulS64(v0.raw(), n);
   const Int128 v1_n = MulS64(v1.raw(), n);
