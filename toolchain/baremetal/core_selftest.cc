@@ -142,7 +142,8 @@ glidepath::AxisSetpoint OneTick(int64_t start, int64_t step) {
 }
 
 void CheckInterpolatorRounding() {
-  const int64_t half = g_half_q32;  // 0.5 count; 2^15 raw per tick is 0.5 of the feed-forward's unit
+  // 0.5 count; a step of half >> 16 = 2^15 raw is 0.5 of the feed-forward's unit.
+  const int64_t half = g_half_q32;
   Check("Tick position -0.5", OneTick(-half, 0).position, -1);
   Check("Tick position 0.5", OneTick(half - 1, 1).position, 1);
   Check("Tick position -1.5", OneTick(-3 * half, 0).position, -2);
@@ -154,7 +155,8 @@ void CheckInterpolatorRounding() {
   Check("Tick feed-forward below 0.5", OneTick(0, (half >> 16) - 1).velocity.raw(), 0);
   Check("Tick feed-forward above -0.5", OneTick(0, 1 - (half >> 16)).velocity.raw(), 0);
   Check("Tick feed-forward -1.5", OneTick(0, -3 * (half >> 16)).velocity.raw(), -2);
-  Check("Tick feed-forward 40000.5", OneTick(0, 80001 * (half >> 16)).velocity.raw(), 80001 / 2 + 1);
+  Check("Tick feed-forward 40000.5", OneTick(0, 80001 * (half >> 16)).velocity.raw(),
+        80001 / 2 + 1);
 }
 
 }  // namespace

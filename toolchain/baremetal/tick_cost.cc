@@ -125,7 +125,8 @@ int main() {
 #if defined(GLIDEPATH_AXIS_TICK_BUDGET)
   // The cost target on this CPU (CMakeLists.txt): a regression fails the stage.
   const uint64_t per_axis_tick_tenths =
-      (six->total_instructions * 10u + uint64_t{six->ticks} * kMaxAxes / 2u) / (uint64_t{six->ticks} * kMaxAxes);
+      (six->total_instructions * 10u + uint64_t{six->ticks} * kMaxAxes / 2u) /
+      (uint64_t{six->ticks} * kMaxAxes);
   if (per_axis_tick_tenths > uint64_t{GLIDEPATH_AXIS_TICK_BUDGET} * 10u) {
     Write("tick_cost: FAILED: above the budget of ");
     WriteUint(GLIDEPATH_AXIS_TICK_BUDGET);

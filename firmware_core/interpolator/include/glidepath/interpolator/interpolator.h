@@ -465,24 +465,26 @@ class Interpolator {
     const uint32_t lo = static_cast<uint32_t>(static_cast<uint64_t>(q));
     const uint32_t hi = static_cast<uint32_t>(static_cast<uint64_t>(q) >> 32);
     uint32_t scratch, rounded;
-    __asm__("subs %[t], %[k], %[hi]\n\t"
-            "adcs %[t], %[lo], #0\n\t"
-            "adc %[r], %[hi], #0"
-            : [t] "=&r"(scratch), [r] "=r"(rounded)
-            : [k] "r"(uint32_t{INT32_MAX}), [hi] "r"(hi), [lo] "r"(lo)
-            : "cc");
+    __asm__(
+        "subs %[t], %[k], %[hi]\n\t"
+        "adcs %[t], %[lo], #0\n\t"
+        "adc %[r], %[hi], #0"
+        : [t] "=&r"(scratch), [r] "=r"(rounded)
+        : [k] "r"(uint32_t{INT32_MAX}), [hi] "r"(hi), [lo] "r"(lo)
+        : "cc");
     return static_cast<int32_t>(rounded);
   }
   static int32_t LoopRoundFeedForward(int64_t twice_step) {
     uint32_t lo = static_cast<uint32_t>(static_cast<uint64_t>(twice_step));
     uint32_t hi = static_cast<uint32_t>(static_cast<uint64_t>(twice_step) >> 32);
     uint32_t scratch;
-    __asm__("subs %[t], %[k], %[hi]\n\t"
-            "adcs %[lo], %[lo], %[m]\n\t"
-            "adc %[hi], %[hi], #0"
-            : [t] "=&r"(scratch), [lo] "+r"(lo), [hi] "+r"(hi)
-            : [k] "r"(uint32_t{INT32_MAX}), [m] "r"((uint32_t{1} << 16) - 1u)
-            : "cc");
+    __asm__(
+        "subs %[t], %[k], %[hi]\n\t"
+        "adcs %[lo], %[lo], %[m]\n\t"
+        "adc %[hi], %[hi], #0"
+        : [t] "=&r"(scratch), [lo] "+r"(lo), [hi] "+r"(hi)
+        : [k] "r"(uint32_t{INT32_MAX}), [m] "r"((uint32_t{1} << 16) - 1u)
+        : "cc");
     return static_cast<int32_t>((lo >> 17) | (hi << 15));
   }
 #else
