@@ -26,6 +26,16 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
   return Status::Ok();
 }
 
+// Inlined into Open (as its own lines were) and into axis(), which a firmware links only if it calls it.
+__attribute__((always_inline)) inline PlanAxis LoadAxisRecord(const uint8_t* p) {
+  PlanAxis axis;
+  axis.min_counts = LoadI32LE(p);
+  axis.max_counts = LoadI32LE(p + 4);
+  axis.v_max = VelocityQ32_32::FromRaw(LoadI64LE(p + 8));
+  axis.a_max = AccelQ32_32::FromRaw(LoadI64LE(p + 16));
+  return axis;
+}
+
 }  // namespace
 
 Status Fail(PlanError* error, Status status, PlanField field, uint32_t move, uint32_t index,
@@ -106,7 +116,8 @@ __attribute__((always_inline)) inline Status PlanReader::ReadHeaderStart(Span<co
 
 __attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(Span<const uint8_t> bytes,
                                                                           PlanHeader* out,
-                                                                          PlanError* error) {
+                                                                          PlanAxis* keep,
+                                                                          PlanError* error) const {
   // The fixed header's fields are loaded where they lie, each checked in the order it lies, so
   // that an error names its own byte.
   const uint8_t* const p = bytes.data();
@@ -134,16 +145,11 @@ __attribute__((always_inline)) inline Status PlanReader::ReadHeaderFields(Span<c
   for (uint32_t i = 0; i < axis_count; ++i) {
     const size_t at = r.position();
     GLIDEPATH_TRY(r.Skip(kPlanAxisBytes));
-    PlanAxis axis;
-    axis.min_counts = LoadI32LE(p + at);
-    axis.max_counts = LoadI32LE(p + at + 4);
-    const int64_t v_max = LoadI64LE(p + at + 8), a_max = LoadI64LE(p + at + 16);
-    if (axis.min_counts > axis.max_counts || v_max < 0 || a_max < 0) {
+    const PlanAxis axis = LoadAxisRecord(p + at);
+    if (axis.min_counts > axis.max_counts || axis.v_max.raw() < 0 || axis.a_max.raw() < 0) {
       return CorruptAt(error, PlanField::kAxis, 0, i, at);
     }
-    axis.v_max = VelocityQ32_32::FromRaw(v_max);
-    axis.a_max = AccelQ32_32::FromRaw(a_max);
-    axes_[i] = axis;
+    if (keep != nullptr) keep[i] = axis;
   }
   return Status::Ok();
 }
@@ -164,7 +170,7 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   if (Crc32::Of(blob.first(crc_offset)) != LoadU32LE(blob.data() + crc_offset)) {
     return Corrupt(error, PlanField::kChecksum, 0, crc_offset);
   }
-  GLIDEPATH_TRY(ReadHeaderFields(blob, &h, error));
+  GLIDEPATH_TRY(ReadHeaderFields(blob, &h, nullptr, error));
   const uint32_t axis_count = h.axis_count;
 
   // Every move, decoded and checked; the totals follow from them.
@@ -230,7 +236,7 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   const size_t axes_end = kPlanHeaderBytes + kMaxPlanAxes * kPlanAxisBytes;
   const Status axes = source.Require(0, axes_end < h.total_bytes ? axes_end : h.total_bytes);
   if (!axes.ok()) return SourceFail(error, axes, 0, kPlanHeaderBytes);
-  GLIDEPATH_TRY(ReadHeaderFields(source.window(), &h, error));
+  GLIDEPATH_TRY(ReadHeaderFields(source.window(), &h, source.kept().axes, error));
   header_ = h;
   first_move_offset_ = kPlanHeaderBytes + size_t{h.axis_count} * kPlanAxisBytes;
   source_ = &source;
@@ -238,6 +244,12 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   open_ = true;
   Rewind();
   return Status::Ok();
+}
+
+PlanAxis PlanReader::axis(uint32_t i) const {
+  GLIDEPATH_ASSERT(open_ && i < header_.axis_count);
+  if (source_ != nullptr) return source_->kept().axes[i];
+  return LoadAxisRecord(blob_.data() + kPlanHeaderBytes + size_t{i} * kPlanAxisBytes);
 }
 
 void PlanReader::Rewind() {
@@ -258,7 +270,8 @@ Status PlanReader::NextMove(MoveStorage& out, PlanError* error) {
 
 Status PlanReader::ReadRun(const MoveStorage& move, uint32_t run, PlanRun* out) const {
   if (run >= move.run_count()) return Status::OutOfRange();
-  return ReadRunAt(blob_, move.runs_offset_ + static_cast<size_t>(run) * kPlanRunBytes, out);
+  const size_t runs_at = static_cast<size_t>(move.runs_ - blob_.data());
+  return ReadRunAt(blob_, runs_at + static_cast<size_t>(run) * kPlanRunBytes, out);
 }
 
 Status PlanReader::CheckRuns(size_t runs_at, uint32_t count, uint32_t ticks, uint32_t index,
@@ -286,14 +299,15 @@ uint32_t PlanReader::TimingFieldError(const MoveFrame& f) {
 }
 
 void PlanReader::StoreMoveFrame(const MoveFrame& f, uint32_t index, size_t runs_at,
-                                PlanMoveKind kind, MoveStorage& out) {
+                                PlanMoveKind kind, MoveStorage& out) const {
   out.index_ = index;
   out.ticks_ = f.ticks;
   out.dwell_ticks_ = f.dwell;
   out.trigger_ticks_ = f.trigger;
   out.run_count_ = f.runs;
-  out.runs_offset_ = runs_at;
+  out.runs_ = blob_.data() + runs_at;
   out.kind_ = kind;
+  out.axis_count_ = static_cast<uint8_t>(header_.axis_count);
 }
 
 Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, size_t* record_bytes,
@@ -383,16 +397,23 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
 
   StoreMoveFrame(f, index, runs_at, PlanMoveKind::kCurve, out);
   out.segment_count_ = 0;
-  out.knots_offset_ = 0;
   out.curve_ = *curve;
   out.profile_ = profile;
   out.table_ = *table;
-  for (uint32_t a = 0; a < axes; ++a) {
-    out.start_[a] = EvaluatePosition(curve->coeffs(0, a), UnitQ2_30::FromRaw(0));
-    out.end_[a] = EvaluatePosition(curve->coeffs(pieces - 1, a), UnitQ2_30::FromRaw(kUnitOneRaw));
-  }
   *record_bytes = bytes;
   return Status::Ok();
+}
+
+// A move's start and end are read where they lie rather than held: 16 bytes an axis less RAM.
+// One function for both ends (at_end: 0 or 1), so that the core carries one copy.
+PositionQ32_32 MoveStorage::Endpoint(uint32_t axis, uint32_t at_end) const {
+  GLIDEPATH_ASSERT(axis < axis_count_);
+  if (kind_ == PlanMoveKind::kSegments) {
+    const size_t knot = size_t{segment_count_ * at_end} * axis_count_ + axis;
+    return PositionQ32_32::FromRaw(LoadI64LE(knots() + knot * kPlanKnotBytes));
+  }
+  return EvaluatePosition(curve_.coeffs((curve_.piece_count() - 1) * at_end, axis),
+                          UnitQ2_30::FromRaw(static_cast<int32_t>(kUnitOneRaw * at_end)));
 }
 
 }  // namespace glidepath

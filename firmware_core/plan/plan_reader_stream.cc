@@ -25,8 +25,8 @@ Status PlanReader::NextStreamedMove(PlanReader& self, MoveStorage& out, PlanErro
   got = source.Require(at, size_t{bytes} + (final_move ? kPlanChecksumBytes : 0));
   if (!got.ok()) return SourceFail(error, got, index, at);
 
-  PositionQ32_32 previous_end[kMaxPlanAxes];
-  for (uint32_t a = 0; a < self.header_.axis_count; ++a) previous_end[a] = out.end(a);
+  // Where the move before ended was kept when it was read: its records may be gone by now.
+  PositionQ32_32* const previous_end = source.kept().previous_end;
   self.blob_ = source.window();
   size_t record_bytes = 0;
   const Status decoded =
@@ -42,6 +42,7 @@ Status PlanReader::NextStreamedMove(PlanReader& self, MoveStorage& out, PlanErro
                      !source.EndsIntactAt(self.header_.total_bytes))) {
     return Corrupt(error, PlanField::kChecksum, index, at + record_bytes);
   }
+  for (uint32_t a = 0; a < self.header_.axis_count; ++a) previous_end[a] = out.end(a);
   self.next_offset_ = at + record_bytes;
   ++self.next_move_;
   // The next move's chunks come in behind this one while it runs; a fault found here is
