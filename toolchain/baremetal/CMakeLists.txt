@@ -27,10 +27,10 @@ set(cpu ${GLIDEPATH_ARM_CPU})
 # plan_cost_* image: the figure the flash cut reached, so that it cannot grow back unnoticed (the
 # streamed image, plan_stream_long_program, links the chunk reader besides and is not held to
 # it). Issue 17's targets are 12288 on the Cortex-M4 and 13312 on the Cortex-M0+; lower these as
-# the core shrinks (toolchain/README.md). The flash cut reached 13334 and 14692; the segment
+# the core shrinks (toolchain/README.md). The flash cuts reached 12870 and 13978; the segment
 # builder's 64-bit fast paths (the planner stage's instructions halved) add 1702 and 1952.
-set(core_flash_ceiling_cortex-m4 15036)
-set(core_flash_ceiling_cortex-m0plus 16644)
+set(core_flash_ceiling_cortex-m4 14572)
+set(core_flash_ceiling_cortex-m0plus 15930)
 set(core_flash_ceiling "${core_flash_ceiling_${cpu}}")
 
 if(BUILD_TESTING)
