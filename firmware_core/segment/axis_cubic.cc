@@ -63,6 +63,112 @@ bool RoundedQuotient(Int128 num, uint64_t den, int64_t* quotient) {
 
 bool ValidTicks(uint32_t ticks) { return ticks >= 1 && ticks <= kMaxSegmentTicks; }
 
+// Upper bounds in 64 bits for the common case, so that the exact 128-bit bounds (FromDifferences'
+// rows, below) run only near the limits. Every value is below 2^63; kSaturated stands for "2^63
+// or more", and a product saturates whenever its factors' bit lengths reach 64 (x < 2^bits(x)),
+// which is conservative but never wrong.
+constexpr uint64_t kSaturated = uint64_t{1} << 63;
+constexpr uint64_t kFeedForwardStepBound4 = static_cast<uint64_t>(kMaxFeedForwardStepRaw) * 4u;
+
+int BitLength(uint64_t v) { return v == 0 ? 0 : 64 - __builtin_clzll(v); }
+
+uint64_t BoundMul(uint64_t a, uint64_t b) {
+  return BitLength(a) + BitLength(b) <= 63 ? a * b : kSaturated;
+}
+
+uint64_t BoundAdd(uint64_t a, uint64_t b) {
+  if (a >= kSaturated || b >= kSaturated) return kSaturated;
+  const uint64_t sum = a + b;  // both below 2^63: no wrap
+  return sum < kSaturated ? sum : kSaturated;
+}
+
+uint64_t Magnitude(int64_t v) {
+  return v < 0 ? ~static_cast<uint64_t>(v) + 1u : static_cast<uint64_t>(v);
+}
+
+// True when the segment surely passes every check of FromDifferences and its feed-forward fits,
+// from bounds on its rows with a = |d1|, b = |d2|, c = |d3|, P = |p0| (the rows' coefficients by
+// magnitude, summed):
+//   the step rows: 4a + 4Nb + (4 C(N,2) + N) c bounds 4 |D1(N)| and |4 d1 + N (2 d2 - d3)|, and
+//     is at most 4 kMaxFeedForwardStepRaw (< 4 kMaxStepRaw) here; a <= that / 4, and |D1(N)| too;
+//   the position rows: 18P + 30Na + (6N + 3N^2 + 18 C(N,2)) b + (4N + 3N^2 + 18 C(N,3)) c bounds
+//     18 |P(N)| and both middle control points, below 2^63 here, and 18 kMaxPositionRaw > 2^67
+//     (so P and |P(N)| are below kMaxPositionRaw too);
+//   |d2 + N d3| <= b + Nc < 2^63.
+// Otherwise (or when a bound saturates) the exact check decides, so the outcome is the same.
+[[gnu::noinline]] bool SurelyFitsAndFeedsForward(int64_t p0, int64_t d1, int64_t d2, int64_t d3,
+                                                 uint32_t n) {
+  const uint64_t a = Magnitude(d1), b = Magnitude(d2), c = Magnitude(d3), p = Magnitude(p0);
+  const uint64_t n64 = n, nn = n64 * n64;  // n <= 2^16: every coefficient below fits 64 bits
+  const uint64_t choose2 = static_cast<uint64_t>(Choose2(n));
+  const uint64_t choose3 = static_cast<uint64_t>(Choose3(n));
+  const uint64_t step4 =
+      BoundAdd(BoundAdd(BoundMul(4, a), BoundMul(4 * n64, b)), BoundMul(4 * choose2 + n64, c));
+  if (step4 > kFeedForwardStepBound4) return false;
+  const uint64_t position18 = BoundAdd(BoundAdd(BoundMul(18, p), BoundMul(30 * n64, a)),
+                                       BoundAdd(BoundMul(6 * n64 + 3 * nn + 18 * choose2, b),
+                                                BoundMul(4 * n64 + 3 * nn + 18 * choose3, c)));
+  return position18 < kSaturated && BoundAdd(b, BoundMul(n64, c)) < kSaturated;
+}
+
+// num / den rounded as DivRound does (to nearest, ties away from zero), in 64 bits; den > 0.
+[[gnu::noinline]] int64_t DivRound64(int64_t num, uint64_t den) {
+  const uint64_t m = Magnitude(num);
+  uint64_t q = m / den;
+  const uint64_t r = m % den;
+  if (r >= den - r) ++q;
+  return num < 0 ? static_cast<int64_t>(~q + 1u) : static_cast<int64_t>(q);
+}
+
+// FromNormalized's d1, d2, d3 in 64 bits, when each value a division needs provably fits int64
+// (then those values are the 128-bit path's, and so are the quotients). Sums and products wrap
+// mod 2^64, which is exact for every value whose true magnitude is below 2^63. The bounds, with
+// |e3 N^3| = |d3 N^3 - 6 c3| <= N^3 / 2 and |2 - N| <= N:
+//   |6 c3| <= 12 |c3|;  |d2 * 2N^3| <= 4N |c2| + 12 |c3| + N^4;
+//   |rest| <= |c1| + |c2| + |c3| + C(N,2) |d2| + C(N,3) |d3|.
+// Returns false, writing nothing, when a bound reaches 2^63: the 128-bit path decides then.
+bool NormalizedIn64Bits(int64_t a1, int64_t a2, int64_t a3, uint32_t ticks, int64_t d[3]) {
+  const uint64_t n = ticks, n3 = n * n * n;  // n <= 2^16: n^3 <= 2^48
+  const uint64_t m1 = Magnitude(a1), m2 = Magnitude(a2), m3 = Magnitude(a3);
+  const uint64_t twelve_c3 = BoundMul(12, m3);
+  if (BoundAdd(BoundAdd(BoundMul(4 * n, m2), twelve_c3), BoundMul(n3, n)) >= kSaturated)
+    return false;
+  const uint64_t six_c3 = 6u * static_cast<uint64_t>(a3);
+  const int64_t d3 = DivRound64(static_cast<int64_t>(six_c3), n3);
+  const uint64_t e3_n3 = static_cast<uint64_t>(d3) * n3 - six_c3;
+  const uint64_t d2_2n3 = 2u * (2u * n * static_cast<uint64_t>(a2) + six_c3) + e3_n3 * (2u - n);
+  const int64_t d2 = DivRound64(static_cast<int64_t>(d2_2n3), 2u * n3);
+  const uint64_t choose2 = static_cast<uint64_t>(Choose2(ticks));
+  const uint64_t choose3 = static_cast<uint64_t>(Choose3(ticks));
+  const uint64_t rest_bound =
+      BoundAdd(BoundAdd(BoundAdd(m1, m2), m3),
+               BoundAdd(BoundMul(choose2, Magnitude(d2)), BoundMul(choose3, Magnitude(d3))));
+  if (rest_bound >= kSaturated) return false;
+  const uint64_t rest = static_cast<uint64_t>(a1) + static_cast<uint64_t>(a2) +
+                        static_cast<uint64_t>(a3) - static_cast<uint64_t>(d2) * choose2 -
+                        static_cast<uint64_t>(d3) * choose3;
+  d[0] = DivRound64(static_cast<int64_t>(rest), n);
+  d[1] = d2;
+  d[2] = d3;
+  return true;
+}
+
+// FromHermite's coefficients (there) in 64 bits, when the bound 3 (|p0| + |p1|) +
+// (2 |v0| + |v1|) N on |c2|, which bounds |c1| and |c3| too, stays below 2^63; then
+// NormalizedIn64Bits.
+// Returns false, writing nothing, otherwise (the 128-bit path decides).
+bool HermiteIn64Bits(int64_t p0, int64_t v0, int64_t p1, int64_t v1, uint32_t ticks, int64_t d[3]) {
+  const uint64_t bound =
+      BoundAdd(BoundMul(3, BoundAdd(Magnitude(p0), Magnitude(p1))),
+               BoundMul(BoundAdd(BoundMul(2, Magnitude(v0)), Magnitude(v1)), ticks));
+  if (bound >= kSaturated) return false;
+  const uint64_t n = ticks, u0 = static_cast<uint64_t>(v0), u1 = static_cast<uint64_t>(v1);
+  const uint64_t delta = static_cast<uint64_t>(p1) - static_cast<uint64_t>(p0);
+  const uint64_t c1 = u0 * n, c2 = 3u * delta - (2u * u0 + u1) * n, c3 = (u0 + u1) * n - 2u * delta;
+  return NormalizedIn64Bits(static_cast<int64_t>(c1), static_cast<int64_t>(c2),
+                            static_cast<int64_t>(c3), ticks, d);
+}
+
 }  // namespace
 
 // The bounds, exact in 128 bits over x = (P0, d1, d2, d3):
@@ -77,6 +183,16 @@ bool ValidTicks(uint32_t ticks) { return ticks >= 1 && ticks <= kMaxSegmentTicks
 Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int64_t d2, int64_t d3,
                                              uint32_t ticks) {
   if (!ValidTicks(ticks)) return Status::InvalidArgument();
+  if (SurelyFitsAndFeedsForward(p0.raw(), d1, d2, d3, ticks)) {
+    // P(N) fits int64, so the wrapping 64-bit sum is exact: the low word of the 128-bit one.
+    const uint64_t n = ticks;
+    return Admitted(
+        p0.raw(), d1, d2, d3, ticks,
+        static_cast<int64_t>(static_cast<uint64_t>(p0.raw()) + n * static_cast<uint64_t>(d1) +
+                             static_cast<uint64_t>(Choose2(ticks)) * static_cast<uint64_t>(d2) +
+                             static_cast<uint64_t>(Choose3(ticks)) * static_cast<uint64_t>(d3)),
+        true);
+  }
   const int64_t x[4] = {p0.raw(), d1, d2, d3};
   const int64_t n = static_cast<int64_t>(ticks);
   const int64_t n2 = n * n;
@@ -105,13 +221,18 @@ Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int6
     if (magnitude > bound.feed_forward) feed_forward_fits = false;
   }
   if (!Dot({0, 0, 1, n}, x).FitsInt64()) return Status::Overflow();
+  return Admitted(x[0], d1, d2, d3, ticks, end.ToInt64Unchecked(), feed_forward_fits);
+}
+
+AxisCubic AxisCubic::Admitted(int64_t p0, int64_t d1, int64_t d2, int64_t d3, uint32_t ticks,
+                              int64_t end, bool feed_forward_fits) {
   AxisCubic cubic;
-  cubic.p0_ = x[0];
+  cubic.p0_ = p0;
   cubic.d1_ = d1;
   cubic.d2_ = d2;
   cubic.d3_ = d3;
   cubic.ticks_ = ticks;
-  cubic.end_ = end.ToInt64Unchecked();
+  cubic.end_ = end;
   cubic.feed_forward_fits_ = feed_forward_fits;
   return cubic;
 }
@@ -160,6 +281,10 @@ Result<AxisCubic> AxisCubic::FromNormalized(int64_t c0, Int128 c1, Int128 c2, In
 Result<AxisCubic> AxisCubic::FromHermite(PositionQ32_32 p0, VelocityQ32_32 v0, PositionQ32_32 p1,
                                          VelocityQ32_32 v1, uint32_t ticks) {
   if (!ValidTicks(ticks)) return Status::InvalidArgument();
+  int64_t d[3];
+  if (HermiteIn64Bits(p0.raw(), v0.raw(), p1.raw(), v1.raw(), ticks, d)) {
+    return FromDifferences(p0, d[0], d[1], d[2], ticks);
+  }
   const int64_t n = static_cast<int64_t>(ticks);
   // In t = k/N: c1 = v0 N, c2 = 3 (p1 - p0) - (2 v0 + v1) N, c3 = -2 (p1 - p0) + (v0 + v1) N.
   const int64_t ends[4] = {p1.raw(), p0.raw(), v0.raw(), v1.raw()};

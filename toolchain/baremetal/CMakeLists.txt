@@ -27,9 +27,10 @@ set(cpu ${GLIDEPATH_ARM_CPU})
 # plan_cost_* image: the figure the flash cut reached, so that it cannot grow back unnoticed (the
 # streamed image, plan_stream_long_program, links the chunk reader besides and is not held to
 # it). Issue 17's targets are 12288 on the Cortex-M4 and 13312 on the Cortex-M0+; lower these as
-# the core shrinks (toolchain/README.md).
-set(core_flash_ceiling_cortex-m4 12870)
-set(core_flash_ceiling_cortex-m0plus 13978)
+# the core shrinks (toolchain/README.md). The flash cuts reached 12870 and 13978; the segment
+# builder's 64-bit fast paths (the planner stage's instructions halved) add 1702 and 1952.
+set(core_flash_ceiling_cortex-m4 14572)
+set(core_flash_ceiling_cortex-m0plus 15930)
 set(core_flash_ceiling "${core_flash_ceiling_${cpu}}")
 
 if(BUILD_TESTING)
@@ -107,6 +108,12 @@ glidepath_add_qemu_test(icount_calibration ${mps2_machine} "^icount calibration:
 
 # The interpolator's instructions per tick (the cost report of toolchain/size_report.sh).
 glidepath_add_firmware(tick_cost SOURCES tick_cost.cc instruction_counter.cc)
+# Issue 17's targets per axis-tick (six-axis tick / 6): above them the image fails, and this test.
+if(cpu STREQUAL "cortex-m4")
+  target_compile_definitions(tick_cost PRIVATE GLIDEPATH_AXIS_TICK_BUDGET=36)
+elseif(cpu STREQUAL "cortex-m0plus")
+  target_compile_definitions(tick_cost PRIVATE GLIDEPATH_AXIS_TICK_BUDGET=80)
+endif()
 glidepath_add_qemu_test(tick_cost ${mps2_machine} "^tick_cost: per axis-tick: [0-9]+" ICOUNT)
 
 # The synthetic program streamed as firmware streams a plan: producer in the main loop,
@@ -199,6 +206,11 @@ else()
       set(cost_image plan_cost_${plan_name})
       plan_image(${cost_image} ${plan_dir} ${plan_name} instruction_counter.cc)
       target_compile_definitions(${cost_image} PRIVATE GLIDEPATH_PLAN_COST)
+      # Issue 17's target for the whole runtime, six axes at 10 kHz on the Cortex-M4: above it the
+      # image fails, and with it this test.
+      if(plan_name STREQUAL "six_axis_10khz" AND cpu STREQUAL "cortex-m4")
+        target_compile_definitions(${cost_image} PRIVATE GLIDEPATH_RUNTIME_BUDGET=350)
+      endif()
       if(BUILD_TESTING AND GLIDEPATH_QEMU_SYSTEM_ARM)
         add_test(NAME ${cpu}.qemu.${mps2_machine}.${cost_image}.sim_hash
           COMMAND ${check_plan_stream} ${GLIDEPATH_QEMU_SYSTEM_ARM} ${mps2_machine} $<TARGET_FILE:${cost_image}>

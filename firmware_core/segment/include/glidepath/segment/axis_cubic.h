@@ -110,6 +110,9 @@ class AxisCubic {
  private:
   static Result<AxisCubic> FromNormalized(int64_t c0, Int128 c1, Int128 c2, Int128 c3,
                                           uint32_t ticks);
+  // The cubic FromDifferences admitted, with its exact end and feed-forward flag.
+  static AxisCubic Admitted(int64_t p0, int64_t d1, int64_t d2, int64_t d3, uint32_t ticks,
+                            int64_t end, bool feed_forward_fits);
 
   int64_t p0_ = 0;
   int64_t d1_ = 0;
