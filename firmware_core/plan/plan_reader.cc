@@ -38,7 +38,8 @@ void CopyHeader(const PlanHeader& h, PlanHeader* out) {
   out->max_entries = h.max_entries;
 }
 
-// Inlined into Open (as its own lines were) and into axis(), which a firmware links only if it calls it.
+// Inlined into Open (as its own lines were) and into axis(), which a firmware links only if it
+// calls it.
 __attribute__((always_inline)) inline PlanAxis LoadAxisRecord(const uint8_t* p) {
   PlanAxis axis;
   axis.min_counts = LoadI32LE(p);

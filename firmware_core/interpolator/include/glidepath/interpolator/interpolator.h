@@ -375,10 +375,11 @@ class Interpolator {
   // from the step the previous segment leaves (what the consumer's d1 holds when it loads this
   // one; 0 after a stop or Reset), D2 and D3, each as its low 32 bits, and the segment's ticks,
   // flags and tag (the start and end positions were checked at push and are not needed again;
-  // which slots a stop left stale, the producer's acknowledgement says: DropStale). A segment whose values all fit int32 (every real axis at 1 kHz or more: the
-  // change of step and D2 are an acceleration per tick^2, D3 a jerk per tick^3, raw 2^-32 counts)
-  // takes one slot; otherwise it is wide and the next slot holds the high 32 bits of each value.
-  // Either way Load() gets the same int64 differences back, exactly.
+  // which slots a stop left stale, the producer's acknowledgement says: DropStale). A segment whose
+  // values all fit int32 (every real axis at 1 kHz or more: the change of step and D2 are an
+  // acceleration per tick^2, D3 a jerk per tick^3, raw 2^-32 counts) takes one slot; otherwise it
+  // is wide and the next slot holds the high 32 bits of each value. Either way Load() gets the same
+  // int64 differences back, exactly.
   struct Queued {
     uint32_t words[kAxes][3];
     uint32_t ticks_flags = 0;  // ticks (bits 0..16) and the k*Flag bits below
@@ -611,7 +612,7 @@ class Interpolator {
     return out;
   }
 
-  // A spread stop's d2 after its switch: the fall q2 + 1 (never 0 where there is a switch) less one.
+  // A spread stop's d2 after its switch: its fall q2 + 1 (never 0 past a switch) less one.
   static constexpr int64_t SlowerFall(int64_t d2) { return d2 < 0 ? d2 + 1 : d2 - 1; }
 
   // The next phase of a spread stop: the axes whose fall changes now take their slower fall,
@@ -753,7 +754,7 @@ class Interpolator {
   int axis_count_ = 0;
   bool last_ = false;
   RunState state_ = RunState::kIdle;
-  bool fresh_ = true;  // the producer's acknowledgement of the last stop seen (DropStale)
+  bool fresh_ = true;            // the producer's acknowledgement of the last stop seen (DropStale)
   AdvanceFn advance_ = nullptr;  // the loop for the running motion (set when it starts)
   uint32_t tag_ = 0;
   uint32_t underrun_events_ = 0;

@@ -191,7 +191,8 @@ class PlanRunner {
   Status planner_status_;
   bool loaded_ = false;
   bool finished_seen_ = false;
-  bool awaiting_first_move_ = false;  // LoadStream opened the stream; its first move had not arrived
+  bool awaiting_first_move_ =
+      false;  // LoadStream opened the stream; its first move had not arrived
 };
 
 }  // namespace glidepath
