@@ -7,6 +7,7 @@
 #include "glidepath/host/arclength/arc_length_table.h"
 #include "glidepath/host/geometry/corners.h"
 #include "glidepath/host/planner/blend.h"
+#include "glidepath/host/profiles/time_optimal.h"
 
 namespace glidepath::host {
 
@@ -222,6 +223,13 @@ std::optional<Profile> ProfileUpTo(const Profile& profile, double s_cut, double 
       c *= scale;
       scale *= tau_cut;
     }
+    // A piece at rest at its anchor (a stop at a corner) keeps its stop on the motion's side of
+    // the corner at the part's length (StopPlace): rescaled, c[0] rounded either way, and a tick
+    // within rounding of the stop took the next piece's tangent with this one's acceleration
+    // (2210 mm/s^2 against a_max 2000 on a G61 chain of 0.02-2 mm blocks).
+    const bool at_rest = piece.c[1] == 0 && (piece.anchor == piece.tau_begin || piece.anchor == piece.tau_end);
+    if (out.anchor == piece.anchor && at_rest && profile.length() > 0)
+      out.c[0] = StopPlace(piece.c[0] * profile.length(), length, piece.anchor == piece.tau_begin);
     out.anchor /= tau_cut;
     out.tau_begin /= tau_cut;
     out.tau_end = out.tau_end >= tau_cut ? 1.0 : out.tau_end / tau_cut;

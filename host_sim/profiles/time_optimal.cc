@@ -537,21 +537,6 @@ void MergeToGap(const std::vector<Node>& nodes, const std::vector<double>& x, do
   }
 }
 
-// The normalized place of a stop at arc length s, rounded so that the reference's arc length
-// (length times it) lands on the side the motion is on: `after` the stop (a piece starting from
-// rest there), at or past s; before it (a piece coming to rest there), short of s. A stop at a
-// corner is where the path's piece changes (the arc-length table's piece start is s exactly):
-// rounded the other way, a tick within rounding of the stop took the next piece's tangent with
-// this piece's acceleration (3060 mm/s^2 against a_max 3000 on a 0.5 mm sine polyline).
-double StopPlace(double s, double length, bool after) {
-  double c = s / length;
-  if (after) {
-    while (c * length < s) c = std::nextafter(c, kInf);
-  } else {
-    while (c > 0 && c * length >= s) c = std::nextafter(c, 0.0);
-  }
-  return c;
-}
 
 // The constant-acceleration pieces through (s[k], x[k]) (s ascending from 0 to length, x = v^2),
 // normalized for Profile. A piece that comes to rest is anchored at its end and one that starts
@@ -742,6 +727,16 @@ double MaxPathSpeed(const Point& tangent, const Point& curvature, int axes, cons
     }
   }
   return std::sqrt(x);
+}
+
+double StopPlace(double s, double length, bool after) {
+  double c = s / length;
+  if (after) {
+    while (c * length < s) c = std::nextafter(c, kInf);
+  } else {
+    while (c > 0 && c * length >= s) c = std::nextafter(c, 0.0);
+  }
+  return c;
 }
 
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,

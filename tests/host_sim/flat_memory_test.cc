@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/scenario/scenario.h"
+#include "random_steps.h"
 #include "test_files.h"
 
 namespace glidepath::host {
@@ -52,24 +54,15 @@ class GeneratedChain final : public MoveSource {
   }
 
   json MoveJson() {
-    const double length = 0.02 + 1.98 * Uniform();
-    const double z = 2 * Uniform() - 1, angle = 2 * M_PI * Uniform(), r = std::sqrt(1 - z * z);
-    const double to[3] = {at_[0] + length * r * std::cos(angle), at_[1] + length * r * std::sin(angle),
-                          at_[2] + length * z};
-    json move = {{"path", {{"type", "polyline"}, {"points", {{at_[0], at_[1], at_[2]}, {to[0], to[1], to[2]}}}}},
-                 {"profile", {{"type", "optimal"}}}};
-    for (int a = 0; a < 3; ++a) at_[a] = to[a];
-    return move;
+    const std::array<double, 3> from = steps_.at();
+    const std::array<double, 3>& to = steps_.Step();
+    return {{"path", {{"type", "polyline"}, {"points", {{from[0], from[1], from[2]}, {to[0], to[1], to[2]}}}}},
+            {"profile", {{"type", "optimal"}}}};
   }
 
  private:
-  double Uniform() {
-    state_ = state_ * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(state_ >> 11) / 9007199254740992.0;
-  }
   std::size_t count_, next_ = 0;
-  uint64_t state_ = 424242;
-  double at_[3] = {0, 0, 0};
+  RandomSteps steps_;
 };
 
 // A plan's bytes counted and checksummed, not held.

@@ -4,15 +4,22 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
+#include "glidepath/host/gcode/gcode_scenario.h"
+#include "glidepath/host/gcode/machine.h"
 #include "glidepath/host/geometry/path.h"
 #include "glidepath/host/planner/blend.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/scenario/scenario.h"
+#include "random_steps.h"
+#include "test_files.h"
 
 namespace glidepath::host {
 namespace {
@@ -182,6 +189,47 @@ TEST(FlowWindow, AnUnblendedLongRunStopsAtEveryCornerAcrossItsWindows) {
       }
     }
     ASSERT_LE(slowest, kAMax / 1000 * 1.001) << "corner " << k;  // within a tick of a_max from rest
+  }
+}
+
+// FlatMemory's G-code chain (G1 blocks of random 0.02 to 2 mm steps under G61, F6000 on 3 axes of
+// 200 mm/s and 2000 mm/s^2), its blocks 620,488 to 620,553 from the machine standing where they
+// start: where the 10^6-block program was refused. Its first look-ahead window (64 corners) is
+// cut at a corner, and a tick of that part falls 0.4 ns after the stop at its corner 42. A cut
+// part keeps each stop on its side of the corner (ProfileUpTo through StopPlace): rescaled as
+// they came, the stop's place rounded short of the corner, and that tick took the next piece's
+// acceleration along the piece before's tangent (Y at -2210 mm/s^2 against a_max 2000: refused).
+TEST(FlowWindow, ACutPartKeepsItsStopsOnTheSideOfTheirCorners) {
+  constexpr std::size_t kFirstBlock = 620488, kBlocks = 66;
+  RandomSteps steps;
+  for (std::size_t k = 1; k < kFirstBlock; ++k) steps.Step();
+  const auto printed = [](double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4f", value);
+    return std::string(text);
+  };
+  json start = json::array();
+  for (const double c : steps.at()) start.push_back(std::strtod(printed(c).c_str(), nullptr));
+  std::string program = "G21 G90 G61\n";
+  for (std::size_t k = 0; k < kBlocks; ++k) {
+    const std::array<double, 3>& to = steps.Step();
+    program += "G1 X" + printed(to[0]) + " Y" + printed(to[1]) + " Z" + printed(to[2]) + " F6000\n";
+  }
+  program += "M2\n";
+  json axes = json::array();
+  for (const char* name : {"X", "Y", "Z"}) {
+    axes.push_back({{"name", name}, {"unit", "mm"}, {"counts_per_unit", 1000}, {"v_max", 200},
+                    {"a_max", 2000}, {"min", -1e5}, {"max", 1e5}});
+  }
+  const json machine_json = {{"tick_hz", 1000}, {"axes", axes}, {"gcode", {{"start", start}}}};
+  const Machine machine = ParseMachine(machine_json.dump(), "g61.json", std::nullopt);
+  const std::string file = WriteTestFile("flow_window_test", "g61_chain.ngc", program);
+  try {
+    const Program planned = PlanScenario(ReadGcodeScenario(file, machine, false).scenario);
+    ASSERT_EQ(planned.moves.size(), 2u) << "the window is no longer cut where the stop fell on a tick";
+    EXPECT_LE(planned.certification.max_deviation_counts, planned.certification.bound_counts);
+  } catch (const std::exception& e) {
+    FAIL() << e.what();
   }
 }
 

@@ -134,6 +134,15 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
 TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
                                 const TimeOptimalOptions& options = {});
 
+// The normalized place (s / length, rounded) of a stop at arc length s, on the side the motion is
+// on, as the reference computes its arc length (length times it): `after` the stop (a piece
+// starting from rest there), at or past s; before it (a piece coming to rest there), short of s.
+// A stop at a corner is where the path's piece changes (the arc-length table's piece start is s
+// exactly): rounded the other way, a tick within rounding of the stop took one piece's tangent
+// with the other's acceleration (3060 mm/s^2 against a_max 3000 on a 0.5 mm sine polyline). A
+// profile's piece at rest at its anchor has it as its c[0] (PlanTimeOptimal, ProfileUpTo).
+double StopPlace(double s, double length, bool after);
+
 // The maximum-velocity curve at one place of a path: the largest path speed at which some path
 // acceleration keeps every axis within v_max and a_max, given the unit tangent dq/ds and the
 // curvature vector d2q/ds2 there.
