@@ -81,19 +81,20 @@ bool PlansAsItGoes(const Scenario& scenario) {
   return true;
 }
 
-// `glidepath plan`'s files written as the program is planned by `plan` (with the options it is
-// given), so that its memory does not grow with the program: plan.bin move by move, each move's
-// report.json row to a temporary; then plan.h from plan.bin and report.json around the rows.
-// `notes()` (the loader's, known once the program is read) go first in the report.
 // A stop signal while `glidepath plan` plans: the run ends after the move being planned.
 struct PlanInterrupted {
   int signal = 0;
 };
 
+// Ends the planning (PlanInterrupted) once a stop signal has come.
 void ThrowIfSignalled(const SignalCounter& signals) {
   if (signals.count.load() > 0) throw PlanInterrupted{signals.first.load()};
 }
 
+// `glidepath plan`'s files written as the program is planned by `plan` (with the options it is
+// given), so that its memory does not grow with the program: plan.bin move by move, each move's
+// report.json row to a temporary; then plan.h from plan.bin and report.json around the rows.
+// `notes()` (the loader's, known once the program is read) go first in the report.
 Program PlanIntoFiles(OutputDir& out, PlanOptions options, const PlanWith& plan, const LoaderNotes& notes,
                       const SignalCounter& signals) {
   PlanFileSink plan_bin(out);
