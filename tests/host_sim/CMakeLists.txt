@@ -7,4 +7,7 @@ if(host_test_sources)
   # ChunkStream is a polymorphic class of the core, which has no RTTI: no typeinfo for UBSan's
   # vptr check to compare with, so that check is left out of the file that uses it.
   set_source_files_properties(plan_chunks_test.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  if(CMAKE_CROSSCOMPILING)
+    target_compile_definitions(host_sim_tests PRIVATE GLIDEPATH_TESTS_UNDER_EMULATION=1)
+  endif()
 endif()

@@ -26,6 +26,17 @@
 #include "random_steps.h"
 #include "test_files.h"
 
+// Peak RSS checks run in the release build only. ASan keeps freed blocks resident in its
+// quarantine, so peak RSS grows whatever the planner holds; under qemu-user (the aarch64 build)
+// the RSS is the emulator's, and the 11,000 emulated moves took over 20 minutes.
+#if defined(__SANITIZE_ADDRESS__)
+#define GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING() GTEST_SKIP() << "peak RSS means nothing under AddressSanitizer"
+#elif defined(GLIDEPATH_TESTS_UNDER_EMULATION)
+#define GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING() GTEST_SKIP() << "peak RSS under qemu-user is the emulator's"
+#else
+#define GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING() static_cast<void>(0)
+#endif
+
 namespace glidepath::host {
 namespace {
 
@@ -134,11 +145,7 @@ TEST(FlatMemory, PulledMovesPlanAsAScenarioInMemoryDoes) {
 }
 
 TEST(FlatMemory, TenTimesTheMovesPlanInTheSamePeakRss) {
-#if defined(__SANITIZE_ADDRESS__)
-  // ASan keeps freed blocks resident in its quarantine, so peak RSS grows whatever the planner
-  // holds; the release and aarch64 builds check the bound.
-  GTEST_SKIP() << "peak RSS means nothing under AddressSanitizer";
-#endif
+  GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING();
   const auto chain = [](std::size_t count) {
     return [count] { return std::unique_ptr<MoveSource>(new GeneratedChain(count)); };
   };
@@ -177,9 +184,7 @@ Machine XyzMachine() {
 }
 
 TEST(FlatMemory, AGcodeProgramOfTenTimesTheBlocksPlansInTheSamePeakRss) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "peak RSS means nothing under AddressSanitizer";
-#endif
+  GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING();
   const Machine machine = XyzMachine();
   const std::string small_file = WriteTestFile("flat_memory_test", "small.ngc", GcodeProgram(1000));
   const std::string large_file = WriteTestFile("flat_memory_test", "large.ngc", GcodeProgram(10000));
