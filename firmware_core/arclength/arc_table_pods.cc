@@ -35,12 +35,14 @@ Status ArcTableSpanDesc::Validate() const {
   // index_scale * W must be N * 2^63 to within W / 2 (rounding); interval_width * N must be
   // W * 2^32 to within N / 2.
   const Int128 scaled = MulU64(index_scale, width);
-  if (!WithinOf(scaled, ShiftLeft(Int128{0, interval_count}, 63), width)) return Status::CorruptData();
+  if (!WithinOf(scaled, ShiftLeft(Int128{0, interval_count}, 63), width))
+    return Status::CorruptData();
   // The tolerance below lets one interval over the whole range reach 2^62 + 1, past what the
   // table's tangent arithmetic takes (ArcIntervalTangent asserts it): refuse it here, as data.
   if (interval_width > (uint64_t{1} << 62)) return Status::CorruptData();
   const Int128 widened = MulU64(interval_width, interval_count);
-  if (!WithinOf(widened, ShiftLeft(Int128{0, width}, 32), interval_count)) return Status::CorruptData();
+  if (!WithinOf(widened, ShiftLeft(Int128{0, width}, 32), interval_count))
+    return Status::CorruptData();
   return Status::Ok();
 }
 

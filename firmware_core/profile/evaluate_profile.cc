@@ -49,7 +49,8 @@ Located Locate(ProfileView profile, UnitQ2_30 tau) {
   at.piece = profile.piece(FindPiece(profile, tau.raw()));
   const uint64_t offset = static_cast<uint64_t>(tau.raw() - at.piece.tau_start);
   // offset * (2^62 / width) / 2^30 = offset / width in Q32.
-  at.x = ShiftRightRound(MulU64(offset, static_cast<uint64_t>(at.piece.inv_width)), 30).ToInt64Unchecked();
+  at.x = ShiftRightRound(MulU64(offset, static_cast<uint64_t>(at.piece.inv_width)), 30)
+             .ToInt64Unchecked();
   if (at.x > kOneQ32) at.x = kOneQ32;
   return at;
 }

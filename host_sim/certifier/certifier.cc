@@ -53,7 +53,8 @@ void Certify(Program& program, TickObserver* observer) {
     }
     const uint64_t j = tick - move.start_tick;
     if (j > 0 && j <= move.ticks) state = cursor->Advance(static_cast<double>(j) / move.ticks);
-    for (std::size_t a = 0; a < program.axis_count(); ++a) counts[a] = state.position[a] * program.counts_per_unit[a];
+    for (std::size_t a = 0; a < program.axis_count(); ++a)
+      counts[a] = state.position[a] * program.counts_per_unit[a];
   };
   CertifyAgainst(program, reference_at, observer);
 }
@@ -68,7 +69,8 @@ void CertifyAgainst(Program& program, const std::function<void(uint64_t, double*
   Certification& c = program.certification;
   c = Certification{};
   c.bound_counts = 0.5 + program.tolerance_counts;
-  for (PlannedMove& move : program.moves) move.max_deviation_counts = move.max_unrounded_deviation_counts = 0;
+  for (PlannedMove& move : program.moves)
+    move.max_deviation_counts = move.max_unrounded_deviation_counts = 0;
   Fnv1a64 hash;
   std::vector<AxisSetpoint> out;
   std::vector<double> exact(axes), reference(axes);
@@ -95,12 +97,15 @@ class GrowingPlanSource final : public PlanByteSource {
  public:
   explicit GrowingPlanSource(const std::vector<uint8_t>& head) : window_(head) {}
 
-  void Add(const std::vector<uint8_t>& record) { pending_.insert(pending_.end(), record.begin(), record.end()); }
+  void Add(const std::vector<uint8_t>& record) {
+    pending_.insert(pending_.end(), record.begin(), record.end());
+  }
 
   Status Require(size_t offset, size_t count) override {
     if (offset < base_) return Status::InvalidArgument();
     if (offset + count <= base_ + window_.size()) return Status::Ok();
-    window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(released_ - base_));
+    window_.erase(window_.begin(),
+                  window_.begin() + static_cast<std::ptrdiff_t>(released_ - base_));
     base_ = released_;
     window_.insert(window_.end(), pending_.begin(), pending_.end());
     pending_.clear();
@@ -108,7 +113,9 @@ class GrowingPlanSource final : public PlanByteSource {
   }
   void Release(size_t offset) override { released_ = std::max(released_, offset); }
   Status Prefetch() override { return Status::Ok(); }
-  Span<const uint8_t> window() const override { return Span<const uint8_t>(window_.data(), window_.size()); }
+  Span<const uint8_t> window() const override {
+    return Span<const uint8_t>(window_.data(), window_.size());
+  }
   size_t window_offset() const override { return base_; }
   // The provisional header names no last move, so the reader never asks.
   bool EndsIntactAt(size_t) const override { return false; }
@@ -121,7 +128,8 @@ class GrowingPlanSource final : public PlanByteSource {
   size_t base_ = 0, released_ = 0;
 };
 
-StreamCertifier::StreamCertifier(const Program& program, const std::vector<uint8_t>& provisional_head,
+StreamCertifier::StreamCertifier(const Program& program,
+                                 const std::vector<uint8_t>& provisional_head,
                                  TickObserver* observer)
     : program_(program),
       observer_(observer),
@@ -137,7 +145,8 @@ void StreamCertifier::Add(PlannedMove& move, const std::vector<uint8_t>& record)
   source_->Add(record);
   if (!stream_) {
     stream_ = std::make_unique<Stream>(*source_, program_.file + " (plan)");
-    if (stream_->axis_count() != program_.axis_count()) throw std::logic_error("certify: the plan's axes");
+    if (stream_->axis_count() != program_.axis_count())
+      throw std::logic_error("certify: the plan's axes");
   }
   // The move's ticks start_tick + 1 .. its end (tick 0 too for the first), as Certify walks them.
   ReferenceCursor cursor(*move.reference);
@@ -167,7 +176,8 @@ void StreamCertifier::Add(PlannedMove& move, const std::vector<uint8_t>& record)
 }
 
 Certification StreamCertifier::Finish(uint64_t last_tick) {
-  if (next_tick_ != last_tick + 1) throw std::logic_error("certify: the moves do not reach the program's end");
+  if (next_tick_ != last_tick + 1)
+    throw std::logic_error("certify: the moves do not reach the program's end");
   certification_.stream_fnv1a64 = hash_.Hex();
   return certification_;
 }

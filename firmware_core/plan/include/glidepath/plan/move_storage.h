@@ -1,4 +1,5 @@
-// MoveStorage: one move's views over its records in the blob, so that RAM does not grow with the plan.
+// MoveStorage: one move's views over its records in the blob, so that RAM does not grow with the
+// plan.
 #pragma once
 
 #include <stddef.h>

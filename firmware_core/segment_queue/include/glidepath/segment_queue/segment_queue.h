@@ -89,7 +89,9 @@ class SpscQueue {
   }
 
   // Consumer: drops every item pushed so far, in constant time.
-  void DiscardAll() { read_.store(write_.load(std::memory_order_acquire), std::memory_order_release); }
+  void DiscardAll() {
+    read_.store(write_.load(std::memory_order_acquire), std::memory_order_release);
+  }
 
   // Items waiting. Exact from the consumer's side; from the producer's side a lower bound on the
   // free slots (capacity() - size()) that the consumer can only raise.
@@ -104,7 +106,8 @@ class SpscQueue {
   uint32_t dropped_count() const { return read_.load(std::memory_order_relaxed); }
 
  protected:
-  SpscQueue(T* slots, uint32_t capacity) : slots_(slots), mask_(capacity - 1u), capacity_(capacity) {}
+  SpscQueue(T* slots, uint32_t capacity)
+      : slots_(slots), mask_(capacity - 1u), capacity_(capacity) {}
   ~SpscQueue() = default;
 
  private:

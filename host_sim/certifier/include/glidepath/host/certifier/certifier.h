@@ -1,4 +1,5 @@
-// Certify: the core's stream, run on the host from the plan blob, against the reference, tick by tick.
+// Certify: the core's stream, run on the host from the plan blob, against the reference, tick by
+// tick.
 #pragma once
 
 #include <cstdint>
