@@ -201,21 +201,17 @@ Result<ArcTable> ArcTable::Create(Span<const ArcTableSpanDesc> spans,
   return table;
 }
 
-Result<ArcTable> ArcTable::OverRecords(Span<const uint8_t> span_records,
-                                       Span<const uint8_t> entry_records, uint32_t piece_count) {
-  if (span_records.size() % kArcSpanRecordBytes != 0 ||
-      entry_records.size() % kArcEntryRecordBytes != 0 ||
-      span_records.size() / kArcSpanRecordBytes > UINT32_MAX ||
-      entry_records.size() / kArcEntryRecordBytes > UINT32_MAX) {
-    return Status::CorruptData();
-  }
+Status ArcTable::OverRecords(const uint8_t* span_records, uint32_t span_count,
+                             const uint8_t* entry_records, uint32_t entry_count,
+                             uint32_t piece_count, ArcTable* out) {
   ArcTable table;
-  table.span_records_ = span_records.data();
-  table.entry_records_ = entry_records.data();
-  table.span_count_ = static_cast<uint32_t>(span_records.size() / kArcSpanRecordBytes);
-  table.entry_count_ = static_cast<uint32_t>(entry_records.size() / kArcEntryRecordBytes);
+  table.span_records_ = span_records;
+  table.entry_records_ = entry_records;
+  table.span_count_ = span_count;
+  table.entry_count_ = entry_count;
   GLIDEPATH_TRY(ValidateTable(table, piece_count));
-  return table;
+  *out = table;
+  return Status::Ok();
 }
 
 uint32_t ArcTable::FindSpan(int32_t s_raw) const {

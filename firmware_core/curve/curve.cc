@@ -46,18 +46,15 @@ Result<Curve> Curve::Create(CurveDesc desc, Span<const CurveCoeffs> coeffs) {
   return curve;
 }
 
-Result<Curve> Curve::OverRecords(CurveDesc desc, Span<const uint8_t> records) {
+Status Curve::OverRecords(CurveDesc desc, const uint8_t* records, Curve* out) {
   GLIDEPATH_TRY(desc.Validate());
   const size_t count = static_cast<size_t>(desc.piece_count) * desc.axis_count;
-  if (records.size() / kCurveRecordBytes != count || records.size() % kCurveRecordBytes != 0) {
-    return Status::CorruptData();
-  }
   for (size_t i = 0; i < count; ++i)
-    GLIDEPATH_TRY(DecodeCurveRecord(records.data() + i * kCurveRecordBytes).Validate());
-  Curve curve;
-  curve.desc_ = desc;
-  curve.records_ = records.data();
-  return curve;
+    GLIDEPATH_TRY(DecodeCurveRecord(records + i * kCurveRecordBytes).Validate());
+  out->desc_ = desc;
+  out->coeffs_ = Span<const CurveCoeffs>();
+  out->records_ = records;
+  return Status::Ok();
 }
 
 Status Curve::CheckArguments(uint32_t piece, UnitQ2_30 u, size_t out_size) const {

@@ -373,10 +373,9 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   const size_t curve_at = r.position();
   const size_t curve_bytes = size_t{pieces} * axes * kPlanCurveRecordBytes;
   if (!r.Skip(curve_bytes).ok()) return Corrupt(error, PlanField::kCurve, index, curve_at);
-  const Result<Curve> curve =
-      Curve::OverRecords(CurveDesc{pieces, axes}, blob_.subspan(curve_at, curve_bytes));
-  if (!curve.ok()) return Corrupt(error, PlanField::kCurve, index, curve_at);
-  const Curve& checked_curve = *curve;  // one checked access, not one per use
+  Curve checked_curve;
+  if (!Curve::OverRecords(CurveDesc{pieces, axes}, blob_.data() + curve_at, &checked_curve).ok())
+    return Corrupt(error, PlanField::kCurve, index, curve_at);
   for (uint32_t p = 0; p + 1 < pieces; ++p) {
     for (uint32_t a = 0; a < axes; ++a) {
       const PositionQ32_32 end =
@@ -392,10 +391,12 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   const size_t entry_bytes = size_t{entries} * kPlanEntryRecordBytes;
   if (!r.Skip(span_bytes + entry_bytes).ok())
     return Corrupt(error, PlanField::kTable, index, table_at);
-  const Result<ArcTable> table =
-      ArcTable::OverRecords(blob_.subspan(table_at, span_bytes),
-                            blob_.subspan(table_at + span_bytes, entry_bytes), pieces);
-  if (!table.ok()) return Corrupt(error, PlanField::kTable, index, table_at);
+  ArcTable table;
+  const uint8_t* const spans_in_blob = blob_.data() + table_at;
+  if (!ArcTable::OverRecords(spans_in_blob, spans, spans_in_blob + span_bytes, entries, pieces,
+                             &table)
+           .ok())
+    return Corrupt(error, PlanField::kTable, index, table_at);
 
   // The profile stays in the blob: a view over its records, checked where they lie.
   const size_t profile_at = r.position();
@@ -412,9 +413,9 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
 
   StoreMoveFrame(f, index, runs_at, PlanMoveKind::kCurve, out);
   out.segment_count_ = 0;
-  out.curve_ = *curve;
+  out.curve_ = checked_curve;
   out.profile_ = profile;
-  out.table_ = *table;
+  out.table_ = table;
   *record_bytes = bytes;
   return Status::Ok();
 }

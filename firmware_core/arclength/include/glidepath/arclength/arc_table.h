@@ -56,10 +56,14 @@ class ArcTable {
   // Returns: ok; kCorruptData as ValidateArcTable.
   static Result<ArcTable> Create(Span<const ArcTableSpanDesc> spans,
                                  Span<const ArcTableEntry> entries, uint32_t piece_count);
-  // The same over the plan's records (kArcSpanRecordBytes and kArcEntryRecordBytes each).
-  // Returns: ok; kCorruptData as ValidateArcTable, or a size that is not a whole number of records.
-  static Result<ArcTable> OverRecords(Span<const uint8_t> span_records,
-                                      Span<const uint8_t> entry_records, uint32_t piece_count);
+  // The same over the plan's records: span_count of kArcSpanRecordBytes at span_records and
+  // entry_count of kArcEntryRecordBytes at entry_records, all readable (the plan reader has
+  // bounds-checked them). *out is set only when the table is valid. A Status and an out-parameter
+  // rather than a Result: the core then carries no Result<ArcTable> (0.1 KB of flash).
+  // Returns: ok; kCorruptData as ValidateArcTable.
+  static Status OverRecords(const uint8_t* span_records, uint32_t span_count,
+                            const uint8_t* entry_records, uint32_t entry_count,
+                            uint32_t piece_count, ArcTable* out);
 
   uint32_t span_count() const { return span_count_; }
   uint32_t entry_count() const { return entry_count_; }

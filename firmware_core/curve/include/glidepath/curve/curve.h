@@ -30,9 +30,11 @@ class Curve {
   //   kCorruptData   desc fails CurveDesc::Validate, coeffs.size() != piece_count * axis_count,
   //                  or a record fails CurveCoeffs::Validate
   static Result<Curve> Create(CurveDesc desc, Span<const CurveCoeffs> coeffs);
-  // The same over the plan's records (kCurveRecordBytes each, piece-major).
-  // Returns: ok; kCorruptData as Create, or records.size() != piece_count * axis_count * 32.
-  static Result<Curve> OverRecords(CurveDesc desc, Span<const uint8_t> records);
+  // The same over the plan's records: piece_count * axis_count of kCurveRecordBytes at records,
+  // piece-major, all readable (the plan reader has bounds-checked them). *out is set only when
+  // the curve is valid; a Status, so that the core carries no Result<Curve> (0.1 KB of flash).
+  // Returns: ok; kCorruptData as Create.
+  static Status OverRecords(CurveDesc desc, const uint8_t* records, Curve* out);
 
   uint32_t piece_count() const { return desc_.piece_count; }
   uint32_t axis_count() const { return desc_.axis_count; }
