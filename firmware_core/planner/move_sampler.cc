@@ -23,13 +23,17 @@ struct DuPerTick {
 constexpr int kMostFractionBits = 62;
 constexpr int kMinFractionBits = 8;
 
+// *out gets the rate with the most fraction bits that fit.
 // Returns:
-//   the rate with the most fraction bits that fit (62 whenever du per tick is below 2)
+//   ok         62 fraction bits whenever du per tick is below 2
 //   kOverflow  du per tick is 2^55 or more (a piece crossed 2^55 times in one tick)
-Result<DuPerTick> NarrowDuPerTick(Int128 du_per_tick_q64) {
+Status NarrowDuPerTick(Int128 du_per_tick_q64, DuPerTick* out) {
   for (int bits = kMostFractionBits; bits >= kMinFractionBits; --bits) {
     const Int128 narrowed = ShiftRightRound(du_per_tick_q64, 64 - bits);
-    if (narrowed.FitsInt64()) return DuPerTick{narrowed.ToInt64Unchecked(), bits};
+    if (narrowed.FitsInt64()) {
+      *out = DuPerTick{narrowed.ToInt64Unchecked(), bits};
+      return Status::Ok();
+    }
   }
   return Status::Overflow();
 }
@@ -51,22 +55,22 @@ Status MoveSampler::Sample(uint32_t j, MovePoint* out) {
   const uint64_t tau_raw = ((uint64_t{j} << 30) + k / 2) / k;
   const UnitQ2_30 tau = UnitQ2_30::FromRaw(static_cast<int32_t>(tau_raw));
   const ProfileSample profile = EvaluateProfile(move_->profile(), tau);
-  const Result<ArcPoint> point = move_->table().Lookup(profile.s, &span_hint_);
-  if (!point.ok()) return point.status();
+  const Result<ArcPoint> found = move_->table().Lookup(profile.s, &span_hint_);
+  if (!found.ok()) return found.status();
+  const ArcPoint& point = *found;  // one checked access, not one per use
 
   const Curve& curve = move_->curve();
-  GLIDEPATH_TRY(curve.Position(point->piece, point->u, Span<PositionQ32_32>(out->position, axis_count_)));
-  CurveSlopeQ40_24 slope[kMaxPlanAxes];
-  GLIDEPATH_TRY(curve.Derivative(point->piece, point->u, Span<CurveSlopeQ40_24>(slope, axis_count_)));
+  GLIDEPATH_TRY(curve.Position(point.piece, point.u, Span<PositionQ32_32>(out->position, axis_count_)));
 
   // du per tick = du/ds * ds/dtau / K: Q32 * Q32 = Q64, divided by K.
-  const Int128 du_per_tick_q64 = DivRound(MulS64(point->du_ds.raw(), profile.ds_dtau.raw()), k);
-  const Result<DuPerTick> rate = NarrowDuPerTick(du_per_tick_q64);
-  if (!rate.ok()) return rate.status();
-  // counts per tick = dC/du (Q24) * du per tick (Q fraction_bits), to Q32.
+  const Int128 du_per_tick_q64 = DivRound(MulS64(point.du_ds.raw(), profile.ds_dtau.raw()), k);
+  DuPerTick rate;
+  GLIDEPATH_TRY(NarrowDuPerTick(du_per_tick_q64, &rate));
+  // counts per tick = dC/du (Q24) * du per tick (Q fraction_bits), to Q32. dC/du is evaluated
+  // axis by axis here: Position has checked the piece and u, and no array of slopes is needed.
   for (uint32_t a = 0; a < axis_count_; ++a) {
-    const Int128 v =
-        ShiftRightRound(MulS64(slope[a].raw(), rate->raw), 24 + rate->fraction_bits - 32);
+    const CurveSlopeQ40_24 slope = EvaluateDerivative(curve.coeffs(point.piece, a), point.u);
+    const Int128 v = ShiftRightRound(MulS64(slope.raw(), rate.raw), 24 + rate.fraction_bits - 32);
     if (!v.FitsInt64()) return Status::Overflow();
     out->velocity[a] = VelocityQ32_32::FromRaw(v.ToInt64Unchecked());
   }

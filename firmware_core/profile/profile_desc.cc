@@ -41,22 +41,22 @@ bool ShapeAllowed(ProfileType type, uint8_t shape) {
 
 int64_t Abs(int64_t v) { return v < 0 ? -v : v; }
 
-// inv_width must be round(2^62 / width): |inv_width * width - 2^62| <= width / 2.
+// inv_width must be round(2^62 / width): |inv_width * width - 2^62| <= width / 2, that is the
+// product's high word 0 and its low word within width / 2 of 2^62 (nothing can overflow).
 bool ReciprocalMatches(int64_t inv_width, int32_t width) {
   if (inv_width <= 0) return false;
   const Int128 product = MulU64(static_cast<uint64_t>(inv_width), static_cast<uint64_t>(width));
-  const Int128 diff = Sub(product, Int128::FromInt64(int64_t{1} << 62));
-  if (!diff.FitsInt64()) return false;
-  const int64_t d = diff.ToInt64Unchecked();
-  const int64_t half = int64_t{width} / 2;  // |d| <= width / 2, written so that nothing overflows
-  return d >= -half && d <= half;
+  constexpr uint64_t kTarget = uint64_t{1} << 62;
+  const uint64_t half = static_cast<uint64_t>(width) / 2;
+  return product.hi == 0 && product.lo >= kTarget - half && product.lo <= kTarget + half;
 }
 
-// ds/dtau = (local slope) * inv_width / 2^72 must stay below 2^30: local slope * inv_width < 2^102.
+// ds/dtau = (local slope) * inv_width / 2^72 must stay below 2^30: local slope * inv_width < 2^102,
+// the product's high word below 2^38 (both factors are non-negative).
 bool SlopeFits(int64_t local_slope_bound, int64_t inv_width) {
   const Int128 product =
       MulU64(static_cast<uint64_t>(local_slope_bound), static_cast<uint64_t>(inv_width));
-  return product < Int128{int64_t{1} << 38, 0};
+  return product.hi < int64_t{1} << 38;
 }
 
 // The local slope of a cubic, c1 + 2 c2 x + 3 c3 x^2, is at least -kSlopeSlack on [0, 1].
@@ -126,7 +126,7 @@ const char* ProfileTypeName(ProfileType type) {
 }
 
 ProfilePiece LoadProfilePieceRecord(const uint8_t* record) {
-  ProfilePiece out{};
+  ProfilePiece out;  // every field set below
   out.tau_start = LoadI32LE(record);
   out.shape = record[4];
   for (size_t i = 0; i < 3; ++i) out.reserved[i] = record[5 + i];
