@@ -14,12 +14,13 @@ Status ArcTableEntry::Validate() const {
 
 namespace {
 
-// |a - b| <= limit for 128-bit a, b (both below 2^127 in magnitude here). Out of line: inlined
-// twice, it was 0.2 KB more on the Cortex-M0+.
+// |a - b| <= limit for 128-bit a, b (both below 2^127 in magnitude here), read off the
+// difference's words: 0 to limit has a high word 0, -limit to -1 a high word -1 and a low word
+// whose complement (|d| - 1) is below limit. Out of line: inlined twice, it was 0.2 KB more on
+// the Cortex-M0+.
 __attribute__((noinline)) bool WithinOf(Int128 a, Int128 b, uint64_t limit) {
-  const Int128 difference = Sub(a, b);
-  const Int128 magnitude = difference.is_negative() ? Negate(difference) : difference;
-  return magnitude <= Int128{0, limit};
+  const Int128 d = Sub(a, b);
+  return d.hi == 0 ? d.lo <= limit : d.hi == -1 && ~d.lo < limit;
 }
 
 }  // namespace

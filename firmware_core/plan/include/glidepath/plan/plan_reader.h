@@ -87,13 +87,13 @@ class PlanReader {
                                 PlanKnot* out) const;
 
  private:
-  // A move record's fixed header, as read.
+  // A move record's fixed header, as read (DecodeMove sets every field; no initializers, so that
+  // it is not zeroed first).
   struct MoveFrame {
-    uint32_t bytes = 0, ticks = 0, dwell = 0, trigger = 0, pieces = 0, spans = 0, entries = 0,
-             runs = 0;
-    uint8_t profile_type = 0, kind = 0;
-    uint16_t profile_pieces = 0;
-    uint32_t reserved = 0;
+    uint32_t bytes, ticks, dwell, trigger, pieces, spans, entries, runs;
+    uint8_t profile_type, kind;
+    uint16_t profile_pieces;
+    uint32_t reserved;
   };
 
   // The header's fields from the magic to the total size, and from the tick rate through the
