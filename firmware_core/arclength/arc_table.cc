@@ -136,8 +136,10 @@ Status ValidateTable(const Table& table, uint32_t piece_count) {
   const uint64_t entry_count = table.entry_count();
   if (span_count == 0) return Status::CorruptData();
   uint64_t expected_entries = 0;
-  ArcTableSpanDesc before{};
-  int32_t last_u_before = 0;  // u of the previous span's last entry
+  // Of the previous span: its end, its piece and the u of its last entry.
+  int32_t s_end_before = 0;
+  uint32_t piece_before = 0;
+  int32_t last_u_before = 0;
   for (uint32_t i = 0; i < span_count; ++i) {
     const ArcTableSpanDesc span = table.span(i);
     GLIDEPATH_TRY(span.Validate());
@@ -145,7 +147,7 @@ Status ValidateTable(const Table& table, uint32_t piece_count) {
     expected_entries += static_cast<uint64_t>(span.interval_count) + 1;
     if (expected_entries > entry_count) return Status::CorruptData();
     if (span.piece >= piece_count) return Status::CorruptData();
-    if (i == 0 ? span.s_begin != 0 : span.s_begin != before.s_end) return Status::CorruptData();
+    if (span.s_begin != s_end_before) return Status::CorruptData();  // the first: at 0
     // expected_entries <= entry_count above: every index below is in range. Each entry is read
     // once, checked, and compared with the one before it in the span.
     ArcTableEntry e0{};
@@ -166,19 +168,20 @@ Status ValidateTable(const Table& table, uint32_t piece_count) {
       e0 = e1;
     }
     if (i > 0) {
-      if (span.piece == before.piece) {
+      if (span.piece == piece_before) {
         if (first_u != last_u_before) return Status::CorruptData();
-      } else if (span.piece < before.piece || last_u_before != kUnitOneRaw || first_u != 0) {
+      } else if (span.piece < piece_before || last_u_before != kUnitOneRaw || first_u != 0) {
         return Status::CorruptData();
       }
     } else if (first_u != 0) {
       return Status::CorruptData();
     }
-    before = span;
+    s_end_before = span.s_end;
+    piece_before = span.piece;
     last_u_before = e0.u;
   }
   if (expected_entries != entry_count) return Status::CorruptData();
-  if (before.s_end != kUnitOneRaw || last_u_before != kUnitOneRaw) return Status::CorruptData();
+  if (s_end_before != kUnitOneRaw || last_u_before != kUnitOneRaw) return Status::CorruptData();
   return Status::Ok();
 }
 
@@ -214,6 +217,17 @@ Status ArcTable::OverRecords(const uint8_t* span_records, uint32_t span_count,
   return Status::Ok();
 }
 
+namespace {
+
+// Whether span i exists and holds s_raw; *out gets it when it exists.
+bool SpanHolds(const ArcTable& table, uint32_t i, int32_t s_raw, ArcTableSpanDesc* out) {
+  if (i >= table.span_count()) return false;
+  *out = table.span(i);
+  return out->s_begin <= s_raw && s_raw <= out->s_end;
+}
+
+}  // namespace
+
 uint32_t ArcTable::FindSpan(int32_t s_raw) const {
   // The first span whose end is at or after s: spans are contiguous and ascending.
   uint32_t lo = 0, hi = span_count_ - 1;
@@ -237,15 +251,14 @@ Result<ArcPoint> ArcTable::Lookup(UnitQ2_30 s, uint32_t* span_hint) const {
   GLIDEPATH_ASSERT(span_count_ > 0 && span_hint != nullptr);
   const int32_t x = s.raw();
   if (x < 0 || x > kUnitOneRaw) return Status::InvalidArgument();
-  const auto contains = [&](uint32_t i) {
-    if (i >= span_count_) return false;
-    const ArcTableSpanDesc candidate = span(i);
-    return candidate.s_begin <= x && x <= candidate.s_end;
-  };
+  // The hinted span, else the next one, else a binary search: each span decoded once.
   uint32_t i = *span_hint;
-  if (!contains(i)) i = contains(i + 1) ? i + 1 : FindSpan(x);
+  ArcTableSpanDesc found{};
+  if (!SpanHolds(*this, i, x, &found) && !SpanHolds(*this, ++i, x, &found)) {
+    i = FindSpan(x);
+    found = span(i);
+  }
   *span_hint = i;
-  const ArcTableSpanDesc found = span(i);
   uint32_t k = 0;
   uint64_t t = 0;
   IntervalOf(found, x, &k, &t);

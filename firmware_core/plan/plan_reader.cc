@@ -26,18 +26,6 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
   return Status::Ok();
 }
 
-// Field by field: GCC (12, -Os) copies the whole struct a byte at a time for ARMv6-M, 0.2 KB more.
-void CopyHeader(const PlanHeader& h, PlanHeader* out) {
-  out->total_bytes = h.total_bytes;
-  out->tick_hz = h.tick_hz;
-  out->move_count = h.move_count;
-  out->axis_count = h.axis_count;
-  out->total_ticks = h.total_ticks;
-  out->max_pieces = h.max_pieces;
-  out->max_spans = h.max_spans;
-  out->max_entries = h.max_entries;
-}
-
 // Inlined into Open (as its own lines were) and into axis(), which a firmware links only if it
 // calls it.
 __attribute__((always_inline)) inline PlanAxis LoadAxisRecord(const uint8_t* p) {
@@ -174,7 +162,8 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   streamed_next_ = nullptr;
   if (blob.size() < kPlanHeaderBytes + kPlanChecksumBytes)
     return Corrupt(error, PlanField::kSize, 0, 0);
-  PlanHeader h;
+  // Read straight into header_ (a closed reader's header means nothing): no copy of it.
+  PlanHeader& h = header_;
   GLIDEPATH_TRY(ReadHeaderStart(blob, &h, error));
   if (h.total_bytes != blob.size()) return Corrupt(error, PlanField::kSize, 0, 8);
 
@@ -187,7 +176,6 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   const uint32_t axis_count = h.axis_count;
 
   // Every move, decoded and checked; the totals follow from them.
-  CopyHeader(h, &header_);
   blob_ = blob;
   size_t offset = kPlanHeaderBytes + size_t{axis_count} * kPlanAxisBytes;
   first_move_offset_ = offset;
@@ -240,7 +228,7 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   streamed_next_ = nullptr;
   const Status header = source.Require(0, kPlanHeaderBytes);
   if (!header.ok()) return SourceFail(error, header, 0, 0);
-  PlanHeader h;
+  PlanHeader& h = header_;  // as in Open
   GLIDEPATH_TRY(ReadHeaderStart(source.window(), &h, error));
   if (h.total_bytes < kPlanHeaderBytes + kPlanChecksumBytes) {
     return Corrupt(error, PlanField::kSize, 0, 8);
@@ -250,7 +238,6 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   const Status axes = source.Require(0, axes_end < h.total_bytes ? axes_end : h.total_bytes);
   if (!axes.ok()) return SourceFail(error, axes, 0, kPlanHeaderBytes);
   GLIDEPATH_TRY(ReadHeaderFields(source.window(), &h, source.kept().axes, error));
-  CopyHeader(h, &header_);
   first_move_offset_ = kPlanHeaderBytes + size_t{h.axis_count} * kPlanAxisBytes;
   source_ = &source;
   streamed_next_ = &PlanReader::NextStreamedMove;

@@ -65,8 +65,12 @@ ProfileSample EvaluateProfile(ProfileView profile, UnitQ2_30 tau) {
   int64_t slope = 0;  // ds/dx, Q24.40
   switch (static_cast<PieceShape>(at.piece.shape)) {
     case PieceShape::kCubic: {
-      s = MulShift(MulShift(MulShift(c[3], x, 32) + c[2], x, 32) + c[1], x, 32) + c[0];
-      slope = MulShift(MulShift(3 * c[3], x, 32) + 2 * c[2], x, 32) + c[1];
+      // Horner's rule as loops, one multiplication site each: ((c3 x + c2) x + c1) x + c0 and
+      // (3 c3 x + 2 c2) x + c1.
+      s = c[3];
+      slope = 3 * c[3];
+      for (int i = 2; i >= 0; --i) s = MulShift(s, x, 32) + c[i];
+      for (int i = 2; i >= 1; --i) slope = MulShift(slope, x, 32) + i * c[i];
       break;
     }
     case PieceShape::kSineRise:
