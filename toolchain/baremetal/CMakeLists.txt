@@ -28,9 +28,10 @@ set(cpu ${GLIDEPATH_ARM_CPU})
 # streamed image, plan_stream_long_program, links the chunk reader besides and is not held to
 # it). Issue 17's targets are 12288 on the Cortex-M4 and 13312 on the Cortex-M0+; lower these as
 # the core shrinks (toolchain/README.md). The flash cuts reached 12870 and 13978; the segment
-# builder's 64-bit fast paths (the planner stage's instructions halved) add 1702 and 1952.
-set(core_flash_ceiling_cortex-m4 14572)
-set(core_flash_ceiling_cortex-m0plus 15930)
+# builder's 64-bit fast paths (the planner stage's instructions halved) added 1702 and 1952; the
+# leaner plan reader, profile and arc table took 577 and 601 back.
+set(core_flash_ceiling_cortex-m4 13995)
+set(core_flash_ceiling_cortex-m0plus 15329)
 set(core_flash_ceiling "${core_flash_ceiling_${cpu}}")
 
 if(BUILD_TESTING)
