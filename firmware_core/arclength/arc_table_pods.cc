@@ -18,7 +18,7 @@ namespace {
 // difference's words: 0 to limit has a high word 0, -limit to -1 a high word -1 and a low word
 // whose complement (|d| - 1) is below limit. Out of line: inlined twice, it was 0.2 KB more on
 // the Cortex-M0+.
-__attribute__((noinline)) bool WithinOf(Int128 a, Int128 b, uint64_t limit) {
+__attribute__((noinline)) bool WithinOf(const Int128& a, const Int128& b, uint64_t limit) {
   const Int128 d = Sub(a, b);
   return d.hi == 0 ? d.lo <= limit : d.hi == -1 && ~d.lo < limit;
 }

@@ -181,7 +181,7 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   first_move_offset_ = offset;
   uint64_t ticks = 1;
   uint32_t max_pieces = 0, max_spans = 0, max_entries = 0;
-  PositionQ32_32 previous_end[kMaxPlanAxes];
+  int64_t previous_end[kMaxPlanAxes];  // raw, set for every axis before it is read (no zeroing)
   for (uint32_t m = 0; m < h.move_count; ++m) {
     size_t record_bytes = 0;
     const Status decoded = DecodeMove(offset, m, scratch, &record_bytes, error);
@@ -190,12 +190,12 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
       return decoded;
     }
     for (uint32_t a = 0; a < axis_count && m > 0; ++a) {
-      if (scratch.start(a) != previous_end[a]) {
+      if (scratch.start(a).raw() != previous_end[a]) {
         blob_ = Span<const uint8_t>();
         return CorruptAt(error, PlanField::kJoin, m, a, offset);
       }
     }
-    for (uint32_t a = 0; a < axis_count; ++a) previous_end[a] = scratch.end(a);
+    for (uint32_t a = 0; a < axis_count; ++a) previous_end[a] = scratch.end(a).raw();
     ticks += static_cast<uint64_t>(scratch.ticks()) + scratch.dwell_ticks();
     const uint32_t pieces = scratch.curve().piece_count();
     const uint32_t spans = scratch.table().span_count();

@@ -29,9 +29,9 @@ set(cpu ${GLIDEPATH_ARM_CPU})
 # it). Issue 17's targets are 12288 on the Cortex-M4 and 13312 on the Cortex-M0+; lower these as
 # the core shrinks (toolchain/README.md). The flash cuts reached 12870 and 13978; the segment
 # builder's 64-bit fast paths (the planner stage's instructions halved) added 1702 and 1952; the
-# leaner plan reader, profile and arc table took 577 and 601 back.
-set(core_flash_ceiling_cortex-m4 13995)
-set(core_flash_ceiling_cortex-m0plus 15329)
+# leaner plan reader, profile and arc table took 619 and 623 back.
+set(core_flash_ceiling_cortex-m4 13953)
+set(core_flash_ceiling_cortex-m0plus 15307)
 set(core_flash_ceiling "${core_flash_ceiling_${cpu}}")
 
 if(BUILD_TESTING)
