@@ -26,18 +26,6 @@ Status ReadRunAt(Span<const uint8_t> blob, size_t offset, PlanRun* out) {
   return Status::Ok();
 }
 
-// Field by field: GCC (12, -Os) copies the whole struct a byte at a time for ARMv6-M, 0.2 KB more.
-void CopyHeader(const PlanHeader& h, PlanHeader* out) {
-  out->total_bytes = h.total_bytes;
-  out->tick_hz = h.tick_hz;
-  out->move_count = h.move_count;
-  out->axis_count = h.axis_count;
-  out->total_ticks = h.total_ticks;
-  out->max_pieces = h.max_pieces;
-  out->max_spans = h.max_spans;
-  out->max_entries = h.max_entries;
-}
-
 // Inlined into Open (as its own lines were) and into axis(), which a firmware links only if it
 // calls it.
 __attribute__((always_inline)) inline PlanAxis LoadAxisRecord(const uint8_t* p) {
@@ -174,7 +162,8 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   streamed_next_ = nullptr;
   if (blob.size() < kPlanHeaderBytes + kPlanChecksumBytes)
     return Corrupt(error, PlanField::kSize, 0, 0);
-  PlanHeader h;
+  // Read straight into header_ (a closed reader's header means nothing): no copy of it.
+  PlanHeader& h = header_;
   GLIDEPATH_TRY(ReadHeaderStart(blob, &h, error));
   if (h.total_bytes != blob.size()) return Corrupt(error, PlanField::kSize, 0, 8);
 
@@ -187,13 +176,12 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
   const uint32_t axis_count = h.axis_count;
 
   // Every move, decoded and checked; the totals follow from them.
-  CopyHeader(h, &header_);
   blob_ = blob;
   size_t offset = kPlanHeaderBytes + size_t{axis_count} * kPlanAxisBytes;
   first_move_offset_ = offset;
   uint64_t ticks = 1;
   uint32_t max_pieces = 0, max_spans = 0, max_entries = 0;
-  PositionQ32_32 previous_end[kMaxPlanAxes];
+  int64_t previous_end[kMaxPlanAxes];  // raw, set for every axis before it is read (no zeroing)
   for (uint32_t m = 0; m < h.move_count; ++m) {
     size_t record_bytes = 0;
     const Status decoded = DecodeMove(offset, m, scratch, &record_bytes, error);
@@ -202,12 +190,12 @@ Status PlanReader::Open(Span<const uint8_t> blob, MoveStorage& scratch, PlanErro
       return decoded;
     }
     for (uint32_t a = 0; a < axis_count && m > 0; ++a) {
-      if (scratch.start(a) != previous_end[a]) {
+      if (scratch.start(a).raw() != previous_end[a]) {
         blob_ = Span<const uint8_t>();
         return CorruptAt(error, PlanField::kJoin, m, a, offset);
       }
     }
-    for (uint32_t a = 0; a < axis_count; ++a) previous_end[a] = scratch.end(a);
+    for (uint32_t a = 0; a < axis_count; ++a) previous_end[a] = scratch.end(a).raw();
     ticks += static_cast<uint64_t>(scratch.ticks()) + scratch.dwell_ticks();
     const uint32_t pieces = scratch.curve().piece_count();
     const uint32_t spans = scratch.table().span_count();
@@ -240,7 +228,7 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   streamed_next_ = nullptr;
   const Status header = source.Require(0, kPlanHeaderBytes);
   if (!header.ok()) return SourceFail(error, header, 0, 0);
-  PlanHeader h;
+  PlanHeader& h = header_;  // as in Open
   GLIDEPATH_TRY(ReadHeaderStart(source.window(), &h, error));
   if (h.total_bytes < kPlanHeaderBytes + kPlanChecksumBytes) {
     return Corrupt(error, PlanField::kSize, 0, 8);
@@ -250,7 +238,6 @@ Status PlanReader::OpenStream(PlanByteSource& source, PlanError* error) {
   const Status axes = source.Require(0, axes_end < h.total_bytes ? axes_end : h.total_bytes);
   if (!axes.ok()) return SourceFail(error, axes, 0, kPlanHeaderBytes);
   GLIDEPATH_TRY(ReadHeaderFields(source.window(), &h, source.kept().axes, error));
-  CopyHeader(h, &header_);
   first_move_offset_ = kPlanHeaderBytes + size_t{h.axis_count} * kPlanAxisBytes;
   source_ = &source;
   streamed_next_ = &PlanReader::NextStreamedMove;
@@ -373,10 +360,9 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   const size_t curve_at = r.position();
   const size_t curve_bytes = size_t{pieces} * axes * kPlanCurveRecordBytes;
   if (!r.Skip(curve_bytes).ok()) return Corrupt(error, PlanField::kCurve, index, curve_at);
-  const Result<Curve> curve =
-      Curve::OverRecords(CurveDesc{pieces, axes}, blob_.subspan(curve_at, curve_bytes));
-  if (!curve.ok()) return Corrupt(error, PlanField::kCurve, index, curve_at);
-  const Curve& checked_curve = *curve;  // one checked access, not one per use
+  Curve checked_curve;
+  if (!Curve::OverRecords(CurveDesc{pieces, axes}, blob_.data() + curve_at, &checked_curve).ok())
+    return Corrupt(error, PlanField::kCurve, index, curve_at);
   for (uint32_t p = 0; p + 1 < pieces; ++p) {
     for (uint32_t a = 0; a < axes; ++a) {
       const PositionQ32_32 end =
@@ -392,10 +378,12 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
   const size_t entry_bytes = size_t{entries} * kPlanEntryRecordBytes;
   if (!r.Skip(span_bytes + entry_bytes).ok())
     return Corrupt(error, PlanField::kTable, index, table_at);
-  const Result<ArcTable> table =
-      ArcTable::OverRecords(blob_.subspan(table_at, span_bytes),
-                            blob_.subspan(table_at + span_bytes, entry_bytes), pieces);
-  if (!table.ok()) return Corrupt(error, PlanField::kTable, index, table_at);
+  ArcTable table;
+  const uint8_t* const spans_in_blob = blob_.data() + table_at;
+  if (!ArcTable::OverRecords(spans_in_blob, spans, spans_in_blob + span_bytes, entries, pieces,
+                             &table)
+           .ok())
+    return Corrupt(error, PlanField::kTable, index, table_at);
 
   // The profile stays in the blob: a view over its records, checked where they lie.
   const size_t profile_at = r.position();
@@ -412,9 +400,9 @@ Status PlanReader::DecodeMove(size_t offset, uint32_t index, MoveStorage& out, s
 
   StoreMoveFrame(f, index, runs_at, PlanMoveKind::kCurve, out);
   out.segment_count_ = 0;
-  out.curve_ = *curve;
+  out.curve_ = checked_curve;
   out.profile_ = profile;
-  out.table_ = *table;
+  out.table_ = table;
   *record_bytes = bytes;
   return Status::Ok();
 }
