@@ -2,7 +2,7 @@
 find_package(CLI11 CONFIG REQUIRED)
 # The commands as a library (tests reach RigMachine through it); only the CLI links the host
 # stages and the driver rigs together.
-add_library(glidepath_cli_commands STATIC commands.cc run_command.cc shaper_command.cc sim_setup.cc rig_machine.cc load_scenario.cc)
+add_library(glidepath_cli_commands STATIC commands.cc plan_temp_file.cc run_command.cc shaper_command.cc sim_setup.cc rig_machine.cc load_scenario.cc)
 target_include_directories(glidepath_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glidepath_cli_commands PUBLIC glidepath::host glidepath::driver_rig)
 target_compile_options(glidepath_cli_commands PRIVATE -Wall -Wextra -Werror)

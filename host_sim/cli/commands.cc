@@ -14,6 +14,7 @@
 #include "glidepath/host/certifier/certifier.h"
 #include "glidepath/host/output/output_dir.h"
 #include "glidepath/host/output/plan_reports.h"
+#include "glidepath/host/output/plot_recorder.h"
 #include "glidepath/host/output/setpoints_csv.h"
 #include "glidepath/host/output/sim_outputs.h"
 #include "glidepath/host/planner/plan_chunks.h"
@@ -24,6 +25,7 @@
 #include "glidepath/host/run/stop_signals.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "load_scenario.h"
+#include "plan_temp_file.h"
 #include "shaper_command.h"
 #include "sim_setup.h"
 
@@ -45,19 +47,6 @@ PlanOptions Options(const PlanArgs& args) {
   return options;
 }
 
-// plan.bin from the blob in place (not copied into a string first).
-void WritePlanBin(OutputDir& out, const Program& program) {
-  out.Open("plan.bin")
-      .write(reinterpret_cast<const char*>(program.blob.data()),
-             static_cast<std::streamsize>(program.blob.size()));
-}
-
-void WritePlanFiles(OutputDir& out, const Program& program) {
-  WritePlanBin(out, program);
-  WritePlanAsCHeader(out.Open("plan.h"), program.blob, "glidepath_plan");
-  out.WriteFile("report.json", PlanReportJson(program).dump(2) + "\n");
-}
-
 // plan.bin as the planner makes it, into its temporary in `out`; the header rewritten at the end.
 class PlanFileSink final : public PlanBytesSink {
  public:
@@ -72,16 +61,7 @@ class PlanFileSink final : public PlanBytesSink {
   std::ostream& file_;
 };
 
-// Whether the program plans move by move into its files (PlanIntoFiles): all but a shaped one,
-// which is convolved as a whole.
-bool PlansAsItGoes(const Scenario& scenario) {
-  for (const AxisSpec& axis : scenario.axes) {
-    if (axis.shaper) return false;
-  }
-  return true;
-}
-
-// A stop signal while `glidepath plan` plans: the run ends after the move being planned.
+// A stop signal while a command plans: the run ends after the move being planned.
 struct PlanInterrupted {
   int signal = 0;
 };
@@ -91,28 +71,10 @@ void ThrowIfSignalled(const SignalCounter& signals) {
   if (signals.count.load() > 0) throw PlanInterrupted{signals.first.load()};
 }
 
-// `glidepath plan`'s files written as the program is planned by `plan` (with the options it is
-// given), so that its memory does not grow with the program: plan.bin move by move, each move's
-// report.json row to a temporary; then plan.h from plan.bin and report.json around the rows.
-// `notes()` (the loader's, known once the program is read) go first in the report.
-Program PlanIntoFiles(OutputDir& out, PlanOptions options, const PlanWith& plan, const LoaderNotes& notes,
-                      const SignalCounter& signals) {
-  PlanFileSink plan_bin(out);
-  PlanReportRows rows;
-  options.plan_sink = &plan_bin;
-  options.keep_moves = false;
-  options.on_move = [&rows, &signals](const Program& program, const PlannedMove& move) {
-    rows.Add(program, move);
-    ThrowIfSignalled(signals);
-  };
-  Program program = plan(options);
-  const std::vector<std::string> loader_notes = notes();
-  program.notes.insert(program.notes.begin(), loader_notes.begin(), loader_notes.end());
-  PlanCHeaderWriter plan_h(out.Open("plan.h"), program.plan_bytes, "glidepath_plan");
-  out.ReadBack("plan.bin", [&plan_h](const uint8_t* data, std::size_t size) { plan_h.Bytes(data, size); });
-  plan_h.Finish();
-  rows.Write(out.Open("report.json"), program);
-  return program;
+// The line and exit status of a run a signal ended while it planned (nothing written).
+int ReportPlanInterrupted(const PlanInterrupted& stop) {
+  std::fprintf(stderr, "glidepath: interrupted: %s while planning; nothing written\n", SignalName(stop.signal).c_str());
+  return 128 + stop.signal;
 }
 
 std::vector<Path> Paths(const Scenario& scenario) {
@@ -164,35 +126,35 @@ bool OutputChoice::Wants(const std::string& name) const {
 
 int RunPlan(const PlanArgs& args) {
   // A signal ends the run between moves; the temporaries (and DIR, if the run made it) go with
-  // `out` (exit 130, 143), as plain `sim`'s.
+  // `out` (exit 130, 143), as plain `sim`'s. plan.bin is written move by move, each move's
+  // report.json row to a temporary; then plan.h from plan.bin and report.json around the rows.
   const SignalCounter& signals = InstallStopSignals();
   std::optional<OutputDir> out;
+  std::optional<PlanFileSink> plan_bin;
+  PlanReportRows rows;
   std::optional<Program> program;
   try {
-    program = WithGcodeAsItGoes(args.scenario, args.machine, args.tick_hz,
-                                [&](const PlanWith& plan, const LoaderNotes& notes) {
-                                  out.emplace(args.out_dir);
-                                  return PlanIntoFiles(*out, Options(args), plan, notes, signals);
-                                });
-    if (!program) {
-      std::vector<std::string> notes;
-      const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
+    program = PlanAsItGoes(args.scenario, args.machine, args.tick_hz, [&](const Scenario&) {
       out.emplace(args.out_dir);
-      if (PlansAsItGoes(scenario)) {
-        const PlanWith plan = [&scenario](const PlanOptions& options) { return PlanLoaded(scenario, options); };
-        program = PlanIntoFiles(*out, Options(args), plan, [&notes] { return notes; }, signals);
-      } else {
-        program = PlanLoaded(scenario, Options(args));
-        program->notes.insert(program->notes.begin(), notes.begin(), notes.end());
-        WritePlanFiles(*out, *program);
-      }
-    }
+      plan_bin.emplace(*out);
+      PlanOptions options = Options(args);
+      options.plan_sink = &*plan_bin;
+      options.on_move = [&rows, &signals](const Program& planned, const PlannedMove& move) {
+        rows.Add(planned, move);
+        ThrowIfSignalled(signals);
+      };
+      return options;
+    });
     ThrowIfSignalled(signals);
   } catch (const PlanInterrupted& stop) {
+    plan_bin.reset();
     out.reset();
-    std::fprintf(stderr, "glidepath: interrupted: %s while planning; nothing written\n", SignalName(stop.signal).c_str());
-    return 128 + stop.signal;
+    return ReportPlanInterrupted(stop);
   }
+  PlanCHeaderWriter plan_h(out->Open("plan.h"), program->plan_bytes, "glidepath_plan");
+  out->ReadBack("plan.bin", [&plan_h](const uint8_t* data, std::size_t size) { plan_h.Bytes(data, size); });
+  plan_h.Finish();
+  rows.Write(out->Open("report.json"), *program);
   out->Commit();
   PrintSummary(*program);
   std::printf("wrote %s, %s, %s\n", out->PathOf("plan.bin").c_str(), out->PathOf("plan.h").c_str(),
@@ -200,28 +162,65 @@ int RunPlan(const PlanArgs& args) {
   return 0;
 }
 
+namespace {
+
+// `sim`'s planning: plan.bin to `plan_bin` and certified as `plan` does it, the setpoints (when
+// wanted) riding on the certification, each move's summary row and speed-panel points kept.
+struct SimPlanning {
+  std::optional<OutputDir> out;
+  std::optional<Scenario> machine;  // the program's, for the fakes' settings
+  std::optional<SetpointsCsvWriter> csv;
+  SimSummaryRows summary;
+  PathSpeedRecorder path_speed;
+};
+
+Program PlanForSim(const PlanArgs& args, const OutputChoice& choice, const SignalCounter& signals,
+                   PlanTempFile& plan_bin, SimPlanning& planning) {
+  return PlanAsItGoes(args.scenario, args.machine, args.tick_hz, [&](const Scenario& head) {
+    planning.machine = MachineOf(head);
+    planning.out.emplace(args.out_dir);
+    PlanOptions options = Options(args);
+    if (choice.Wants("setpoints")) {
+      planning.csv.emplace(planning.out->Open("setpoints.csv"), AxisNames(head), options.tick_hz.value_or(head.tick_hz));
+      options.observer = &*planning.csv;
+    }
+    options.plan_sink = &plan_bin;
+    options.on_move = [&planning, &signals](const Program& program, const PlannedMove& move) {
+      planning.summary.Add(program, move);
+      planning.path_speed.Add(PathSpeedOf(program, move));
+      ThrowIfSignalled(signals);
+    };
+    return options;
+  });
+}
+
+}  // namespace
+
 int RunSim(const PlanArgs& args) {
   const OutputChoice choice(args.outputs, {"setpoints", "summary", "trace", "plot", "plan"});
   // A signal: under --realtime the loop stops the fakes under control; in virtual time it ends
-  // the run, and the uncommitted temporaries go with `out` (exit 130, 143).
+  // the run (while planning too), and the uncommitted temporaries go with `out` (exit 130, 143).
   const SignalCounter& signals = InstallStopSignals();
-  std::vector<std::string> notes;
-  const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz, &notes);
-  OutputDir out(args.out_dir);
-  PlanOptions options = Options(args);
-  std::optional<SetpointsCsvWriter> csv;
-  if (choice.Wants("setpoints")) {
-    csv.emplace(out.Open("setpoints.csv"), AxisNames(scenario), options.tick_hz.value_or(scenario.tick_hz));
-    options.observer = &*csv;
+  PlanTempFile plan_bin(args.scenario + " (plan)");
+  SimPlanning planning;
+  std::optional<Program> planned;
+  try {
+    planned = PlanForSim(args, choice, signals, plan_bin, planning);
+  } catch (const PlanInterrupted& stop) {
+    planning.csv.reset();
+    planning.out.reset();
+    return ReportPlanInterrupted(stop);
   }
-  Program program = PlanLoaded(scenario, options);
-  program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
-  if (csv) csv->Finish();
+  Program& program = *planned;
+  OutputDir& out = *planning.out;
+  if (planning.csv) planning.csv->Finish();
 
-  // The plan through the fake machine: its "sim" settings and scripted "faults" are read (and
-  // refused, with nothing written) before anything runs.
-  const SimSetup sim = ReadSimSetup(scenario, program);
-  Stream stream(program.blob, args.scenario);
+  // The plan through the fake machine, streamed from plan.bin's temporary: its "sim" settings
+  // and scripted "faults" are read (and refused, with nothing written) before anything runs.
+  SimSetup sim = ReadSimSetup(*planning.machine, program);
+  sim.program.path_speed = planning.path_speed.Points();
+  PlanFileSource plan_source(plan_bin);
+  Stream stream(plan_source, args.scenario);
   StreamTickSource source(stream);
   SimRunSettings settings;
   settings.title = "glidepath sim: " + std::filesystem::path(args.scenario).filename().string();
@@ -235,13 +234,12 @@ int RunSim(const PlanArgs& args) {
   if (result.report.outcome == SimOutcome::kInterrupted) return ReportRunEnd(result.report);
 
   if (choice.Wants("summary")) {
-    nlohmann::json summary = SimSummaryJson(program);
-    summary["sim"] = SimResultJson(sim.program, sim.plants, result);
-    summary["sim"]["streamed_fnv1a64"] = result.report.streamed_fnv1a64;
-    summary["sim"]["streamed_ticks"] = result.report.streamed_ticks;
-    out.WriteFile("summary.json", summary.dump(2) + "\n");
+    nlohmann::json sim_json = SimResultJson(sim.program, sim.plants, result);
+    sim_json["streamed_fnv1a64"] = result.report.streamed_fnv1a64;
+    sim_json["streamed_ticks"] = result.report.streamed_ticks;
+    planning.summary.Write(out.Open("summary.json"), program, sim_json);
   }
-  if (choice.Wants("plan")) WritePlanBin(out, program);
+  if (choice.Wants("plan")) plan_bin.CopyTo(out.Open("plan.bin"));
   out.Commit();
   PrintSummary(program);
   std::printf("stream_fnv1a64 %s\n%s", program.certification.stream_fnv1a64.c_str(),

@@ -2,10 +2,14 @@
 #include "load_scenario.h"
 
 #include <cstdio>
+#include <iostream>
+#include <stdexcept>
 
 #include "glidepath/common/input_error.h"
 #include "glidepath/host/gcode/gcode_scenario.h"
 #include "glidepath/host/gcode/machine.h"
+#include "glidepath/host/output/plan_reports.h"
+#include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/scenario/json_input.h"
 
 namespace glidepath::host::cli {
@@ -34,24 +38,6 @@ Scenario LoadScenario(const std::string& file, const std::string& machine, std::
   return std::move(program.scenario);
 }
 
-std::optional<Program> WithGcodeAsItGoes(const std::string& file, const std::string& machine_file,
-                                         std::optional<uint32_t> tick_hz, const PlanUse& use) {
-  if (!IsGcodeFile(file)) return std::nullopt;
-  const Machine machine = ReadGcodeMachine(file, machine_file, tick_hz);
-  for (const AxisSpec& axis : machine.scenario.axes) {
-    if (axis.shaper) return std::nullopt;
-  }
-  GcodeMoves moves(file, machine);
-  const PlanWith plan = [&moves](const PlanOptions& options) {
-    try {
-      return PlanMoves(moves.head(), moves, options);
-    } catch (const InputError& e) {
-      throw moves.AtMove(e);
-    }
-  };
-  return use(plan, [&moves] { return moves.notes(); });
-}
-
 Program PlanLoaded(const Scenario& scenario, const PlanOptions& options) {
   try {
     return PlanScenario(scenario, options);
@@ -60,18 +46,94 @@ Program PlanLoaded(const Scenario& scenario, const PlanOptions& options) {
   }
 }
 
+Scenario MachineOf(const Scenario& scenario) {
+  Scenario machine;
+  machine.file = scenario.file;
+  machine.description = scenario.description;
+  machine.tick_hz = scenario.tick_hz;
+  machine.tolerance_counts = scenario.tolerance_counts;
+  machine.axes = scenario.axes;
+  machine.faults = scenario.faults;
+  machine.sim = scenario.sim;
+  return machine;
+}
+
+namespace {
+
+bool HasShaper(const std::vector<AxisSpec>& axes) {
+  for (const AxisSpec& axis : axes) {
+    if (axis.shaper) return true;
+  }
+  return false;
+}
+
+// A program planned whole (shaped) handed to the takers as a streamed one is: bytes, then moves.
+void HandOver(Program& program, const PlanOptions& options) {
+  options.plan_sink->Append(program.blob.data(), program.blob.size());
+  for (const PlannedMove& move : program.moves) {
+    if (options.on_move) options.on_move(program, move);
+  }
+  std::vector<uint8_t>().swap(program.blob);
+  std::vector<PlannedMove>().swap(program.moves);
+}
+
+PlanOptions Taken(const PlanTakers& takers, const Scenario& head) {
+  PlanOptions options = takers(head);
+  if (options.plan_sink == nullptr) throw std::logic_error("PlanAsItGoes: no plan_sink");
+  options.keep_moves = false;
+  return options;
+}
+
+void NotesFirst(Program& program, const std::vector<std::string>& notes) {
+  program.notes.insert(program.notes.begin(), notes.begin(), notes.end());
+}
+
+}  // namespace
+
+Program PlanAsItGoes(const std::string& file, const std::string& machine_file, std::optional<uint32_t> tick_hz,
+                     const PlanTakers& takers) {
+  if (IsGcodeFile(file)) {
+    const Machine machine = ReadGcodeMachine(file, machine_file, tick_hz);
+    if (!HasShaper(machine.scenario.axes)) {
+      GcodeMoves moves(file, machine);
+      const PlanOptions options = Taken(takers, moves.head());
+      Program program;
+      try {
+        program = PlanMoves(moves.head(), moves, options);
+      } catch (const InputError& e) {
+        throw moves.AtMove(e);
+      }
+      NotesFirst(program, moves.notes());
+      return program;
+    }
+  }
+  std::vector<std::string> notes;
+  const Scenario scenario = LoadScenario(file, machine_file, tick_hz, &notes);
+  const PlanOptions options = Taken(takers, scenario);
+  Program program = PlanLoaded(scenario, options);
+  if (HasShaper(scenario.axes)) HandOver(program, options);
+  NotesFirst(program, notes);
+  return program;
+}
+
 int RunImport(const std::string& program, const std::string& machine_file) {
   if (!IsGcodeFile(program)) throw InputError(program, "", "import reads G-code programs (.ngc .nc .gcode .g .tap)");
   RequireMachine(program, machine_file);
   const Machine machine = ReadMachineFile(machine_file, std::nullopt);
-  const GcodeScenario read = ReadGcodeScenario(program, machine, true);
+  // The whole program read and checked first, each move's object to a temporary as it comes
+  // (memory flat in the program's length), so that a bad block prints nothing.
+  JsonRows moves("import");
+  GcodeMoves read(program, machine, [&moves](const nlohmann::json& move) { moves.Add(move); });
+  while (read.Next()) {
+  }
   // The machine file's own keys, then the moves: a scenario that plans as the program does.
   nlohmann::json scenario = ParseJsonText(ReadTextFile(machine_file), machine_file);
   scenario.erase("gcode");
   scenario["description"] = "imported from " + program;
-  scenario["moves"] = read.moves_json;
-  std::printf("%s\n", scenario.dump(2).c_str());
-  for (const std::string& note : read.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+  scenario["moves"] = JsonRows::Marker();
+  moves.Write(std::cout, scenario);
+  std::cout.flush();
+  for (const std::string& note : read.notes()) std::fprintf(stderr, "note: %s\n", note.c_str());
   return 0;
 }
 

@@ -19,18 +19,23 @@ namespace glidepath::host::cli {
 Scenario LoadScenario(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
                       std::vector<std::string>* notes = nullptr);
 
-// A way to plan a program with given options, and the notes of the loader that read it
-// (complete once it has been planned).
-using PlanWith = std::function<Program(const PlanOptions&)>;
-using LoaderNotes = std::function<std::vector<std::string>()>;
-using PlanUse = std::function<Program(const PlanWith&, const LoaderNotes&)>;
+// What takes a program's outcome as it is planned (PlanOptions: plan_sink, which it must give,
+// on_move, observer), set up once the program's machine is known: `head`, the scenario (a
+// G-code program's machine, named after the program, without moves).
+using PlanTakers = std::function<PlanOptions(const Scenario& head)>;
 
-// A G-code program `file` on the machine file `machine`, planned as its blocks are read
-// (GcodeMoves: PlanMoves pulls them; an error at a move names its block): returns what `use`
-// makes of it. Nothing (`use` not called) for a file that is not G-code (IsGcodeFile), and when
-// the machine has a shaper: shaping needs the whole program (LoadScenario, PlanLoaded). Throws InputError for bad input.
-std::optional<Program> WithGcodeAsItGoes(const std::string& file, const std::string& machine,
-                                         std::optional<uint32_t> tick_hz, const PlanUse& use);
+// `file` (read as LoadScenario reads it) planned with the options `takers` gives, keep_moves
+// false, so that the memory does not grow with the program: a G-code program as its blocks are
+// read (GcodeMoves: an error at a move names its block), a scenario file's moves dropped once
+// planned. A shaped program (any axis with a shaper) is planned whole, since shaping convolves
+// it, and then handed over the same way: its bytes to plan_sink, its moves to on_move. The
+// loader's notes go first in the Program's notes. Throws InputError for bad input; what the
+// takers throw goes through.
+Program PlanAsItGoes(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
+                     const PlanTakers& takers);
+
+// The scenario's machine: everything but its moves.
+Scenario MachineOf(const Scenario& scenario);
 
 // PlanScenario, where an error at a G-code program's move names the block that made it
 // (FILE:LINE:COLUMN, AtMoveSource) rather than its /moves/N.

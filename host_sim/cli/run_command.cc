@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "glidepath/drivers/rig/hardware_rig.h"
@@ -17,17 +18,24 @@
 #include "glidepath/host/sim/simulation.h"
 #include "rig_machine.h"
 #include "load_scenario.h"
+#include "plan_temp_file.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
 
 int RunRun(const RunArgs& args) {
   const drivers::DriverChoice choice = drivers::ParseDriverFlag(args.driver);
-  const Scenario scenario = LoadScenario(args.scenario, args.machine, args.tick_hz);
-  PlanOptions options;
-  options.tick_hz = args.tick_hz;
-  const Program program = PlanLoaded(scenario, options);
-  const std::vector<std::string> names = AxisNames(scenario);
+  // Planned and certified as `plan` does it, plan.bin to a temporary the run streams from.
+  PlanTempFile plan_bin(args.scenario + " (plan)");
+  std::optional<Scenario> scenario;
+  const Program program = PlanAsItGoes(args.scenario, args.machine, args.tick_hz, [&](const Scenario& head) {
+    scenario = MachineOf(head);
+    PlanOptions options;
+    options.tick_hz = args.tick_hz;
+    options.plan_sink = &plan_bin;
+    return options;
+  });
+  const std::vector<std::string> names = AxisNames(*scenario);
 
   // Everything that can refuse (the fakes' settings, the driver's map and devices) comes
   // before the first tick. The scenario's faults play into the fakes only: a real machine
@@ -37,7 +45,7 @@ int RunRun(const RunArgs& args) {
   std::unique_ptr<drivers::HardwareRig> rig;
   std::unique_ptr<RigMachine> machine;
   if (choice.kind == drivers::DriverChoice::Kind::kSim) {
-    sim = std::make_unique<SimSetup>(ReadSimSetup(scenario, program));
+    sim = std::make_unique<SimSetup>(ReadSimSetup(*scenario, program));
     fakes = std::make_unique<SimRig>(sim->program, sim->plants);
   } else {
     rig = drivers::HardwareRig::Create(choice, names, program.tick_hz);
@@ -45,13 +53,14 @@ int RunRun(const RunArgs& args) {
     for (const std::string& warning : rig->warnings()) std::fprintf(stderr, "glidepath: warning: %s\n", warning.c_str());
   }
 
-  Stream stream(program.blob, scenario.file);
+  PlanFileSource plan_source(plan_bin);
+  Stream stream(plan_source, scenario->file);
   StreamTickSource source(stream);
   RealtimeClock clock(program.tick_hz, program.last_tick + 1);
   // Until here a signal ends the process as usual: nothing is enabled and nothing has moved.
   // From here on the loop answers it with the controlled stop.
   const SignalCounter& signals = InstallStopSignals();
-  std::printf("glidepath run: %s, %llu ticks at %u Hz (%.3f s) on %s\n", scenario.file.c_str(),
+  std::printf("glidepath run: %s, %llu ticks at %u Hz (%.3f s) on %s\n", scenario->file.c_str(),
               static_cast<unsigned long long>(program.last_tick + 1), program.tick_hz, program.duration_s(),
               args.driver.c_str());
   std::fflush(stdout);

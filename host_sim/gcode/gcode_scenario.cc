@@ -161,7 +161,8 @@ struct GcodeMoves::State {
 // The blocks remembered: more moves than a look-ahead window holds (planner.cc).
 constexpr std::size_t kRememberedSources = std::size_t{1} << 16;
 
-GcodeMoves::GcodeMoves(const std::string& program_file, const Machine& machine)
+GcodeMoves::GcodeMoves(const std::string& program_file, const Machine& machine,
+                       std::function<void(const json&)> on_json)
     : file_(program_file), machine_(machine), state_(std::make_unique<State>()) {
   head_ = machine.scenario;
   head_.file = program_file;
@@ -169,9 +170,10 @@ GcodeMoves::GcodeMoves(const std::string& program_file, const Machine& machine)
   s.in = OpenProgram(program_file);
   s.reader.emplace(*s.in, program_file, machine_.gcode);
   s.checked = head_;
-  s.assembler.emplace(file_, machine_, s.notes, [this](MoveSpec spec, SourcePosition at, const json&) {
+  s.assembler.emplace(file_, machine_, s.notes, [this, on_json](MoveSpec spec, SourcePosition at, const json& move) {
     State& st = *state_;
     AppendMove(st.checked, spec);  // joins, limits, trigger: as for a scenario's moves
+    if (on_json) on_json(move);
     if (st.checked.moves.size() > 1) st.checked.moves.erase(st.checked.moves.begin());
     st.ready.push_back(std::move(spec));
     st.sources.push_back(at);

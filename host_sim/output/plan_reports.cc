@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "glidepath/common/input_error.h"
 #include "glidepath/profile/profile_desc.h"
@@ -159,64 +160,78 @@ json PlanReportJson(const Program& program) {
   return PlanReportAround(program, std::move(moves));
 }
 
-PlanReportRows::PlanReportRows() : rows_(std::tmpfile()) {
-  if (rows_ == nullptr) throw InputError("report.json", "", std::string("cannot make a temporary file: ") + std::strerror(errno));
+JsonRows::JsonRows(std::string file) : file_(std::move(file)), rows_(std::tmpfile()) {
+  if (rows_ == nullptr) throw InputError(file_, "", std::string("cannot make a temporary file: ") + std::strerror(errno));
 }
 
-PlanReportRows::~PlanReportRows() { std::fclose(rows_); }
+JsonRows::~JsonRows() { std::fclose(rows_); }
 
-void PlanReportRows::Add(const Program& program, const PlannedMove& move) {
-  const std::string row = (count_ == 0 ? "" : ",\n") + IndentedRow(MoveReportJson(program, move));
-  if (std::fwrite(row.data(), 1, row.size(), rows_) != row.size()) {
-    throw InputError("report.json", "", std::string("cannot write a temporary file: ") + std::strerror(errno));
+const std::string& JsonRows::Marker() {
+  static const std::string kMarker = "glidepath: the rows of this array";
+  return kMarker;
+}
+
+void JsonRows::Add(const json& row) {
+  const std::string text = (count_ == 0 ? "" : ",\n") + IndentedRow(row);
+  if (std::fwrite(text.data(), 1, text.size(), rows_) != text.size()) {
+    throw InputError(file_, "", std::string("cannot write a temporary file: ") + std::strerror(errno));
   }
   ++count_;
 }
 
-void PlanReportRows::Write(std::ostream& out, const Program& program) {
-  // The report with a marker for its moves, dumped as PlanReportJson's, and the rows put there.
-  static const std::string kMarker = "glidepath: the move rows";
-  const std::string text = PlanReportAround(program, kMarker).dump(2);
-  const std::string quoted = "\"" + kMarker + "\"";
+void JsonRows::Write(std::ostream& out, const json& document) {
+  // The document dumped with the marker where the rows go, and the rows put there.
+  const std::string text = document.dump(2);
+  const std::string quoted = "\"" + Marker() + "\"";
   const std::size_t at = text.find(quoted);
-  if (at == std::string::npos || count_ == 0) throw std::logic_error("report.json: no move rows");
+  if (at == std::string::npos) throw std::logic_error(file_ + ": no place for the rows");
   out.write(text.data(), static_cast<std::streamsize>(at));
-  out << "[\n";
-  if (std::fflush(rows_) != 0 || std::fseek(rows_, 0, SEEK_SET) != 0) {
-    throw InputError("report.json", "", std::string("cannot read a temporary file: ") + std::strerror(errno));
+  if (count_ == 0) {
+    out << "[]";
+  } else {
+    out << "[\n";
+    if (std::fflush(rows_) != 0 || std::fseek(rows_, 0, SEEK_SET) != 0) {
+      throw InputError(file_, "", std::string("cannot read a temporary file: ") + std::strerror(errno));
+    }
+    std::vector<char> buffer(1 << 16);
+    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), rows_)) > 0;) {
+      out.write(buffer.data(), static_cast<std::streamsize>(n));
+    }
+    if (std::ferror(rows_) != 0) throw InputError(file_, "", "cannot read a temporary file");
+    out << "\n  ]";
   }
-  std::vector<char> buffer(1 << 16);
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), rows_)) > 0;) {
-    out.write(buffer.data(), static_cast<std::streamsize>(n));
-  }
-  if (std::ferror(rows_) != 0) throw InputError("report.json", "", "cannot read a temporary file");
-  out << "\n  ]";
   out.write(text.data() + at + quoted.size(), static_cast<std::streamsize>(text.size() - at - quoted.size()));
   out << "\n";
 }
 
-json SimSummaryJson(const Program& program) {
+void PlanReportRows::Add(const Program& program, const PlannedMove& move) { rows_.Add(MoveReportJson(program, move)); }
+
+void PlanReportRows::Write(std::ostream& out, const Program& program) {
+  if (rows_.count() == 0) throw std::logic_error("report.json: no move rows");
+  rows_.Write(out, PlanReportAround(program, JsonRows::Marker()));
+}
+
+namespace {
+
+json SimMoveRow(const Program& program, const PlannedMove& move) {
+  return {{"index", move.index},
+          {"last_index", move.last_index},
+          {"profile", ProfileName(move)},
+          {"duration_s", move.duration_s()},
+          {"axes", MoveAxesJson(program, move)}};
+}
+
+// summary.json around its move rows, with the axes' maxima over the moves.
+json SimSummaryAround(const Program& program, const std::vector<double>& max_velocity,
+                      const std::vector<double>& max_acceleration, const std::vector<double>& max_jerk,
+                      json moves) {
   json axes = json::array();
   for (std::size_t a = 0; a < program.axis_count(); ++a) {
-    double v = 0, acc = 0, jerk = 0;
-    for (const PlannedMove& move : program.moves) {
-      v = std::max(v, move.max_velocity[a]);
-      acc = std::max(acc, move.max_acceleration[a]);
-      jerk = std::max(jerk, move.max_jerk[a]);
-    }
     axes.push_back({{"name", program.axes[a].name},
                     {"unit", program.axes[a].unit},
-                    {"max_velocity", v},
-                    {"max_acceleration", acc},
-                    {"max_jerk", jerk}});
-  }
-  json moves = json::array();
-  for (const PlannedMove& move : program.moves) {
-    moves.push_back({{"index", move.index},
-                     {"last_index", move.last_index},
-                     {"profile", ProfileName(move)},
-                     {"duration_s", move.duration_s()},
-                     {"axes", MoveAxesJson(program, move)}});
+                    {"max_velocity", max_velocity.at(a)},
+                    {"max_acceleration", max_acceleration.at(a)},
+                    {"max_jerk", max_jerk.at(a)}});
   }
   const Certification& c = program.certification;
   return json{{"ticks", program.last_tick + 1},
@@ -227,10 +242,50 @@ json SimSummaryJson(const Program& program) {
               {"max_unrounded_deviation_counts", c.max_unrounded_deviation_counts},
               {"stream_fnv1a64", c.stream_fnv1a64},
               {"moves", program.move_count},
-              {"move_list", moves},
+              {"move_list", std::move(moves)},
               {"plan_bytes", program.plan_bytes},
               {"axes", axes},
               {"notes", program.notes}};
+}
+
+// The running per-axis maxima of the moves' figures.
+void KeepMaxima(const PlannedMove& move, std::size_t axes, std::vector<double>* v, std::vector<double>* acc,
+                std::vector<double>* jerk) {
+  v->resize(axes, 0.0);
+  acc->resize(axes, 0.0);
+  jerk->resize(axes, 0.0);
+  for (std::size_t a = 0; a < axes; ++a) {
+    (*v)[a] = std::max((*v)[a], move.max_velocity[a]);
+    (*acc)[a] = std::max((*acc)[a], move.max_acceleration[a]);
+    (*jerk)[a] = std::max((*jerk)[a], move.max_jerk[a]);
+  }
+}
+
+}  // namespace
+
+json SimSummaryJson(const Program& program) {
+  std::vector<double> v(program.axis_count()), acc(program.axis_count()), jerk(program.axis_count());
+  json moves = json::array();
+  for (const PlannedMove& move : program.moves) {
+    KeepMaxima(move, program.axis_count(), &v, &acc, &jerk);
+    moves.push_back(SimMoveRow(program, move));
+  }
+  return SimSummaryAround(program, v, acc, jerk, std::move(moves));
+}
+
+void SimSummaryRows::Add(const Program& program, const PlannedMove& move) {
+  KeepMaxima(move, program.axis_count(), &max_velocity_, &max_acceleration_, &max_jerk_);
+  rows_.Add(SimMoveRow(program, move));
+}
+
+void SimSummaryRows::Write(std::ostream& out, const Program& program, const json& sim) {
+  const std::size_t axes = program.axis_count();
+  max_velocity_.resize(axes, 0.0);
+  max_acceleration_.resize(axes, 0.0);
+  max_jerk_.resize(axes, 0.0);
+  json summary = SimSummaryAround(program, max_velocity_, max_acceleration_, max_jerk_, JsonRows::Marker());
+  summary["sim"] = sim;
+  rows_.Write(out, summary);
 }
 
 }  // namespace glidepath::host

@@ -86,4 +86,41 @@ void PlotRecorder::Merge() {
   bucket_ticks_ *= 2;
 }
 
+PathSpeedRecorder::PathSpeedRecorder(size_t capacity) : capacity_(capacity) {
+  GLIDEPATH_ASSERT(capacity >= 2 && capacity % 2 == 0);
+}
+
+void PathSpeedRecorder::Join(PathSpeedPoint* into, const PathSpeedPoint& next) {
+  into->v = std::max(into->v, next.v);
+  into->v_limit = std::min(into->v_limit, next.v_limit);
+}
+
+void PathSpeedRecorder::Add(const std::vector<PathSpeedPoint>& points) {
+  for (const PathSpeedPoint& p : points) {
+    if (pending_count_ == 0) {
+      pending_ = p;
+    } else {
+      Join(&pending_, p);
+    }
+    if (++pending_count_ < stride_) continue;
+    if (points_.size() == capacity_) {
+      for (size_t k = 0; 2 * k < points_.size(); ++k) {
+        points_[k] = points_[2 * k];
+        Join(&points_[k], points_[2 * k + 1]);
+      }
+      points_.resize(capacity_ / 2);
+      stride_ *= 2;
+      continue;  // pending_ goes on to the doubled stride
+    }
+    points_.push_back(pending_);
+    pending_count_ = 0;
+  }
+}
+
+std::vector<PathSpeedPoint> PathSpeedRecorder::Points() const {
+  std::vector<PathSpeedPoint> out = points_;
+  if (pending_count_ > 0) out.push_back(pending_);
+  return out;
+}
+
 }  // namespace glidepath::host

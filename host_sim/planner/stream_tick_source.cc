@@ -69,20 +69,27 @@ SimProgram MakeSimProgram(const Program& program) {
 std::vector<PathSpeedPoint> PathSpeedOverTime(const Program& program) {
   std::vector<PathSpeedPoint> out;
   for (const PlannedMove& move : program.moves) {
-    if (!move.optimal) continue;
-    const double start = static_cast<double>(move.start_tick) / program.tick_hz, duration = move.duration_s();
-    const double length = move.table->length();
-    // Each point of the curve at the instant the profile reaches its arc length (s(tau) is
-    // non-decreasing: bisection), the speed as the move runs it (stretched to whole ticks).
-    for (const SpeedCurvePoint& p : move.optimal->curve) {
-      double lo = 0, hi = 1;
-      for (int it = 0; it < 50; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (move.profile->Evaluate(mid).s * length < p.s ? lo : hi) = mid;
-      }
-      const double v = length * move.profile->Evaluate(hi).ds_dtau / duration;
-      out.push_back({start + hi * duration, v, p.v_limit});
+    const std::vector<PathSpeedPoint> points = PathSpeedOf(program, move);
+    out.insert(out.end(), points.begin(), points.end());
+  }
+  return out;
+}
+
+std::vector<PathSpeedPoint> PathSpeedOf(const Program& program, const PlannedMove& move) {
+  std::vector<PathSpeedPoint> out;
+  if (!move.optimal) return out;
+  const double start = static_cast<double>(move.start_tick) / program.tick_hz, duration = move.duration_s();
+  const double length = move.table->length();
+  // Each point of the curve at the instant the profile reaches its arc length (s(tau) is
+  // non-decreasing: bisection), the speed as the move runs it (stretched to whole ticks).
+  for (const SpeedCurvePoint& p : move.optimal->curve) {
+    double lo = 0, hi = 1;
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (move.profile->Evaluate(mid).s * length < p.s ? lo : hi) = mid;
     }
+    const double v = length * move.profile->Evaluate(hi).ds_dtau / duration;
+    out.push_back({start + hi * duration, v, p.v_limit});
   }
   return out;
 }

@@ -1,6 +1,7 @@
 // A G-code program as a scenario: toolpath moves turned into scenario moves, one function deciding how.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,8 +39,11 @@ GcodeScenario ReadGcodeScenario(const std::string& program_file, const Machine& 
 // ReadGcodeScenario checks it (the reader's errors thrown by Next, "FILE:LINE:COLUMN").
 class GcodeMoves final : public MoveSource {
  public:
-  // Throws InputError (PROGRAM: cannot open).
-  GcodeMoves(const std::string& program_file, const Machine& machine);
+  // Throws InputError (PROGRAM: cannot open). `on_json`, when given, sees each move's scenario
+  // object (ScenarioMoveOf with its dwell and trigger) once it is checked, in order, as
+  // ReadGcodeScenario keeps it for `glidepath import`.
+  GcodeMoves(const std::string& program_file, const Machine& machine,
+             std::function<void(const nlohmann::json&)> on_json = {});
   ~GcodeMoves() override;
 
   std::optional<MoveSpec> Next() override;

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,29 +19,60 @@ nlohmann::json PlanReportJson(const Program& program);
 // Its row for one move.
 nlohmann::json MoveReportJson(const Program& program, const PlannedMove& move);
 
+// A JSON array too long to hold: each value's text, as it stands at depth 2 of a dump(2) (a
+// key's array in the top-level object), goes to an anonymous temporary file (std::tmpfile, gone
+// with the process however it ends) as it comes, and Write puts the document around them: the
+// same text as document.dump(2) + "\n" with the values held in place of Marker(). `file` names
+// the output in the InputError thrown when the temporary cannot be made, written or read.
+class JsonRows {
+ public:
+  explicit JsonRows(std::string file);
+  ~JsonRows();
+  JsonRows(const JsonRows&) = delete;
+  JsonRows& operator=(const JsonRows&) = delete;
+
+  void Add(const nlohmann::json& row);
+  std::size_t count() const { return count_; }
+  // `document` holds Marker() as the value of one top-level key: the rows go there.
+  void Write(std::ostream& out, const nlohmann::json& document);
+  static const std::string& Marker();
+
+ private:
+  std::string file_;
+  std::FILE* rows_;
+  std::size_t count_ = 0;
+};
+
 // report.json for a program whose moves are not held (PlanOptions::keep_moves false): each
-// move's row goes to an anonymous temporary file (std::tmpfile, gone with the process however it
-// ends) as it is planned, and Write puts the report together around them, the same text as
-// PlanReportJson(program).dump(2) + "\n" would be with the moves held. Throws InputError
-// ("report.json") when the temporary file cannot be made, written or read.
+// move's row goes to a JsonRows as it is planned, and Write puts the report together around
+// them, the same text as PlanReportJson(program).dump(2) + "\n" would be with the moves held.
 class PlanReportRows {
  public:
-  PlanReportRows();
-  ~PlanReportRows();
-  PlanReportRows(const PlanReportRows&) = delete;
-  PlanReportRows& operator=(const PlanReportRows&) = delete;
-
+  PlanReportRows() : rows_("report.json") {}
   void Add(const Program& program, const PlannedMove& move);
   void Write(std::ostream& out, const Program& program);
 
  private:
-  std::FILE* rows_;
-  std::size_t count_ = 0;
+  JsonRows rows_;
 };
 
 // summary.json: ticks, duration_s, max_deviation_counts, stream_fnv1a64, and per axis
 // max_velocity and max_acceleration in its units (from the reference at the ticks, velocity steps
 // counted over one tick); also the tick rate, the bound and the notes.
 nlohmann::json SimSummaryJson(const Program& program);
+
+// summary.json for a program whose moves are not held: each move's "move_list" row to a
+// JsonRows and the axes' maxima kept as the moves are planned; Write gives the text of
+// SimSummaryJson(program) with `sim` as its "sim", dumped as `glidepath sim` writes it.
+class SimSummaryRows {
+ public:
+  SimSummaryRows() : rows_("summary.json") {}
+  void Add(const Program& program, const PlannedMove& move);
+  void Write(std::ostream& out, const Program& program, const nlohmann::json& sim);
+
+ private:
+  JsonRows rows_;
+  std::vector<double> max_velocity_, max_acceleration_, max_jerk_;  // per axis
+};
 
 }  // namespace glidepath::host

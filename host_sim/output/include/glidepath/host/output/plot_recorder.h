@@ -72,4 +72,26 @@ class PlotRecorder final : public TraceSink {
   std::vector<double> final_actual_;
 };
 
+// The speed panel's points (SimProgram::path_speed) gathered move by move as a program is planned,
+// in bounded memory: every point up to `capacity` (such a panel is drawn exactly as from the held
+// program); past it neighbours merge pairwise, as PlotRecorder's buckets do, and each kept point
+// then stands for 2^k consecutive ones: the first one's time, their fastest speed and their
+// tightest limit (the panel is some 1,200 pixels wide: a long program's panel keeps its peaks,
+// its scale and the limit that binds, and loses only detail finer than a pixel).
+class PathSpeedRecorder {
+ public:
+  explicit PathSpeedRecorder(size_t capacity = 32768);
+  void Add(const std::vector<PathSpeedPoint>& points);
+  std::vector<PathSpeedPoint> Points() const;
+
+ private:
+  static void Join(PathSpeedPoint* into, const PathSpeedPoint& next);
+
+  size_t capacity_;
+  uint64_t stride_ = 1;  // the points each kept one stands for
+  std::vector<PathSpeedPoint> points_;
+  PathSpeedPoint pending_;  // the next kept point, of pending_count_ < stride_ points so far
+  uint64_t pending_count_ = 0;
+};
+
 }  // namespace glidepath::host

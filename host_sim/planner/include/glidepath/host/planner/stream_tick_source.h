@@ -48,5 +48,7 @@ SimProgram MakeSimProgram(const Program& program);
 
 // The "optimal" moves' path speed against the program's time, beside the maximum-velocity curve.
 std::vector<PathSpeedPoint> PathSpeedOverTime(const Program& program);
+// One move's part of it (none for a move that is not "optimal").
+std::vector<PathSpeedPoint> PathSpeedOf(const Program& program, const PlannedMove& move);
 
 }  // namespace glidepath::host
