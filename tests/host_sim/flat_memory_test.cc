@@ -1,8 +1,11 @@
-// planner/ memory flat in the program length: a generated program pulled move by move
-// (PlanMoves over a MoveSource), its plan written to a sink and its moves dropped once certified,
-// plans 10 times the moves in about the same peak RSS, and gives what PlanScenario gives for the
-// same moves held in a scenario.
+// Memory flat in the program length: a generated program pulled move by move (PlanMoves over a
+// MoveSource), its plan written to a sink and its moves dropped once certified, plans 10 times
+// the moves in about the same peak RSS, and gives what PlanScenario gives for the same moves held
+// in a scenario; `glidepath sim` and `import` (the CLI's commands, run in a child) do the same,
+// through the pieces that keep them flat: the plan run from a temporary file, the summary's
+// rows on a temporary, the speed panel's points bounded.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,13 +18,21 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <fstream>
+#include <sstream>
 
 #include "glidepath/host/scenario/move_source.h"
 #include "glidepath/common/input_error.h"
 #include "glidepath/host/gcode/gcode_scenario.h"
 #include "glidepath/host/gcode/machine.h"
 #include "glidepath/host/planner/plan_encoding.h"
+#include "glidepath/host/output/plan_reports.h"
+#include "glidepath/host/output/plot_recorder.h"
 #include "glidepath/host/planner/program.h"
+#include "glidepath/host/planner/stream.h"
+#include "commands.h"
+#include "load_scenario.h"
+#include "plan_temp_file.h"
 #include "glidepath/host/scenario/scenario.h"
 #include "random_steps.h"
 #include "test_files.h"
@@ -86,25 +97,22 @@ class CountingSink final : public PlanBytesSink {
 
 Scenario Head() { return ParseMachineScenario(MachineJson().dump(), "generated.json", std::nullopt, nullptr); }
 
-// Plans the moves of `make_source()` as glidepath plan does (nothing held), in a child process.
-// Returns the child's peak RSS in KiB (-1 when the plan failed).
-long PeakRssOfPlanning(const std::function<std::unique_ptr<MoveSource>()>& make_source, const Scenario& head) {
+// Runs `work` in a child process, its stdout and stderr to /dev/null. Returns the child's peak
+// RSS in KiB (-1 when `work` returned false or threw).
+long PeakRssOf(const std::function<bool()>& work) {
+  std::fflush(stdout);
   const pid_t child = fork();
   if (child == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
     int code = 1;
     try {
-      const std::unique_ptr<MoveSource> moves = make_source();
-      CountingSink sink;
-      PlanOptions options;
-      options.plan_sink = &sink;
-      options.keep_moves = false;
-      std::size_t rows = 0;
-      options.on_move = [&rows](const Program&, const PlannedMove&) { ++rows; };
-      const Program program = PlanMoves(head, *moves, options);
-      code = program.moves.empty() && rows == program.move_count && sink.bytes == program.plan_bytes ? 0 : 2;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "flat_memory_test: %s\n", e.what());
+      code = work() ? 0 : 2;
+    } catch (...) {
+      code = 3;
     }
+    std::fflush(stdout);
     _exit(code);
   }
   int status = 0;
@@ -112,6 +120,22 @@ long PeakRssOfPlanning(const std::function<std::unique_ptr<MoveSource>()>& make_
   if (child < 0 || wait4(child, &status, 0, &usage) != child) return -1;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
   return usage.ru_maxrss;
+}
+
+// Plans the moves of `make_source()` as glidepath plan does (nothing held), in a child process.
+// Returns the child's peak RSS in KiB (-1 when the plan failed).
+long PeakRssOfPlanning(const std::function<std::unique_ptr<MoveSource>()>& make_source, const Scenario& head) {
+  return PeakRssOf([&] {
+    const std::unique_ptr<MoveSource> moves = make_source();
+    CountingSink sink;
+    PlanOptions options;
+    options.plan_sink = &sink;
+    options.keep_moves = false;
+    std::size_t rows = 0;
+    options.on_move = [&rows](const Program&, const PlannedMove&) { ++rows; };
+    const Program program = PlanMoves(head, *moves, options);
+    return program.moves.empty() && rows == program.move_count && sink.bytes == program.plan_bytes;
+  });
 }
 
 TEST(FlatMemory, PulledMovesPlanAsAScenarioInMemoryDoes) {
@@ -227,6 +251,137 @@ TEST(FlatMemory, AStreamedGcodeProgramPlansAsTheWholeScenarioAndNamesTheBlockOfA
     const std::string what = bad_moves.AtMove(e).what();
     EXPECT_EQ(what.rfind(bad + ":251:1: ", 0), 0u) << what;
   }
+}
+
+// The machine of XyzMachine as a file, for the CLI's commands.
+std::string XyzMachineFile(const std::string& name) {
+  json machine = MachineJson();
+  for (json& axis : machine["axes"]) {
+    const std::string name = axis["name"];
+    axis["name"] = name == "x" ? "X" : name == "y" ? "Y" : "Z";
+    axis["min"] = -1000;
+    axis["max"] = 1000;
+  }
+  return WriteTestFile("flat_memory_test", name, machine.dump());
+}
+
+TEST(FlatMemory, SimOfAGcodeProgramOfTenTimesTheBlocksRunsInTheSamePeakRss) {
+  GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING();
+  const std::string machine = XyzMachineFile("sim_xyz.json");
+  const auto sim = [&machine](std::size_t blocks) {
+    cli::PlanArgs args;
+    args.scenario = WriteTestFile("flat_memory_test", "sim" + std::to_string(blocks) + ".ngc", GcodeProgram(blocks));
+    args.machine = machine;
+    args.out_dir = (std::filesystem::path(GLIDEPATH_BINARY_DIR) / "flat_memory_test" / ("sim_out" + std::to_string(blocks))).string();
+    std::filesystem::remove_all(args.out_dir);
+    // Every output: setpoints.csv on the certification, trace.csv and plot.svg on the run,
+    // summary.json's rows, plan.bin from its temporary.
+    const long peak = PeakRssOf([args] { return cli::RunSim(args) == 0; });
+    std::ifstream summary(args.out_dir + "/summary.json");
+    const json figures = json::parse(summary, nullptr, false);
+    EXPECT_FALSE(figures.is_discarded()) << args.out_dir;
+    if (!figures.is_discarded()) {
+      EXPECT_EQ(figures["sim"]["streamed_fnv1a64"], figures["stream_fnv1a64"]);
+      EXPECT_EQ(figures["sim"]["outcome"], "completed");
+    }
+    return peak;
+  };
+  const long small = sim(1000);
+  const long large = sim(10000);
+  ASSERT_GT(small, 0) << "the sim of 1,000 blocks failed";
+  ASSERT_GT(large, 0) << "the sim of 10,000 blocks failed";
+  std::printf("  peak RSS: 1,000 blocks %ld KiB, 10,000 blocks %ld KiB\n", small, large);
+  // With the moves held the 9,000 more cost 37 MiB here (14,680 -> 52,392 KiB).
+  EXPECT_LT(large - small, 2048) << "KiB of growth";
+}
+
+TEST(FlatMemory, ImportOfTenTimesTheBlocksPrintsInTheSamePeakRss) {
+  GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING();
+  const std::string machine = XyzMachineFile("import_xyz.json");
+  const auto import = [&machine](std::size_t blocks) {
+    const std::string file = WriteTestFile("flat_memory_test", "import" + std::to_string(blocks) + ".ngc", GcodeProgram(blocks));
+    return PeakRssOf([file, machine] { return cli::RunImport(file, machine) == 0; });
+  };
+  const long small = import(1000);
+  const long large = import(10000);
+  ASSERT_GT(small, 0) << "the import of 1,000 blocks failed";
+  ASSERT_GT(large, 0) << "the import of 10,000 blocks failed";
+  std::printf("  peak RSS: 1,000 blocks %ld KiB, 10,000 blocks %ld KiB\n", small, large);
+  // Read whole, the 9,000 more cost 45 MiB here (10,396 -> 56,812 KiB).
+  EXPECT_LT(large - small, 2048) << "KiB of growth";
+}
+
+// The plan run from its temporary file gives the blob's stream; a file cut short is refused.
+TEST(FlatMemory, APlanRunFromItsTemporaryFileStreamsAsTheBlob) {
+  GeneratedChain chain(300);
+  const Program held = PlanMoves(Head(), chain);
+  const auto hash_of = [](Stream& stream) {
+    Fnv1a64 hash;
+    std::vector<AxisSetpoint> setpoints;
+    while (!stream.done()) {
+      stream.Tick(setpoints);
+      for (const AxisSetpoint& s : setpoints) hash.UpdateInt32(s.position);
+    }
+    return hash.Hex();
+  };
+  cli::PlanTempFile file("generated.json (plan)");
+  file.Append(held.blob.data(), held.blob.size() - 1);
+  file.Append(held.blob.data() + held.blob.size() - 1, 1);
+  cli::PlanFileSource source(file);
+  Stream streamed(source, "generated.json");
+  EXPECT_EQ(hash_of(streamed), held.certification.stream_fnv1a64);
+
+  cli::PlanTempFile cut("cut.json (plan)");
+  cut.Append(held.blob.data(), held.blob.size() - 100);
+  cli::PlanFileSource cut_source(cut);
+  EXPECT_THROW(
+      {
+        Stream stream(cut_source, "cut.json");
+        hash_of(stream);
+      },
+      std::exception);
+}
+
+// summary.json from rows on a temporary is the held program's, byte for byte.
+TEST(FlatMemory, SummaryRowsGiveTheHeldProgramsSummary) {
+  GeneratedChain chain(200);
+  const Program held = PlanMoves(Head(), chain);
+  SimSummaryRows rows;
+  for (const PlannedMove& move : held.moves) rows.Add(held, move);
+  const json sim = {{"outcome", "completed"}, {"ticks", held.last_tick + 1}};
+  std::ostringstream text;
+  rows.Write(text, held, sim);
+  json whole = SimSummaryJson(held);
+  whole["sim"] = sim;
+  EXPECT_EQ(text.str(), whole.dump(2) + "\n");
+}
+
+// The speed panel's points: all of them within capacity; past it bounded, with the fastest
+// speed and the tightest limit kept.
+TEST(FlatMemory, PathSpeedPointsStayBoundedAndKeepTheirPeaks) {
+  PathSpeedRecorder within(64), past(64);
+  std::vector<PathSpeedPoint> points;
+  for (int k = 0; k < 1000; ++k) points.push_back({k * 0.001, k == 777 ? 50.0 : k % 10 * 1.0, k == 333 ? 0.5 : 20.0});
+  within.Add(std::vector<PathSpeedPoint>(points.begin(), points.begin() + 64));
+  ASSERT_EQ(within.Points().size(), 64u);
+  for (std::size_t k = 0; k < 64; ++k) EXPECT_EQ(within.Points()[k].t_s, points[k].t_s);
+  for (int k = 0; k < 1000; k += 7) {
+    past.Add(std::vector<PathSpeedPoint>(points.begin() + k, points.begin() + std::min(k + 7, 1000)));
+  }
+  const std::vector<PathSpeedPoint> kept = past.Points();
+  EXPECT_LE(kept.size(), 65u);
+  EXPECT_GE(kept.size(), 16u);
+  double top = 0, lowest_limit = 1e9;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    top = std::max(top, kept[k].v);
+    lowest_limit = std::min(lowest_limit, kept[k].v_limit);
+    if (k > 0) {
+      EXPECT_GT(kept[k].t_s, kept[k - 1].t_s);
+    }
+  }
+  EXPECT_EQ(top, 50.0);
+  EXPECT_EQ(lowest_limit, 0.5);
+  EXPECT_EQ(kept.front().t_s, 0.0);
 }
 
 }  // namespace
