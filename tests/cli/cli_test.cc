@@ -477,6 +477,36 @@ TEST(Cli, GcodeProgramsPlanSimAndImportOnAMachine) {
   EXPECT_NE(no_machine.err.find("needs --machine"), std::string::npos) << no_machine.err;
 }
 
+// sim, run and import read a G-code program as they plan or print it (memory flat in its
+// length): a block that leaves an axis's range long after the first moves were planned (or
+// printed to a temporary) still gives one FILE:LINE:COLUMN line, exit 2, no files, nothing on
+// stdout from import, and nothing moved by run.
+TEST(Cli, ALateBadBlockLeavesSimRunAndImportWithNothing) {
+  const fs::path machine = Write("late_xy.json", R"({"tick_hz": 1000, "axes": [
+    {"name": "X", "unit": "mm", "counts_per_unit": 1000, "min": -10, "max": 10, "v_max": 200, "a_max": 2000},
+    {"name": "Y", "unit": "mm", "counts_per_unit": 1000, "min": -10, "max": 10, "v_max": 200, "a_max": 2000}]})");
+  std::string text = "G21 G90 G61\n";
+  for (int k = 1; k <= 300; ++k) {
+    text += k == 250 ? "G1 X50 Y0 F6000\n" : "G1 X" + std::string(k % 2 == 0 ? "0" : "0.5") + " Y0 F6000\n";
+  }
+  const fs::path program = Write("late_bad.ngc", text + "M2\n");
+  const std::string where = "glidepath: error: " + program.string() + ":251:";
+  const CliRun imported = Glidepath("import " + program.string() + " --machine " + machine.string());
+  EXPECT_EQ(imported.status, 2);
+  EXPECT_EQ(imported.err.rfind(where, 0), 0u) << imported.err;
+  EXPECT_EQ(imported.out, "");
+  const fs::path out = Work() / "late_bad_sim";
+  fs::remove_all(out);
+  const CliRun sim = Glidepath("sim " + program.string() + " --machine " + machine.string() + " -o " + out.string());
+  EXPECT_EQ(sim.status, 2);
+  EXPECT_EQ(sim.err.rfind(where, 0), 0u) << sim.err;
+  EXPECT_FALSE(fs::exists(out));
+  const CliRun run = Glidepath("run " + program.string() + " --machine " + machine.string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err.rfind(where, 0), 0u) << run.err;
+  EXPECT_EQ(run.out.find("glidepath run:"), std::string::npos) << run.out;
+}
+
 // j_max in a G-code machine file: import prints it, plan keeps every axis within it; a planner
 // error at a block (here a dwell too long for the tick counter) names FILE:LINE:COLUMN, exit 2.
 TEST(Cli, GcodeMachineJerkLimitsAndPlannerErrorsAtTheirBlock) {
