@@ -29,13 +29,14 @@ PlanTempFile::~PlanTempFile() {
 void PlanTempFile::Fail(const char* what) const { throw InputError(name_, "", std::string(what) + ": " + std::strerror(errno)); }
 
 void PlanTempFile::Append(const uint8_t* data, std::size_t size) {
-  if (std::fseek(file_, 0, SEEK_END) != 0 || std::fwrite(data, 1, size, file_) != size) Fail("cannot write a temporary file");
+  if (std::fwrite(data, 1, size, file_) != size) Fail("cannot write a temporary file");
   size_ += size;
 }
 
 void PlanTempFile::RewriteHeader(const std::vector<uint8_t>& header) {
+  // Back to the end afterwards: Append writes where the file position is.
   if (std::fseek(file_, 0, SEEK_SET) != 0 || std::fwrite(header.data(), 1, header.size(), file_) != header.size() ||
-      std::fflush(file_) != 0) {
+      std::fseek(file_, 0, SEEK_END) != 0 || std::fflush(file_) != 0) {
     Fail("cannot write a temporary file");
   }
 }
