@@ -198,8 +198,9 @@ Program PlanForSim(const PlanArgs& args, const OutputChoice& choice, const Signa
 
 int RunSim(const PlanArgs& args) {
   const OutputChoice choice(args.outputs, {"setpoints", "summary", "trace", "plot", "plan"});
-  // A signal: under --realtime the loop stops the fakes under control; in virtual time it ends
-  // the run (while planning too), and the uncommitted temporaries go with `out` (exit 130, 143).
+  // A signal while planning ends the command (nothing has moved yet); then, under --realtime,
+  // the loop stops the fakes under control, and in virtual time it ends the run. Either way the
+  // uncommitted temporaries go with `out` (exit 130, 143).
   const SignalCounter& signals = InstallStopSignals();
   PlanTempFile plan_bin(args.scenario + " (plan)");
   SimPlanning planning;
