@@ -41,10 +41,13 @@ struct Sample {
 // On a curved piece, `mid` is the geometry halfway (in u) to the next point, at arc length mid_s:
 // checked as well, since the curvature peaks between points (a blend's middle), where an axis
 // went 0.1 % past the limits the two ends were held to.
+// `straight`: the interval to the next point is a straight piece of constant limits (StraightPiece),
+// solved exactly as one interval and then given its ramps' corners (ExpandStraights).
 struct Node {
   double s = 0;
   Sample left, right;
   bool stop = false;
+  bool straight = false;
   bool has_mid = false;
   double mid_s = 0;
   Sample mid;
@@ -74,6 +77,22 @@ Sample MakeSample(const CubicPiece& piece, int axes, double u, const PathLimits&
   return out;
 }
 
+// Whether a piece is straight: its tangent keeps the direction of its chord (to rounding) and
+// its speed never vanishes, at nine places in u.
+bool StraightPiece(const CubicPiece& piece, int axes) {
+  Point chord{};
+  for (int i = 0; i < axes; ++i) chord[i] = piece.a[i] + piece.b[i] + piece.c[i];
+  const double norm = std::sqrt(Dot(chord, chord, axes));
+  if (!(norm > 0)) return false;
+  for (int k = 0; k <= 8; ++k) {
+    const Point d1 = PieceDerivative(piece, axes, k / 8.0);
+    const double speed = std::sqrt(Dot(d1, d1, axes));
+    if (speed == 0) return false;
+    if (Dot(d1, chord, axes) / (speed * norm) < 1 - 1e-15) return false;
+  }
+  return true;
+}
+
 // How densely a piece's grid is sampled for its turning rate: in the parameter u, which crowds
 // the samples in arc length where the curve slows, as at a blend's sharp middle.
 constexpr int kTurnSamples = 32;
@@ -95,9 +114,17 @@ struct GridPoint {
 // uniform in arc length at the sharpest spot's spacing spent thousands of points on each blend of
 // a short-segment chain); at least kMinIntervalsPerPiece; times `refine`. The points are placed
 // in u and measured by Gauss-Legendre over each half interval, scaled to the table's piece length
-// (inverting the arc length per point cost more than the rest of the grid).
+// (inverting the arc length per point cost more than the rest of the grid). A `straight` piece
+// is one interval, its two ends.
 std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p,
-                                 double max_turn, std::size_t refine) {
+                                 double max_turn, std::size_t refine, bool straight) {
+  if (straight) {
+    std::vector<GridPoint> ends(2);
+    ends[0].s = table.PieceStart(p);
+    ends[1].u = 1.0;
+    ends[1].s = table.PieceStart(p + 1);
+    return ends;
+  }
   const int axes = path.axis_count();
   const CubicPiece& piece = path.piece(p);
   const PathLimits unlimited{};
@@ -147,21 +174,25 @@ std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, 
 }
 
 // The path's grid: each piece's points (PieceGrid), joins shared, a stop at every corner and at
-// every cusp, and at each end that `ends` has at rest.
+// every cusp, and at each end that `ends` has at rest. Without a speed cap (which varies along
+// a piece), a straight piece's limits are the same all along it: it is one `straight` interval.
 std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
                             const PathEndSpeeds& ends, double max_turn, std::size_t refine) {
   const int axes = path.axis_count();
   std::vector<std::vector<GridPoint>> grids(path.piece_count());
+  std::vector<bool> straight(path.piece_count(), false);
   std::size_t count = 1;
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
-    grids[p] = PieceGrid(path, table, p, max_turn, refine);
-    count += grids[p].size() - 1;
+    straight[p] = !limits.speed_cap && StraightPiece(path.piece(p), axes);
+    grids[p] = PieceGrid(path, table, p, max_turn, refine, straight[p]);
+    count += grids[p].size() - 1 + (straight[p] ? 2 : 0);  // ExpandStraights' corners
   }
   std::vector<Node> nodes;
   nodes.reserve(count);  // once: a growing vector of these copied them and faulted pages in again
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
     const CubicPiece& piece = path.piece(p);
     const std::vector<GridPoint>& points = grids[p];
+    const std::size_t piece_start = nodes.empty() ? 0 : nodes.size() - 1;
     const auto sample_at = [&](double s, double u, bool* cusp) {
       Sample sample = MakeSample(piece, axes, u, limits, cusp);
       if (limits.speed_cap) {
@@ -194,6 +225,7 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
       node.stop = cusp;
       nodes.push_back(node);
     }
+    nodes[piece_start].straight = straight[p];
   }
   nodes.front().stop = nodes.front().stop || !(ends.start > 0);
   nodes.back().stop = nodes.back().stop || !(ends.end > 0);
@@ -262,13 +294,11 @@ YRange RangeAt(const std::vector<Row>& rows, double x, double y_max) {
 // programme in two variables. The room hi(x) - lo(x) left for y is concave and piecewise linear,
 // and x = 0 fits (every c >= 0), so Newton's method from x_box along the binding rows steps down
 // onto its largest root, each step one pass over the rows (clipping a polygon by every row cost
-// the square of the rows on a long coarse interval). Each row is loosened by 1e-13 of its size,
-// as rounding would otherwise refuse a tight but feasible corner.
-double LargestControllable(std::vector<Row>& rows, double x_box, double y_max) {
+// the square of the rows on a long coarse interval). The rows come loosened (LoosenRows).
+double LargestControllable(const std::vector<Row>& rows, double x_box, double y_max) {
   if (!(x_box > 0)) return 0;
   const double scale = std::max(x_box, y_max);
-  for (Row& row : rows) {
-    row.c += 1e-13 * std::max({std::fabs(row.a) * scale, std::fabs(row.b) * scale, std::fabs(row.c)});
+  for (const Row& row : rows) {
     if (row.b == 0 && row.a > 0) x_box = std::min(x_box, row.c / row.a);
   }
   double x = x_box;
@@ -284,6 +314,18 @@ double LargestControllable(std::vector<Row>& rows, double x_box, double y_max) {
     x = next;
   }
   return x;
+}
+
+// Each row loosened by 1e-13 of its size at the scale of x and y, as rounding would otherwise
+// refuse a tight but feasible corner. The backward and the forward pass loosen alike: a row
+// whose y coefficient is a rounding's worth of an axis's tangent (where it crosses zero at an
+// interval's start) bounds y by (c - a x) / b, and the x the backward pass found sits on the
+// loosened row, a rounding outside the tight one, whose bound then forced y up to 0.4 % past
+// a_max (the fine solution at a helix's apex, which a merge that followed it closely ran).
+void LoosenRows(std::vector<Row>& rows, double scale) {
+  for (Row& row : rows) {
+    row.c += 1e-13 * std::max({std::fabs(row.a) * scale, std::fabs(row.b) * scale, std::fabs(row.c)});
+  }
 }
 
 // The largest y in [0, y_max] that every row allows with x given (the lower bounds win if
@@ -314,6 +356,7 @@ std::vector<double> SolveIntervals(const std::vector<Node>& nodes,
     // controllable[k] stays 0 at a stop; the start's is the room a start speed has.
     if (nodes[first].stop && !(k == 0 && start_room != nullptr)) continue;
     IntervalRows(nodes, first, last, axes, limits, rows);
+    LoosenRows(rows, std::max(nodes[first].right.x_velocity, controllable[k + 1]));
     // The search starts at the start's own cap: every later sample is a row of its own, which
     // lets a braking start be faster than the caps it slows down to (the lowest cap over the
     // interval held a coarse braking piece below them all).
@@ -326,9 +369,77 @@ std::vector<double> SolveIntervals(const std::vector<Node>& nodes,
     const std::size_t first = cuts[k], last = cuts[k + 1];
     if (nodes[last].stop) continue;  // x[k + 1] stays 0
     IntervalRows(nodes, first, last, axes, limits, rows);
+    LoosenRows(rows, std::max(nodes[first].right.x_velocity, controllable[k + 1]));
     x[k + 1] = std::max(0.0, LargestNext(rows, x[k], controllable[k + 1]));
   }
   return x;
+}
+
+// The path acceleration a straight piece's sample allows: each axis's a_max (with the margin of
+// its rows) over that axis's share of the tangent.
+double StraightAcceleration(const Sample& sample, int axes, const PathLimits& limits) {
+  double a = kInf;
+  for (int i = 0; i < axes; ++i) {
+    const double t = std::fabs(sample.tangent[i]);
+    if (t > 0) a = std::min(a, limits.a_max[i] * kOptimalLimitMargin / t);
+  }
+  return a;
+}
+
+// The corners of a straight interval's exact motion (ExpandStraights) after the node it starts
+// at: where x = v^2 reaches its peak and where it leaves it.
+struct StraightCorner {
+  std::size_t after = 0;
+  double s = 0, x = 0;
+};
+
+// The grid solved (x at every node) with each straight interval's exact motion in it: from x0
+// at its start to x1 at its end, x = v^2 rises at the piece's path acceleration to the highest
+// peak both ends reach (at most its cap), cruises there, and falls, each part possibly empty,
+// and the corners of that are added as points of the same limits. One interval gives exactly
+// the ends a straight piece allows (|x1 - x0| <= 2 a width, both within the cap), so its grid
+// needs no more points; x is then linear between all points, as the merge and Duration take it.
+// In place, back to front: BuildGrid reserved room for two corners per straight interval (a new
+// vector of the grid's nodes cost more in copies and page faults than the solve).
+void ExpandStraights(std::vector<Node>* nodes, std::vector<double>* x, int axes,
+                     const PathLimits& limits) {
+  std::vector<StraightCorner> corners;
+  for (std::size_t k = 0; k + 1 < nodes->size(); ++k) {
+    Node& from = (*nodes)[k];
+    if (!from.straight) continue;
+    from.straight = false;
+    const Node& to = (*nodes)[k + 1];
+    const double width = to.s - from.s, x0 = (*x)[k], x1 = (*x)[k + 1];
+    const double accel = StraightAcceleration(from.right, axes, limits);
+    const double cap = std::min(from.right.x_velocity, to.left.x_velocity);
+    const double peak = std::max({std::min(cap, (x0 + x1 + 2 * accel * width) / 2), x0, x1});
+    const double rise = (peak - x0) / (2 * accel), fall = (peak - x1) / (2 * accel);
+    const double least = 1e-9 * width;  // shorter phases are rounding (a triangle's cruise)
+    double placed = 0;
+    if (rise > least && rise < width - least) {
+      corners.push_back({k, from.s + rise, peak});
+      placed = rise;
+    }
+    if (fall > least && width - fall > placed + least) corners.push_back({k, to.s - fall, peak});
+  }
+  if (corners.empty()) return;
+  const std::size_t old_size = nodes->size();
+  nodes->resize(old_size + corners.size());
+  x->resize(old_size + corners.size());
+  std::size_t write = nodes->size();
+  std::size_t next = corners.size();
+  for (std::size_t k = old_size; k-- > 0;) {
+    for (; next > 0 && corners[next - 1].after == k; --next) {
+      Node& corner = (*nodes)[--write];
+      corner = Node{};
+      corner.s = corners[next - 1].s;
+      corner.left = corner.right = (*nodes)[k].right;
+      (*x)[write] = corners[next - 1].x;
+    }
+    if (write == k + 1 && next == 0) break;  // every node before is where it was
+    (*nodes)[--write] = (*nodes)[k];
+    (*x)[write] = (*x)[k];
+  }
 }
 
 double Duration(const std::vector<Node>& nodes, const std::vector<std::size_t>& cuts, const std::vector<double>& x) {
@@ -767,21 +878,25 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
       BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine);
   if (nodes.front().stop && ends.start > 0)
     throw std::invalid_argument("the path starts at a cusp: it cannot start moving");
+  // Straight intervals are exact already: a grid of nothing else gains nothing by refining.
+  const bool bends = std::any_of(nodes.begin(), nodes.end() - 1, [](const Node& n) { return !n.straight; });
   double room = 0;
   std::vector<double> x = SolveIntervals(nodes, AllCuts(nodes.size()), axes, limits, ends, &room);
+  ExpandStraights(&nodes, &x, axes, limits);
   double fine = Duration(nodes, AllCuts(nodes.size()), x);
   // Said at once: merging a grid without motion took minutes on 2^19 intervals, to this end.
   if (!std::isfinite(fine)) {
     throw std::invalid_argument("the limits allow no motion along this path");
   }
-  double change = 1;
-  while (nodes.size() * 2 <= options.max_grid_intervals) {
+  double change = bends ? 1 : 0;
+  while (bends && nodes.size() * 2 <= options.max_grid_intervals) {
     refine *= 2;
     std::vector<Node> finer =
         BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine);
     double finer_room = 0;
     std::vector<double> xf =
         SolveIntervals(finer, AllCuts(finer.size()), axes, limits, ends, &finer_room);
+    ExpandStraights(&finer, &xf, axes, limits);
     const double t = Duration(finer, AllCuts(finer.size()), xf);
     // A finer grid that finds no way through (an interval at rest at both ends, next to a cusp:
     // the 3-D cusp) would only be refined on to 2^19 intervals: keep the last grid that moves.
