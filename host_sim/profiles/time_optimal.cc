@@ -96,8 +96,10 @@ bool StraightPiece(const CubicPiece& piece, int axes) {
 // How densely a piece's grid is sampled for its turning rate: in the parameter u, which crowds
 // the samples in arc length where the curve slows, as at a blend's sharp middle.
 constexpr int kTurnSamples = 32;
-// The Gauss-Legendre points that measure the arc length of each grid interval.
-constexpr int kIntervalGaussPoints = 5;
+// The Gauss-Legendre points that measure the arc length of each half grid interval: three agree
+// with five to 1e-8 of the interval at a piece's coarsest grid (8 intervals) and to 1e-14 on a
+// 90-degree blend's 80, far below what moves a point's limits; five cost 2/3 more.
+constexpr int kIntervalGaussPoints = 3;
 
 // A grid point of one piece: arc length and u, and (where the piece bends) the same halfway in u
 // to the point before.
