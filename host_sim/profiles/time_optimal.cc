@@ -235,24 +235,25 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
 }
 
 // One linear constraint a x + b y <= c on an interval's end speeds squared (x at its start, y at
-// its end).
+// its end); a `band` is also -a x - b y <= c (an axis's acceleration both ways: one entry, read
+// once, with the bounds the two rows gave bit for bit).
 struct Row {
   double a, b, c;
+  bool band;
 };
 
 // The constraints of one sample at fraction f of an interval of length `width`: there
 // x_f = (1 - f) x + f y, the path acceleration is (y - x) / (2 width), and each axis's
 // acceleration is curvature_i x_f + tangent_i (y - x) / (2 width).
 void AddSampleRows(const Sample& sample, double f, double width, int axes, const PathLimits& limits, std::vector<Row>& rows) {
-  rows.push_back({1 - f, f, sample.x_velocity});
+  rows.push_back({1 - f, f, sample.x_velocity, false});
   const double rate = 1 / (2 * width);
   for (int i = 0; i < axes; ++i) {
     const double a = sample.curvature[i] * (1 - f) - sample.tangent[i] * rate;
     const double b = sample.curvature[i] * f + sample.tangent[i] * rate;
     const double limit = limits.a_max[i] * kOptimalLimitMargin;
     if (a == 0 && b == 0) continue;
-    rows.push_back({a, b, limit});
-    rows.push_back({-a, -b, limit});
+    rows.push_back({a, b, limit, true});
   }
 }
 
@@ -278,15 +279,22 @@ struct YRange {
   double hi, hi_slope, lo, lo_slope;
 };
 
+// A band's second row, -a x - b y <= c, bounds y by -(c + a x) / b, on the other side.
 YRange RangeAt(const std::vector<Row>& rows, double x, double y_max) {
   YRange r{y_max, 0.0, 0.0, 0.0};
   for (const Row& row : rows) {
     if (row.b > 0) {
       const double y = (row.c - row.a * x) / row.b;
       if (y < r.hi) r = {y, -row.a / row.b, r.lo, r.lo_slope};
+      if (!row.band) continue;
+      const double y_lo = -(row.c + row.a * x) / row.b;
+      if (y_lo > r.lo) r = {r.hi, r.hi_slope, y_lo, -row.a / row.b};
     } else if (row.b < 0) {
       const double y = (row.c - row.a * x) / row.b;
       if (y > r.lo) r = {r.hi, r.hi_slope, y, -row.a / row.b};
+      if (!row.band) continue;
+      const double y_hi = -(row.c + row.a * x) / row.b;
+      if (y_hi < r.hi) r = {y_hi, -row.a / row.b, r.lo, r.lo_slope};
     }
   }
   return r;
@@ -302,6 +310,7 @@ double LargestControllable(const std::vector<Row>& rows, double x_box, double y_
   const double scale = std::max(x_box, y_max);
   for (const Row& row : rows) {
     if (row.b == 0 && row.a > 0) x_box = std::min(x_box, row.c / row.a);
+    if (row.b == 0 && row.band && row.a < 0) x_box = std::min(x_box, row.c / -row.a);
   }
   double x = x_box;
   for (int step = 0; step < 200; ++step) {
@@ -337,6 +346,9 @@ double LargestNext(const std::vector<Row>& rows, double x, double y_max) {
   for (const Row& r : rows) {
     if (r.b > 0) hi = std::min(hi, (r.c - r.a * x) / r.b);
     if (r.b < 0) lo = std::max(lo, (r.c - r.a * x) / r.b);
+    if (!r.band) continue;
+    if (r.b < 0) hi = std::min(hi, -(r.c + r.a * x) / r.b);
+    if (r.b > 0) lo = std::max(lo, -(r.c + r.a * x) / r.b);
   }
   return std::max(std::min(hi, y_max), std::min(lo, y_max));
 }
