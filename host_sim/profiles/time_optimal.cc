@@ -237,7 +237,10 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
 // One linear constraint a x + b y <= c on an interval's end speeds squared (x at its start, y at
 // its end); a `band` is also -a x - b y <= c (an axis's acceleration both ways: one entry, read
 // once, with the bounds the two rows gave bit for bit).
+// Built in place (emplace_back): a temporary copied in stalled on its store-to-load forwarding
+// and cost more than the solve's passes.
 struct Row {
+  Row(double a_in, double b_in, double c_in, bool band_in) : a(a_in), b(b_in), c(c_in), band(band_in) {}
   double a, b, c;
   bool band;
 };
@@ -246,14 +249,14 @@ struct Row {
 // x_f = (1 - f) x + f y, the path acceleration is (y - x) / (2 width), and each axis's
 // acceleration is curvature_i x_f + tangent_i (y - x) / (2 width).
 void AddSampleRows(const Sample& sample, double f, double width, int axes, const PathLimits& limits, std::vector<Row>& rows) {
-  rows.push_back({1 - f, f, sample.x_velocity, false});
+  rows.emplace_back(1 - f, f, sample.x_velocity, false);
   const double rate = 1 / (2 * width);
   for (int i = 0; i < axes; ++i) {
     const double a = sample.curvature[i] * (1 - f) - sample.tangent[i] * rate;
     const double b = sample.curvature[i] * f + sample.tangent[i] * rate;
     const double limit = limits.a_max[i] * kOptimalLimitMargin;
     if (a == 0 && b == 0) continue;
-    rows.push_back({a, b, limit, true});
+    rows.emplace_back(a, b, limit, true);
   }
 }
 
