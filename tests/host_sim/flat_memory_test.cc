@@ -265,7 +265,7 @@ std::string XyzMachineFile(const std::string& name) {
   return WriteTestFile("flat_memory_test", name, machine.dump());
 }
 
-TEST(FlatMemory, SimOfAGcodeProgramOfTenTimesTheBlocksRunsInTheSamePeakRss) {
+TEST(FlatMemory, SimOfAGcodeProgramOfFourTimesTheBlocksRunsInTheSamePeakRss) {
   GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING();
   const std::string machine = XyzMachineFile("sim_xyz.json");
   const auto sim = [&machine](std::size_t blocks) {
@@ -286,12 +286,15 @@ TEST(FlatMemory, SimOfAGcodeProgramOfTenTimesTheBlocksRunsInTheSamePeakRss) {
     }
     return peak;
   };
-  const long small = sim(1000);
-  const long large = sim(10000);
-  ASSERT_GT(small, 0) << "the sim of 1,000 blocks failed";
-  ASSERT_GT(large, 0) << "the sim of 10,000 blocks failed";
-  std::printf("  peak RSS: 1,000 blocks %ld KiB, 10,000 blocks %ld KiB\n", small, large);
-  // With the moves held the 9,000 more cost 37 MiB here (14,680 -> 52,392 KiB).
+  // Both past the point where the plot's bounded buckets and speed panel are full (a few
+  // thousand blocks), so that the difference is what grows with the program.
+  const long small = sim(10000);
+  const long large = sim(40000);
+  ASSERT_GT(small, 0) << "the sim of 10,000 blocks failed";
+  ASSERT_GT(large, 0) << "the sim of 40,000 blocks failed";
+  std::printf("  peak RSS: 10,000 blocks %ld KiB, 40,000 blocks %ld KiB\n", small, large);
+  // With the moves held 9,000 more blocks cost 37 MiB here (1,000 -> 10,000: 14,680 -> 52,392
+  // KiB); flat, 30,000 more cost under 1 MiB.
   EXPECT_LT(large - small, 2048) << "KiB of growth";
 }
 
