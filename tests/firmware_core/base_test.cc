@@ -68,6 +68,39 @@ TEST(Wide, ProductsMatchNativeInt128) {
   EXPECT_EQ(ToNative(MulS64(INT64_MIN, -1)), -static_cast<__int128>(INT64_MIN));
 }
 
+// ShiftRightRound over the whole 128-bit range and every shift, the least value and exact ties
+// included (it works on the magnitude, 2^127 for the least value).
+TEST(Wide, ShiftRightRoundOverTheWholeRange) {
+  std::mt19937_64 rng(20261217);
+  const auto from_native = [](__int128 v) {
+    return Int128{static_cast<int64_t>(v >> 64), static_cast<uint64_t>(v)};
+  };
+  const __int128 least = static_cast<__int128>(static_cast<unsigned __int128>(1) << 127);
+  // The native rule on the unsigned magnitude, where m + half cannot overflow.
+  const auto native = [](__int128 v, int shift) {
+    const unsigned __int128 m = v < 0 ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
+    const unsigned __int128 q = shift == 0 ? m : (m + (static_cast<unsigned __int128>(1) << (shift - 1))) >> shift;
+    return v < 0 ? -static_cast<__int128>(q) : static_cast<__int128>(q);
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const int bits = static_cast<int>(rng() % 127) + 1;
+    unsigned __int128 m = (static_cast<unsigned __int128>(rng()) << 64) | rng();
+    m &= (static_cast<unsigned __int128>(1) << bits) - 1;
+    const int shift = static_cast<int>(rng() % 127);
+    if (shift > 0 && (rng() & 1)) {  // an exact tie: the bits below the half cleared, it set
+      m = (m >> shift << shift) | (static_cast<unsigned __int128>(1) << (shift - 1));
+      if (bits <= shift) m &= (static_cast<unsigned __int128>(1) << bits) - 1;
+    }
+    const __int128 v = static_cast<__int128>(m) * ((rng() & 1) ? 1 : -1);
+    ASSERT_EQ(ToNative(ShiftRightRound(from_native(v), shift)), native(v, shift))
+        << static_cast<double>(v) << " >> " << shift;
+  }
+  for (int shift = 1; shift <= 126; ++shift) {
+    ASSERT_EQ(ToNative(ShiftRightRound(from_native(least), shift)), native(least, shift)) << shift;
+    ASSERT_EQ(ToNative(ShiftRightRound(from_native(~least), shift)), native(~least, shift)) << shift;
+  }
+}
+
 TEST(Wide, RoundShiftTiesAwayFromZero) {
   EXPECT_EQ(RoundShift(3, 1), 2);    // 1.5 -> 2
   EXPECT_EQ(RoundShift(-3, 1), -2);  // -1.5 -> -2

@@ -54,6 +54,27 @@ TEST(Curve, HornerIsWithinTwoToTheMinus22Counts) {
   EXPECT_LE(worst_slope, std::ldexp(1.0L, -22));
 }
 
+// Horner's steps, (p u) / 2^30 rounded (ties away from zero) plus q, bit for bit against native
+// 128-bit arithmetic: random pieces, both ends of u, and ties (u a power of two below 2^30).
+TEST(Curve, HornerStepsAreTheExactRoundedProducts) {
+  const auto step = [](int64_t p, int32_t u, int64_t q) {
+    const __int128 x = static_cast<__int128>(p) * u;
+    const __int128 half = static_cast<__int128>(1) << 29;
+    return static_cast<int64_t>((x < 0 ? -((-x + half) >> 30) : (x + half) >> 30) + q);
+  };
+  std::mt19937_64 rng(17017);
+  for (int i = 0; i < 100000; ++i) {
+    const CurveCoeffs c = RandomPiece(rng);
+    int32_t u = static_cast<int32_t>(rng() % (uint64_t{1} << 30 | 1));
+    if (i % 4 == 1) u = int32_t{1} << (rng() % 31);
+    if (i % 16 == 3) u = 0;
+    const int64_t want = step(step(step(c.a, u, c.b), u, c.c), u, c.d) * 256;
+    ASSERT_EQ(EvaluatePosition(c, UnitQ2_30::FromRaw(u)).raw(), want) << i;
+    const int64_t slope = step(step(3 * c.a, u, 2 * c.b), u, c.c);
+    ASSERT_EQ(EvaluateDerivative(c, UnitQ2_30::FromRaw(u)).raw(), slope) << i;
+  }
+}
+
 TEST(Curve, EndsAreExact) {
   const CurveCoeffs c{-123456789012345, 98765432109876, 5555555555555, -4444444444444};
   EXPECT_EQ(EvaluatePosition(c, UnitQ2_30::FromRaw(0)).raw(), c.d * 256);

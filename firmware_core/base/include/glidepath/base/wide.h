@@ -86,42 +86,42 @@ constexpr Int128 MulS128S64(Int128 a, int64_t b) {
 }
 
 // num / den rounded by the project's rule (to nearest, ties away from zero); den > 0.
-// Long division of the low word in chunks: each step brings in as many bits as the remainder
-// has leading zeros and divides in 64 bits, so that 32-bit targets need only 64-bit division
-// and a divisor of b bits takes about 64 / (64 - b) steps instead of 64.
-// Out of line: inlined, its long division would be copied into each caller for no gain in time
-// (measured: the same instructions per tick).
+// A magnitude below 2^64 (the common case) takes one 64-bit division. Otherwise the high word's
+// quotient comes first, then the low word's bits are brought in below the remainder r (always
+// below den): 32 at a time when den < 2^32 (r * 2^32 + 32 bits then fits 64 bits), else one at a
+// time (restoring division: cold, small rather than fast). The low word shifts out at the top of
+// q_lo as the quotient's bits come in at the bottom.
+// Out of line: inlined, its long division would be copied into each caller for no gain in time.
 __attribute__((noinline)) constexpr Int128 DivRound(Int128 num, uint64_t den) {
   GLIDEPATH_ASSERT(den != 0);
   const bool negative = num.is_negative();
   const Int128 mag = negative ? Negate(num) : num;
   const uint64_t hi = static_cast<uint64_t>(mag.hi);
-  uint64_t q_hi = hi / den;
-  uint64_t r = hi % den;  // always below den from here on
-  uint64_t q_lo = 0;
-  if (r == 0) {
+  uint64_t q_hi = 0, q_lo = mag.lo, r = 0;
+  if (hi == 0) {
     q_lo = mag.lo / den;
     r = mag.lo % den;
-  } else {
-    uint64_t rest = mag.lo;  // the bits of the low word not yet brought in, at the top
-    int remaining = 64;
-    while (remaining > 0) {
-      const int zeros = r == 0 ? 64 : __builtin_clzll(r);
-      if (zeros == 0) {
-        // r has its top bit set: r * 2 + bit needs a 65th bit, so it surely exceeds den.
-        r = ((r << 1) | (rest >> 63)) - den;
-        q_lo = (q_lo << 1) | 1u;
-        rest <<= 1;
-        --remaining;
-        continue;
-      }
-      const int take = zeros < remaining ? zeros : remaining;
-      const uint64_t chunk = take == 64 ? rest : rest >> (64 - take);
-      const uint64_t value = (take == 64 ? 0 : r << take) | chunk;  // below den * 2^take
-      q_lo = (take == 64 ? 0 : q_lo << take) | (value / den);
+  } else if (den >> 32 == 0) {
+    q_hi = hi / den;
+    r = hi % den;
+    for (int half = 0; half < 2; ++half) {
+      const uint64_t value = (r << 32) | (q_lo >> 32);  // r < den < 2^32: below 2^64
+      q_lo = (q_lo << 32) | (value / den);
       r = value % den;
-      rest = take == 64 ? 0 : rest << take;
-      remaining -= take;
+    }
+  } else {
+    q_hi = hi / den;
+    r = hi % den;
+    for (int bit = 0; bit < 64; ++bit) {
+      // r * 2 + bit < 2 den; past 2^64 (carry) it surely exceeds den, and the wrapped
+      // difference is still the exact one (below den).
+      const bool carry = (r >> 63) != 0;
+      r = (r << 1) | (q_lo >> 63);
+      q_lo <<= 1;
+      if (carry || r >= den) {
+        r -= den;
+        q_lo |= 1u;
+      }
     }
   }
   if (r >= den - r) {  // remainder at least half of den: round the magnitude up
@@ -156,18 +156,28 @@ constexpr Int128 ShiftLeft(Int128 v, int shift) {
 }
 
 // The project's one rounding rule: to nearest, ties away from zero (as C's lround does).
-// Divides v by 2^shift under that rule; shift in 0..126. With h = 2^(shift-1): a value v >= 0
-// gives floor((v + h) / 2^shift); a negative one -floor((-v + h) / 2^shift), which is
-// ceil((v - h) / 2^shift) = floor((v - h + 2^shift - 1) / 2^shift) = floor((v + h - 1) / 2^shift).
-// So one flooring shift serves both signs, and the negative side cannot overflow.
-constexpr Int128 ShiftRightRound(Int128 v, int shift) {
+// Divides v by 2^shift under that rule; shift in 0..126. On the magnitude m = |v| (2^127 for
+// the least value, as 128 unsigned bits): floor((m + 2^(shift-1)) / 2^shift) =
+// (floor(m / 2^(shift-1)) + 1) / 2, floored, so one variable shift and one shift by 1 serve;
+// m / 2^(shift-1) <= 2^127, so the + 1 cannot wrap, and the result is at most 2^126.
+// Out of line: its variable shifts, inlined, were copied into each caller.
+__attribute__((noinline)) constexpr Int128 ShiftRightRound(Int128 v, int shift) {
   if (shift <= 0) return v;
-  const int half_bit = shift - 1;
-  const Int128 half = half_bit < 64
-                          ? Int128{0, uint64_t{1} << half_bit}
-                          : Int128{static_cast<int64_t>(uint64_t{1} << (half_bit - 64)), 0};
-  const Int128 bias = v.is_negative() ? Add(half, Int128{-1, ~uint64_t{0}}) : half;
-  return ShiftRightFloor(Add(v, bias), shift);
+  const bool negative = v.is_negative();
+  const Int128 m = negative ? Negate(v) : v;
+  uint64_t hi = static_cast<uint64_t>(m.hi), lo = m.lo;
+  const int s = shift - 1;
+  if (s >= 64) {
+    lo = hi >> (s - 64);
+    hi = 0;
+  } else if (s > 0) {
+    lo = (lo >> s) | (hi << (64 - s));
+    hi >>= s;
+  }
+  ++lo;
+  if (lo == 0) ++hi;
+  const Int128 q{static_cast<int64_t>(hi >> 1), (lo >> 1) | (hi << 63)};
+  return negative ? Negate(q) : q;
 }
 
 // Divides an int64 by 2^shift, rounding to nearest with ties away from zero; shift in 0..62.
