@@ -8,8 +8,6 @@
 namespace glidepath {
 namespace {
 
-Int128 Wide(int64_t v) { return Int128::FromInt64(v); }
-
 Int128 Abs(Int128 v) { return v.is_negative() ? Negate(v) : v; }
 
 // C(n,2) and C(n,3) for n <= kMaxSegmentTicks (at most 2^31 and 2^47).
@@ -19,23 +17,24 @@ int64_t Choose3(uint32_t n) {
   return static_cast<int64_t>(uint64_t{n} * (n - 1u) / 2u * (n - 2u) / 3u);
 }
 
-// *sum += a * k, exact: every product and sum of this file fits 128 bits.
-void MulAdd(Int128* sum, const Int128& a, int64_t k) {
-  *sum = Add(*sum, k == 1 ? a : MulS128S64(a, k));
-}
-
-// The sum of coeff[i] * x[i], exact. Every quantity below is such a sum over x = (P0, d1, d2, d3)
-// with coefficients of at most 18 C(N,3) < 2^52 for N <= kMaxSegmentTicks, so each product is
-// below 2^115 and the sum of four fits 128 bits. One loop over rows of coefficients for every
-// bound keeps FromDifferences small: it was each formula written out in 128-bit steps, 1.7 KB on
-// the Cortex-M4.
-// Through MulAdd, this file's one 128-bit product (MulS64 inlined into this loop was 0.2 KB more).
-Int128 Dot(const int64_t (&coeff)[4], const int64_t (&x)[4]) {
-  Int128 sum;
-  for (int i = 0; i < 4; ++i) {
-    if (coeff[i] != 0) MulAdd(&sum, Wide(x[i]), coeff[i]);
+// The sum of row[i] * x[i] over i < count, exact. In int64 when no product and no partial sum
+// overflows (then that is the exact sum: the common case, cheap on a 32-bit CPU), otherwise
+// again with 128-bit products. Each caller keeps the true sum below 2^127 (its bound is there),
+// so the 128-bit sum is exact too. One loop, one checked product and one 128-bit product for the
+// whole file, whatever the row.
+Int128 Dot(const int64_t* row, const int64_t* x, int count) {
+  int64_t sum = 0;
+  bool wide = false;
+  for (int i = 0; i < count; ++i) {
+    if (row[i] == 0) continue;
+    int64_t term = 0;
+    wide |= __builtin_mul_overflow(row[i], x[i], &term);
+    wide |= __builtin_add_overflow(sum, term, &sum);
   }
-  return sum;
+  if (!wide) return Int128::FromInt64(sum);
+  Int128 exact;
+  for (int i = 0; i < count; ++i) exact = Add(exact, MulS64(row[i], x[i]));
+  return exact;
 }
 
 // The limits of FromDifferences' rows, for |Dot(row, x)|: a value above `refused` makes the cubic
@@ -111,64 +110,6 @@ uint64_t Magnitude(int64_t v) {
   return position18 < kSaturated && BoundAdd(b, BoundMul(n64, c)) < kSaturated;
 }
 
-// num / den rounded as DivRound does (to nearest, ties away from zero), in 64 bits; den > 0.
-[[gnu::noinline]] int64_t DivRound64(int64_t num, uint64_t den) {
-  const uint64_t m = Magnitude(num);
-  uint64_t q = m / den;
-  const uint64_t r = m % den;
-  if (r >= den - r) ++q;
-  return num < 0 ? static_cast<int64_t>(~q + 1u) : static_cast<int64_t>(q);
-}
-
-// FromNormalized's d1, d2, d3 in 64 bits, when each value a division needs provably fits int64
-// (then those values are the 128-bit path's, and so are the quotients). Sums and products wrap
-// mod 2^64, which is exact for every value whose true magnitude is below 2^63. The bounds, with
-// |e3 N^3| = |d3 N^3 - 6 c3| <= N^3 / 2 and |2 - N| <= N:
-//   |6 c3| <= 12 |c3|;  |d2 * 2N^3| <= 4N |c2| + 12 |c3| + N^4;
-//   |rest| <= |c1| + |c2| + |c3| + C(N,2) |d2| + C(N,3) |d3|.
-// Returns false, writing nothing, when a bound reaches 2^63: the 128-bit path decides then.
-bool NormalizedIn64Bits(int64_t a1, int64_t a2, int64_t a3, uint32_t ticks, int64_t d[3]) {
-  const uint64_t n = ticks, n3 = n * n * n;  // n <= 2^16: n^3 <= 2^48
-  const uint64_t m1 = Magnitude(a1), m2 = Magnitude(a2), m3 = Magnitude(a3);
-  const uint64_t twelve_c3 = BoundMul(12, m3);
-  if (BoundAdd(BoundAdd(BoundMul(4 * n, m2), twelve_c3), BoundMul(n3, n)) >= kSaturated)
-    return false;
-  const uint64_t six_c3 = 6u * static_cast<uint64_t>(a3);
-  const int64_t d3 = DivRound64(static_cast<int64_t>(six_c3), n3);
-  const uint64_t e3_n3 = static_cast<uint64_t>(d3) * n3 - six_c3;
-  const uint64_t d2_2n3 = 2u * (2u * n * static_cast<uint64_t>(a2) + six_c3) + e3_n3 * (2u - n);
-  const int64_t d2 = DivRound64(static_cast<int64_t>(d2_2n3), 2u * n3);
-  const uint64_t choose2 = static_cast<uint64_t>(Choose2(ticks));
-  const uint64_t choose3 = static_cast<uint64_t>(Choose3(ticks));
-  const uint64_t rest_bound =
-      BoundAdd(BoundAdd(BoundAdd(m1, m2), m3),
-               BoundAdd(BoundMul(choose2, Magnitude(d2)), BoundMul(choose3, Magnitude(d3))));
-  if (rest_bound >= kSaturated) return false;
-  const uint64_t rest = static_cast<uint64_t>(a1) + static_cast<uint64_t>(a2) +
-                        static_cast<uint64_t>(a3) - static_cast<uint64_t>(d2) * choose2 -
-                        static_cast<uint64_t>(d3) * choose3;
-  d[0] = DivRound64(static_cast<int64_t>(rest), n);
-  d[1] = d2;
-  d[2] = d3;
-  return true;
-}
-
-// FromHermite's coefficients (there) in 64 bits, when the bound 3 (|p0| + |p1|) +
-// (2 |v0| + |v1|) N on |c2|, which bounds |c1| and |c3| too, stays below 2^63; then
-// NormalizedIn64Bits.
-// Returns false, writing nothing, otherwise (the 128-bit path decides).
-bool HermiteIn64Bits(int64_t p0, int64_t v0, int64_t p1, int64_t v1, uint32_t ticks, int64_t d[3]) {
-  const uint64_t bound =
-      BoundAdd(BoundMul(3, BoundAdd(Magnitude(p0), Magnitude(p1))),
-               BoundMul(BoundAdd(BoundMul(2, Magnitude(v0)), Magnitude(v1)), ticks));
-  if (bound >= kSaturated) return false;
-  const uint64_t n = ticks, u0 = static_cast<uint64_t>(v0), u1 = static_cast<uint64_t>(v1);
-  const uint64_t delta = static_cast<uint64_t>(p1) - static_cast<uint64_t>(p0);
-  const uint64_t c1 = u0 * n, c2 = 3u * delta - (2u * u0 + u1) * n, c3 = (u0 + u1) * n - 2u * delta;
-  return NormalizedIn64Bits(static_cast<int64_t>(c1), static_cast<int64_t>(c2),
-                            static_cast<int64_t>(c3), ticks, d);
-}
-
 }  // namespace
 
 // The bounds, exact in 128 bits over x = (P0, d1, d2, d3):
@@ -213,14 +154,15 @@ Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int6
                 "a bound for every row");
   Int128 end;
   for (size_t i = 0; i < sizeof(kRowBounds) / sizeof(kRowBounds[0]); ++i) {
-    const Int128 value = Dot(rows[i], x);
+    const Int128 value = Dot(rows[i], x, 4);
     if (i == 0) end = value;
     const Int128 magnitude = Abs(value);
     const Bound& bound = kBounds[kRowBounds[i]];
     if (magnitude > bound.refused) return Status::Overflow();
     if (magnitude > bound.feed_forward) feed_forward_fits = false;
   }
-  if (!Dot({0, 0, 1, n}, x).FitsInt64()) return Status::Overflow();
+  const int64_t d2_end[4] = {0, 0, 1, n};
+  if (!Dot(d2_end, x, 4).FitsInt64()) return Status::Overflow();
   return Admitted(x[0], d1, d2, d3, ticks, end.ToInt64Unchecked(), feed_forward_fits);
 }
 
@@ -244,64 +186,51 @@ AxisCubic AxisCubic::Admitted(int64_t p0, int64_t d1, int64_t d2, int64_t d3, ui
 //   d2 = round(d2* + e3 (1 - N/2)): the d3 error then shows as k(k-N)(k-N/2) e3/6, the error
 //        polynomial with roots at both ends and the smallest peak;
 //   d1 = round((end - C(N,2) d2 - C(N,3) d3) / N): lands within N/2 of the requested end.
-Result<AxisCubic> AxisCubic::FromNormalized(int64_t c0, Int128 c1, Int128 c2, Int128 c3,
-                                            uint32_t ticks) {
+// As sums over x = (the caller's four inputs, d3, d2), each quotient of one exact Dot:
+//   d3 = round(6 c3 / N^3);
+//   2 N^3 (d2* + e3 (1 - N/2)) = 2 (2 c2 N + 6 c3) + (d3 N^3 - 6 c3)(2 - N)
+//     = N (4 c2 + 6 c3 + (2 - N) N^2 d3), so d2 = round((4 c2 + 6 c3 + (2 - N) N^2 d3) / (2 N^2))
+//     (the same rational, so the same rounding);
+//   d1 = round((c1 + c2 + c3 - C(N,3) d3 - C(N,2) d2) / N).
+// `rows` gives 6 c3, 4 c2 + 6 c3 and c1 + c2 + c3 over the inputs, each with a sum of coefficient
+// magnitudes at most 12 N + 24 < 2^20; with |x| <= 2^63, (N - 2) N^2 < 2^48 and C(N,3) + C(N,2)
+// < 2^48, every sum is below 2^20 2^63 + 2^48 2^63 < 2^112: Dot is exact.
+Result<AxisCubic> AxisCubic::FromNormalized(int64_t c0, const int64_t (&inputs)[4],
+                                            const int64_t (&rows)[3][4], uint32_t ticks) {
   if (!ValidTicks(ticks)) return Status::InvalidArgument();
-  const int64_t n = static_cast<int64_t>(ticks);
-  const uint64_t n3 = uint64_t{ticks} * ticks * ticks;
-
-  Int128 six_c3;
-  MulAdd(&six_c3, c3, 6);
-  int64_t d3 = 0;
-  if (!RoundedQuotient(six_c3, n3, &d3)) return Status::Overflow();
-
-  // 2 N^3 (d2* + e3 (1 - N/2)) = 2 (2 c2 N + 6 c3) + (d3 N^3 - 6 c3)(2 - N).
-  Int128 ideal_d2_n3 = six_c3;
-  MulAdd(&ideal_d2_n3, c2, 2 * n);
-  Int128 e3_n3 = Negate(six_c3);
-  MulAdd(&e3_n3, Wide(d3), static_cast<int64_t>(n3));
-  Int128 d2_2n3;
-  MulAdd(&d2_2n3, ideal_d2_n3, 2);
-  MulAdd(&d2_2n3, e3_n3, 2 - n);
-  int64_t d2 = 0;
-  if (!RoundedQuotient(d2_2n3, 2 * n3, &d2)) return Status::Overflow();
-
-  // The displacement c1 + c2 + c3 less what d2 and d3 cover.
-  Int128 rest = c1;
-  MulAdd(&rest, c2, 1);
-  MulAdd(&rest, c3, 1);
-  MulAdd(&rest, Wide(d2), -Choose2(ticks));
-  MulAdd(&rest, Wide(d3), -Choose3(ticks));
-  int64_t d1 = 0;
-  if (!RoundedQuotient(rest, static_cast<uint64_t>(n), &d1)) return Status::Overflow();
-
-  return FromDifferences(PositionQ32_32::FromRaw(c0), d1, d2, d3, ticks);
+  const int64_t n = static_cast<int64_t>(ticks), n2 = n * n;
+  const int64_t extra[3][2] = {{0, 0}, {(2 - n) * n2, 0}, {-Choose3(ticks), -Choose2(ticks)}};
+  const uint64_t den[3] = {static_cast<uint64_t>(n2 * n), static_cast<uint64_t>(2 * n2),
+                           static_cast<uint64_t>(n)};
+  int64_t x[7] = {inputs[0], inputs[1], inputs[2], inputs[3]};  // then d3, d2, d1
+  for (int i = 0; i < 3; ++i) {
+    const int64_t row[6] = {rows[i][0], rows[i][1], rows[i][2], rows[i][3], extra[i][0], extra[i][1]};
+    if (!RoundedQuotient(Dot(row, x, 6), den[i], &x[4 + i])) return Status::Overflow();
+  }
+  return FromDifferences(PositionQ32_32::FromRaw(c0), x[6], x[5], x[4], ticks);
 }
 
+// Over (p1, p0, v0, v1), with c1 = v0 N, c2 = 3 (p1 - p0) - (2 v0 + v1) N and
+// c3 = -2 (p1 - p0) + (v0 + v1) N: 6 c3, 4 c2 + 6 c3 = 2 N (v1 - v0), c1 + c2 + c3 = p1 - p0.
 Result<AxisCubic> AxisCubic::FromHermite(PositionQ32_32 p0, VelocityQ32_32 v0, PositionQ32_32 p1,
                                          VelocityQ32_32 v1, uint32_t ticks) {
-  if (!ValidTicks(ticks)) return Status::InvalidArgument();
-  int64_t d[3];
-  if (HermiteIn64Bits(p0.raw(), v0.raw(), p1.raw(), v1.raw(), ticks, d)) {
-    return FromDifferences(p0, d[0], d[1], d[2], ticks);
-  }
-  const int64_t n = static_cast<int64_t>(ticks);
-  // In t = k/N: c1 = v0 N, c2 = 3 (p1 - p0) - (2 v0 + v1) N, c3 = -2 (p1 - p0) + (v0 + v1) N.
-  const int64_t ends[4] = {p1.raw(), p0.raw(), v0.raw(), v1.raw()};
-  const Int128 c1 = Dot({0, 0, n, 0}, ends);
-  const Int128 c2 = Dot({3, -3, -2 * n, -n}, ends);
-  const Int128 c3 = Dot({-2, 2, n, n}, ends);
-  return FromNormalized(p0.raw(), c1, c2, c3, ticks);
+  const int64_t n = static_cast<int64_t>(ticks);  // n <= 2^32: 6 n fits (FromNormalized checks it)
+  return FromNormalized(p0.raw(), {p1.raw(), p0.raw(), v0.raw(), v1.raw()},
+                        {{-12, 12, 6 * n, 6 * n}, {0, 0, -2 * n, 2 * n}, {1, -1, 0, 0}}, ticks);
 }
 
+// Over (c1, c2, c3, 0).
 Result<AxisCubic> AxisCubic::FromPowerBasis(PositionQ32_32 c0, PositionQ32_32 c1,
                                             PositionQ32_32 c2, PositionQ32_32 c3, uint32_t ticks) {
-  return FromNormalized(c0.raw(), Wide(c1.raw()), Wide(c2.raw()), Wide(c3.raw()), ticks);
+  return FromNormalized(c0.raw(), {c1.raw(), c2.raw(), c3.raw(), 0},
+                        {{0, 0, 6, 0}, {0, 4, 6, 0}, {1, 1, 1, 0}}, ticks);
 }
 
 Result<PositionQ32_32> AxisCubic::PositionAt(uint32_t k) const {
   if (k > ticks_) return Status::OutOfRange();
-  const Int128 p = Dot({1, k, Choose2(k), Choose3(k)}, {p0_, d1_, d2_, d3_});
+  const int64_t row[4] = {1, k, Choose2(k), Choose3(k)};
+  const int64_t x[4] = {p0_, d1_, d2_, d3_};
+  const Int128 p = Dot(row, x, 4);
   GLIDEPATH_ASSERT(p.FitsInt64());  // guaranteed by the bound checked at construction
   return PositionQ32_32::FromRaw(p.ToInt64Unchecked());
 }

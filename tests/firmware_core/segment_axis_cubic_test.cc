@@ -284,10 +284,10 @@ ReferenceCubic ReferenceDifferences(int64_t p0, int64_t d1, int64_t d2, int64_t 
   return out;
 }
 
-ReferenceCubic ReferenceHermite(int64_t p0, int64_t v0, int64_t p1, int64_t v1, uint32_t ticks) {
-  const __int128 n = ticks, n3 = n * n * n, delta = static_cast<__int128>(p1) - p0;
-  const __int128 c1 = v0 * n, c2 = 3 * delta - (2 * static_cast<__int128>(v0) + v1) * n;
-  const __int128 c3 = -2 * delta + (static_cast<__int128>(v0) + v1) * n;
+// The documented construction from the normalized coefficients, as written (2 N^3 d2 and all).
+ReferenceCubic ReferenceNormalized(int64_t c0, __int128 c1, __int128 c2, __int128 c3,
+                                   uint32_t ticks) {
+  const __int128 n = ticks, n3 = n * n * n;
   ReferenceCubic overflow;
   overflow.status = Status::Overflow();
   const __int128 d3 = RoundDiv(6 * c3, n3);
@@ -297,8 +297,15 @@ ReferenceCubic ReferenceHermite(int64_t p0, int64_t v0, int64_t p1, int64_t v1, 
   const __int128 d1 =
       RoundDiv(c1 + c2 + c3 - d2 * (n * (n - 1) / 2) - d3 * (n * (n - 1) * (n - 2) / 6), n);
   if (!Fits64(d1)) return overflow;
-  return ReferenceDifferences(p0, static_cast<int64_t>(d1), static_cast<int64_t>(d2),
+  return ReferenceDifferences(c0, static_cast<int64_t>(d1), static_cast<int64_t>(d2),
                               static_cast<int64_t>(d3), ticks);
+}
+
+ReferenceCubic ReferenceHermite(int64_t p0, int64_t v0, int64_t p1, int64_t v1, uint32_t ticks) {
+  const __int128 n = ticks, delta = static_cast<__int128>(p1) - p0;
+  const __int128 c1 = v0 * n, c2 = 3 * delta - (2 * static_cast<__int128>(v0) + v1) * n;
+  const __int128 c3 = -2 * delta + (static_cast<__int128>(v0) + v1) * n;
+  return ReferenceNormalized(p0, c1, c2, c3, ticks);
 }
 
 void ExpectAsReference(const Result<AxisCubic>& got, const ReferenceCubic& want) {
@@ -311,9 +318,10 @@ void ExpectAsReference(const Result<AxisCubic>& got, const ReferenceCubic& want)
   EXPECT_EQ(got->feed_forward_fits(), want.feed_forward_fits);
 }
 
-// The 64-bit fast paths (taken when bounds on the magnitudes show that nothing needs 128 bits)
-// give what the exact construction and checks give, for inputs of every size: 200,000 Hermite
-// segments and 200,000 difference sets, lengths 1 .. 65,536.
+// The 64-bit fast paths (the int64 attempt of every exact sum, the quotients of magnitudes below
+// 2^64, the 64-bit bounds of FromDifferences) and the rearranged quotients (d2 over 2 N^2, not
+// 2 N^3) give what the construction as documented gives, for inputs of every size: 200,000
+// Hermite segments, 200,000 power-basis cubics and 200,000 difference sets, lengths 1 .. 65,536.
 TEST(AxisCubic, FastPathsAgreeWithTheExactConstruction) {
   std::mt19937_64 rng(17004);
   int admitted = 0;
@@ -330,6 +338,20 @@ TEST(AxisCubic, FastPathsAgreeWithTheExactConstruction) {
         << "n=" << n << " p0=" << p0 << " v0=" << v0 << " p1=" << p1 << " v1=" << v1;
   }
   EXPECT_GT(admitted, 20000);
+  int power_admitted = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const uint32_t n = RandomTicks(rng, 1, kMaxSegmentTicks);
+    const int64_t c0 = RandomMagnitude(rng, 63), c1 = RandomMagnitude(rng, 63);
+    const int64_t c2 = RandomMagnitude(rng, 63), c3 = RandomMagnitude(rng, 63);
+    const ReferenceCubic want = ReferenceNormalized(c0, c1, c2, c3, n);
+    power_admitted += want.status.ok() ? 1 : 0;
+    ASSERT_NO_FATAL_FAILURE(ExpectAsReference(
+        AxisCubic::FromPowerBasis(PositionQ32_32::FromRaw(c0), PositionQ32_32::FromRaw(c1),
+                                  PositionQ32_32::FromRaw(c2), PositionQ32_32::FromRaw(c3), n),
+        want))
+        << "n=" << n << " c0=" << c0 << " c1=" << c1 << " c2=" << c2 << " c3=" << c3;
+  }
+  EXPECT_GT(power_admitted, 20000);
   for (int i = 0; i < 200000; ++i) {
     const uint32_t n = RandomTicks(rng, 1, kMaxSegmentTicks);
     const int64_t p0 = RandomMagnitude(rng, 63), d1 = RandomMagnitude(rng, 63);

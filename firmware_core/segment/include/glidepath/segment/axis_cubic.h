@@ -108,8 +108,11 @@ class AxisCubic {
   Result<int32_t> SetpointAt(uint32_t k) const;
 
  private:
-  static Result<AxisCubic> FromNormalized(int64_t c0, Int128 c1, Int128 c2, Int128 c3,
-                                          uint32_t ticks);
+  // The cubic in normalized time from its start c0 and `rows`: 6 c3, 4 c2 + 6 c3 and
+  // c1 + c2 + c3 as sums of coefficients times the four `inputs` (see the .cc).
+  // Returns: as FromHermite.
+  static Result<AxisCubic> FromNormalized(int64_t c0, const int64_t (&inputs)[4],
+                                          const int64_t (&rows)[3][4], uint32_t ticks);
   // The cubic FromDifferences admitted, with its exact end and feed-forward flag.
   static AxisCubic Admitted(int64_t p0, int64_t d1, int64_t d2, int64_t d3, uint32_t ticks,
                             int64_t end, bool feed_forward_fits);
