@@ -17,24 +17,15 @@ int64_t Choose3(uint32_t n) {
   return static_cast<int64_t>(uint64_t{n} * (n - 1u) / 2u * (n - 2u) / 3u);
 }
 
-// The sum of row[i] * x[i] over i < count, exact. In int64 when no product and no partial sum
-// overflows (then that is the exact sum: the common case, cheap on a 32-bit CPU), otherwise
-// again with 128-bit products. Each caller keeps the true sum below 2^127 (its bound is there),
-// so the 128-bit sum is exact too. One loop, one checked product and one 128-bit product for the
-// whole file, whatever the row.
+// The sum of row[i] * x[i] over i < count, exact: each caller keeps the true sum below 2^127
+// (its bound is there). One loop and the one out-of-line 128-bit product for the whole file,
+// whatever the row (an int64 attempt with checked products first took 0.3 KB more flash).
 Int128 Dot(const int64_t* row, const int64_t* x, int count) {
-  int64_t sum = 0;
-  bool wide = false;
+  Int128 sum;
   for (int i = 0; i < count; ++i) {
-    if (row[i] == 0) continue;
-    int64_t term = 0;
-    wide |= __builtin_mul_overflow(row[i], x[i], &term);
-    wide |= __builtin_add_overflow(sum, term, &sum);
+    if (row[i] != 0) sum = Add(sum, MulS64(row[i], x[i]));
   }
-  if (!wide) return Int128::FromInt64(sum);
-  Int128 exact;
-  for (int i = 0; i < count; ++i) exact = Add(exact, MulS64(row[i], x[i]));
-  return exact;
+  return sum;
 }
 
 // The limits of FromDifferences' rows, for |Dot(row, x)|: a value above `refused` makes the cubic
@@ -124,15 +115,14 @@ uint64_t Magnitude(int64_t v) {
 Result<AxisCubic> AxisCubic::FromDifferences(PositionQ32_32 p0, int64_t d1, int64_t d2, int64_t d3,
                                              uint32_t ticks) {
   if (!ValidTicks(ticks)) return Status::InvalidArgument();
+  // P(N) fits int64 when the 64-bit bounds admit the segment, so the wrapping 64-bit sum is
+  // exact then: the low word of the 128-bit one.
   if (SurelyFitsAndFeedsForward(p0.raw(), d1, d2, d3, ticks)) {
-    // P(N) fits int64, so the wrapping 64-bit sum is exact: the low word of the 128-bit one.
     const uint64_t n = ticks;
-    return Admitted(
-        p0.raw(), d1, d2, d3, ticks,
-        static_cast<int64_t>(static_cast<uint64_t>(p0.raw()) + n * static_cast<uint64_t>(d1) +
-                             static_cast<uint64_t>(Choose2(ticks)) * static_cast<uint64_t>(d2) +
-                             static_cast<uint64_t>(Choose3(ticks)) * static_cast<uint64_t>(d3)),
-        true);
+    const uint64_t end = static_cast<uint64_t>(p0.raw()) + n * static_cast<uint64_t>(d1) +
+                         static_cast<uint64_t>(Choose2(ticks)) * static_cast<uint64_t>(d2) +
+                         static_cast<uint64_t>(Choose3(ticks)) * static_cast<uint64_t>(d3);
+    return Admitted(p0.raw(), d1, d2, d3, ticks, static_cast<int64_t>(end), true);
   }
   const int64_t x[4] = {p0.raw(), d1, d2, d3};
   const int64_t n = static_cast<int64_t>(ticks);

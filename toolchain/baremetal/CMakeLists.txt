@@ -28,9 +28,11 @@ set(cpu ${GLIDEPATH_ARM_CPU})
 # streamed image, plan_stream_long_program, links the chunk reader besides and is not held to
 # it). Issue 17's targets are 12288 on the Cortex-M4 and 13312 on the Cortex-M0+; lower these as
 # the core shrinks (toolchain/README.md). The flash cuts reached 12870 and 13978; the segment
-# builder's 64-bit fast paths (the planner stage's instructions halved) add 1702 and 1952.
-set(core_flash_ceiling_cortex-m4 14572)
-set(core_flash_ceiling_cortex-m0plus 15930)
+# builder's 64-bit fast paths (the planner stage's instructions halved) added 1702 and 1952; the
+# compact segment builder and 128-bit helpers (one exact Dot, one normalized builder) took
+# 14572 and 15930 down to 12775 and 13811.
+set(core_flash_ceiling_cortex-m4 12775)
+set(core_flash_ceiling_cortex-m0plus 13811)
 set(core_flash_ceiling "${core_flash_ceiling_${cpu}}")
 
 if(BUILD_TESTING)

@@ -67,7 +67,8 @@ constexpr Int128 Add(Int128 a, Int128 b) {
 constexpr Int128 Sub(Int128 a, Int128 b) { return Add(a, Negate(b)); }
 
 // Full signed product of two int64 values.
-constexpr Int128 MulS64(int64_t a, int64_t b) {
+// Out of line: each inlined copy of its four limb products was 0.1 KB or more.
+__attribute__((noinline)) constexpr Int128 MulS64(int64_t a, int64_t b) {
   const bool negative = (a < 0) != (b < 0);
   const uint64_t ua = a < 0 ? ~static_cast<uint64_t>(a) + 1u : static_cast<uint64_t>(a);
   const uint64_t ub = b < 0 ? ~static_cast<uint64_t>(b) + 1u : static_cast<uint64_t>(b);
