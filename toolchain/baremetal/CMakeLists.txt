@@ -29,9 +29,10 @@ set(cpu ${GLIDEPATH_ARM_CPU})
 # it). Issue 17's targets are 12288 on the Cortex-M4 and 13312 on the Cortex-M0+; lower these as
 # the core shrinks (toolchain/README.md). The flash cuts reached 12870 and 13978; the segment
 # builder's 64-bit fast paths (the planner stage's instructions halved) added 1702 and 1952; the
-# leaner plan reader, profile and arc table took 619 and 623 back.
-set(core_flash_ceiling_cortex-m4 13953)
-set(core_flash_ceiling_cortex-m0plus 15307)
+# leaner plan reader, profile and arc table took 619 and 623 back, the compact segment builder
+# and 128-bit helpers (one exact Dot, one normalized builder) 1797 and 2119 more: 12156 and 13188.
+set(core_flash_ceiling_cortex-m4 12156)
+set(core_flash_ceiling_cortex-m0plus 13188)
 set(core_flash_ceiling "${core_flash_ceiling_${cpu}}")
 
 if(BUILD_TESTING)
