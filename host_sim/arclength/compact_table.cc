@@ -11,6 +11,7 @@
 #include "glidepath/arclength/arc_table.h"
 #include "glidepath/curve/curve.h"
 #include "glidepath/common/message_text.h"
+#include "glidepath/host/arclength/arc_stepper.h"
 #include "glidepath/host/geometry/speed_minima.h"
 
 namespace glidepath::host {
@@ -45,7 +46,9 @@ class Builder {
       const std::int32_t start = RawOf(table_.PieceStart(p)), end = RawOf(table_.PieceStart(p + 1));
       if (end <= start) continue;  // shorter than one step of s: the table steps over it
       std::vector<std::pair<double, std::int32_t>> cuts = {{0.0, start}};
-      for (double u : InteriorSpeedMinima(path_.piece(p), path_.axis_count())) {
+      minima_.resize(p + 1);
+      minima_[p] = InteriorSpeedMinima(path_.piece(p), path_.axis_count());
+      for (double u : minima_[p]) {
         const std::int32_t r = RawOf(table_.LengthTo({p, u}));
         if (r > cuts.back().second && r < end) cuts.push_back({u, r});
       }
@@ -71,8 +74,29 @@ class Builder {
   }
   double LengthOfRaw(double raw) const { return raw / kOneQ30 * length_; }
 
+  // The exact u(s) at one candidate's samples, taken in their order (ascending s, give or take a
+  // raw step): each from the one before by the reference's own stepping (PieceArcStepper), from
+  // the span's start at its table length, instead of the table's inverse from scratch per sample.
+  class ExactWalk {
+   public:
+    ExactWalk(const Builder& b, std::uint32_t piece, double ua)
+        : stepper_(b.path_.piece(piece), b.path_.axis_count(), b.minima_[piece],
+                   1e-13 * std::max(1.0, b.table_.PieceLength(piece)), 1e-6 * std::max(1.0, b.table_.PieceLength(piece))),
+          u_(ua), s_(b.table_.LengthTo({piece, ua})), end_(b.table_.PieceStart(piece + 1)) {}
+    double ParamAt(double s) {
+      double step = 0;
+      u_ = stepper_.Solve(u_, s - s_, end_ - s_, &step);
+      s_ += step;
+      return u_;
+    }
+
+   private:
+    PieceArcStepper stepper_;
+    double u_, s_, end_;
+  };
+
   // The worst axis error, in counts, of the candidate at raw s; counted against the budget.
-  double ErrorAt(const Candidate& c, std::int32_t s_raw) {
+  double ErrorAt(const Candidate& c, std::int32_t s_raw, ExactWalk& exact_walk) {
     if (++samples_evaluated_ > sample_budget_) {
       throw std::runtime_error("piece " + std::to_string(c.span.piece) + " needs more than " +
                                std::to_string(sample_budget_) + " samples to tabulate (working on u = " +
@@ -84,7 +108,7 @@ class Builder {
     const Result<ArcPoint> point =
         InterpolateArcSpan(c.span, Span<const ArcTableEntry>(c.entries.data(), c.entries.size()), s_raw);
     if (!point.ok()) return std::numeric_limits<double>::infinity();
-    const Point exact = path_.Position(table_.ParamAt(LengthOfRaw(s_raw)));
+    const Point exact = PiecePosition(path_.piece(c.span.piece), path_.axis_count(), exact_walk.ParamAt(LengthOfRaw(s_raw)));
     const std::uint32_t axes = curve_.desc.axis_count;
     double worst = 0.0;
     for (std::uint32_t i = 0; i < axes; ++i) {
@@ -134,14 +158,15 @@ class Builder {
       if (k < n) m = std::min(m, MaxSlope(3 * (std::int64_t{c.entries[k + 1].u - c.entries[k].u} << kExtra), c.span.interval_width));
       c.entries[k].du_ds = m;
     }
+    ExactWalk exact(*this, piece, ua);
     for (std::uint32_t k = 0; k <= n; ++k) {
       const std::int32_t at = static_cast<std::int32_t>(ra + (w * k + n / 2) / n);
-      c.max_error = std::max(c.max_error, ErrorAt(c, at));
+      c.max_error = std::max(c.max_error, ErrorAt(c, at, exact));
       ++c.samples;
       if (k == n) break;
       for (std::int64_t j = 0; j < per; ++j) {
         const std::int32_t s = static_cast<std::int32_t>(ra + ((2 * per * k + 2 * j + 1) * w) / (2 * per * n));
-        c.max_error = std::max(c.max_error, ErrorAt(c, s));
+        c.max_error = std::max(c.max_error, ErrorAt(c, s, exact));
         ++c.samples;
       }
     }
@@ -215,6 +240,7 @@ class Builder {
   const std::vector<double>& counts_per_unit_;
   const CompactTableOptions& options_;
   double length_;
+  std::vector<std::vector<double>> minima_;  // per piece, its InteriorSpeedMinima
   CompactArcTable out_;
   std::size_t sample_budget_ = 0;
   std::size_t samples_evaluated_ = 0;

@@ -4,23 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "glidepath/host/arclength/methods.h"
+#include "glidepath/host/arclength/arc_stepper.h"
 #include "glidepath/host/geometry/speed_minima.h"
 
 namespace glidepath::host {
-
-namespace {
-
-// Below this parametric speed (relative to the piece's size) a point counts as a cusp.
-double CuspSpeed(const CubicPiece& piece, int axes) {
-  double scale = 0;
-  for (int i = 0; i < axes; ++i) {
-    scale = std::max({scale, std::fabs(piece.a[i]), std::fabs(piece.b[i]), std::fabs(piece.c[i])});
-  }
-  return 1e-12 * scale;
-}
-
-}  // namespace
 
 ReferenceMove::ReferenceMove(const Path& path, const ArcLengthTable& table, const Profile& profile, double duration_s)
     : path_(&path), table_(&table), profile_(&profile), duration_s_(duration_s) {
@@ -76,80 +63,6 @@ ReferenceState ReferenceMove::At(double tau) const {
 ReferenceCursor::ReferenceCursor(const ReferenceMove& move)
     : move_(move), tolerance_(1e-13 * std::max(1.0, move.length())) {}
 
-double ReferenceCursor::LengthBetween(std::size_t piece, double u0, double u1) const {
-  if (u1 == u0) return 0;
-  const bool reversed = u1 < u0;
-  const double a = reversed ? u1 : u0, b = reversed ? u0 : u1;
-  const CubicPiece& p = move_.path().piece(piece);
-  const int axes = move_.path().axis_count();
-  double sum = 0, from = a;
-  for (double split : move_.SpeedMinima(piece)) {
-    if (split <= from || split >= b) continue;
-    sum += AdaptiveGaussSmoothLength(p, axes, from, split).length;
-    from = split;
-  }
-  sum += AdaptiveGaussSmoothLength(p, axes, from, b).length;
-  return reversed ? -sum : sum;
-}
-
-// The x in piece `piece` with LENGTH(u, x) = delta (clamped to the piece); *length gets
-// LENGTH(u, x). `rest` is the table's length from u to the piece's end, so that the exact rest is
-// integrated only when the step may reach it.
-double ReferenceCursor::Solve(std::size_t piece, double u, double delta, double rest, double* length) const {
-  const CubicPiece& p = move_.path().piece(piece);
-  const int axes = move_.path().axis_count();
-  *length = 0;
-  if (delta == 0) return u;
-  double lo = delta > 0 ? u : 0.0, hi = delta > 0 ? 1.0 : u;
-  if (delta > 0 && delta >= rest - 1e-6 * std::max(1.0, move_.length())) {
-    const double exact_rest = LengthBetween(piece, u, 1.0);
-    if (exact_rest <= delta) {
-      *length = exact_rest;
-      return 1.0;
-    }
-  }
-  // Second-order start: u(sigma) ~ u + delta / |C'| - delta^2 (C'.C'') / (2 |C'|^4).
-  Point d1 = PieceDerivative(p, axes, u);
-  Point d2 = PieceSecondDerivative(p, axes, u);
-  double speed2 = Dot(d1, d1, axes);
-  const double cusp = CuspSpeed(p, axes);
-  double x = 0.5 * (lo + hi);
-  if (speed2 > cusp * cusp) {
-    const double guess = u + delta / std::sqrt(speed2) - delta * delta * Dot(d1, d2, axes) / (2 * speed2 * speed2);
-    if (guess > lo && guess < hi) x = guess;
-  }
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    *length = LengthBetween(piece, u, x);
-    const double f = *length - delta;
-    if (std::fabs(f) <= tolerance_) return x;
-    if (f > 0) {
-      hi = x;
-    } else {
-      lo = x;
-    }
-    d1 = PieceDerivative(p, axes, x);
-    d2 = PieceSecondDerivative(p, axes, x);
-    speed2 = Dot(d1, d1, axes);
-    double next = lo - 1.0;
-    if (speed2 > cusp * cusp) {
-      // Newton with Halley's correction (f' = |C'|, f'' = C'.C'' / |C'|): cubic convergence, so
-      // from a residual below 1e-4 of the step the next one is below 1e-12 of it and needs no
-      // further integration to confirm.
-      const double speed = std::sqrt(speed2);
-      const double curvature = Dot(d1, d2, axes) / speed;
-      next = x - 2 * f * speed / (2 * speed2 - f * curvature);
-      if (next > lo && next < hi && std::fabs(f) <= 1e-4 * std::fabs(delta)) {
-        *length = delta;
-        return next;
-      }
-    }
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (next == x || hi - lo <= 1e-16) return x;
-    x = next;
-  }
-  return x;
-}
-
 ReferenceState ReferenceCursor::Advance(double tau) {
   double arc = 0, rate = 0, accel = 0;
   move_.ArcAt(tau, &arc, &rate, &accel);
@@ -164,7 +77,9 @@ ReferenceState ReferenceCursor::Advance(double tau) {
   const double delta = arc - arc_;
   double step = 0;
   const double rest = table.PieceStart(at_.piece + 1) - arc_;
-  const double u = Solve(at_.piece, at_.u, delta, rest, &step);
+  const PieceArcStepper stepper(move_.path().piece(at_.piece), move_.path().axis_count(), move_.SpeedMinima(at_.piece),
+                                tolerance_, 1e-6 * std::max(1.0, move_.length()));
+  const double u = stepper.Solve(at_.u, delta, rest, &step);
   arc_ += step;
   at_.u = u;
   return move_.Kinematics(at_, arc, rate, accel);

@@ -51,9 +51,9 @@ class ReferenceMove {
 };
 
 // Sequential evaluation for non-decreasing tau, as the certifier walks tick by tick: the inverse
-// of arc length by Newton-Raphson from the previous place (f' = |C'|, with Halley's correction
-// from f'' = C'.C''/|C'|), with LENGTH over the step by adaptive Gauss-Legendre, bracketed and
-// falling back to bisection where |C'| is near zero.
+// of arc length from the previous place by PieceArcStepper (arclength/arc_stepper.h: Newton-Raphson
+// with Halley's correction, LENGTH over the step by adaptive Gauss-Legendre, bracketed, bisection
+// where |C'| is near zero), residual within 1e-13 of max(1, the move's length).
 // Agrees with ReferenceMove::At to about 1e-12 of the move's length.
 class ReferenceCursor {
  public:
@@ -61,9 +61,6 @@ class ReferenceCursor {
   ReferenceState Advance(double tau);
 
  private:
-  double LengthBetween(std::size_t piece, double u0, double u1) const;
-  double Solve(std::size_t piece, double u, double delta, double rest, double* length) const;
-
   const ReferenceMove& move_;
   ChainParam at_{};
   double arc_ = 0;  // arc length from the move's start to at_

@@ -1,0 +1,84 @@
+// PieceArcStepper: bracketed Newton-Halley steps of the arc-length inverse along one piece.
+#include "glidepath/host/arclength/arc_stepper.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "glidepath/host/arclength/methods.h"
+
+namespace glidepath::host {
+
+double CuspSpeed(const CubicPiece& piece, int axes) {
+  double scale = 0;
+  for (int i = 0; i < axes; ++i) {
+    scale = std::max({scale, std::fabs(piece.a[i]), std::fabs(piece.b[i]), std::fabs(piece.c[i])});
+  }
+  return 1e-12 * scale;
+}
+
+double PieceArcStepper::LengthBetween(double u0, double u1) const {
+  if (u1 == u0) return 0;
+  const bool reversed = u1 < u0;
+  const double a = reversed ? u1 : u0, b = reversed ? u0 : u1;
+  double sum = 0, from = a;
+  for (double split : minima_) {
+    if (split <= from || split >= b) continue;
+    sum += AdaptiveGaussSmoothLength(piece_, axes_, from, split).length;
+    from = split;
+  }
+  sum += AdaptiveGaussSmoothLength(piece_, axes_, from, b).length;
+  return reversed ? -sum : sum;
+}
+
+double PieceArcStepper::Solve(double u, double delta, double rest, double* length) const {
+  *length = 0;
+  if (delta == 0) return u;
+  double lo = delta > 0 ? u : 0.0, hi = delta > 0 ? 1.0 : u;
+  if (delta > 0 && delta >= rest - reach_slack_) {
+    const double exact_rest = LengthBetween(u, 1.0);
+    if (exact_rest <= delta) {
+      *length = exact_rest;
+      return 1.0;
+    }
+  }
+  // Second-order start: u(sigma) ~ u + delta / |C'| - delta^2 (C'.C'') / (2 |C'|^4).
+  Point d1 = PieceDerivative(piece_, axes_, u);
+  Point d2 = PieceSecondDerivative(piece_, axes_, u);
+  double speed2 = Dot(d1, d1, axes_);
+  const double cusp = CuspSpeed(piece_, axes_);
+  double x = 0.5 * (lo + hi);
+  if (speed2 > cusp * cusp) {
+    const double guess = u + delta / std::sqrt(speed2) - delta * delta * Dot(d1, d2, axes_) / (2 * speed2 * speed2);
+    if (guess > lo && guess < hi) x = guess;
+  }
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    *length = LengthBetween(u, x);
+    const double f = *length - delta;
+    if (std::fabs(f) <= tolerance_) return x;
+    if (f > 0) {
+      hi = x;
+    } else {
+      lo = x;
+    }
+    d1 = PieceDerivative(piece_, axes_, x);
+    d2 = PieceSecondDerivative(piece_, axes_, x);
+    speed2 = Dot(d1, d1, axes_);
+    double next = lo - 1.0;
+    if (speed2 > cusp * cusp) {
+      // Halley: from a residual below 1e-4 of the step the next one is below about 1e-12 of it.
+      const double speed = std::sqrt(speed2);
+      const double curvature = Dot(d1, d2, axes_) / speed;
+      next = x - 2 * f * speed / (2 * speed2 - f * curvature);
+      if (next > lo && next < hi && std::fabs(f) <= 1e-4 * std::fabs(delta)) {
+        *length = delta;
+        return next;
+      }
+    }
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (next == x || hi - lo <= 1e-16) return x;
+    x = next;
+  }
+  return x;
+}
+
+}  // namespace glidepath::host
