@@ -41,14 +41,19 @@ double PieceArcStepper::Solve(double u, double delta, double rest, double* lengt
       return 1.0;
     }
   }
-  // Second-order start: u(sigma) ~ u + delta / |C'| - delta^2 (C'.C'') / (2 |C'|^4).
+  // Third-order start: with v = |C'|, p = C'.C'' and q = C''.C'' + C'.C''' (C''' = 6a),
+  // u(sigma) ~ u + delta / v - delta^2 p / (2 v^4) + delta^3 (4 p^2 - q v^2) / (6 v^7).
   Point d1 = PieceDerivative(piece_, axes_, u);
   Point d2 = PieceSecondDerivative(piece_, axes_, u);
   double speed2 = Dot(d1, d1, axes_);
   const double cusp = CuspSpeed(piece_, axes_);
   double x = 0.5 * (lo + hi);
   if (speed2 > cusp * cusp) {
-    const double guess = u + delta / std::sqrt(speed2) - delta * delta * Dot(d1, d2, axes_) / (2 * speed2 * speed2);
+    const double speed = std::sqrt(speed2), p = Dot(d1, d2, axes_);
+    double q = Dot(d2, d2, axes_);
+    for (int i = 0; i < axes_; ++i) q += 6 * piece_.a[i] * d1[i];
+    const double third = (4 * p * p - q * speed2) / (6 * speed2 * speed2 * speed2 * speed);
+    const double guess = u + delta / speed - delta * delta * p / (2 * speed2 * speed2) + delta * delta * delta * third;
     if (guess > lo && guess < hi) x = guess;
   }
   for (int iteration = 0; iteration < 200; ++iteration) {
