@@ -10,9 +10,10 @@ namespace {
 // (p * u) / 2^30 rounded by the project's rule, plus q, for u in [0, 2^30]; |p|, |q| <= 2^61 by
 // the coefficient bound, so the sum fits. Exact in 64 bits: with p = hi 2^32 + lo (hi = floor(p /
 // 2^32), lo the low 32 bits), p u = 4 hi u 2^30 + lo u, where 4 hi u is in [-2^63, 2^63 - 2^32]
-// and 0 <= lo u < 2^62 (for any int64 p: the rounded product always fits). Rounding to nearest with ties away from zero is floor((x + h) / 2^30) for
-// x = p u >= 0 and floor((x + h - 1) / 2^30) for x < 0 (h = 2^29), and the integer part
-// 4 hi u leaves the floor unchanged, so only lo u + h (- 1) is divided, in 64 bits.
+// and 0 <= lo u < 2^62 (for any int64 p: the rounded product always fits). Rounding to nearest with
+// ties away from zero is floor((x + h) / 2^30) for x = p u >= 0 and floor((x + h - 1) / 2^30) for x
+// < 0 (h = 2^29), and the integer part 4 hi u leaves the floor unchanged, so only lo u + h (- 1) is
+// divided, in 64 bits.
 int64_t MulAddU(int64_t p, int32_t u_raw, int64_t q) {
   const int64_t u = u_raw;
   const int64_t hi = p >> 32;  // floor(p / 2^32): |hi| <= 2^29

@@ -60,7 +60,8 @@ Status MoveSampler::Sample(uint32_t j, MovePoint* out) {
   const ArcPoint& point = *found;  // one checked access, not one per use
 
   const Curve& curve = move_->curve();
-  GLIDEPATH_TRY(curve.Position(point.piece, point.u, Span<PositionQ32_32>(out->position, axis_count_)));
+  GLIDEPATH_TRY(
+      curve.Position(point.piece, point.u, Span<PositionQ32_32>(out->position, axis_count_)));
 
   // du per tick = du/ds * ds/dtau / K: Q32 * Q32 = Q64, divided by K.
   const Int128 du_per_tick_q64 = DivRound(MulS64(point.du_ds.raw(), profile.ds_dtau.raw()), k);

@@ -194,7 +194,8 @@ Result<AxisCubic> AxisCubic::FromNormalized(int64_t c0, const int64_t (&inputs)[
                            static_cast<uint64_t>(n)};
   int64_t x[7] = {inputs[0], inputs[1], inputs[2], inputs[3]};  // then d3, d2, d1
   for (int i = 0; i < 3; ++i) {
-    const int64_t row[6] = {rows[i][0], rows[i][1], rows[i][2], rows[i][3], extra[i][0], extra[i][1]};
+    const int64_t row[6] = {rows[i][0], rows[i][1],  rows[i][2],
+                            rows[i][3], extra[i][0], extra[i][1]};
     if (!RoundedQuotient(Dot(row, x, 6), den[i], &x[4 + i])) return Status::Overflow();
   }
   return FromDifferences(PositionQ32_32::FromRaw(c0), x[6], x[5], x[4], ticks);

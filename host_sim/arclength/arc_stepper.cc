@@ -53,7 +53,8 @@ double PieceArcStepper::Solve(double u, double delta, double rest, double* lengt
     double q = Dot(d2, d2, axes_);
     for (int i = 0; i < axes_; ++i) q += 6 * piece_.a[i] * d1[i];
     const double third = (4 * p * p - q * speed2) / (6 * speed2 * speed2 * speed2 * speed);
-    const double guess = u + delta / speed - delta * delta * p / (2 * speed2 * speed2) + delta * delta * delta * third;
+    const double guess = u + delta / speed - delta * delta * p / (2 * speed2 * speed2) +
+                         delta * delta * delta * third;
     if (guess > lo && guess < hi) x = guess;
   }
   for (int iteration = 0; iteration < 200; ++iteration) {

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "glidepath/arclength/arc_table.h"
-#include "glidepath/curve/curve.h"
 #include "glidepath/common/message_text.h"
+#include "glidepath/curve/curve.h"
 #include "glidepath/host/arclength/arc_stepper.h"
 #include "glidepath/host/geometry/speed_minima.h"
 
@@ -81,8 +81,11 @@ class Builder {
    public:
     ExactWalk(const Builder& b, std::uint32_t piece, double ua)
         : stepper_(b.path_.piece(piece), b.path_.axis_count(), b.minima_[piece],
-                   1e-13 * std::max(1.0, b.table_.PieceLength(piece)), 1e-6 * std::max(1.0, b.table_.PieceLength(piece))),
-          u_(ua), s_(b.table_.LengthTo({piece, ua})), end_(b.table_.PieceStart(piece + 1)) {}
+                   1e-13 * std::max(1.0, b.table_.PieceLength(piece)),
+                   1e-6 * std::max(1.0, b.table_.PieceLength(piece))),
+          u_(ua),
+          s_(b.table_.LengthTo({piece, ua})),
+          end_(b.table_.PieceStart(piece + 1)) {}
     double ParamAt(double s) {
       double step = 0;
       u_ = stepper_.Solve(u_, s - s_, end_ - s_, &step);
@@ -108,7 +111,8 @@ class Builder {
     const Result<ArcPoint> point =
         InterpolateArcSpan(c.span, Span<const ArcTableEntry>(c.entries.data(), c.entries.size()), s_raw);
     if (!point.ok()) return std::numeric_limits<double>::infinity();
-    const Point exact = PiecePosition(path_.piece(c.span.piece), path_.axis_count(), exact_walk.ParamAt(LengthOfRaw(s_raw)));
+    const Point exact = PiecePosition(path_.piece(c.span.piece), path_.axis_count(),
+                                      exact_walk.ParamAt(LengthOfRaw(s_raw)));
     const std::uint32_t axes = curve_.desc.axis_count;
     double worst = 0.0;
     for (std::uint32_t i = 0; i < axes; ++i) {

@@ -3,8 +3,8 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <optional>
 
@@ -73,7 +73,8 @@ void ThrowIfSignalled(const SignalCounter& signals) {
 
 // The line and exit status of a run a signal ended while it planned (nothing written).
 int ReportPlanInterrupted(const PlanInterrupted& stop) {
-  std::fprintf(stderr, "glidepath: interrupted: %s while planning; nothing written\n", SignalName(stop.signal).c_str());
+  std::fprintf(stderr, "glidepath: interrupted: %s while planning; nothing written\n",
+               SignalName(stop.signal).c_str());
   return 128 + stop.signal;
 }
 
@@ -152,7 +153,8 @@ int RunPlan(const PlanArgs& args) {
     return ReportPlanInterrupted(stop);
   }
   PlanCHeaderWriter plan_h(out->Open("plan.h"), program->plan_bytes, "glidepath_plan");
-  out->ReadBack("plan.bin", [&plan_h](const uint8_t* data, std::size_t size) { plan_h.Bytes(data, size); });
+  out->ReadBack("plan.bin",
+                [&plan_h](const uint8_t* data, std::size_t size) { plan_h.Bytes(data, size); });
   plan_h.Finish();
   rows.Write(out->Open("report.json"), *program);
   out->Commit();
@@ -181,7 +183,8 @@ Program PlanForSim(const PlanArgs& args, const OutputChoice& choice, const Signa
     planning.out.emplace(args.out_dir);
     PlanOptions options = Options(args);
     if (choice.Wants("setpoints")) {
-      planning.csv.emplace(planning.out->Open("setpoints.csv"), AxisNames(head), options.tick_hz.value_or(head.tick_hz));
+      planning.csv.emplace(planning.out->Open("setpoints.csv"), AxisNames(head),
+                           options.tick_hz.value_or(head.tick_hz));
       options.observer = &*planning.csv;
     }
     options.plan_sink = &plan_bin;

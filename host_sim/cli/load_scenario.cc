@@ -90,8 +90,8 @@ void NotesFirst(Program& program, const std::vector<std::string>& notes) {
 
 }  // namespace
 
-Program PlanAsItGoes(const std::string& file, const std::string& machine_file, std::optional<uint32_t> tick_hz,
-                     const PlanTakers& takers) {
+Program PlanAsItGoes(const std::string& file, const std::string& machine_file,
+                     std::optional<uint32_t> tick_hz, const PlanTakers& takers) {
   if (IsGcodeFile(file)) {
     const Machine machine = ReadGcodeMachine(file, machine_file, tick_hz);
     if (!HasShaper(machine.scenario.axes)) {

@@ -31,8 +31,8 @@ using PlanTakers = std::function<PlanOptions(const Scenario& head)>;
 // it, and then handed over the same way: its bytes to plan_sink, its moves to on_move. The
 // loader's notes go first in the Program's notes. Throws InputError for bad input; what the
 // takers throw goes through.
-Program PlanAsItGoes(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
-                     const PlanTakers& takers);
+Program PlanAsItGoes(const std::string& file, const std::string& machine,
+                     std::optional<uint32_t> tick_hz, const PlanTakers& takers);
 
 // The scenario's machine: everything but its moves.
 Scenario MachineOf(const Scenario& scenario);

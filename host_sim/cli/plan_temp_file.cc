@@ -26,7 +26,9 @@ PlanTempFile::~PlanTempFile() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-void PlanTempFile::Fail(const char* what) const { throw InputError(name_, "", std::string(what) + ": " + std::strerror(errno)); }
+void PlanTempFile::Fail(const char* what) const {
+  throw InputError(name_, "", std::string(what) + ": " + std::strerror(errno));
+}
 
 void PlanTempFile::Append(const uint8_t* data, std::size_t size) {
   if (std::fwrite(data, 1, size, file_) != size) Fail("cannot write a temporary file");
@@ -35,14 +37,16 @@ void PlanTempFile::Append(const uint8_t* data, std::size_t size) {
 
 void PlanTempFile::RewriteHeader(const std::vector<uint8_t>& header) {
   // Back to the end afterwards: Append writes where the file position is.
-  if (std::fseek(file_, 0, SEEK_SET) != 0 || std::fwrite(header.data(), 1, header.size(), file_) != header.size() ||
+  if (std::fseek(file_, 0, SEEK_SET) != 0 ||
+      std::fwrite(header.data(), 1, header.size(), file_) != header.size() ||
       std::fseek(file_, 0, SEEK_END) != 0 || std::fflush(file_) != 0) {
     Fail("cannot write a temporary file");
   }
 }
 
 void PlanTempFile::CopyTo(std::ostream& out) {
-  if (std::fflush(file_) != 0 || std::fseek(file_, 0, SEEK_SET) != 0) Fail("cannot read a temporary file");
+  if (std::fflush(file_) != 0 || std::fseek(file_, 0, SEEK_SET) != 0)
+    Fail("cannot read a temporary file");
   std::vector<char> buffer(kReadBytes);
   for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), file_)) > 0;) {
     out.write(buffer.data(), static_cast<std::streamsize>(n));
@@ -52,7 +56,8 @@ void PlanTempFile::CopyTo(std::ostream& out) {
 
 PlanFileSource::PlanFileSource(const PlanTempFile& plan) : plan_(plan) {
   if (std::fflush(plan.file()) != 0 || std::fseek(plan.file(), 0, SEEK_SET) != 0) {
-    throw InputError(plan.name(), "", std::string("cannot read a temporary file: ") + std::strerror(errno));
+    throw InputError(plan.name(), "",
+                     std::string("cannot read a temporary file: ") + std::strerror(errno));
   }
 }
 
@@ -76,7 +81,8 @@ Status PlanFileSource::Require(size_t offset, size_t count) {
 }
 
 bool PlanFileSource::EndsIntactAt(size_t total_bytes) const {
-  return !failed_ && read_ == total_bytes && plan_.size() == total_bytes && crc_.Value() == kCrc32Residue;
+  return !failed_ && read_ == total_bytes && plan_.size() == total_bytes &&
+         crc_.Value() == kCrc32Residue;
 }
 
 }  // namespace glidepath::host::cli

@@ -49,7 +49,9 @@ class PlanFileSource final : public PlanByteSource {
   Status Require(size_t offset, size_t count) override;
   void Release(size_t offset) override { released_ = std::max(released_, offset); }
   Status Prefetch() override { return Status::Ok(); }
-  Span<const uint8_t> window() const override { return Span<const uint8_t>(window_.data(), window_.size()); }
+  Span<const uint8_t> window() const override {
+    return Span<const uint8_t>(window_.data(), window_.size());
+  }
   size_t window_offset() const override { return base_; }
   bool EndsIntactAt(size_t total_bytes) const override;
   PlanStreamKept& kept() override { return kept_; }

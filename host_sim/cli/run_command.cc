@@ -16,9 +16,9 @@
 #include "glidepath/host/scenario/scenario.h"
 #include "glidepath/host/sim/sim_rig.h"
 #include "glidepath/host/sim/simulation.h"
-#include "rig_machine.h"
 #include "load_scenario.h"
 #include "plan_temp_file.h"
+#include "rig_machine.h"
 #include "sim_setup.h"
 
 namespace glidepath::host::cli {
@@ -28,13 +28,14 @@ int RunRun(const RunArgs& args) {
   // Planned and certified as `plan` does it, plan.bin to a temporary the run streams from.
   PlanTempFile plan_bin(args.scenario + " (plan)");
   std::optional<Scenario> scenario;
-  const Program program = PlanAsItGoes(args.scenario, args.machine, args.tick_hz, [&](const Scenario& head) {
-    scenario = MachineOf(head);
-    PlanOptions options;
-    options.tick_hz = args.tick_hz;
-    options.plan_sink = &plan_bin;
-    return options;
-  });
+  const Program program =
+      PlanAsItGoes(args.scenario, args.machine, args.tick_hz, [&](const Scenario& head) {
+        scenario = MachineOf(head);
+        PlanOptions options;
+        options.tick_hz = args.tick_hz;
+        options.plan_sink = &plan_bin;
+        return options;
+      });
   const std::vector<std::string> names = AxisNames(*scenario);
 
   // Everything that can refuse (the fakes' settings, the driver's map and devices) comes
@@ -61,8 +62,8 @@ int RunRun(const RunArgs& args) {
   // From here on the loop answers it with the controlled stop.
   const SignalCounter& signals = InstallStopSignals();
   std::printf("glidepath run: %s, %llu ticks at %u Hz (%.3f s) on %s\n", scenario->file.c_str(),
-              static_cast<unsigned long long>(program.last_tick + 1), program.tick_hz, program.duration_s(),
-              args.driver.c_str());
+              static_cast<unsigned long long>(program.last_tick + 1), program.tick_hz,
+              program.duration_s(), args.driver.c_str());
   std::fflush(stdout);
 
   SimRunOptions run;

@@ -170,18 +170,21 @@ GcodeMoves::GcodeMoves(const std::string& program_file, const Machine& machine,
   s.in = OpenProgram(program_file);
   s.reader.emplace(*s.in, program_file, machine_.gcode);
   s.checked = head_;
-  s.assembler.emplace(file_, machine_, s.notes, [this, on_json](MoveSpec spec, SourcePosition at, const json& move) {
-    State& st = *state_;
-    AppendMove(st.checked, spec);  // joins, limits, trigger: as for a scenario's moves
-    if (on_json) on_json(move);
-    if (st.checked.moves.size() > 1) st.checked.moves.erase(st.checked.moves.begin());
-    st.ready.push_back(std::move(spec));
-    st.sources.push_back(at);
-    if (st.sources.size() > kRememberedSources) {
-      st.sources.pop_front();
-      ++st.first_source;
-    }
-  });
+  s.assembler.emplace(file_, machine_, s.notes,
+                      [this, on_json](MoveSpec spec, SourcePosition at, const json& move) {
+                        State& st = *state_;
+                        AppendMove(st.checked,
+                                   spec);  // joins, limits, trigger: as for a scenario's moves
+                        if (on_json) on_json(move);
+                        if (st.checked.moves.size() > 1)
+                          st.checked.moves.erase(st.checked.moves.begin());
+                        st.ready.push_back(std::move(spec));
+                        st.sources.push_back(at);
+                        if (st.sources.size() > kRememberedSources) {
+                          st.sources.pop_front();
+                          ++st.first_source;
+                        }
+                      });
 }
 
 GcodeMoves::~GcodeMoves() = default;

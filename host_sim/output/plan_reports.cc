@@ -8,9 +8,9 @@
 #include <utility>
 
 #include "glidepath/common/input_error.h"
-#include "glidepath/profile/profile_desc.h"
 #include "glidepath/common/message_text.h"
 #include "glidepath/host/shaping/shaper.h"
+#include "glidepath/profile/profile_desc.h"
 
 namespace glidepath::host {
 
@@ -161,7 +161,9 @@ json PlanReportJson(const Program& program) {
 }
 
 JsonRows::JsonRows(std::string file) : file_(std::move(file)), rows_(std::tmpfile()) {
-  if (rows_ == nullptr) throw InputError(file_, "", std::string("cannot make a temporary file: ") + std::strerror(errno));
+  if (rows_ == nullptr)
+    throw InputError(file_, "",
+                     std::string("cannot make a temporary file: ") + std::strerror(errno));
 }
 
 JsonRows::~JsonRows() { std::fclose(rows_); }
@@ -174,7 +176,8 @@ const std::string& JsonRows::Marker() {
 void JsonRows::Add(const json& row) {
   const std::string text = (count_ == 0 ? "" : ",\n") + IndentedRow(row);
   if (std::fwrite(text.data(), 1, text.size(), rows_) != text.size()) {
-    throw InputError(file_, "", std::string("cannot write a temporary file: ") + std::strerror(errno));
+    throw InputError(file_, "",
+                     std::string("cannot write a temporary file: ") + std::strerror(errno));
   }
   ++count_;
 }
@@ -191,7 +194,8 @@ void JsonRows::Write(std::ostream& out, const json& document) {
   } else {
     out << "[\n";
     if (std::fflush(rows_) != 0 || std::fseek(rows_, 0, SEEK_SET) != 0) {
-      throw InputError(file_, "", std::string("cannot read a temporary file: ") + std::strerror(errno));
+      throw InputError(file_, "",
+                       std::string("cannot read a temporary file: ") + std::strerror(errno));
     }
     std::vector<char> buffer(1 << 16);
     for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), rows_)) > 0;) {
@@ -204,7 +208,9 @@ void JsonRows::Write(std::ostream& out, const json& document) {
   out << "\n";
 }
 
-void PlanReportRows::Add(const Program& program, const PlannedMove& move) { rows_.Add(MoveReportJson(program, move)); }
+void PlanReportRows::Add(const Program& program, const PlannedMove& move) {
+  rows_.Add(MoveReportJson(program, move));
+}
 
 void PlanReportRows::Write(std::ostream& out, const Program& program) {
   if (rows_.count() == 0) throw std::logic_error("report.json: no move rows");
@@ -223,8 +229,8 @@ json SimMoveRow(const Program& program, const PlannedMove& move) {
 
 // summary.json around its move rows, with the axes' maxima over the moves.
 json SimSummaryAround(const Program& program, const std::vector<double>& max_velocity,
-                      const std::vector<double>& max_acceleration, const std::vector<double>& max_jerk,
-                      json moves) {
+                      const std::vector<double>& max_acceleration,
+                      const std::vector<double>& max_jerk, json moves) {
   json axes = json::array();
   for (std::size_t a = 0; a < program.axis_count(); ++a) {
     axes.push_back({{"name", program.axes[a].name},
@@ -249,8 +255,8 @@ json SimSummaryAround(const Program& program, const std::vector<double>& max_vel
 }
 
 // The running per-axis maxima of the moves' figures.
-void KeepMaxima(const PlannedMove& move, std::size_t axes, std::vector<double>* v, std::vector<double>* acc,
-                std::vector<double>* jerk) {
+void KeepMaxima(const PlannedMove& move, std::size_t axes, std::vector<double>* v,
+                std::vector<double>* acc, std::vector<double>* jerk) {
   v->resize(axes, 0.0);
   acc->resize(axes, 0.0);
   jerk->resize(axes, 0.0);
@@ -264,7 +270,8 @@ void KeepMaxima(const PlannedMove& move, std::size_t axes, std::vector<double>* 
 }  // namespace
 
 json SimSummaryJson(const Program& program) {
-  std::vector<double> v(program.axis_count()), acc(program.axis_count()), jerk(program.axis_count());
+  std::vector<double> v(program.axis_count()), acc(program.axis_count()),
+      jerk(program.axis_count());
   json moves = json::array();
   for (const PlannedMove& move : program.moves) {
     KeepMaxima(move, program.axis_count(), &v, &acc, &jerk);
@@ -283,7 +290,8 @@ void SimSummaryRows::Write(std::ostream& out, const Program& program, const json
   max_velocity_.resize(axes, 0.0);
   max_acceleration_.resize(axes, 0.0);
   max_jerk_.resize(axes, 0.0);
-  json summary = SimSummaryAround(program, max_velocity_, max_acceleration_, max_jerk_, JsonRows::Marker());
+  json summary =
+      SimSummaryAround(program, max_velocity_, max_acceleration_, max_jerk_, JsonRows::Marker());
   summary["sim"] = sim;
   rows_.Write(out, summary);
 }

@@ -78,7 +78,8 @@ std::vector<PathSpeedPoint> PathSpeedOverTime(const Program& program) {
 std::vector<PathSpeedPoint> PathSpeedOf(const Program& program, const PlannedMove& move) {
   std::vector<PathSpeedPoint> out;
   if (!move.optimal) return out;
-  const double start = static_cast<double>(move.start_tick) / program.tick_hz, duration = move.duration_s();
+  const double start = static_cast<double>(move.start_tick) / program.tick_hz,
+               duration = move.duration_s();
   const double length = move.table->length();
   // Each point of the curve at the instant the profile reaches its arc length (s(tau) is
   // non-decreasing: bisection), the speed as the move runs it (stretched to whole ticks).

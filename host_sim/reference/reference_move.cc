@@ -77,8 +77,9 @@ ReferenceState ReferenceCursor::Advance(double tau) {
   const double delta = arc - arc_;
   double step = 0;
   const double rest = table.PieceStart(at_.piece + 1) - arc_;
-  const PieceArcStepper stepper(move_.path().piece(at_.piece), move_.path().axis_count(), move_.SpeedMinima(at_.piece),
-                                tolerance_, 1e-6 * std::max(1.0, move_.length()));
+  const PieceArcStepper stepper(move_.path().piece(at_.piece), move_.path().axis_count(),
+                                move_.SpeedMinima(at_.piece), tolerance_,
+                                1e-6 * std::max(1.0, move_.length()));
   const double u = stepper.Solve(at_.u, delta, rest, &step);
   arc_ += step;
   at_.u = u;

@@ -487,17 +487,20 @@ TEST(Cli, ALateBadBlockLeavesSimRunAndImportWithNothing) {
     {"name": "Y", "unit": "mm", "counts_per_unit": 1000, "min": -10, "max": 10, "v_max": 200, "a_max": 2000}]})");
   std::string text = "G21 G90 G61\n";
   for (int k = 1; k <= 300; ++k) {
-    text += k == 250 ? "G1 X50 Y0 F6000\n" : "G1 X" + std::string(k % 2 == 0 ? "0" : "0.5") + " Y0 F6000\n";
+    text += k == 250 ? "G1 X50 Y0 F6000\n"
+                     : "G1 X" + std::string(k % 2 == 0 ? "0" : "0.5") + " Y0 F6000\n";
   }
   const fs::path program = Write("late_bad.ngc", text + "M2\n");
   const std::string where = "glidepath: error: " + program.string() + ":251:";
-  const CliRun imported = Glidepath("import " + program.string() + " --machine " + machine.string());
+  const CliRun imported =
+      Glidepath("import " + program.string() + " --machine " + machine.string());
   EXPECT_EQ(imported.status, 2);
   EXPECT_EQ(imported.err.rfind(where, 0), 0u) << imported.err;
   EXPECT_EQ(imported.out, "");
   const fs::path out = Work() / "late_bad_sim";
   fs::remove_all(out);
-  const CliRun sim = Glidepath("sim " + program.string() + " --machine " + machine.string() + " -o " + out.string());
+  const CliRun sim = Glidepath("sim " + program.string() + " --machine " + machine.string() +
+                               " -o " + out.string());
   EXPECT_EQ(sim.status, 2);
   EXPECT_EQ(sim.err.rfind(where, 0), 0u) << sim.err;
   EXPECT_FALSE(fs::exists(out));

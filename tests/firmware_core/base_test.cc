@@ -78,8 +78,10 @@ TEST(Wide, ShiftRightRoundOverTheWholeRange) {
   const __int128 least = static_cast<__int128>(static_cast<unsigned __int128>(1) << 127);
   // The native rule on the unsigned magnitude, where m + half cannot overflow.
   const auto native = [](__int128 v, int shift) {
-    const unsigned __int128 m = v < 0 ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
-    const unsigned __int128 q = shift == 0 ? m : (m + (static_cast<unsigned __int128>(1) << (shift - 1))) >> shift;
+    const unsigned __int128 m =
+        v < 0 ? -static_cast<unsigned __int128>(v) : static_cast<unsigned __int128>(v);
+    const unsigned __int128 q =
+        shift == 0 ? m : (m + (static_cast<unsigned __int128>(1) << (shift - 1))) >> shift;
     return v < 0 ? -static_cast<__int128>(q) : static_cast<__int128>(q);
   };
   for (int i = 0; i < 200000; ++i) {
@@ -97,7 +99,8 @@ TEST(Wide, ShiftRightRoundOverTheWholeRange) {
   }
   for (int shift = 1; shift <= 126; ++shift) {
     ASSERT_EQ(ToNative(ShiftRightRound(from_native(least), shift)), native(least, shift)) << shift;
-    ASSERT_EQ(ToNative(ShiftRightRound(from_native(~least), shift)), native(~least, shift)) << shift;
+    ASSERT_EQ(ToNative(ShiftRightRound(from_native(~least), shift)), native(~least, shift))
+        << shift;
   }
 }
 

@@ -1,11 +1,12 @@
 // ArcLengthTable: cumulative entries, LENGTH against QAGS, and the inverse at and near zero speed;
 // PieceArcStepper, the step-by-step inverse, against it.
+#include "glidepath/host/arclength/arc_length_table.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "glidepath/host/arclength/arc_length_table.h"
 #include "glidepath/host/arclength/arc_stepper.h"
 #include "glidepath/host/geometry/builders.h"
 #include "glidepath/host/geometry/speed_minima.h"
@@ -115,29 +116,35 @@ TEST(ArcLengthTable, RejectsLengthsOutsideThePath) {
 }
 
 // The largest coordinate difference between two points of a 2-axis path.
-double Gap2(const Point& a, const Point& b) { return std::max(std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1])); }
+double Gap2(const Point& a, const Point& b) {
+  return std::max(std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1]));
+}
 
 // PieceArcStepper as the compact table walks it: steps of every size (an eighth of a piece down
 // to one raw step of s), forward and back, through a zero of the speed, each from the place the
 // step before reached, land where the table's inverse puts the same arc length.
 TEST(ArcStepper, WalksOfEverySizeAgreeWithTheTableInverse) {
-  // A Bezier piece that starts at zero speed, one through a cusp (a speed minimum at zero), one bent.
-  const Path path = MakeBezierPath(2, {{0, 0}, {0, 0}, {3, 1}, {4, 4}, {6, 0}, {2, 0}, {8, 3}, {9, 9}, {12, 7}, {13, 13}});
+  // A Bezier piece that starts at zero speed, one through a cusp (a speed minimum at zero), one
+  // bent.
+  const Path path = MakeBezierPath(
+      2, {{0, 0}, {0, 0}, {3, 1}, {4, 4}, {6, 0}, {2, 0}, {8, 3}, {9, 9}, {12, 7}, {13, 13}});
   const ArcLengthTable table(path);
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
     const std::vector<double> minima = InteriorSpeedMinima(path.piece(p), path.axis_count());
     const double length = table.PieceLength(p), start = table.PieceStart(p);
-    const PieceArcStepper stepper(path.piece(p), path.axis_count(), minima, 1e-13 * std::max(1.0, length),
-                                  1e-6 * std::max(1.0, length));
+    const PieceArcStepper stepper(path.piece(p), path.axis_count(), minima,
+                                  1e-13 * std::max(1.0, length), 1e-6 * std::max(1.0, length));
     for (const double fraction : {1.0 / 8, 1.0 / 32, 1.0 / 1000, std::ldexp(1.0, -30)}) {
       double u = 0, s = start, worst = 0;
       for (int k = 0; u < 1.0 && k < 4000; ++k) {
         // Every fourth step goes back by a third of a step, as a rounded sample can.
-        const double target = std::min(start + length, s + (k % 4 == 3 ? -fraction / 3 : fraction) * length);
+        const double target =
+            std::min(start + length, s + (k % 4 == 3 ? -fraction / 3 : fraction) * length);
         double step = 0;
         u = stepper.Solve(u, target - s, start + length - s, &step);
         s += step;
-        worst = std::max(worst, Gap2(path.Position({p, u}), path.Position({p, table.PieceParamAt(p, target)})));
+        worst = std::max(
+            worst, Gap2(path.Position({p, u}), path.Position({p, table.PieceParamAt(p, target)})));
       }
       EXPECT_LT(worst, 1e-11 * std::max(1.0, length)) << "piece " << p << ", steps of " << fraction;
     }

@@ -4,36 +4,36 @@
 // in a scenario; `glidepath sim` and `import` (the CLI's commands, run in a child) do the same,
 // through the pieces that keep them flat: the plan run from a temporary file, the summary's
 // rows on a temporary, the speed panel's points bounded.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <functional>
 #include <memory>
-#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <string>
-#include <fstream>
 #include <sstream>
+#include <string>
 
-#include "glidepath/host/scenario/move_source.h"
+#include "commands.h"
 #include "glidepath/common/input_error.h"
 #include "glidepath/host/gcode/gcode_scenario.h"
 #include "glidepath/host/gcode/machine.h"
-#include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/output/plan_reports.h"
 #include "glidepath/host/output/plot_recorder.h"
+#include "glidepath/host/planner/plan_encoding.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/planner/stream.h"
-#include "commands.h"
+#include "glidepath/host/scenario/move_source.h"
+#include "glidepath/host/scenario/scenario.h"
 #include "load_scenario.h"
 #include "plan_temp_file.h"
-#include "glidepath/host/scenario/scenario.h"
 #include "random_steps.h"
 #include "test_files.h"
 
@@ -124,7 +124,8 @@ long PeakRssOf(const std::function<bool()>& work) {
 
 // Plans the moves of `make_source()` as glidepath plan does (nothing held), in a child process.
 // Returns the child's peak RSS in KiB (-1 when the plan failed).
-long PeakRssOfPlanning(const std::function<std::unique_ptr<MoveSource>()>& make_source, const Scenario& head) {
+long PeakRssOfPlanning(const std::function<std::unique_ptr<MoveSource>()>& make_source,
+                       const Scenario& head) {
   return PeakRssOf([&] {
     const std::unique_ptr<MoveSource> moves = make_source();
     CountingSink sink;
@@ -270,9 +271,12 @@ TEST(FlatMemory, SimOfAGcodeProgramOfFourTimesTheBlocksRunsInTheSamePeakRss) {
   const std::string machine = XyzMachineFile("sim_xyz.json");
   const auto sim = [&machine](std::size_t blocks) {
     cli::PlanArgs args;
-    args.scenario = WriteTestFile("flat_memory_test", "sim" + std::to_string(blocks) + ".ngc", GcodeProgram(blocks));
+    args.scenario = WriteTestFile("flat_memory_test", "sim" + std::to_string(blocks) + ".ngc",
+                                  GcodeProgram(blocks));
     args.machine = machine;
-    args.out_dir = (std::filesystem::path(GLIDEPATH_BINARY_DIR) / "flat_memory_test" / ("sim_out" + std::to_string(blocks))).string();
+    args.out_dir = (std::filesystem::path(GLIDEPATH_BINARY_DIR) / "flat_memory_test" /
+                    ("sim_out" + std::to_string(blocks)))
+                       .string();
     std::filesystem::remove_all(args.out_dir);
     // Every output: setpoints.csv on the certification, trace.csv and plot.svg on the run,
     // summary.json's rows, plan.bin from its temporary.
@@ -302,7 +306,8 @@ TEST(FlatMemory, ImportOfTenTimesTheBlocksPrintsInTheSamePeakRss) {
   GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING();
   const std::string machine = XyzMachineFile("import_xyz.json");
   const auto import = [&machine](std::size_t blocks) {
-    const std::string file = WriteTestFile("flat_memory_test", "import" + std::to_string(blocks) + ".ngc", GcodeProgram(blocks));
+    const std::string file = WriteTestFile(
+        "flat_memory_test", "import" + std::to_string(blocks) + ".ngc", GcodeProgram(blocks));
     return PeakRssOf([file, machine] { return cli::RunImport(file, machine) == 0; });
   };
   const long small = import(1000);
@@ -364,12 +369,14 @@ TEST(FlatMemory, SummaryRowsGiveTheHeldProgramsSummary) {
 TEST(FlatMemory, PathSpeedPointsStayBoundedAndKeepTheirPeaks) {
   PathSpeedRecorder within(64), past(64);
   std::vector<PathSpeedPoint> points;
-  for (int k = 0; k < 1000; ++k) points.push_back({k * 0.001, k == 777 ? 50.0 : k % 10 * 1.0, k == 333 ? 0.5 : 20.0});
+  for (int k = 0; k < 1000; ++k)
+    points.push_back({k * 0.001, k == 777 ? 50.0 : k % 10 * 1.0, k == 333 ? 0.5 : 20.0});
   within.Add(std::vector<PathSpeedPoint>(points.begin(), points.begin() + 64));
   ASSERT_EQ(within.Points().size(), 64u);
   for (std::size_t k = 0; k < 64; ++k) EXPECT_EQ(within.Points()[k].t_s, points[k].t_s);
   for (int k = 0; k < 1000; k += 7) {
-    past.Add(std::vector<PathSpeedPoint>(points.begin() + k, points.begin() + std::min(k + 7, 1000)));
+    past.Add(
+        std::vector<PathSpeedPoint>(points.begin() + k, points.begin() + std::min(k + 7, 1000)));
   }
   const std::vector<PathSpeedPoint> kept = past.Points();
   EXPECT_LE(kept.size(), 65u);

@@ -22,9 +22,13 @@ class PieceArcStepper {
   // `minima`: the piece's InteriorSpeedMinima (held by reference); a step is accepted when its
   // residual is within `tolerance` (arc length), and the exact rest of the piece is integrated
   // only when a step comes within `reach_slack` of the rest the caller's table gives.
-  PieceArcStepper(const CubicPiece& piece, int axes, const std::vector<double>& minima, double tolerance,
-                  double reach_slack)
-      : piece_(piece), axes_(axes), minima_(minima), tolerance_(tolerance), reach_slack_(reach_slack) {}
+  PieceArcStepper(const CubicPiece& piece, int axes, const std::vector<double>& minima,
+                  double tolerance, double reach_slack)
+      : piece_(piece),
+        axes_(axes),
+        minima_(minima),
+        tolerance_(tolerance),
+        reach_slack_(reach_slack) {}
 
   // LENGTH(u0, u1), negative when u1 < u0.
   double LengthBetween(double u0, double u1) const;
