@@ -41,9 +41,11 @@
 // quarantine, so peak RSS grows whatever the planner holds; under qemu-user (the aarch64 build)
 // the RSS is the emulator's, and the 11,000 emulated moves took over 20 minutes.
 #if defined(__SANITIZE_ADDRESS__)
-#define GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING() GTEST_SKIP() << "peak RSS means nothing under AddressSanitizer"
+#define GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING() \
+  GTEST_SKIP() << "peak RSS means nothing under AddressSanitizer"
 #elif defined(GLIDEPATH_TESTS_UNDER_EMULATION)
-#define GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING() GTEST_SKIP() << "peak RSS under qemu-user is the emulator's"
+#define GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING() \
+  GTEST_SKIP() << "peak RSS under qemu-user is the emulator's"
 #else
 #define GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING() static_cast<void>(0)
 #endif
@@ -57,7 +59,11 @@ using nlohmann::json;
 json MachineJson() {
   json axes = json::array();
   for (const char* name : {"x", "y", "z"}) {
-    axes.push_back({{"name", name}, {"unit", "mm"}, {"counts_per_unit", 1000}, {"v_max", 200}, {"a_max", 2000}});
+    axes.push_back({{"name", name},
+                    {"unit", "mm"},
+                    {"counts_per_unit", 1000},
+                    {"v_max", 200},
+                    {"a_max", 2000}});
   }
   return json{{"tick_hz", 1000}, {"axes", axes}};
 }
@@ -78,8 +84,10 @@ class GeneratedChain final : public MoveSource {
   json MoveJson() {
     const std::array<double, 3> from = steps_.at();
     const std::array<double, 3>& to = steps_.Step();
-    return {{"path", {{"type", "polyline"}, {"points", {{from[0], from[1], from[2]}, {to[0], to[1], to[2]}}}}},
-            {"profile", {{"type", "optimal"}}}};
+    return {
+        {"path",
+         {{"type", "polyline"}, {"points", {{from[0], from[1], from[2]}, {to[0], to[1], to[2]}}}}},
+        {"profile", {{"type", "optimal"}}}};
   }
 
  private:
@@ -95,7 +103,9 @@ class CountingSink final : public PlanBytesSink {
   uint64_t bytes = 0;
 };
 
-Scenario Head() { return ParseMachineScenario(MachineJson().dump(), "generated.json", std::nullopt, nullptr); }
+Scenario Head() {
+  return ParseMachineScenario(MachineJson().dump(), "generated.json", std::nullopt, nullptr);
+}
 
 // Runs `work` in a child process, its stdout and stderr to /dev/null. Returns the child's peak
 // RSS in KiB (-1 when `work` returned false or threw).
@@ -139,6 +149,19 @@ long PeakRssOfPlanning(const std::function<std::unique_ptr<MoveSource>()>& make_
   });
 }
 
+// `peak_of(n)` (a child's peak RSS in KiB, -1 when it failed) for the smaller and the larger
+// count: both must succeed, and the larger may take at most 2 MiB more (held, the programs here
+// grow by tens of MiB).
+void ExpectFlatPeakRss(const char* what, std::size_t small_n, std::size_t large_n,
+                       const std::function<long(std::size_t)>& peak_of) {
+  const long small = peak_of(small_n);
+  const long large = peak_of(large_n);
+  ASSERT_GT(small, 0) << what << " of " << small_n << " failed";
+  ASSERT_GT(large, 0) << what << " of " << large_n << " failed";
+  std::printf("  peak RSS, %s: %zu %ld KiB, %zu %ld KiB\n", what, small_n, small, large_n, large);
+  EXPECT_LT(large - small, 2048) << "KiB of growth";
+}
+
 TEST(FlatMemory, PulledMovesPlanAsAScenarioInMemoryDoes) {
   constexpr std::size_t kMoves = 400;  // several look-ahead windows (64 corners each)
   GeneratedChain pulled(kMoves), for_scenario(kMoves);
@@ -152,7 +175,9 @@ TEST(FlatMemory, PulledMovesPlanAsAScenarioInMemoryDoes) {
   options.plan_sink = &bytes;
   options.keep_moves = false;
   std::vector<double> deviations;
-  options.on_move = [&](const Program&, const PlannedMove& move) { deviations.push_back(move.max_deviation_counts); };
+  options.on_move = [&](const Program&, const PlannedMove& move) {
+    deviations.push_back(move.max_deviation_counts);
+  };
   const Program streamed = PlanMoves(Head(), pulled, options);
 
   ASSERT_GT(held.moves.size(), 3u) << "the run should take several windows";
@@ -166,7 +191,8 @@ TEST(FlatMemory, PulledMovesPlanAsAScenarioInMemoryDoes) {
   EXPECT_EQ(streamed.certification.max_deviation_counts, held.certification.max_deviation_counts);
   EXPECT_EQ(streamed.notes, held.notes);
   ASSERT_EQ(deviations.size(), held.moves.size());
-  for (std::size_t m = 0; m < deviations.size(); ++m) EXPECT_EQ(deviations[m], held.moves[m].max_deviation_counts) << m;
+  for (std::size_t m = 0; m < deviations.size(); ++m)
+    EXPECT_EQ(deviations[m], held.moves[m].max_deviation_counts) << m;
 }
 
 TEST(FlatMemory, TenTimesTheMovesPlanInTheSamePeakRss) {
@@ -174,13 +200,9 @@ TEST(FlatMemory, TenTimesTheMovesPlanInTheSamePeakRss) {
   const auto chain = [](std::size_t count) {
     return [count] { return std::unique_ptr<MoveSource>(new GeneratedChain(count)); };
   };
-  const long small = PeakRssOfPlanning(chain(1000), Head());
-  const long large = PeakRssOfPlanning(chain(10000), Head());
-  ASSERT_GT(small, 0) << "the plan of 1,000 moves failed";
-  ASSERT_GT(large, 0) << "the plan of 10,000 moves failed";
-  std::printf("  peak RSS: 1,000 moves %ld KiB, 10,000 moves %ld KiB\n", small, large);
   // With the moves held (keep_moves true) the 9,000 more cost 15 MiB here (10,304 -> 25,328 KiB).
-  EXPECT_LT(large - small, 2048) << "KiB of growth";
+  ExpectFlatPeakRss("moves planned", 1000, 10000,
+                    [&chain](std::size_t n) { return PeakRssOfPlanning(chain(n), Head()); });
 }
 
 // A G-code program of `blocks` short G1 moves in random directions under G61 (one flowing run
@@ -192,7 +214,8 @@ std::string GcodeProgram(std::size_t blocks, std::size_t bad_block = 0) {
     const json to = chain.MoveJson()["path"]["points"][1];
     char line[160];
     std::snprintf(line, sizeof line, "G1 X%.4f Y%.4f Z%.4f F6000\n",
-                  k == bad_block ? 5000.0 : to[0].get<double>(), to[1].get<double>(), to[2].get<double>());
+                  k == bad_block ? 5000.0 : to[0].get<double>(), to[1].get<double>(),
+                  to[2].get<double>());
     text += line;
   }
   return text + "M2\n";
@@ -201,7 +224,9 @@ std::string GcodeProgram(std::size_t blocks, std::size_t bad_block = 0) {
 Machine XyzMachine() {
   json machine = MachineJson();
   for (json& axis : machine["axes"]) {
-    axis["name"] = axis["name"].get<std::string>() == "x" ? "X" : axis["name"].get<std::string>() == "y" ? "Y" : "Z";
+    axis["name"] = axis["name"].get<std::string>() == "x"   ? "X"
+                   : axis["name"].get<std::string>() == "y" ? "Y"
+                                                            : "Z";
     axis["min"] = -1000;
     axis["max"] = 1000;
   }
@@ -211,17 +236,14 @@ Machine XyzMachine() {
 TEST(FlatMemory, AGcodeProgramOfTenTimesTheBlocksPlansInTheSamePeakRss) {
   GLIDEPATH_SKIP_WHERE_RSS_MEANS_NOTHING();
   const Machine machine = XyzMachine();
-  const std::string small_file = WriteTestFile("flat_memory_test", "small.ngc", GcodeProgram(1000));
-  const std::string large_file = WriteTestFile("flat_memory_test", "large.ngc", GcodeProgram(10000));
-  const auto program = [&machine](const std::string& file) {
-    return [&machine, file] { return std::unique_ptr<MoveSource>(new GcodeMoves(file, machine)); };
-  };
-  const long small = PeakRssOfPlanning(program(small_file), GcodeMoves(small_file, machine).head());
-  const long large = PeakRssOfPlanning(program(large_file), GcodeMoves(large_file, machine).head());
-  ASSERT_GT(small, 0) << "the plan of 1,000 blocks failed";
-  ASSERT_GT(large, 0) << "the plan of 10,000 blocks failed";
-  std::printf("  peak RSS: 1,000 blocks %ld KiB, 10,000 blocks %ld KiB\n", small, large);
-  EXPECT_LT(large - small, 2048) << "KiB of growth";
+  ExpectFlatPeakRss("G-code blocks planned", 1000, 10000, [&machine](std::size_t n) {
+    const std::string file =
+        WriteTestFile("flat_memory_test", "plan" + std::to_string(n) + ".ngc", GcodeProgram(n));
+    const auto program = [&machine, file] {
+      return std::unique_ptr<MoveSource>(new GcodeMoves(file, machine));
+    };
+    return PeakRssOfPlanning(program, GcodeMoves(file, machine).head());
+  });
 }
 
 TEST(FlatMemory, AStreamedGcodeProgramPlansAsTheWholeScenarioAndNamesTheBlockOfAnError) {
@@ -292,14 +314,9 @@ TEST(FlatMemory, SimOfAGcodeProgramOfFourTimesTheBlocksRunsInTheSamePeakRss) {
   };
   // Both past the point where the plot's bounded buckets and speed panel are full (a few
   // thousand blocks), so that the difference is what grows with the program.
-  const long small = sim(10000);
-  const long large = sim(40000);
-  ASSERT_GT(small, 0) << "the sim of 10,000 blocks failed";
-  ASSERT_GT(large, 0) << "the sim of 40,000 blocks failed";
-  std::printf("  peak RSS: 10,000 blocks %ld KiB, 40,000 blocks %ld KiB\n", small, large);
   // With the moves held 9,000 more blocks cost 37 MiB here (1,000 -> 10,000: 14,680 -> 52,392
   // KiB); flat, 30,000 more cost under 1 MiB.
-  EXPECT_LT(large - small, 2048) << "KiB of growth";
+  ExpectFlatPeakRss("G-code blocks simulated", 10000, 40000, sim);
 }
 
 TEST(FlatMemory, ImportOfTenTimesTheBlocksPrintsInTheSamePeakRss) {
@@ -310,13 +327,8 @@ TEST(FlatMemory, ImportOfTenTimesTheBlocksPrintsInTheSamePeakRss) {
         "flat_memory_test", "import" + std::to_string(blocks) + ".ngc", GcodeProgram(blocks));
     return PeakRssOf([file, machine] { return cli::RunImport(file, machine) == 0; });
   };
-  const long small = import(1000);
-  const long large = import(10000);
-  ASSERT_GT(small, 0) << "the import of 1,000 blocks failed";
-  ASSERT_GT(large, 0) << "the import of 10,000 blocks failed";
-  std::printf("  peak RSS: 1,000 blocks %ld KiB, 10,000 blocks %ld KiB\n", small, large);
   // Read whole, the 9,000 more cost 45 MiB here (10,396 -> 56,812 KiB).
-  EXPECT_LT(large - small, 2048) << "KiB of growth";
+  ExpectFlatPeakRss("G-code blocks imported", 1000, 10000, import);
 }
 
 // The plan run from its temporary file gives the blob's stream; a file cut short is refused.
