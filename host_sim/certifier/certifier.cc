@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <stdexcept>
 
@@ -12,6 +13,20 @@
 
 namespace glidepath::host {
 namespace {
+
+// Adds the process CPU time from its construction to its destruction to *total (std::clock:
+// two calls per move, far below the move's ticks).
+class CpuTimer {
+ public:
+  explicit CpuTimer(double& total) : total_(total), start_(std::clock()) {}
+  ~CpuTimer() { total_ += static_cast<double>(std::clock() - start_) / CLOCKS_PER_SEC; }
+  CpuTimer(const CpuTimer&) = delete;
+  CpuTimer& operator=(const CpuTimer&) = delete;
+
+ private:
+  double& total_;
+  std::clock_t start_;
+};
 
 // Hashes one tick's setpoints and keeps the worst deviations from the reference, the move's and
 // the program's (the count of ticks too).
@@ -142,6 +157,7 @@ StreamCertifier::StreamCertifier(const Program& program,
 StreamCertifier::~StreamCertifier() = default;
 
 void StreamCertifier::Add(PlannedMove& move, const std::vector<uint8_t>& record) {
+  const CpuTimer timer(certification_.cpu_s);
   source_->Add(record);
   if (!stream_) {
     stream_ = std::make_unique<Stream>(*source_, program_.file + " (plan)");

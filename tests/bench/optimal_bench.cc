@@ -7,9 +7,9 @@
 // Each plan runs in a child process (fork), so that its peak RSS is its own (wait4's rusage) and
 // not the largest of every case before it; the time is the child's CPU time (the benchmark's
 // manual time), which a machine shared with other work disturbs less than the wall clock.
-// The time splits at the certification run's first tick (seen by a TickObserver): planning_s
-// before it (parsing, look-ahead windows, profiles, tables, segment runs, the blob), certify_s
-// from it to the end (the core's stream against the reference at every tick).
+// The time splits by what the certifier itself spends (Certification::cpu_s: its calls, move by
+// move, the core's stream against the reference at every tick) as certify_s; planning_s is the
+// rest (parsing, look-ahead windows, profiles, tables, segment runs, the blob).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -25,7 +25,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "glidepath/host/certifier/certifier.h"
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/scenario/scenario.h"
 
@@ -71,20 +70,8 @@ double CpuSeconds() {
 struct ChildRun {
   double cpu_s = -1;     // parsing, planning and certifying, the child's CPU time (-1: failed)
   double motion_s = 0;   // the plan's duration
-  double certify_s = 0;  // of cpu_s, from the certification run's first tick on
+  double certify_s = 0;  // of cpu_s, the certifier's own (Certification::cpu_s)
   double peak_rss_mib = 0;
-};
-
-// Notes the CPU time of the certification run's first tick.
-class FirstTickClock : public TickObserver {
- public:
-  void OnTick(const TickView&) override {
-    if (first_tick_s_ < 0) first_tick_s_ = CpuSeconds();
-  }
-  double first_tick_s() const { return first_tick_s_; }
-
- private:
-  double first_tick_s_ = -1;
 };
 
 ChildRun PlanInChild(const std::string& text) {
@@ -95,15 +82,12 @@ ChildRun PlanInChild(const std::string& text) {
     close(fds[0]);
     double figures[3] = {-1, 0, 0};
     try {
-      FirstTickClock clock;
-      PlanOptions options;
-      options.observer = &clock;
       const double start = CpuSeconds();
-      const Program program = PlanScenario(ParseScenario(text, "chain.json"), options);
+      const Program program = PlanScenario(ParseScenario(text, "chain.json"), PlanOptions{});
       const double end = CpuSeconds();
       figures[0] = end - start;
       figures[1] = program.duration_s();
-      figures[2] = clock.first_tick_s() < 0 ? 0.0 : end - clock.first_tick_s();
+      figures[2] = program.certification.cpu_s;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "optimal_bench: the plan failed: %s\n", e.what());
     }

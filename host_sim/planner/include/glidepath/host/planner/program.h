@@ -77,6 +77,9 @@ struct Certification {
   uint32_t worst_axis = 0;
   uint64_t ticks = 0;
   std::string stream_fnv1a64;
+  // The certifier's own CPU time (StreamCertifier::Add, every move's ticks), for the benchmarks; in no
+  // output, as it differs from run to run.
+  double cpu_s = 0;
 };
 
 // The profile's name as the scenario gave it ("optimal" runs as a table).
