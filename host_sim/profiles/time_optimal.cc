@@ -43,9 +43,12 @@ struct Sample {
 // went 0.1 % past the limits the two ends were held to.
 // `straight`: the interval to the next point is a straight piece of constant limits (StraightPiece),
 // solved exactly as one interval and then given its ramps' corners (ExpandStraights).
+// `sides_differ`: `right` was set apart from `left` (a join); elsewhere they are one sample,
+// whose rows a coarse interval then takes once (IntervalRows).
 struct Node {
   double s = 0;
   Sample left, right;
+  bool sides_differ = false;
   bool stop = false;
   bool straight = false;
   bool has_mid = false;
@@ -218,6 +221,7 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
       }
       if (k == 0 && !nodes.empty()) {
         nodes.back().right = sample;
+        nodes.back().sides_differ = true;
         nodes.back().stop = nodes.back().stop || cusp || IsCorner(path, p - 1);
         continue;
       }
@@ -245,34 +249,49 @@ struct Row {
   bool band;
 };
 
+// Each row loosened by 1e-13 of its size at the scale of x and y, as rounding would otherwise
+// refuse a tight but feasible corner. The backward and the forward pass loosen alike: a row
+// whose y coefficient is a rounding's worth of an axis's tangent (where it crosses zero at an
+// interval's start) bounds y by (c - a x) / b, and the x the backward pass found sits on the
+// loosened row, a rounding outside the tight one, whose bound then forced y up to 0.4 % past
+// a_max (the fine solution at a helix's apex, which a merge that followed it closely ran).
+// Applied as each row is built (IntervalRows), which saves a pass over the rows.
+double LoosenedBound(double a, double b, double c, double scale) {
+  return c + 1e-13 * std::max({std::fabs(a) * scale, std::fabs(b) * scale, std::fabs(c)});
+}
+
 // The constraints of one sample at fraction f of an interval of length `width`: there
 // x_f = (1 - f) x + f y, the path acceleration is (y - x) / (2 width), and each axis's
-// acceleration is curvature_i x_f + tangent_i (y - x) / (2 width).
-void AddSampleRows(const Sample& sample, double f, double width, int axes, const PathLimits& limits, std::vector<Row>& rows) {
-  rows.emplace_back(1 - f, f, sample.x_velocity, false);
+// acceleration is curvature_i x_f + tangent_i (y - x) / (2 width). Loosened at `scale`.
+void AddSampleRows(const Sample& sample, double f, double width, int axes, const PathLimits& limits, double scale,
+                   std::vector<Row>& rows) {
+  rows.emplace_back(1 - f, f, LoosenedBound(1 - f, f, sample.x_velocity, scale), false);
   const double rate = 1 / (2 * width);
   for (int i = 0; i < axes; ++i) {
     const double a = sample.curvature[i] * (1 - f) - sample.tangent[i] * rate;
     const double b = sample.curvature[i] * f + sample.tangent[i] * rate;
     const double limit = limits.a_max[i] * kOptimalLimitMargin;
     if (a == 0 && b == 0) continue;
-    rows.emplace_back(a, b, limit, true);
+    rows.emplace_back(a, b, LoosenedBound(a, b, limit, scale), true);
   }
 }
 
 // The constraints of the interval from node `first` to node `last` (every node in it a sample,
-// and every node's midpoint).
+// and every node's midpoint), loosened at `scale` (LoosenedBound).
 void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t last, int axes, const PathLimits& limits,
-                  std::vector<Row>& rows) {
+                  double scale, std::vector<Row>& rows) {
   rows.clear();
   const double width = nodes[last].s - nodes[first].s;
   for (std::size_t k = first; k <= last; ++k) {
     const double f = (nodes[k].s - nodes[first].s) / width;
-    if (k > first) AddSampleRows(nodes[k].left, f, width, axes, limits, rows);
-    if (k < last) AddSampleRows(nodes[k].right, f, width, axes, limits, rows);
+    // Inside the interval a node whose sides are one sample gives its rows once: the same rows
+    // twice bound nothing more (the merge's coarse intervals hold hundreds of nodes).
+    const bool left_is_right = k < last && !nodes[k].sides_differ;
+    if (k > first && !left_is_right) AddSampleRows(nodes[k].left, f, width, axes, limits, scale, rows);
+    if (k < last) AddSampleRows(nodes[k].right, f, width, axes, limits, scale, rows);
     if (k < last && nodes[k].has_mid) {
       AddSampleRows(nodes[k].mid, (nodes[k].mid_s - nodes[first].s) / width, width, axes, limits,
-                    rows);
+                    scale, rows);
     }
   }
 }
@@ -307,7 +326,7 @@ YRange RangeAt(const std::vector<Row>& rows, double x, double y_max) {
 // programme in two variables. The room hi(x) - lo(x) left for y is concave and piecewise linear,
 // and x = 0 fits (every c >= 0), so Newton's method from x_box along the binding rows steps down
 // onto its largest root, each step one pass over the rows (clipping a polygon by every row cost
-// the square of the rows on a long coarse interval). The rows come loosened (LoosenRows).
+// the square of the rows on a long coarse interval). The rows come loosened (LoosenedBound).
 double LargestControllable(const std::vector<Row>& rows, double x_box, double y_max) {
   if (!(x_box > 0)) return 0;
   const double scale = std::max(x_box, y_max);
@@ -328,18 +347,6 @@ double LargestControllable(const std::vector<Row>& rows, double x_box, double y_
     x = next;
   }
   return x;
-}
-
-// Each row loosened by 1e-13 of its size at the scale of x and y, as rounding would otherwise
-// refuse a tight but feasible corner. The backward and the forward pass loosen alike: a row
-// whose y coefficient is a rounding's worth of an axis's tangent (where it crosses zero at an
-// interval's start) bounds y by (c - a x) / b, and the x the backward pass found sits on the
-// loosened row, a rounding outside the tight one, whose bound then forced y up to 0.4 % past
-// a_max (the fine solution at a helix's apex, which a merge that followed it closely ran).
-void LoosenRows(std::vector<Row>& rows, double scale) {
-  for (Row& row : rows) {
-    row.c += 1e-13 * std::max({std::fabs(row.a) * scale, std::fabs(row.b) * scale, std::fabs(row.c)});
-  }
 }
 
 // The largest y in [0, y_max] that every row allows with x given (the lower bounds win if
@@ -372,8 +379,8 @@ std::vector<double> SolveIntervals(const std::vector<Node>& nodes,
     const std::size_t first = cuts[k], last = cuts[k + 1];
     // controllable[k] stays 0 at a stop; the start's is the room a start speed has.
     if (nodes[first].stop && !(k == 0 && start_room != nullptr)) continue;
-    IntervalRows(nodes, first, last, axes, limits, rows);
-    LoosenRows(rows, std::max(nodes[first].right.x_velocity, controllable[k + 1]));
+    IntervalRows(nodes, first, last, axes, limits,
+                 std::max(nodes[first].right.x_velocity, controllable[k + 1]), rows);
     // The search starts at the start's own cap: every later sample is a row of its own, which
     // lets a braking start be faster than the caps it slows down to (the lowest cap over the
     // interval held a coarse braking piece below them all).
@@ -385,8 +392,8 @@ std::vector<double> SolveIntervals(const std::vector<Node>& nodes,
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t first = cuts[k], last = cuts[k + 1];
     if (nodes[last].stop) continue;  // x[k + 1] stays 0
-    IntervalRows(nodes, first, last, axes, limits, rows);
-    LoosenRows(rows, std::max(nodes[first].right.x_velocity, controllable[k + 1]));
+    IntervalRows(nodes, first, last, axes, limits,
+                 std::max(nodes[first].right.x_velocity, controllable[k + 1]), rows);
     x[k + 1] = std::max(0.0, LargestNext(rows, x[k], controllable[k + 1]));
   }
   return x;
