@@ -41,10 +41,10 @@ struct Sample {
 // On a curved piece, `mid` is the geometry halfway (in u) to the next point, at arc length mid_s:
 // checked as well, since the curvature peaks between points (a blend's middle), where an axis
 // went 0.1 % past the limits the two ends were held to.
-// `straight`: the interval to the next point is a straight piece of constant limits (StraightPiece),
-// solved exactly as one interval and then given its ramps' corners (ExpandStraights).
-// `sides_differ`: `right` was set apart from `left` (a join); elsewhere they are one sample,
-// whose rows a coarse interval then takes once (IntervalRows).
+// `straight`: the interval to the next point is a straight piece of constant limits
+// (StraightPiece), solved exactly as one interval and then given its ramps' corners
+// (ExpandStraights). `sides_differ`: `right` was set apart from `left` (a join); elsewhere they are
+// one sample, whose rows a coarse interval then takes once (IntervalRows).
 struct Node {
   double s = 0;
   Sample left, right;
@@ -115,12 +115,12 @@ struct GridPoint {
 // The grid points of one piece (GridPoint), from its start to its end: spaced evenly in a
 // budget that grows by kBaseIntervals per path length and by 1 / max_turn per radian turned (the
 // larger of the two rates at each pair of neighbouring samples), so each interval turns at most
-// about max_turn (TimeOptimalOptions::max_turn_per_interval) and the grid is fine only where the path bends (a grid
-// uniform in arc length at the sharpest spot's spacing spent thousands of points on each blend of
-// a short-segment chain); at least kMinIntervalsPerPiece; times `refine`. The points are placed
-// in u and measured by Gauss-Legendre over each half interval, scaled to the table's piece length
-// (inverting the arc length per point cost more than the rest of the grid). A `straight` piece
-// is one interval, its two ends.
+// about max_turn (TimeOptimalOptions::max_turn_per_interval) and the grid is fine only where the
+// path bends (a grid uniform in arc length at the sharpest spot's spacing spent thousands of points
+// on each blend of a short-segment chain); at least kMinIntervalsPerPiece; times `refine`. The
+// points are placed in u and measured by Gauss-Legendre over each half interval, scaled to the
+// table's piece length (inverting the arc length per point cost more than the rest of the grid). A
+// `straight` piece is one interval, its two ends.
 std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p,
                                  double max_turn, std::size_t refine, bool straight) {
   if (straight) {
@@ -244,7 +244,8 @@ std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const
 // Built in place (emplace_back): a temporary copied in stalled on its store-to-load forwarding
 // and cost more than the solve's passes.
 struct Row {
-  Row(double a_in, double b_in, double c_in, bool band_in) : a(a_in), b(b_in), c(c_in), band(band_in) {}
+  Row(double a_in, double b_in, double c_in, bool band_in)
+      : a(a_in), b(b_in), c(c_in), band(band_in) {}
   double a, b, c;
   bool band;
 };
@@ -263,8 +264,8 @@ double LoosenedBound(double a, double b, double c, double scale) {
 // The constraints of one sample at fraction f of an interval of length `width`: there
 // x_f = (1 - f) x + f y, the path acceleration is (y - x) / (2 width), and each axis's
 // acceleration is curvature_i x_f + tangent_i (y - x) / (2 width). Loosened at `scale`.
-void AddSampleRows(const Sample& sample, double f, double width, int axes, const PathLimits& limits, double scale,
-                   std::vector<Row>& rows) {
+void AddSampleRows(const Sample& sample, double f, double width, int axes, const PathLimits& limits,
+                   double scale, std::vector<Row>& rows) {
   rows.emplace_back(1 - f, f, LoosenedBound(1 - f, f, sample.x_velocity, scale), false);
   const double rate = 1 / (2 * width);
   for (int i = 0; i < axes; ++i) {
@@ -278,8 +279,8 @@ void AddSampleRows(const Sample& sample, double f, double width, int axes, const
 
 // The constraints of the interval from node `first` to node `last` (every node in it a sample,
 // and every node's midpoint), loosened at `scale` (LoosenedBound).
-void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t last, int axes, const PathLimits& limits,
-                  double scale, std::vector<Row>& rows) {
+void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t last, int axes,
+                  const PathLimits& limits, double scale, std::vector<Row>& rows) {
   rows.clear();
   const double width = nodes[last].s - nodes[first].s;
   for (std::size_t k = first; k <= last; ++k) {
@@ -287,7 +288,8 @@ void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t
     // Inside the interval a node whose sides are one sample gives its rows once: the same rows
     // twice bound nothing more (the merge's coarse intervals hold hundreds of nodes).
     const bool left_is_right = k < last && !nodes[k].sides_differ;
-    if (k > first && !left_is_right) AddSampleRows(nodes[k].left, f, width, axes, limits, scale, rows);
+    if (k > first && !left_is_right)
+      AddSampleRows(nodes[k].left, f, width, axes, limits, scale, rows);
     if (k < last) AddSampleRows(nodes[k].right, f, width, axes, limits, scale, rows);
     if (k < last && nodes[k].has_mid) {
       AddSampleRows(nodes[k].mid, (nodes[k].mid_s - nodes[first].s) / width, width, axes, limits,
@@ -903,7 +905,8 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
   if (nodes.front().stop && ends.start > 0)
     throw std::invalid_argument("the path starts at a cusp: it cannot start moving");
   // Straight intervals are exact already: a grid of nothing else gains nothing by refining.
-  const bool bends = std::any_of(nodes.begin(), nodes.end() - 1, [](const Node& n) { return !n.straight; });
+  const bool bends =
+      std::any_of(nodes.begin(), nodes.end() - 1, [](const Node& n) { return !n.straight; });
   double room = 0;
   std::vector<double> x = SolveIntervals(nodes, AllCuts(nodes.size()), axes, limits, ends, &room);
   ExpandStraights(&nodes, &x, axes, limits);

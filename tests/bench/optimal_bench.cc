@@ -21,9 +21,8 @@
 #include <cstdlib>
 #include <ctime>
 #include <exception>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "glidepath/host/planner/program.h"
 #include "glidepath/host/scenario/scenario.h"

@@ -77,8 +77,8 @@ struct Certification {
   uint32_t worst_axis = 0;
   uint64_t ticks = 0;
   std::string stream_fnv1a64;
-  // The certifier's own CPU time (StreamCertifier::Add, every move's ticks), for the benchmarks; in no
-  // output, as it differs from run to run.
+  // The certifier's own CPU time (StreamCertifier::Add, every move's ticks), for the benchmarks; in
+  // no output, as it differs from run to run.
   double cpu_s = 0;
 };
 
