@@ -6,14 +6,6 @@
 
 namespace glidepath {
 
-namespace {
-
-// CRC-32 over a message followed by its own CRC (little-endian) is this constant, whatever the
-// message: the plan's CRC is checked on the run without holding the bytes it covers.
-constexpr uint32_t kCrc32Residue = 0x2144DF1Cu;
-
-}  // namespace
-
 const char* ChunkFaultName(ChunkFault fault) {
   switch (fault) {
     case ChunkFault::kNone:

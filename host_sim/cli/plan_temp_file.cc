@@ -11,8 +11,6 @@ namespace glidepath::host::cli {
 
 namespace {
 
-// The CRC-32 of a plan whose last four bytes are the CRC of those before them (as chunk_stream.cc).
-constexpr uint32_t kCrc32Residue = 0x2144DF1Cu;
 // The bytes read from the file at a time, at least.
 constexpr size_t kReadBytes = size_t{1} << 16;
 

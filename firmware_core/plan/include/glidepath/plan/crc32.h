@@ -7,6 +7,10 @@
 
 namespace glidepath {
 
+// The CRC-32 of any message followed by its own CRC (little-endian): a plan's CRC is checked as
+// its bytes go by, without holding the bytes it covers.
+constexpr uint32_t kCrc32Residue = 0x2144DF1Cu;
+
 // The running state of a CRC-32. Feed bytes in any number of pieces; Value() gives the CRC of
 // everything fed so far. Uses a 16-entry nibble table (64 bytes of flash) instead of the usual
 // 1 KiB byte table: a plan is checked once at load, so speed matters less than size.
