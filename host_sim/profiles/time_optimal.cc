@@ -96,6 +96,46 @@ bool StraightPiece(const CubicPiece& piece, int axes) {
   return true;
 }
 
+// Whether a piece is a corner blend: its Bezier control points P1 = d + c / 3 and
+// P2 = d + (2 c + b) / 3 are one point (b = -c, to 1e-9 of c), as BlendCorners makes them
+// between straight pieces (both on the corner). Such a curve is planar, turns by less than pi
+// and has no scale of its own: its shape is its turn and the ratio of its legs.
+bool CornerBlend(const CubicPiece& piece, int axes) {
+  double size = 0, gap = 0;
+  for (int i = 0; i < axes; ++i) {
+    size = std::max(size, std::fabs(piece.c[i]));
+    gap = std::max(gap, std::fabs(piece.b[i] + piece.c[i]));
+  }
+  return size > 0 && gap <= 1e-9 * size;
+}
+
+// The grid refinement at which a path of straight pieces and corner blends is final a priori
+// (TimeOptimalOptions::corner_blend_grid_final), or 0 where the path needs the refinement loop:
+// a bend of another kind, a speed cap (sampled on every piece's grid, straight ones too), or a
+// first grid coarser than the default (the measurements behind the rule started there).
+// A corner blend's grid error is set by how finely its intervals resolve its shape (turn and
+// legs: no scale), so two bounds make it final: at most half max_turn_per_interval of turning per
+// interval (the doubled grid), and at least kFinalBlendIntervals intervals (a blend of small
+// turn, gridded at the 8 of any piece, converged only at 64: a chain of corners of up to 0.06 rad
+// took three doublings, and at 32 its plan went 0.06 % past a_max). On blended chains the doubling
+// from the default grid then changes the duration by less than grid_tolerance
+// (TimeOptimal.CornerBlendGridIsFinal), so solving a first grid only told it to double.
+constexpr std::size_t kCornerBlendRefine = 2;
+constexpr std::size_t kFinalBlendIntervals = 64;
+constexpr double kCornerBlendMaxTurn = 0.02;
+std::size_t FinalRefineOfCornerBlends(const Path& path, const PathLimits& limits,
+                                      const TimeOptimalOptions& options) {
+  if (!options.corner_blend_grid_final || limits.speed_cap ||
+      options.max_turn_per_interval > kCornerBlendMaxTurn)
+    return 0;
+  const int axes = path.axis_count();
+  for (std::size_t p = 0; p < path.piece_count(); ++p) {
+    const CubicPiece& piece = path.piece(p);
+    if (!CornerBlend(piece, axes) && !StraightPiece(piece, axes)) return 0;
+  }
+  return kCornerBlendRefine;
+}
+
 // How densely a piece's grid is sampled for its turning rate: in the parameter u, which crowds
 // the samples in arc length where the curve slows, as at a blend's sharp middle.
 constexpr int kTurnSamples = 32;
@@ -117,12 +157,14 @@ struct GridPoint {
 // larger of the two rates at each pair of neighbouring samples), so each interval turns at most
 // about max_turn (TimeOptimalOptions::max_turn_per_interval) and the grid is fine only where the
 // path bends (a grid uniform in arc length at the sharpest spot's spacing spent thousands of points
-// on each blend of a short-segment chain); at least kMinIntervalsPerPiece; times `refine`. The
+// on each blend of a short-segment chain); at least `least` (kMinIntervalsPerPiece, or a final
+// corner blend's share of kFinalBlendIntervals); times `refine`. The
 // points are placed in u and measured by Gauss-Legendre over each half interval, scaled to the
 // table's piece length (inverting the arc length per point cost more than the rest of the grid). A
 // `straight` piece is one interval, its two ends.
 std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, std::size_t p,
-                                 double max_turn, std::size_t refine, bool straight) {
+                                 double max_turn, std::size_t refine, std::size_t least,
+                                 bool straight) {
   if (straight) {
     std::vector<GridPoint> ends(2);
     ends[0].s = table.PieceStart(p);
@@ -146,7 +188,9 @@ std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, 
   }
   budget[0] = 0;
   for (int j = 0; j < kTurnSamples; ++j) budget[j + 1] = budget[j] + std::max(per_u[j], per_u[j + 1]) / kTurnSamples;
-  const std::size_t n = refine * std::max<std::size_t>(kMinIntervalsPerPiece, static_cast<std::size_t>(std::ceil(budget[kTurnSamples])));
+  const std::size_t n =
+      refine *
+      std::max<std::size_t>(least, static_cast<std::size_t>(std::ceil(budget[kTurnSamples])));
   std::vector<GridPoint> points(n + 1);
   int j = 0;
   for (std::size_t k = 1; k < n; ++k) {
@@ -181,15 +225,19 @@ std::vector<GridPoint> PieceGrid(const Path& path, const ArcLengthTable& table, 
 // The path's grid: each piece's points (PieceGrid), joins shared, a stop at every corner and at
 // every cusp, and at each end that `ends` has at rest. Without a speed cap (which varies along
 // a piece), a straight piece's limits are the same all along it: it is one `straight` interval.
+// `final_blends`: corner blends get at least kFinalBlendIntervals (FinalRefineOfCornerBlends).
 std::vector<Node> BuildGrid(const Path& path, const ArcLengthTable& table, const PathLimits& limits,
-                            const PathEndSpeeds& ends, double max_turn, std::size_t refine) {
+                            const PathEndSpeeds& ends, double max_turn, std::size_t refine,
+                            bool final_blends = false) {
   const int axes = path.axis_count();
   std::vector<std::vector<GridPoint>> grids(path.piece_count());
   std::vector<bool> straight(path.piece_count(), false);
   std::size_t count = 1;
   for (std::size_t p = 0; p < path.piece_count(); ++p) {
     straight[p] = !limits.speed_cap && StraightPiece(path.piece(p), axes);
-    grids[p] = PieceGrid(path, table, p, max_turn, refine, straight[p]);
+    const bool final_blend = final_blends && CornerBlend(path.piece(p), axes);
+    const std::size_t least = final_blend ? kFinalBlendIntervals / refine : kMinIntervalsPerPiece;
+    grids[p] = PieceGrid(path, table, p, max_turn, refine, least, straight[p]);
     count += grids[p].size() - 1 + (straight[p] ? 2 : 0);  // ExpandStraights' corners
   }
   std::vector<Node> nodes;
@@ -899,9 +947,17 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
   for (int i = 0; i < axes; ++i) {
     if (limits.j_max[i] > 0) return PlanJerkLimited(path, table, limits, options);
   }
-  std::size_t refine = 1;
+  // Corner blends start at the grid the refinement would end on (FinalRefineOfCornerBlends),
+  // unless that grid is past max_grid_intervals (the loop would not have doubled to it).
+  const std::size_t final_refine = FinalRefineOfCornerBlends(path, limits, options);
+  std::size_t refine = final_refine > 0 ? final_refine : 1;
   std::vector<Node> nodes =
-      BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine);
+      BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine, final_refine > 0);
+  const bool grid_final = final_refine > 0 && nodes.size() <= options.max_grid_intervals;
+  if (final_refine > 0 && !grid_final) {
+    refine = 1;
+    nodes = BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine);
+  }
   if (nodes.front().stop && ends.start > 0)
     throw std::invalid_argument("the path starts at a cusp: it cannot start moving");
   // Straight intervals are exact already: a grid of nothing else gains nothing by refining.
@@ -915,8 +971,8 @@ TimeOptimalPlan PlanTimeOptimal(const Path& path, const ArcLengthTable& table,
   if (!std::isfinite(fine)) {
     throw std::invalid_argument("the limits allow no motion along this path");
   }
-  double change = bends ? 1 : 0;
-  while (bends && nodes.size() * 2 <= options.max_grid_intervals) {
+  double change = bends && !grid_final ? 1 : 0;
+  while (bends && !grid_final && nodes.size() * 2 <= options.max_grid_intervals) {
     refine *= 2;
     std::vector<Node> finer =
         BuildGrid(path, table, limits, ends, options.max_turn_per_interval, refine);

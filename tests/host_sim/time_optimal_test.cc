@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -352,6 +353,91 @@ TEST(TimeOptimal, BlendsLeaveNoSliverBetweenThem) {
   EXPECT_LE(DistanceToPiece(blended.piece(1), 2, {1, 0}), tolerance);
   EXPECT_LE(DistanceToPiece(blended.piece(3), 2, {1, 1.02}), tolerance);
   for (std::size_t k = 0; k + 1 < blended.piece_count(); ++k) EXPECT_FALSE(IsCorner(blended, k)) << k;
+}
+
+// A chain of `segments` straight pieces in random directions (lengths in [shortest, longest],
+// `axes` of 2 or 3), every corner blended within `blend`.
+Path BlendedRandomChain(int axes, int segments, double shortest, double longest, double blend,
+                        uint64_t seed) {
+  const auto next = [&seed] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(seed >> 11) / 9007199254740992.0;
+  };
+  std::vector<Point> points(1);
+  for (int k = 0; k < segments; ++k) {
+    const double length = shortest + (longest - shortest) * next();
+    const double z = axes == 3 ? 2 * next() - 1 : 0, angle = 2 * M_PI * next();
+    const double r = std::sqrt(1 - z * z);
+    Point to = points.back();
+    to[0] += length * r * std::cos(angle);
+    to[1] += length * r * std::sin(angle);
+    to[2] += length * z;
+    points.push_back(to);
+  }
+  return BlendCorners(MakePolylinePath(axes, points), blend);
+}
+
+// A path of straight pieces and corner blends is gridded at once as finely as refining ends on
+// (the doubled grid, at least 64 intervals per blend) and not refined further
+// (TimeOptimalOptions::corner_blend_grid_final): on blended chains of many sizes, corner angles
+// and limits its grid and its merged plan are no slower than the refined ones beyond
+// grid_tolerance, and within 1 % of the independent fine grid. Other bends (an arc) are refined
+// as before.
+TEST(TimeOptimal, CornerBlendGridIsFinal) {
+  struct Chain {
+    int axes, segments;
+    double shortest, longest, blend, v, a, end_speed;
+  };
+  const Chain chains[] = {
+      {3, 40, 0.02, 2, 0.01, 200, 2000, 0}, {3, 40, 0.02, 2, 0.05, 200, 2000, 20},
+      {3, 30, 2, 20, 0.5, 200, 2000, 0},    {3, 40, 0.02, 2, 0.01, 50, 20000, 0},
+      {3, 30, 1, 10, 0.2, 500, 500, 0},     {3, 40, 0.01, 0.5, 0.002, 200, 2000, 5},
+      {3, 20, 5, 50, 1, 100, 10000, 0},     {2, 40, 0.02, 2, 0.01, 300, 3000, 0},
+  };
+  uint64_t seed = 7;
+  std::vector<std::pair<Path, PathEndSpeeds>> paths;
+  std::vector<PathLimits> limits;
+  for (const Chain& c : chains) {
+    paths.push_back({BlendedRandomChain(c.axes, c.segments, c.shortest, c.longest, c.blend, ++seed),
+                     PathEndSpeeds{0, c.end_speed}});
+    limits.push_back(Limits({c.v, 0.7 * c.v, c.v}, {0.6 * c.a, c.a, c.a}));  // axes' own limits
+  }
+  // Corners of at most 0.06 rad, which a blend's 8 intervals at the least resolved poorly.
+  std::vector<Point> gentle(1);
+  for (int k = 0; k < 80; ++k) {
+    const double heading = 0.3 * std::sin(0.2 * k), piece = k % 2 == 0 ? 3.0 : 0.5;
+    gentle.push_back({gentle.back()[0] + piece * std::cos(heading),
+                      gentle.back()[1] + piece * std::sin(heading)});
+  }
+  paths.push_back({BlendCorners(MakePolylinePath(2, gentle), 0.01), PathEndSpeeds{}});
+  limits.push_back(Limits({300, 300}, {3000, 3000}));
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const Path& path = paths[k].first;
+    const PathEndSpeeds& ends = paths[k].second;
+    const ArcLengthTable table(path);
+    TimeOptimalOptions refining;
+    refining.corner_blend_grid_final = false;
+    const TimeOptimalPlan refined = PlanTimeOptimal(path, table, limits[k], ends, refining);
+    const TimeOptimalPlan at_once = PlanTimeOptimal(path, table, limits[k], ends);
+    const double reference =
+        ReferenceDuration(path, limits[k], 4000 / table.length() * path.piece_count(), {}, ends);
+    SCOPED_TRACE("chain " + std::to_string(k));
+    EXPECT_GT(refined.grid_change, 0);
+    EXPECT_EQ(at_once.grid_change, 0);  // not refined: taken as final
+    EXPECT_LT(at_once.grid_duration_s, refined.grid_duration_s * (1 + refining.grid_tolerance));
+    EXPECT_LT(at_once.duration_s, refined.duration_s * (1 + refining.grid_tolerance));
+    EXPECT_LT(at_once.duration_s / reference - 1, 0.01);  // issue 13's bar (refined: 0.1-0.7 %)
+    std::printf(
+        "chain %zu: %zu intervals at once %.5f s (merged %.5f), refined %zu %.5f s (%.5f), "
+        "reference %.5f s\n",
+        k, at_once.grid_intervals, at_once.grid_duration_s, at_once.duration_s,
+        refined.grid_intervals, refined.grid_duration_s, refined.duration_s, reference);
+  }
+  const Path arc = MakeBezierPath(2, {{0, 0}, {27.614, 0}, {50, 22.386}, {50, 50}});
+  const ArcLengthTable arc_table(arc);
+  const TimeOptimalPlan arc_plan =
+      PlanTimeOptimal(arc, arc_table, Limits({300, 200}, {3000, 2000}));
+  EXPECT_GT(arc_plan.grid_change, 0);  // refined: not a corner blend
 }
 
 // --- Flow from move to move. ---

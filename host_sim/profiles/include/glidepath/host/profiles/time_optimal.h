@@ -58,7 +58,7 @@ struct TimeOptimalPlan {
   Profile profile;
   double duration_s = 0;       // the profile's own (before rounding up to whole ticks)
   double grid_duration_s = 0;  // the optimum on the finest grid used (before merging into pieces)
-  double grid_change = 0;      // |T(N) - T(N/2)| / T(N) of the last grid refinement
+  double grid_change = 0;      // |T(N) - T(N/2)| / T(N) of the last grid refinement (0: none)
   std::size_t grid_intervals = 0;
   bool closed_form = false;         // a straight line: the trapezoid with the binding limit
   double jerk_free_duration_s = 0;  // with j_max on a curve: the optimum without it (a lower bound)
@@ -85,6 +85,13 @@ struct TimeOptimalOptions {
   // on paths that had converged already (a chain of blends planned 1.5 times slower).
   double max_turn_per_interval = 0.02;
   std::size_t max_grid_intervals = std::size_t{1} << 19;
+  // A path whose every bend is a corner blend (a cubic whose two inner control points are one
+  // point, as BlendCorners makes between straight pieces) is gridded at once as finely as the
+  // refinement above ended on for such paths (the doubled grid, and at least 64 intervals per
+  // blend), and that grid is taken as final: the throwaway solve of a first grid is skipped
+  // (see PlanTimeOptimal). False refines such paths as any other bend (what
+  // TimeOptimal.CornerBlendGridIsFinal compares against).
+  bool corner_blend_grid_final = true;
 };
 
 // The limits each hold with this factor on curved paths, leaving room for what happens between
@@ -107,7 +114,9 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   arc length and turning (about 2000 intervals over the path, at most about 0.02 rad of
 //   turning per interval (max_turn_per_interval), fine only where the path bends), at least 8
 //   intervals per piece, and
-//   is doubled until the duration converges (grid_tolerance). The limits are checked at both
+//   is doubled until the duration converges (grid_tolerance); a path whose bends are all corner
+//   blends (between straight pieces) starts at the doubled grid, with at least 64 intervals per
+//   blend, and stops there (corner_blend_grid_final, grid_change 0). The limits are checked at both
 //   ends of every interval and, on a piece that bends, at its middle in u (the curvature peaks
 //   between points), scaled by kOptimalLimitMargin.
 // * The grid's solution is merged into as few pieces as keep it within target_gap of the grid's
@@ -120,8 +129,8 @@ inline constexpr double kOptimalLimitMargin = 0.9995;
 //   exchanges' cost grows fast with the grid). Where those 64 need a merge tolerance above 0.1
 //   (far off the target: a chain of many blends), the first try is instead the merge at the
 //   tolerance that loses about half the target (the loss per tolerance measured on such chains,
-//   16), so that no coarse solve is spent on them. While it misses the target, the merge tolerance is
-//   scaled down by the time lost, aiming at half the target (to 1e-6 at the finest): more pieces
+//   16), so that no coarse solve is spent on them. While it misses the target, the merge tolerance
+//   is scaled down by the time lost, aiming at half the target (to 1e-6 at the finest): more pieces
 //   only where x bends.
 // * With j_max on a path that is not a straight line: PlanJerkLimited (jerk_limited.h).
 // Throws std::invalid_argument for limits that are not finite and > 0 on every axis of the path,
