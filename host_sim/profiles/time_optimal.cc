@@ -326,9 +326,10 @@ void AddSampleRows(const Sample& sample, double f, double width, int axes, const
 }
 
 // The constraints of the interval from node `first` to node `last` (every node in it a sample,
-// and every node's midpoint), loosened at `scale` (LoosenedBound), appended to `rows`.
+// and every node's midpoint), loosened at `scale` (LoosenedBound).
 void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t last, int axes,
                   const PathLimits& limits, double scale, std::vector<Row>& rows) {
+  rows.clear();
   const double width = nodes[last].s - nodes[first].s;
   for (std::size_t k = first; k <= last; ++k) {
     const double f = (nodes[k].s - nodes[first].s) / width;
@@ -345,21 +346,13 @@ void IntervalRows(const std::vector<Node>& nodes, std::size_t first, std::size_t
   }
 }
 
-// One interval's rows, a run of a vector (SolveIntervals keeps them from pass to pass).
-struct Rows {
-  const Row* first;
-  const Row* last;
-  const Row* begin() const { return first; }
-  const Row* end() const { return last; }
-};
-
 // The bounds that the rows put on y at a given x, and the slopes dy/dx of the rows that bind.
 struct YRange {
   double hi, hi_slope, lo, lo_slope;
 };
 
 // A band's second row, -a x - b y <= c, bounds y by -(c + a x) / b, on the other side.
-YRange RangeAt(Rows rows, double x, double y_max) {
+YRange RangeAt(const std::vector<Row>& rows, double x, double y_max) {
   YRange r{y_max, 0.0, 0.0, 0.0};
   for (const Row& row : rows) {
     if (row.b > 0) {
@@ -384,7 +377,7 @@ YRange RangeAt(Rows rows, double x, double y_max) {
 // and x = 0 fits (every c >= 0), so Newton's method from x_box along the binding rows steps down
 // onto its largest root, each step one pass over the rows (clipping a polygon by every row cost
 // the square of the rows on a long coarse interval). The rows come loosened (LoosenedBound).
-double LargestControllable(Rows rows, double x_box, double y_max) {
+double LargestControllable(const std::vector<Row>& rows, double x_box, double y_max) {
   if (!(x_box > 0)) return 0;
   const double scale = std::max(x_box, y_max);
   for (const Row& row : rows) {
@@ -408,7 +401,7 @@ double LargestControllable(Rows rows, double x_box, double y_max) {
 
 // The largest y in [0, y_max] that every row allows with x given (the lower bounds win if
 // rounding makes them cross).
-double LargestNext(Rows rows, double x, double y_max) {
+double LargestNext(const std::vector<Row>& rows, double x, double y_max) {
   double hi = y_max, lo = 0;
   for (const Row& r : rows) {
     if (r.b > 0) hi = std::min(hi, (r.c - r.a * x) / r.b);
@@ -419,9 +412,6 @@ double LargestNext(Rows rows, double x, double y_max) {
   }
   return std::max(std::min(hi, y_max), std::min(lo, y_max));
 }
-
-// The most rows SolveIntervals keeps from its backward pass to its forward pass (32 MiB).
-constexpr std::size_t kMaxKeptRows = std::size_t{1} << 20;
 
 // Reachability over intervals between consecutive `cuts` (indices into nodes, first 0, last the
 // end): x = v^2 at each cut, fastest first, from x = ends.start^2 (exactly, at a start that is
@@ -434,31 +424,17 @@ std::vector<double> SolveIntervals(const std::vector<Node>& nodes,
   const std::size_t m = cuts.size() - 1;
   std::vector<double> controllable(m + 1, 0.0);
   if (!nodes[cuts[m]].stop) controllable[m] = ends.end * ends.end;
-  // The backward pass keeps each interval's rows for the forward pass, which builds the same
-  // (the same scale): building them twice was a quarter of the solve. At most 1 + axes rows per
-  // sample, at most three samples per node and one per interval; beyond kMaxKeptRows (a single
-  // move's grid of up to 2^19 intervals) they are built again instead.
-  const std::size_t most_rows = (3 * nodes.size() + m) * static_cast<std::size_t>(1 + axes);
-  const bool keep = most_rows <= kMaxKeptRows;
-  std::vector<Row> kept, rows;
-  if (keep) kept.reserve(most_rows);
-  std::vector<std::size_t> kept_first(m, 0), kept_last(m, 0);  // empty: not kept
+  std::vector<Row> rows;
   for (std::size_t k = m; k-- > 0;) {
     const std::size_t first = cuts[k], last = cuts[k + 1];
     // controllable[k] stays 0 at a stop; the start's is the room a start speed has.
     if (nodes[first].stop && !(k == 0 && start_room != nullptr)) continue;
-    std::vector<Row>& into = keep ? kept : rows;
-    if (!keep) rows.clear();
-    kept_first[k] = into.size();
     IntervalRows(nodes, first, last, axes, limits,
-                 std::max(nodes[first].right.x_velocity, controllable[k + 1]), into);
-    const Rows interval{into.data() + kept_first[k], into.data() + into.size()};
-    if (keep) kept_last[k] = into.size();
+                 std::max(nodes[first].right.x_velocity, controllable[k + 1]), rows);
     // The search starts at the start's own cap: every later sample is a row of its own, which
     // lets a braking start be faster than the caps it slows down to (the lowest cap over the
     // interval held a coarse braking piece below them all).
-    controllable[k] =
-        LargestControllable(interval, nodes[first].right.x_velocity, controllable[k + 1]);
+    controllable[k] = LargestControllable(rows, nodes[first].right.x_velocity, controllable[k + 1]);
   }
   if (start_room != nullptr) *start_room = controllable[0];
   std::vector<double> x(m + 1, 0.0);
@@ -466,14 +442,9 @@ std::vector<double> SolveIntervals(const std::vector<Node>& nodes,
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t first = cuts[k], last = cuts[k + 1];
     if (nodes[last].stop) continue;  // x[k + 1] stays 0
-    Rows interval{kept.data() + kept_first[k], kept.data() + kept_last[k]};
-    if (kept_last[k] == kept_first[k]) {  // not kept (a stop at its start, or too many rows)
-      rows.clear();
-      IntervalRows(nodes, first, last, axes, limits,
-                   std::max(nodes[first].right.x_velocity, controllable[k + 1]), rows);
-      interval = Rows{rows.data(), rows.data() + rows.size()};
-    }
-    x[k + 1] = std::max(0.0, LargestNext(interval, x[k], controllable[k + 1]));
+    IntervalRows(nodes, first, last, axes, limits,
+                 std::max(nodes[first].right.x_velocity, controllable[k + 1]), rows);
+    x[k + 1] = std::max(0.0, LargestNext(rows, x[k], controllable[k + 1]));
   }
   return x;
 }
