@@ -426,7 +426,7 @@ TEST(TimeOptimal, CornerBlendGridIsFinal) {
     EXPECT_EQ(at_once.grid_change, 0);  // not refined: taken as final
     EXPECT_LT(at_once.grid_duration_s, refined.grid_duration_s * (1 + refining.grid_tolerance));
     EXPECT_LT(at_once.duration_s, refined.duration_s * (1 + refining.grid_tolerance));
-    EXPECT_LT(at_once.duration_s / reference - 1, 0.01);  // issue 13's bar (refined: 0.1-0.7 %)
+    EXPECT_LT(at_once.duration_s / reference - 1, 0.01);  // issue 13's bar (refined: 0.15-0.77 %)
     std::printf(
         "chain %zu: %zu intervals at once %.5f s (merged %.5f), refined %zu %.5f s (%.5f), "
         "reference %.5f s\n",
