@@ -41,7 +41,8 @@ Status NarrowDuPerTick(Int128 du_per_tick_q64, DuPerTick* out) {
 }  // namespace
 
 void MoveSampler::Start(const MoveStorage& move, uint32_t axis_count) {
-  GLIDEPATH_ASSERT(axis_count >= 1 && axis_count <= kMaxPlanAxes && axis_count == move.curve().axis_count());
+  GLIDEPATH_ASSERT(axis_count >= 1 && axis_count <= kMaxPlanAxes &&
+                   axis_count == move.curve().axis_count());
   move_ = &move;
   axis_count_ = axis_count;
   span_hint_ = 0;

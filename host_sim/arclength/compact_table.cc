@@ -34,9 +34,13 @@ struct Candidate {
 
 class Builder {
  public:
-  Builder(const ArcLengthTable& table, const CoreCurve& curve, const std::vector<double>& counts_per_unit,
-          const CompactTableOptions& options)
-      : table_(table), path_(table.path()), curve_(curve), counts_per_unit_(counts_per_unit), options_(options),
+  Builder(const ArcLengthTable& table, const CoreCurve& curve,
+          const std::vector<double>& counts_per_unit, const CompactTableOptions& options)
+      : table_(table),
+        path_(table.path()),
+        curve_(curve),
+        counts_per_unit_(counts_per_unit),
+        options_(options),
         length_(table.length()) {}
 
   CompactArcTable Build() {
@@ -61,7 +65,8 @@ class Builder {
     for (std::size_t p = 0; p < pieces_cuts.size(); ++p) {
       const std::vector<std::pair<double, std::int32_t>>& cuts = pieces_cuts[p];
       for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-        FitSpan(static_cast<std::uint32_t>(p), cuts[k].first, cuts[k + 1].first, cuts[k].second, cuts[k + 1].second);
+        FitSpan(static_cast<std::uint32_t>(p), cuts[k].first, cuts[k + 1].first, cuts[k].second,
+                cuts[k + 1].second);
       }
     }
     return std::move(out_);
@@ -101,15 +106,16 @@ class Builder {
   // The worst axis error, in counts, of the candidate at raw s; counted against the budget.
   double ErrorAt(const Candidate& c, std::int32_t s_raw, ExactWalk& exact_walk) {
     if (++samples_evaluated_ > sample_budget_) {
-      throw std::runtime_error("piece " + std::to_string(c.span.piece) + " needs more than " +
-                               std::to_string(sample_budget_) + " samples to tabulate (working on u = " +
-                               MessageNumber(c.entries.front().u / kOneQ30) + " .. " +
-                               MessageNumber(c.entries.back().u / kOneQ30) + ")" +
-                               ": a cusp or a turn too sharp for the core's resolution there; refused "
-                               "rather than searched for minutes: lower counts_per_unit or smooth the curve");
+      throw std::runtime_error(
+          "piece " + std::to_string(c.span.piece) + " needs more than " +
+          std::to_string(sample_budget_) +
+          " samples to tabulate (working on u = " + MessageNumber(c.entries.front().u / kOneQ30) +
+          " .. " + MessageNumber(c.entries.back().u / kOneQ30) + ")" +
+          ": a cusp or a turn too sharp for the core's resolution there; refused "
+          "rather than searched for minutes: lower counts_per_unit or smooth the curve");
     }
-    const Result<ArcPoint> point =
-        InterpolateArcSpan(c.span, Span<const ArcTableEntry>(c.entries.data(), c.entries.size()), s_raw);
+    const Result<ArcPoint> point = InterpolateArcSpan(
+        c.span, Span<const ArcTableEntry>(c.entries.data(), c.entries.size()), s_raw);
     if (!point.ok()) return std::numeric_limits<double>::infinity();
     const Point exact = PiecePosition(path_.piece(c.span.piece), path_.axis_count(),
                                       exact_walk.ParamAt(LengthOfRaw(s_raw)));
@@ -117,7 +123,8 @@ class Builder {
     double worst = 0.0;
     for (std::uint32_t i = 0; i < axes; ++i) {
       const PositionQ32_32 at = EvaluatePosition(curve_.coeffs[point->piece * axes + i], point->u);
-      worst = std::max(worst, std::fabs(static_cast<double>(at.raw()) / kQ32Scale - exact[i] * counts_per_unit_[i]));
+      worst = std::max(worst, std::fabs(static_cast<double>(at.raw()) / kQ32Scale -
+                                        exact[i] * counts_per_unit_[i]));
     }
     return worst;
   }
@@ -125,22 +132,24 @@ class Builder {
   // The largest slope whose tangent stays within `bound` (Q.54) over an interval of this width.
   static std::int64_t MaxSlope(std::int64_t bound, std::uint64_t width) {
     if (bound <= 0) return 0;
-    std::int64_t m = static_cast<std::int64_t>(std::min<U128>((static_cast<U128>(bound) << 40) / width,
-                                                               static_cast<U128>(ArcTableEntry::kMaxDuDsRaw)));
+    std::int64_t m = static_cast<std::int64_t>(std::min<U128>(
+        (static_cast<U128>(bound) << 40) / width, static_cast<U128>(ArcTableEntry::kMaxDuDsRaw)));
     while (m > 0 && ArcIntervalTangent(m, width) > bound) --m;
     return m;
   }
 
-  // The span [ra, rb] with n intervals, checked at every entry and `per` points inside each interval.
-  Candidate Fit(std::uint32_t piece, double ua, double ub, std::int32_t ra, std::int32_t rb, std::uint32_t n,
-                std::int64_t per) {
+  // The span [ra, rb] with n intervals, checked at every entry and `per` points inside each
+  // interval.
+  Candidate Fit(std::uint32_t piece, double ua, double ub, std::int32_t ra, std::int32_t rb,
+                std::uint32_t n, std::int64_t per) {
     const std::int64_t w = rb - ra;
     Candidate c;
     c.span.piece = piece;
     c.span.interval_count = n;
     c.span.s_begin = ra;
     c.span.s_end = rb;
-    c.span.index_scale = static_cast<std::uint64_t>(((static_cast<U128>(n) << 63) + static_cast<U128>(w / 2)) / w);
+    c.span.index_scale =
+        static_cast<std::uint64_t>(((static_cast<U128>(n) << 63) + static_cast<U128>(w / 2)) / w);
     c.span.interval_width = static_cast<std::uint64_t>(((static_cast<U128>(w) << 32) + n / 2) / n);
     std::vector<double> u(n + 1);
     u[0] = ua;
@@ -150,16 +159,23 @@ class Builder {
       u[k] = std::clamp(table_.PieceParamAt(piece, s), u[k - 1], ub);
     }
     c.entries.resize(n + 1);
-    for (std::uint32_t k = 0; k <= n; ++k) c.entries[k].u = static_cast<std::int32_t>(std::llround(u[k] * kOneQ30));
+    for (std::uint32_t k = 0; k <= n; ++k)
+      c.entries[k].u = static_cast<std::int32_t>(std::llround(u[k] * kOneQ30));
     constexpr int kExtra = kArcHermiteFracBits - UnitQ2_30::kFracBits;
     for (std::uint32_t k = 0; k <= n; ++k) {
       const double speed = path_.Speed({piece, u[k]});
-      const double slope = speed > 0.0 ? length_ / speed * kQ32Scale : std::numeric_limits<double>::infinity();
-      std::int64_t m = slope >= static_cast<double>(ArcTableEntry::kMaxDuDsRaw) ? ArcTableEntry::kMaxDuDsRaw
-                                                                                 : std::llround(slope);
+      const double slope =
+          speed > 0.0 ? length_ / speed * kQ32Scale : std::numeric_limits<double>::infinity();
+      std::int64_t m = slope >= static_cast<double>(ArcTableEntry::kMaxDuDsRaw)
+                           ? ArcTableEntry::kMaxDuDsRaw
+                           : std::llround(slope);
       // Fritsch-Carlson: at most 3 times the rise of each neighbouring interval.
-      if (k > 0) m = std::min(m, MaxSlope(3 * (std::int64_t{c.entries[k].u - c.entries[k - 1].u} << kExtra), c.span.interval_width));
-      if (k < n) m = std::min(m, MaxSlope(3 * (std::int64_t{c.entries[k + 1].u - c.entries[k].u} << kExtra), c.span.interval_width));
+      if (k > 0)
+        m = std::min(m, MaxSlope(3 * (std::int64_t{c.entries[k].u - c.entries[k - 1].u} << kExtra),
+                                 c.span.interval_width));
+      if (k < n)
+        m = std::min(m, MaxSlope(3 * (std::int64_t{c.entries[k + 1].u - c.entries[k].u} << kExtra),
+                                 c.span.interval_width));
       c.entries[k].du_ds = m;
     }
     ExactWalk exact(*this, piece, ua);
@@ -169,7 +185,8 @@ class Builder {
       ++c.samples;
       if (k == n) break;
       for (std::int64_t j = 0; j < per; ++j) {
-        const std::int32_t s = static_cast<std::int32_t>(ra + ((2 * per * k + 2 * j + 1) * w) / (2 * per * n));
+        const std::int32_t s =
+            static_cast<std::int32_t>(ra + ((2 * per * k + 2 * j + 1) * w) / (2 * per * n));
         c.max_error = std::max(c.max_error, ErrorAt(c, s, exact));
         ++c.samples;
       }
@@ -189,8 +206,8 @@ class Builder {
     // The samples aim below the tolerance: between samples 1/16 interval apart a smooth error
     // curve can peak a little above the largest sample (under 1 % seen), and s itself is rounded.
     const double tolerance = kSampleTarget * options_.tolerance_counts;
-    const std::uint32_t cap =
-        static_cast<std::uint32_t>(std::min<std::int64_t>(options_.max_intervals_per_span, rb - ra));
+    const std::uint32_t cap = static_cast<std::uint32_t>(
+        std::min<std::int64_t>(options_.max_intervals_per_span, rb - ra));
     bool found = false;
     std::uint32_t pass = 0, fail = 0, n = 1;
     double fail_error = 0.0;
@@ -228,8 +245,9 @@ class Builder {
       fail_error = dense.max_error;
     }
     if (rb - ra < 2) {
-      throw std::runtime_error("compact arc table: piece " + std::to_string(piece) + " cannot meet " +
-                               MessageNumber(tolerance) + " counts even with one entry per step of s (error " +
+      throw std::runtime_error("compact arc table: piece " + std::to_string(piece) +
+                               " cannot meet " + MessageNumber(tolerance) +
+                               " counts even with one entry per step of s (error " +
                                MessageNumber(fail_error) + " counts); split the piece");
     }
     const std::int32_t mid = ra + (rb - ra) / 2;
@@ -253,21 +271,27 @@ class Builder {
 }  // namespace
 
 CompactArcTable BuildCompactArcTable(const ArcLengthTable& table, const CoreCurve& curve,
-                                     const std::vector<double>& counts_per_unit, const CompactTableOptions& options) {
+                                     const std::vector<double>& counts_per_unit,
+                                     const CompactTableOptions& options) {
   if (curve.desc.piece_count != table.path().piece_count() ||
       curve.desc.axis_count != static_cast<std::uint32_t>(table.path().axis_count()) ||
       counts_per_unit.size() != curve.desc.axis_count) {
-    throw std::invalid_argument("BuildCompactArcTable: the curve, the table and counts_per_unit disagree");
+    throw std::invalid_argument(
+        "BuildCompactArcTable: the curve, the table and counts_per_unit disagree");
   }
-  if (!(options.tolerance_counts > 0.0) || options.samples_per_interval < 1 || options.max_intervals_per_span < 1 ||
+  if (!(options.tolerance_counts > 0.0) || options.samples_per_interval < 1 ||
+      options.max_intervals_per_span < 1 ||
       options.max_intervals_per_span > kMaxArcIntervalsPerSpan) {
     throw std::invalid_argument("BuildCompactArcTable: bad options");
   }
   CompactArcTable out = Builder(table, curve, counts_per_unit, options).Build();
-  const Status valid = ValidateArcTable(Span<const ArcTableSpanDesc>(out.spans.data(), out.spans.size()),
-                                        Span<const ArcTableEntry>(out.entries.data(), out.entries.size()),
-                                        curve.desc.piece_count);
-  if (!valid.ok()) throw std::logic_error(std::string("compact arc table: the builder made a table the core rejects: ") + valid.name());
+  const Status valid = ValidateArcTable(
+      Span<const ArcTableSpanDesc>(out.spans.data(), out.spans.size()),
+      Span<const ArcTableEntry>(out.entries.data(), out.entries.size()), curve.desc.piece_count);
+  if (!valid.ok())
+    throw std::logic_error(
+        std::string("compact arc table: the builder made a table the core rejects: ") +
+        valid.name());
   return out;
 }
 

@@ -35,9 +35,12 @@ namespace {
 
 void PrintSummary(const Program& program) {
   const Certification& c = program.certification;
-  std::printf("%zu %s, %zu axes, %llu ticks at %u Hz (%.6g s); plan %zu bytes; certified: max deviation %.4f counts (bound %.4f)\n",
-              program.move_count, program.move_count == 1 ? "move" : "moves", program.axis_count(), static_cast<unsigned long long>(program.last_tick + 1),
-              program.tick_hz, program.duration_s(), static_cast<std::size_t>(program.plan_bytes), c.max_deviation_counts, c.bound_counts);
+  std::printf(
+      "%zu %s, %zu axes, %llu ticks at %u Hz (%.6g s); plan %zu bytes; certified: max deviation "
+      "%.4f counts (bound %.4f)\n",
+      program.move_count, program.move_count == 1 ? "move" : "moves", program.axis_count(),
+      static_cast<unsigned long long>(program.last_tick + 1), program.tick_hz, program.duration_s(),
+      static_cast<std::size_t>(program.plan_bytes), c.max_deviation_counts, c.bound_counts);
   for (const std::string& note : program.notes) std::printf("note: %s\n", note.c_str());
 }
 
@@ -54,7 +57,9 @@ class PlanFileSink final : public PlanBytesSink {
   void Append(const uint8_t* data, std::size_t size) override {
     file_.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  void RewriteHeader(const std::vector<uint8_t>& header) override { out_.RewriteAt("plan.bin", 0, header); }
+  void RewriteHeader(const std::vector<uint8_t>& header) override {
+    out_.RewriteAt("plan.bin", 0, header);
+  }
 
  private:
   OutputDir& out_;
@@ -85,7 +90,8 @@ std::vector<Path> Paths(const Scenario& scenario) {
 }
 
 // "wrote A, B, C" for the files of `names` that `out` holds.
-void PrintWrote(const OutputDir& out, const OutputChoice& choice, std::initializer_list<const char*> files) {
+void PrintWrote(const OutputDir& out, const OutputChoice& choice,
+                std::initializer_list<const char*> files) {
   std::string line;
   for (const char* file : files) {
     const std::string name = file;
@@ -107,10 +113,14 @@ OutputChoice::OutputChoice(const std::string& list, std::initializer_list<const 
   std::size_t begin = 0;
   for (;;) {
     const std::size_t comma = list.find(',', begin);
-    const std::string item = list.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    const std::string item =
+        list.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
     bool valid = false;
     for (const char* name : known) valid = valid || item == name;
-    if (!valid) throw InputError("--outputs", "", "\"" + item + "\" is not an output of this command (the outputs: " + names + ")");
+    if (!valid)
+      throw InputError(
+          "--outputs", "",
+          "\"" + item + "\" is not an output of this command (the outputs: " + names + ")");
     if (Wants(item)) throw InputError("--outputs", "", "\"" + item + "\" is listed twice");
     chosen_.push_back(item);
     if (comma == std::string::npos) break;
@@ -234,7 +244,8 @@ int RunSim(const PlanArgs& args) {
   settings.plot = choice.Wants("plot");
   settings.signals = &signals;
   settings.max_late_ns = static_cast<int64_t>(args.max_late_ms) * 1000000;
-  const SimRunResult result = RunSimulationToDir(sim.program, sim.plants, sim.faults, source, settings, out);
+  const SimRunResult result =
+      RunSimulationToDir(sim.program, sim.plants, sim.faults, source, settings, out);
   if (result.report.outcome == SimOutcome::kInterrupted) return ReportRunEnd(result.report);
 
   if (choice.Wants("summary")) {
@@ -254,7 +265,8 @@ int RunSim(const PlanArgs& args) {
   return result.report.outcome == SimOutcome::kCompleted ? 0 : ReportRunEnd(result.report);
 }
 
-int RunStream(const std::string& plan_file, const std::string& out_dir, const std::string& outputs) {
+int RunStream(const std::string& plan_file, const std::string& out_dir,
+              const std::string& outputs) {
   const OutputChoice choice(outputs, {"setpoints", "summary"});
   InputFileRules rules;
   rules.max_bytes = kMaxPlanInputBytes;
@@ -279,13 +291,15 @@ int RunStream(const std::string& plan_file, const std::string& out_dir, const st
     if (csv) csv->Row(info.tick, row);
   }
   if (csv) csv->Finish();
-  const nlohmann::json summary = {{"ticks", stream.last_tick() + 1},
-                                  {"duration_s", static_cast<double>(stream.last_tick()) / stream.tick_hz()},
-                                  {"tick_hz", stream.tick_hz()},
-                                  {"stream_fnv1a64", hash.Hex()}};
+  const nlohmann::json summary = {
+      {"ticks", stream.last_tick() + 1},
+      {"duration_s", static_cast<double>(stream.last_tick()) / stream.tick_hz()},
+      {"tick_hz", stream.tick_hz()},
+      {"stream_fnv1a64", hash.Hex()}};
   if (choice.Wants("summary")) out.WriteFile("summary.json", summary.dump(2) + "\n");
   out.Commit();
-  std::printf("%llu ticks; stream_fnv1a64 %s\n", static_cast<unsigned long long>(stream.last_tick() + 1), hash.Hex().c_str());
+  std::printf("%llu ticks; stream_fnv1a64 %s\n",
+              static_cast<unsigned long long>(stream.last_tick() + 1), hash.Hex().c_str());
   PrintWrote(out, choice, {"setpoints.csv", "summary.json"});
   return 0;
 }
@@ -317,7 +331,8 @@ int RunLength(const std::string& scenario_file) {
 int RunCompare(const std::string& scenario_file, bool json) {
   const Scenario scenario = ReadScenarioFile(scenario_file);
   CompareOptions options;
-  for (const AxisSpec& axis : scenario.axes) options.counts_per_unit.push_back(axis.counts_per_unit);
+  for (const AxisSpec& axis : scenario.axes)
+    options.counts_per_unit.push_back(axis.counts_per_unit);
   options.tolerance_counts = scenario.tolerance_counts;
   const std::vector<Path> paths = Paths(scenario);
   std::optional<CompareReport> report;
@@ -331,10 +346,12 @@ int RunCompare(const std::string& scenario_file, bool json) {
         RunCompare({paths[i]}, options);
       } catch (const std::runtime_error& move_error) {
         throw InputError(scenario_file, scenario.moves[i].pointer + "/path",
-                         std::string("cannot compare the arc-length methods on this path: ") + move_error.what());
+                         std::string("cannot compare the arc-length methods on this path: ") +
+                             move_error.what());
       }
     }
-    throw InputError(scenario_file, "/moves", std::string("cannot compare the arc-length methods: ") + e.what());
+    throw InputError(scenario_file, "/moves",
+                     std::string("cannot compare the arc-length methods: ") + e.what());
   }
   if (json) {
     std::printf("%s\n", CompareReportJson(*report).dump(2).c_str());
@@ -363,8 +380,10 @@ int DemoShapers(const std::string& example, const std::string& axis) {
   ShaperArgs args;
   args.scenario = std::string(GLIDEPATH_EXAMPLES_DIR) + "/" + example;
   args.axis = axis;
-  std::printf("glidepath demo: the %s's ringing unshaped (none) and under each shaper; the example uses mzv\n",
-              axis.c_str());
+  std::printf(
+      "glidepath demo: the %s's ringing unshaped (none) and under each shaper; the example uses "
+      "mzv\n",
+      axis.c_str());
   return RunShaper(args);
 }
 
@@ -375,8 +394,12 @@ int DemoShapers(const std::string& example, const std::string& axis) {
 int RunDemo(const std::string& out_dir) {
   int status = DemoOne("camera_slider.json", out_dir);
   if (status == 0) status = DemoShapers("camera_slider.json", "slide");
-  if (status == 0) status = DemoOne("camera_slider_keyframes.json", (std::filesystem::path(out_dir) / "keyframes").string());
-  if (status == 0) status = DemoOne("gantry_optimal_blend.json", (std::filesystem::path(out_dir) / "gantry").string());
+  if (status == 0)
+    status = DemoOne("camera_slider_keyframes.json",
+                     (std::filesystem::path(out_dir) / "keyframes").string());
+  if (status == 0)
+    status =
+        DemoOne("gantry_optimal_blend.json", (std::filesystem::path(out_dir) / "gantry").string());
   return status;
 }
 

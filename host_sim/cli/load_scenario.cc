@@ -20,17 +20,20 @@ void RequireMachine(const std::string& file, const std::string& machine) {
   if (machine.empty()) throw InputError(file, "", "a G-code program needs --machine MACHINE.json");
 }
 
-Machine ReadGcodeMachine(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz) {
+Machine ReadGcodeMachine(const std::string& file, const std::string& machine,
+                         std::optional<uint32_t> tick_hz) {
   RequireMachine(file, machine);
   return ReadMachineFile(machine, tick_hz);
 }
 
 }  // namespace
 
-Scenario LoadScenario(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
-                      std::vector<std::string>* notes) {
+Scenario LoadScenario(const std::string& file, const std::string& machine,
+                      std::optional<uint32_t> tick_hz, std::vector<std::string>* notes) {
   if (!IsGcodeFile(file)) {
-    if (!machine.empty()) throw InputError("--machine", "", "is for G-code programs (.ngc .nc .gcode .g .tap), not " + file);
+    if (!machine.empty())
+      throw InputError("--machine", "",
+                       "is for G-code programs (.ngc .nc .gcode .g .tap), not " + file);
     return ReadScenarioFile(file, tick_hz);
   }
   GcodeScenario program = ReadGcodeScenario(file, ReadGcodeMachine(file, machine, tick_hz), false);
@@ -117,7 +120,8 @@ Program PlanAsItGoes(const std::string& file, const std::string& machine_file,
 }
 
 int RunImport(const std::string& program, const std::string& machine_file) {
-  if (!IsGcodeFile(program)) throw InputError(program, "", "import reads G-code programs (.ngc .nc .gcode .g .tap)");
+  if (!IsGcodeFile(program))
+    throw InputError(program, "", "import reads G-code programs (.ngc .nc .gcode .g .tap)");
   RequireMachine(program, machine_file);
   const Machine machine = ReadMachineFile(machine_file, std::nullopt);
   // The whole program read and checked first, each move's object to a temporary as it comes

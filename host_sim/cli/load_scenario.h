@@ -16,8 +16,8 @@ namespace glidepath::host::cli {
 // that runs them): a G-code program (IsGcodeFile) on the machine file `machine`, which it needs,
 // or else a scenario, which takes no machine. The G-code reader's notes go to *notes. Throws
 // InputError for bad input.
-Scenario LoadScenario(const std::string& file, const std::string& machine, std::optional<uint32_t> tick_hz,
-                      std::vector<std::string>* notes = nullptr);
+Scenario LoadScenario(const std::string& file, const std::string& machine,
+                      std::optional<uint32_t> tick_hz, std::vector<std::string>* notes = nullptr);
 
 // What takes a program's outcome as it is planned (PlanOptions: plan_sink, which it must give,
 // on_move, observer), set up once the program's machine is known: `head`, the scenario (a

@@ -51,7 +51,8 @@ int RunRun(const RunArgs& args) {
   } else {
     rig = drivers::HardwareRig::Create(choice, names, program.tick_hz);
     machine = std::make_unique<RigMachine>(*rig, names.size());
-    for (const std::string& warning : rig->warnings()) std::fprintf(stderr, "glidepath: warning: %s\n", warning.c_str());
+    for (const std::string& warning : rig->warnings())
+      std::fprintf(stderr, "glidepath: warning: %s\n", warning.c_str());
   }
 
   PlanFileSource plan_source(plan_bin);
@@ -70,11 +71,13 @@ int RunRun(const RunArgs& args) {
   run.signals = &signals;
   run.realtime = &clock;
   run.max_late_ns = static_cast<int64_t>(args.max_late_ms) * 1000000;
-  const SimReport report = fakes ? RunSimulation(sim->program, sim->faults, source, clock, *fakes, run)
-                                 : RunLoop(MakeSimProgram(program), source, clock, *machine, run);
+  const SimReport report =
+      fakes ? RunSimulation(sim->program, sim->faults, source, clock, *fakes, run)
+            : RunLoop(MakeSimProgram(program), source, clock, *machine, run);
   // The hash of what every drive accepted: the plan's stream_fnv1a64 when the program completed.
-  std::printf("%s\nstream_fnv1a64 %s (%llu ticks streamed; the plan's %s)\n", JitterText(clock.Report()).c_str(),
-              report.streamed_fnv1a64.c_str(), static_cast<unsigned long long>(report.streamed_ticks),
+  std::printf("%s\nstream_fnv1a64 %s (%llu ticks streamed; the plan's %s)\n",
+              JitterText(clock.Report()).c_str(), report.streamed_fnv1a64.c_str(),
+              static_cast<unsigned long long>(report.streamed_ticks),
               program.certification.stream_fnv1a64.c_str());
   return ReportRunEnd(report);
 }
